@@ -1,0 +1,1 @@
+"""Bundled design files of pkmkit (installed as the package ``pkmkit.models``)."""

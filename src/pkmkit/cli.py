@@ -1,0 +1,163 @@
+"""The ``pkmkit`` command line.
+
+Every user error (unknown mechanism, bad design file, unreachable or singular pose,
+bad numbers) is printed as one line on stderr, and the exit status is 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from typing import NoReturn
+
+import numpy as np
+
+from .errors import InvalidParameter, PkmError
+from .pose import CARTESIAN_AXES, Pose
+
+__all__ = ["main"]
+
+EXIT_USER_ERROR = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose usage errors are one line, like ours."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message}\n")
+
+
+def _format_matrix(matrix: np.ndarray, axes: Sequence[str]) -> str:
+    head = "      " + "".join(f"{a:>14}" for a in axes)
+    rows = [f"{a:>6}" + "".join(f"{v:14.6g}" for v in row) for a, row in zip(axes, matrix)]
+    return "\n".join([head, *rows])
+
+
+def _pose_from_args(values: Sequence[float]) -> Pose:
+    """x y z (m) roll pitch yaw (degrees) → Pose."""
+    if len(values) != 6:
+        raise InvalidParameter(
+            "--pose", list(values), f"rus machines take 6 values x y z roll pitch yaw, got {len(values)}"
+        )
+    if not all(math.isfinite(v) for v in values):
+        raise InvalidParameter("--pose", list(values), "values must be finite")
+    x, y, z, roll, pitch, yaw = values
+    return Pose.from_xyz_rpy(x, y, z, *np.radians([roll, pitch, yaw]))
+
+
+def _design(args: argparse.Namespace):
+    from .loader import load_design
+    from .stiffness import check_stiffness
+
+    design = load_design(args.mechanism)
+    if args.k_act is not None:
+        design = design.with_actuator_stiffness(check_stiffness("--k-act", args.k_act))
+    return design
+
+
+def _cmd_table(args: argparse.Namespace) -> None:
+    from .tables import render_table, stiffness_table, table_json
+
+    design = _design(args)
+    table = stiffness_table(design, note=design.table_note)
+    if args.json:
+        print(json.dumps(table_json(table), allow_nan=False))
+    else:
+        print(render_table(table))
+
+
+def _cmd_stiffness(args: argparse.Namespace) -> None:
+    from .analytic import analytic_stiffness
+    from .stiffness import check_stiffness
+
+    design = _design(args)
+    pose = _pose_from_args(args.pose)
+    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    if args.method == "pinocchio":
+        from .pinocchio_route import pinocchio_stiffness
+
+        result = pinocchio_stiffness(design, pose, k_link)
+    else:
+        result = analytic_stiffness(design, pose, k_link)
+    K, C = result.stiffness_in(CARTESIAN_AXES), result.compliance_in(CARTESIAN_AXES)
+    if args.json:
+        document = {
+            "mechanism": result.mechanism,
+            "method": result.method,
+            "pose": [float(v) for v in pose.xyz_rpy()],
+            "axes": list(CARTESIAN_AXES),
+            "stiffness": None if K is None else K.tolist(),
+            "compliance": None if C is None else C.tolist(),
+        }
+        print(json.dumps(document, allow_nan=False))
+        return
+    x, y, z, roll, pitch, yaw = pose.xyz_rpy()
+    links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
+    print(f"{result.mechanism} ({result.method}, {links})")
+    print(f"pose: x={x:.6g} y={y:.6g} z={z:.6g} m, roll={roll:.6g} pitch={pitch:.6g} "
+          f"yaw={yaw:.6g} rad")
+    print(f"condition numbers: A {result.condition_A:.4g}, B {result.condition_B:.4g}")
+    if K is not None:
+        print("stiffness K (N/m, N/rad, N·m/rad; rows = wrench, columns = displacement):")
+        print(_format_matrix(K, CARTESIAN_AXES))
+    if C is not None:
+        print("compliance C = K⁻¹ (m/N, rad/N, rad/(N·m)):")
+        print(_format_matrix(C, CARTESIAN_AXES))
+
+
+def _cmd_urdf(args: argparse.Namespace) -> None:
+    from .urdf import write_models
+
+    design = _design(args)
+    for path in write_models(design, args.out):
+        print(path)
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="pkmkit", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def add_mechanism(p: argparse.ArgumentParser) -> None:
+        p.add_argument("mechanism", help="bundled design name (e.g. rus6) or a design TOML file")
+        p.add_argument("--k-act", type=float, help="actuator stiffness for every leg (N·m/rad)")
+
+    table = sub.add_parser("table", help="the analog of Table 6.1 at the reference pose")
+    add_mechanism(table)
+    table.add_argument("--json", action="store_true", help="print JSON instead of text")
+    table.set_defaults(run=_cmd_table)
+
+    stiff = sub.add_parser("stiffness", help="stiffness and compliance at one pose")
+    add_mechanism(stiff)
+    stiff.add_argument(
+        "--pose", type=float, nargs="+", required=True, metavar="V",
+        help="x y z in m, then roll pitch yaw in degrees (echoed back in SI)",
+    )
+    stiff.add_argument("--k-link", type=float, help="lumped link stiffness (N·m/rad); "
+                       "omit for rigid links")
+    stiff.add_argument("--method", choices=["analytic", "pinocchio"], default="analytic")
+    stiff.add_argument("--json", action="store_true", help="print JSON instead of text")
+    stiff.set_defaults(run=_cmd_stiffness)
+
+    urdf = sub.add_parser("urdf", help="write the URDF models and loop-closure sidecar")
+    add_mechanism(urdf)
+    urdf.add_argument("--out", required=True, help="output folder")
+    urdf.set_defaults(run=_cmd_urdf)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; return the exit status."""
+    args = _build_parser().parse_args(argv)
+    try:
+        args.run(args)
+    except PkmError as err:
+        print(f"pkmkit: error: {err}".replace("\n", " "), file=sys.stderr)
+        return EXIT_USER_ERROR
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,124 @@
+"""The exception hierarchy of pkmkit.
+
+Every error that pkmkit raises on purpose derives from :class:`PkmError`, so that a
+caller (and the CLI) can tell a user error from a bug. Each subclass keeps the
+offending values as attributes, and its message names them.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = [
+    "InvalidDesign",
+    "InvalidParameter",
+    "ModelFileError",
+    "PkmError",
+    "SingularConfiguration",
+    "UnknownMechanism",
+    "UnreachablePose",
+]
+
+
+class PkmError(Exception):
+    """Base class of every error raised by pkmkit on bad input."""
+
+
+class InvalidDesign(PkmError):
+    """A design file or design object is malformed.
+
+    Attributes:
+        key: Dotted path of the offending key in the design (``"legs.branch"``).
+        value: The offending value (``None`` when the key is missing).
+        source: File the design came from, when known.
+    """
+
+    def __init__(self, key: str, value: Any, reason: str, source: str | None = None) -> None:
+        self.key = key
+        self.value = value
+        self.reason = reason
+        self.source = source
+        where = f"{source}: " if source else ""
+        super().__init__(f"{where}invalid design key '{key}' = {value!r}: {reason}")
+
+
+class UnknownMechanism(PkmError):
+    """A mechanism name matches neither a bundled design nor a file."""
+
+    def __init__(self, name: str, available: list[str]) -> None:
+        self.name = name
+        self.available = available
+        super().__init__(
+            f"unknown mechanism '{name}': not a design file, and not one of "
+            f"{', '.join(available) or '(none)'}"
+        )
+
+
+class InvalidParameter(PkmError, ValueError):
+    """A numerical argument (stiffness, pose, tolerance) is out of its domain."""
+
+    def __init__(self, name: str, value: Any, reason: str) -> None:
+        self.name = name
+        self.value = value
+        self.reason = reason
+        super().__init__(f"invalid {name} = {value!r}: {reason}")
+
+
+class UnreachablePose(PkmError):
+    """A platform pose cannot be reached by some leg.
+
+    Attributes:
+        leg: 1-based index of the leg that fails (``None`` for the passive leg).
+        quantity: Name of the quantity that shows it (for example ``"H"`` of (6.35)).
+        value: Its value.
+    """
+
+    def __init__(self, leg: int | None, quantity: str, value: float, detail: str = "") -> None:
+        self.leg = leg
+        self.quantity = quantity
+        self.value = value
+        who = f"leg {leg}" if leg is not None else "the passive leg"
+        extra = f" ({detail})" if detail else ""
+        super().__init__(f"pose unreachable by {who}: {quantity} = {value:.6g}{extra}")
+
+
+class SingularConfiguration(PkmError):
+    """A Jacobian is singular, or closer to singular than the threshold allows.
+
+    Attributes:
+        matrix: Name of the matrix (``"A"``, ``"B"``, ``"passive columns"``).
+        condition_number: Its condition number (``inf`` when exactly singular).
+        threshold: The threshold it exceeded.
+        leg: 1-based leg index, when the singularity belongs to one leg.
+    """
+
+    def __init__(
+        self,
+        matrix: str,
+        condition_number: float,
+        threshold: float,
+        leg: int | None = None,
+    ) -> None:
+        self.matrix = matrix
+        self.condition_number = condition_number
+        self.threshold = threshold
+        self.leg = leg
+        who = f" of leg {leg}" if leg is not None else ""
+        super().__init__(
+            f"singular configuration: {matrix}{who} has condition number "
+            f"{condition_number:.3g} (threshold {threshold:.3g})"
+        )
+
+
+class ModelFileError(PkmError):
+    """A URDF or sidecar file given to pkmkit is malformed.
+
+    Attributes:
+        path: The file (or ``"<string>"`` for in-memory text).
+        reason: What is wrong with it.
+    """
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path = path
+        self.reason = reason
+        super().__init__(f"{path}: {reason}")

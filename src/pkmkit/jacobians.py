@@ -1,0 +1,103 @@
+"""The book's analytic Jacobian matrices, built from solved legs.
+
+Pure functions: each takes a :class:`~pkmkit.kinematics.LegKinematics` (and a
+threshold) and returns matrices, nothing else. All twists are in the book order
+``t = [ω; ṗ]`` (6.3), world axes, at the platform centre.
+
+* ``A`` of (6.4)/(6.61)/(6.72): row i is m_iᵀ = [(Q r'_i × (p_i − b'_i))ᵀ, (p_i − b'_i)ᵀ]
+  (6.6), in m² (angular columns) and m (linear columns).
+* ``B`` of (6.5)/(6.61) = ``B1`` of (6.73): diag((p_i − b'_i)ᵀ d_i1), in m²/rad.
+* ``B2`` of (6.74): diag((p_i − b'_i)ᵀ d_i2), in m²/rad.
+* The compliant ``B`` (6×12) of (6.10) interleaves B1 and B2 leg by leg.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import SingularConfiguration
+from .kinematics import LegKinematics
+
+__all__ = [
+    "DEFAULT_CONDITION_LIMIT",
+    "check_actuation",
+    "compliant_B",
+    "condition_number_A",
+    "jacobian_A",
+    "jacobian_B1",
+    "jacobian_B2",
+    "velocity_jacobian",
+]
+
+DEFAULT_CONDITION_LIMIT = 1e6
+"""Largest accepted (dimensionless) condition number of A and B."""
+
+
+def jacobian_A(kin: LegKinematics) -> np.ndarray:
+    """A of (6.4) with rows m_i of (6.6), shape (n, 6), book order."""
+    link2 = kin.link2_vectors
+    return np.concatenate([np.cross(kin.platform_offsets, link2), link2], axis=1)
+
+
+def jacobian_B1(kin: LegKinematics) -> np.ndarray:
+    """B of (6.5) (= B1 of (6.73)): b_i1 = (p_i − b'_i)ᵀ d_i1 on the diagonal, (n, n)."""
+    return np.diag(np.einsum("ij,ij->i", kin.link2_vectors, kin.actuator_rates))
+
+
+def jacobian_B2(kin: LegKinematics) -> np.ndarray:
+    """B2 of (6.74): b_i2 = (p_i − b'_i)ᵀ d_i2 on the diagonal, shape (n, n)."""
+    return np.diag(np.einsum("ij,ij->i", kin.link2_vectors, kin.bending_rates))
+
+
+def compliant_B(kin: LegKinematics) -> np.ndarray:
+    """The compliant B of (6.10)–(6.11), shape (n, 2n), columns θ_11 θ_12 θ_21 …"""
+    n = len(kin.theta1)
+    B = np.zeros((n, 2 * n))
+    B[:, 0::2] = jacobian_B1(kin)
+    B[:, 1::2] = jacobian_B2(kin)
+    return B
+
+
+def condition_number_A(kin: LegKinematics, A: np.ndarray | None = None) -> float:
+    """Dimensionless condition number of A.
+
+    The angular columns of A are divided by the platform radius R_p and every row by
+    its norm, so that the number measures the geometry, not the units.
+    """
+    scaled = (jacobian_A(kin) if A is None else A).copy()
+    scaled[:, :3] /= kin.design.platform_radius
+    scaled /= np.linalg.norm(scaled, axis=1, keepdims=True)
+    singular = np.linalg.svd(scaled, compute_uv=False)
+    return float(np.inf if singular[-1] == 0 else singular[0] / singular[-1])
+
+
+def check_actuation(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT) -> float:
+    """Refuse a leg whose b_i1 vanishes (B singular); return the condition number of B.
+
+    Each b_i1 is normalised by l_i1 l_i2, so that |b_i1| / (l_i1 l_i2) is the cosine of
+    the transmission angle; B is refused when that falls under 1/limit for some leg.
+    """
+    design = kin.design
+    b1 = np.abs(np.diag(jacobian_B1(kin))) / (design.link1_lengths * design.link2_lengths)
+    for leg, value in zip(design.legs, b1):
+        cond = np.inf if value == 0 else 1.0 / value
+        if cond > limit:
+            raise SingularConfiguration("B (b_i1 of (6.5))", cond, limit, leg=leg.number)
+    return float(b1.max() / b1.min())
+
+
+def velocity_jacobian(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT) -> np.ndarray:
+    """J = B⁻¹ A of (6.7): θ̇ = J t, shape (n, 6) (rad per unit of t).
+
+    Raises:
+        SingularConfiguration: if B is singular (see :func:`check_actuation`) or if A
+            is square and its condition number (:func:`condition_number_A`) exceeds
+            ``limit``.
+    """
+    check_actuation(kin, limit)
+    A = jacobian_A(kin)
+    if A.shape[0] == A.shape[1]:
+        cond = condition_number_A(kin, A)
+        if cond > limit:
+            raise SingularConfiguration("A of (6.4)", cond, limit)
+    return np.linalg.solve(jacobian_B1(kin), A)

@@ -1,0 +1,144 @@
+"""Platform poses and the axis conventions of pkmkit.
+
+Conventions (see ``shared/design/reference-machines.md``):
+
+* SI units: m, rad, N, N·m.
+* World frame ``O-xyz`` at the base centre, z up; the pose is that of the platform
+  frame ``P-x'y'z'`` at the platform centre.
+* Orientation ``Q = Rz(yaw) Ry(pitch) Rx(roll)``.
+* The book's twist is ``t = [ω; ṗ]`` (6.3), so every matrix that pkmkit computes is in
+  the *book order* ``rx ry rz x y z``. Pinocchio's order ``x y z rx ry rz`` and the
+  display order of Table 6.1 are reached with :func:`reorder`, the one place where
+  axes are permuted.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import InvalidParameter
+
+__all__ = [
+    "BOOK_AXES",
+    "CARTESIAN_AXES",
+    "Pose",
+    "reorder",
+    "rotation_rpy",
+]
+
+BOOK_AXES: tuple[str, ...] = ("rx", "ry", "rz", "x", "y", "z")
+"""Axis order of the book's twist (6.3) and of every pkmkit matrix."""
+
+CARTESIAN_AXES: tuple[str, ...] = ("x", "y", "z", "rx", "ry", "rz")
+"""Axis order of Pinocchio's spatial vectors and of Table 6.1."""
+
+
+def rotation_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """Rotation ``Rz(yaw) Ry(pitch) Rx(roll)`` (angles in rad), as a 3×3 array."""
+    cr, sr = np.cos(roll), np.sin(roll)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def _as_axes(axes: Sequence[str]) -> tuple[str, ...]:
+    axes = tuple(axes)
+    if sorted(axes) != sorted(BOOK_AXES):
+        raise InvalidParameter("axes", axes, f"must be a permutation of {BOOK_AXES}")
+    return axes
+
+
+def reorder(
+    array: np.ndarray, source: Sequence[str], target: Sequence[str]
+) -> np.ndarray:
+    """Permute a 6-vector or a 6×6 matrix from axis order ``source`` to ``target``.
+
+    Works on the last axis of a vector and on both axes of a matrix (stacked arrays
+    of shape (..., 6) or (..., 6, 6) are accepted).
+    """
+    source, target = _as_axes(source), _as_axes(target)
+    index = [source.index(label) for label in target]
+    array = np.asarray(array)
+    if array.shape[-2:] == (6, 6):
+        return array[..., index, :][..., :, index]
+    if array.shape[-1:] == (6,):
+        return array[..., index]
+    raise InvalidParameter("array shape", array.shape, "expected (..., 6) or (..., 6, 6)")
+
+
+@dataclass(frozen=True)
+class Pose:
+    """A platform pose: the position of P (m) and the orientation Q, in world axes."""
+
+    position: np.ndarray
+    rotation: np.ndarray = field(default_factory=lambda: np.eye(3))
+
+    def __post_init__(self) -> None:
+        position = np.asarray(self.position, dtype=float)
+        rotation = np.asarray(self.rotation, dtype=float)
+        if position.shape != (3,) or not np.all(np.isfinite(position)):
+            raise InvalidParameter("pose position", self.position, "need 3 finite values (m)")
+        if rotation.shape != (3, 3) or not np.all(np.isfinite(rotation)):
+            raise InvalidParameter("pose rotation", self.rotation, "need a finite 3x3 matrix")
+        if not np.allclose(rotation.T @ rotation, np.eye(3), atol=1e-9) or (
+            np.linalg.det(rotation) < 0
+        ):
+            raise InvalidParameter("pose rotation", self.rotation, "not a rotation matrix")
+        position.setflags(write=False)
+        rotation.setflags(write=False)
+        object.__setattr__(self, "position", position)
+        object.__setattr__(self, "rotation", rotation)
+
+    @classmethod
+    def from_xyz_rpy(
+        cls,
+        x: float,
+        y: float,
+        z: float,
+        roll: float = 0.0,
+        pitch: float = 0.0,
+        yaw: float = 0.0,
+    ) -> Pose:
+        """Pose from a position (m) and roll, pitch, yaw angles (rad)."""
+        values = np.array([x, y, z, roll, pitch, yaw], dtype=float)
+        if not np.all(np.isfinite(values)):
+            raise InvalidParameter("pose", values.tolist(), "values must be finite")
+        return cls(values[:3], rotation_rpy(*values[3:]))
+
+    def rpy(self) -> np.ndarray:
+        """Roll, pitch, yaw (rad) of the orientation, the inverse of :func:`rotation_rpy`."""
+        R = self.rotation
+        pitch = np.arctan2(-R[2, 0], np.hypot(R[0, 0], R[1, 0]))
+        roll = np.arctan2(R[2, 1], R[2, 2])
+        yaw = np.arctan2(R[1, 0], R[0, 0])
+        return np.array([roll, pitch, yaw])
+
+    def xyz_rpy(self) -> np.ndarray:
+        """The six numbers ``x y z roll pitch yaw`` (m, rad)."""
+        return np.concatenate([self.position, self.rpy()])
+
+    def displaced(self, twist_book: np.ndarray) -> Pose:
+        """The pose moved by a small twist ``[δθ; δp]`` (rad, m; book order, world axes).
+
+        The rotation vector δθ is applied on the left (world axes) through the
+        exponential map, and the translation is that of the platform centre.
+        """
+        twist_book = np.asarray(twist_book, dtype=float)
+        rotvec, dp = twist_book[:3], twist_book[3:]
+        angle = np.linalg.norm(rotvec)
+        if angle < 1e-300:
+            R = np.eye(3)
+        else:
+            k = rotvec / angle
+            Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+            R = np.eye(3) + np.sin(angle) * Kx + (1 - np.cos(angle)) * Kx @ Kx
+        return Pose(self.position + dp, R @ self.rotation)

@@ -1,0 +1,48 @@
+"""The result of a stiffness computation, whichever route produced it."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .pose import BOOK_AXES, Pose, reorder
+
+__all__ = ["StiffnessResult"]
+
+
+@dataclass(frozen=True)
+class StiffnessResult:
+    """Cartesian stiffness and compliance at the platform centre, in world axes.
+
+    Matrices are stored in the book order ``rx ry rz x y z`` (see :mod:`pkmkit.pose`);
+    use :meth:`stiffness_in` / :meth:`compliance_in` for another order.
+
+    Attributes:
+        mechanism: Name of the design.
+        method: ``"analytic"`` or ``"pinocchio"``.
+        pose: The platform pose.
+        k_link: Lumped link stiffness (N·m/rad), or ``None`` for rigid links.
+        stiffness: K (6×6), or ``None`` where it is infinite in some direction.
+        compliance: C = K⁻¹ (6×6), or ``None`` where it is not defined.
+        condition_A: Dimensionless condition number of A.
+        condition_B: Condition number of the normalised B.
+    """
+
+    mechanism: str
+    method: str
+    pose: Pose
+    k_link: float | None
+    stiffness: np.ndarray | None
+    compliance: np.ndarray | None
+    condition_A: float
+    condition_B: float
+
+    def stiffness_in(self, axes: Sequence[str]) -> np.ndarray | None:
+        """K with rows and columns in the order ``axes``."""
+        return None if self.stiffness is None else reorder(self.stiffness, BOOK_AXES, axes)
+
+    def compliance_in(self, axes: Sequence[str]) -> np.ndarray | None:
+        """C with rows and columns in the order ``axes``."""
+        return None if self.compliance is None else reorder(self.compliance, BOOK_AXES, axes)
