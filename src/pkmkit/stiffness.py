@@ -63,7 +63,8 @@ def joint_compliances(k_act: np.ndarray, k_link: float | None) -> np.ndarray:
 
 def stiffness_rigid(J: np.ndarray, k_act: np.ndarray) -> np.ndarray:
     """K = Jᵀ K_J J of (6.12), with K_J = diag(k_act) and J = B⁻¹A of (6.7)."""
-    return J.T @ (np.asarray(k_act, dtype=float)[:, None] * J)
+    K = J.T @ (np.asarray(k_act, dtype=float)[:, None] * J)
+    return 0.5 * (K + K.T)
 
 
 def _joint_space_compliance(B: np.ndarray, compliances: np.ndarray) -> np.ndarray:

@@ -1,0 +1,97 @@
+"""The pkmkit command line: output formats and one-line errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from pkmkit import analytic_stiffness, load_design
+from pkmkit.cli import main
+from pkmkit.pose import CARTESIAN_AXES
+
+
+def run(capsys, *argv):
+    status = main(list(argv))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def test_table_json_matches_api(capsys):
+    status, out, _ = run(capsys, "table", "rus6", "--json")
+    assert status == 0
+    document = json.loads(out)
+    assert document["mechanism"] == "rus6" and document["axes"] == list(CARTESIAN_AXES)
+    assert [r["k_link"] for r in document["rows"]] == [10.0**e for e in range(3, 11)] + [None]
+    rigid = analytic_stiffness(load_design("rus6")).stiffness_in(CARTESIAN_AXES)
+    assert document["rows"][-1]["diagonal"] == pytest.approx(np.diag(rigid), rel=1e-15)
+
+
+def test_table_text(capsys):
+    status, out, _ = run(capsys, "table", "rus6", "--k-act", "2000")
+    assert status == 0
+    assert "2,000" in out and "Rigid" in out and "15,449.5" in out  # 2 × 7,724.76
+
+
+def test_stiffness_json_schema(capsys):
+    status, out, _ = run(
+        capsys, "stiffness", "rus6", "--pose", "0.01", "-0.02", "0.7", "3", "-2", "5",
+        "--k-link", "1e5", "--json",
+    )
+    assert status == 0
+    document = json.loads(out)
+    assert set(document) == {"mechanism", "method", "pose", "axes", "stiffness", "compliance"}
+    assert document["method"] == "analytic"
+    assert document["pose"] == pytest.approx([0.01, -0.02, 0.7, *np.radians([3, -2, 5])])
+    K, C = np.array(document["stiffness"]), np.array(document["compliance"])
+    np.testing.assert_allclose(K @ C, np.eye(6), atol=1e-10)
+
+
+def test_stiffness_text_is_rigid_by_default(capsys):
+    status, out, _ = run(capsys, "stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0")
+    assert status == 0 and "rigid links" in out and "7724.76" in out
+
+
+BAD_INVOCATIONS = {
+    "unknown-mechanism": (["table", "rus9"], "unknown mechanism"),
+    "missing-file": (["table", "/no/such.toml"], "unknown mechanism"),
+    "unreachable": (["stiffness", "rus6", "--pose", "0", "0", "1.5", "0", "0", "0"], "leg 1"),
+    "singular": (["stiffness", "rus6", "--pose", "0", "0", "0.8072865039360633", "0", "0", "0"],
+                 "singular configuration"),
+    "pose-count": (["stiffness", "rus6", "--pose", "0", "0", "0.68"], "6 values"),
+    "pose-nan": (["stiffness", "rus6", "--pose", "0", "0", "nan", "0", "0", "0"], "finite"),
+    "k-link-negative": (["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0",
+                         "--k-link", "-1"], "--k-link"),
+    "k-link-zero": (["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0",
+                     "--k-link", "0"], "--k-link"),
+    "k-act-inf": (["table", "rus6", "--k-act", "inf"], "--k-act"),
+    "k-act-nan": (["table", "rus6", "--k-act", "nan"], "--k-act"),
+    "k-act-text": (["table", "rus6", "--k-act", "stiff"], "--k-act"),
+    "no-command": ([], "required"),
+}
+
+
+@pytest.mark.parametrize(("argv", "needle"), BAD_INVOCATIONS.values(), ids=BAD_INVOCATIONS.keys())
+def test_user_errors_are_one_line_with_status_2(capsys, argv, needle):
+    status, out, err = run(capsys, *argv)
+    assert status == 2 and out == ""
+    _assert_one_line(err, needle)
+
+
+def _assert_one_line(err, needle):
+    assert err.endswith("\n") and err.count("\n") == 1, err
+    assert err.startswith("pkmkit") and needle in err and "Traceback" not in err
+
+
+def test_bad_design_file_through_the_console_script(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text('name = "x"\n[geometry]\nbase_radius = -1\n', encoding="utf-8")
+    proc = subprocess.run(
+        [sys.executable, "-m", "pkmkit.cli", "table", str(path)],
+        capture_output=True, text=True, check=False,
+    )
+    assert proc.returncode == 2 and proc.stdout == ""
+    _assert_one_line(proc.stderr, "geometry.base_radius")
