@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import random_reachable_poses
 
+from conftest import random_reachable_poses
 from pkmkit import Pose, UnreachablePose, inverse_kinematics
 from pkmkit.design import MachineDesign
 

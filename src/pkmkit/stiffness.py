@@ -21,8 +21,8 @@ from .errors import InvalidParameter
 
 __all__ = [
     "check_stiffness",
-    "compound_compliance",
     "compliance_from_joint_space",
+    "compound_compliance",
     "joint_compliances",
     "stiffness_from_joint_space",
     "stiffness_rigid",
