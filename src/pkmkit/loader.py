@@ -156,11 +156,11 @@ def design_from_dict(data: dict[str, Any], source: str | None = None) -> Machine
     columns = _leg_columns(reader)
     select = reader.table("layout", required=False).get("legs")
     numbers = columns["number"]
-    if select is not None:
-        if not isinstance(select, list) or not all(
-            isinstance(i, int) and not isinstance(i, bool) and i in numbers for i in select
-        ):
-            raise reader.fail("layout.legs", select, f"must list leg numbers from {numbers}")
+    valid = isinstance(select, list) and all(
+        isinstance(i, int) and not isinstance(i, bool) and i in numbers for i in select
+    )
+    if select is not None and not valid:
+        raise reader.fail("layout.legs", select, f"must list leg numbers from {numbers}")
     keep = [i - 1 for i in (select or numbers)]
     try:
         legs = tuple(
