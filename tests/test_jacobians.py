@@ -88,7 +88,7 @@ def test_singular_A_under_yaw(design6):
             low = middle
     pose = Pose.from_xyz_rpy(0, 0, 0.68, 0, 0, low)
     kin = inverse_kinematics(design6, pose)
-    assert condition_number_A(kin) > 1e6
+    assert condition_number_A(jacobian_A(kin), design6.platform_radius) > 1e6
     with pytest.raises(SingularConfiguration) as info:
         analytic_stiffness(design6, pose)
     assert info.value.matrix.startswith("A") and "condition number" in str(info.value)

@@ -76,6 +76,6 @@ def analytic_stiffness(
         k_link=k_link,
         stiffness=np.asarray(K),
         compliance=np.asarray(C),
-        condition_A=condition_number_A(kin, A),
+        condition_A=condition_number_A(A, design.platform_radius),
         condition_B=cond_B,
     )

@@ -58,14 +58,14 @@ def compliant_B(kin: LegKinematics) -> np.ndarray:
     return B
 
 
-def condition_number_A(kin: LegKinematics, A: np.ndarray | None = None) -> float:
-    """Dimensionless condition number of A.
+def condition_number_A(A: np.ndarray, platform_radius: float) -> float:
+    """Dimensionless condition number of A (rows m_i, book order).
 
-    The angular columns of A are divided by the platform radius R_p and every row by
-    its norm, so that the number measures the geometry, not the units.
+    The angular columns of A are divided by the platform radius R_p (m) and every row
+    by its norm, so that the number measures the geometry, not the units.
     """
-    scaled = (jacobian_A(kin) if A is None else A).copy()
-    scaled[:, :3] /= kin.design.platform_radius
+    scaled = np.array(A, dtype=float)
+    scaled[:, :3] /= platform_radius
     scaled /= np.linalg.norm(scaled, axis=1, keepdims=True)
     singular = np.linalg.svd(scaled, compute_uv=False)
     return float(np.inf if singular[-1] == 0 else singular[0] / singular[-1])
@@ -97,7 +97,7 @@ def velocity_jacobian(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT
     check_actuation(kin, limit)
     A = jacobian_A(kin)
     if A.shape[0] == A.shape[1]:
-        cond = condition_number_A(kin, A)
+        cond = condition_number_A(A, kin.design.platform_radius)
         if cond > limit:
             raise SingularConfiguration("A of (6.4)", cond, limit)
     return np.linalg.solve(jacobian_B1(kin), A)

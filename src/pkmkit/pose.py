@@ -27,6 +27,7 @@ __all__ = [
     "Pose",
     "reorder",
     "rotation_rpy",
+    "rpy_from_rotation",
 ]
 
 BOOK_AXES: tuple[str, ...] = ("rx", "ry", "rz", "x", "y", "z")
@@ -48,6 +49,14 @@ def rotation_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
             [-sp, cp * sr, cp * cr],
         ]
     )
+
+
+def rpy_from_rotation(R: np.ndarray) -> np.ndarray:
+    """Roll, pitch, yaw (rad) of a rotation matrix: the inverse of :func:`rotation_rpy`."""
+    pitch = np.arctan2(-R[2, 0], np.hypot(R[0, 0], R[1, 0]))
+    roll = np.arctan2(R[2, 1], R[2, 2])
+    yaw = np.arctan2(R[1, 0], R[0, 0])
+    return np.array([roll, pitch, yaw])
 
 
 def _as_axes(axes: Sequence[str]) -> tuple[str, ...]:
@@ -115,12 +124,8 @@ class Pose:
         return cls(values[:3], rotation_rpy(*values[3:]))
 
     def rpy(self) -> np.ndarray:
-        """Roll, pitch, yaw (rad) of the orientation, the inverse of :func:`rotation_rpy`."""
-        R = self.rotation
-        pitch = np.arctan2(-R[2, 0], np.hypot(R[0, 0], R[1, 0]))
-        roll = np.arctan2(R[2, 1], R[2, 2])
-        yaw = np.arctan2(R[1, 0], R[0, 0])
-        return np.array([roll, pitch, yaw])
+        """Roll, pitch, yaw (rad) of the orientation (see :func:`rpy_from_rotation`)."""
+        return rpy_from_rotation(self.rotation)
 
     def xyz_rpy(self) -> np.ndarray:
         """The six numbers ``x y z roll pitch yaw`` (m, rad)."""

@@ -1,0 +1,183 @@
+"""The Pinocchio route: Jacobians and stiffness from the URDF leg models.
+
+For a platform pose, each leg's serial chain is closed onto the pose by Newton's method
+on SE(3) (seeded with the analytic θ_i1, passive joints at 0). The frame Jacobian at
+the platform-centre frame (LOCAL_WORLD_ALIGNED) is split into actuated, virtual and
+passive columns. The wrench reciprocal to the passive columns is the leg's row of A;
+its work on the actuated and out-of-plane virtual columns gives b_i1 and b_i2. The
+stiffness is the virtual-joint method applied to each leg, summed over the legs.
+
+Apart from the seed, no closed-form leg geometry enters this route: points and
+directions come from Pinocchio's kinematics of the model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .design import MachineDesign
+from .errors import SingularConfiguration, UnreachablePose
+from .jacobians import DEFAULT_CONDITION_LIMIT, condition_number_A
+from .kinematics import inverse_kinematics
+from .pinocchio_models import LegModel, leg_model
+from .pose import Pose
+from .result import StiffnessResult
+from .stiffness import check_stiffness
+from .urdf import leg_urdf
+from .virtual_joints import virtual_joint_stiffness
+
+__all__ = ["CLOSURE_TOLERANCE", "LegSolution", "PinocchioMachine", "pinocchio_stiffness"]
+
+CLOSURE_TOLERANCE = 1e-12
+"""Largest accepted closure residual of a leg (m and rad)."""
+
+_BOOK_FROM_PINOCCHIO = [3, 4, 5, 0, 1, 2]  # rows [v; ω] → [ω; v]
+
+
+@dataclass(frozen=True)
+class LegSolution:
+    """One leg closed onto a platform pose.
+
+    Attributes:
+        q: Joint values of the leg model (rad), chain order.
+        residual: Norm of the closure error (m and rad).
+        jacobian: Frame Jacobian at the platform centre, book order [ω; v], world axes.
+        wrench: The reciprocal wrench [m; f], scaled so that f = p_i − b'_i: row of A.
+        b1, b2: Its work on the actuated and the out-of-plane virtual columns.
+    """
+
+    q: np.ndarray
+    residual: float
+    jacobian: np.ndarray
+    wrench: np.ndarray
+    b1: float
+    b2: float
+
+
+class PinocchioMachine:
+    """The legs of a design as Pinocchio models, reused across poses."""
+
+    def __init__(
+        self,
+        design: MachineDesign,
+        leg_urdfs: dict[int, str] | None = None,
+        limit: float = DEFAULT_CONDITION_LIMIT,
+    ) -> None:
+        self.design = design
+        self.limit = limit
+        texts = leg_urdfs or {leg.number: leg_urdf(design, leg.number) for leg in design.legs}
+        self.legs: list[LegModel] = [
+            leg_model(texts[leg.number], leg.number, f"leg{leg.number}.urdf")
+            for leg in design.legs
+        ]
+
+    def close_leg(self, leg: LegModel, target: pin.SE3, theta1: float) -> tuple[np.ndarray, float]:
+        """Newton on SE(3) for the actuated and passive joints; virtual joints stay 0."""
+        model, data = leg.model, leg.data
+        q = np.zeros(model.nq)
+        q[leg.actuated[0]] = theta1
+        unknowns = leg.actuated + leg.passive
+        residual = np.inf
+        for _ in range(30):
+            pin.forwardKinematics(model, data, q)
+            current = pin.updateFramePlacement(model, data, leg.frame_id)
+            error = pin.log6(current.actInv(target)).vector
+            residual = float(np.linalg.norm(error))
+            if residual <= 1e-15 or not np.isfinite(residual):
+                break
+            J = pin.computeFrameJacobian(model, data, q, leg.frame_id, pin.LOCAL)
+            try:
+                q[unknowns] += np.linalg.solve(J[:, unknowns], error)
+            except np.linalg.LinAlgError as err:
+                raise SingularConfiguration("closure Jacobian", np.inf, self.limit,
+                                            leg=leg.number) from err
+        if not residual <= CLOSURE_TOLERANCE:
+            raise UnreachablePose(leg.number, "closure residual", residual,
+                                  "the leg's chain cannot close on the pose")
+        return q, residual
+
+    def solve_leg(self, leg: LegModel, pose: Pose, theta1: float) -> LegSolution:
+        """Close ``leg`` on ``pose`` and extract its wrench, b_i1 and b_i2."""
+        target = pin.SE3(np.asarray(pose.rotation), np.asarray(pose.position))
+        q, residual = self.close_leg(leg, target, theta1)
+        model, data = leg.model, leg.data
+        J = pin.computeFrameJacobian(model, data, q, leg.frame_id, pin.LOCAL_WORLD_ALIGNED)
+        J = J[_BOOK_FROM_PINOCCHIO]
+        passive = J[:, leg.passive]
+        link2 = data.oMi[leg.sphere_joint].translation - data.oMi[leg.hooke_joint].translation
+        # Rank of the passive columns, with linear rows made dimensionless by |link 2|.
+        scaled = passive.copy()
+        scaled[3:] /= np.linalg.norm(link2)
+        _, singular, _ = np.linalg.svd(scaled)
+        cond = singular[0] / singular[-1] if singular[-1] > 0 else np.inf
+        if cond > self.limit:
+            raise SingularConfiguration("passive columns (Hooke/spherical)", cond, self.limit,
+                                        leg=leg.number)
+        _, _, vt = np.linalg.svd(passive.T)
+        wrench = vt[-1]
+        wrench *= (link2 @ wrench[3:]) / (wrench[3:] @ wrench[3:])
+        b1 = float(wrench @ J[:, leg.actuated[0]])
+        b2 = float(wrench @ J[:, leg.virtual[1]])
+        return LegSolution(q, residual, J, wrench, b1, b2)
+
+    def solve(self, pose: Pose) -> list[LegSolution]:
+        """Close every leg on ``pose`` (seeded by the analytic θ_i1)."""
+        theta1 = inverse_kinematics(self.design, pose).theta1
+        return [self.solve_leg(leg, pose, t) for leg, t in zip(self.legs, theta1)]
+
+    def jacobians(
+        self, pose: Pose, solutions: list[LegSolution] | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """A, B1 (= B of (6.5)) and B2 from the leg models, book normalisation."""
+        solutions = self.solve(pose) if solutions is None else solutions
+        A = np.array([s.wrench for s in solutions])
+        return A, np.diag([s.b1 for s in solutions]), np.diag([s.b2 for s in solutions])
+
+    def leg_stiffnesses(
+        self, pose: Pose, k_link: float | None, solutions: list[LegSolution] | None = None
+    ) -> list[np.ndarray]:
+        """Cartesian stiffness of each leg (book order), by the virtual-joint method.
+
+        Springs: the actuator (1/k_act), and the two virtual joints (1/k_link each, 0
+        for rigid links). The in-plane virtual joint is coaxial with the actuator, so
+        the two act in series: the compound k_i1 of the analytic model.
+        """
+        solutions = self.solve(pose) if solutions is None else solutions
+        link = 0.0 if k_link is None else 1.0 / k_link
+        matrices = []
+        for leg, design_leg, solution in zip(self.legs, self.design.legs, solutions):
+            J = solution.jacobian
+            springs = J[:, leg.actuated + leg.virtual]
+            compliances = np.array([1.0 / design_leg.actuator_stiffness, link, link])
+            matrices.append(virtual_joint_stiffness(springs, compliances, J[:, leg.passive]))
+        return matrices
+
+    def stiffness(self, pose: Pose | None = None, k_link: float | None = None) -> StiffnessResult:
+        """Stiffness and compliance of the machine at ``pose`` (book order)."""
+        pose = self.design.reference_pose if pose is None else pose
+        k_link = check_stiffness("k_link", k_link, allow_none=True)
+        solutions = self.solve(pose)
+        K = sum(self.leg_stiffnesses(pose, k_link, solutions))
+        A, B1, _ = self.jacobians(pose, solutions)
+        b = np.abs(np.diag(B1)) / (self.design.link1_lengths * self.design.link2_lengths)
+        C = np.linalg.inv(K)
+        return StiffnessResult(
+            mechanism=self.design.name,
+            method="pinocchio",
+            pose=pose,
+            k_link=k_link,
+            stiffness=K,
+            compliance=0.5 * (C + C.T),
+            condition_A=condition_number_A(A, self.design.platform_radius),
+            condition_B=float(b.max() / b.min()),
+        )
+
+
+def pinocchio_stiffness(
+    design: MachineDesign, pose: Pose | None = None, k_link: float | None = None
+) -> StiffnessResult:
+    """Stiffness of ``design`` at ``pose`` by the Pinocchio route (see module doc)."""
+    return PinocchioMachine(design).stiffness(pose, k_link)
