@@ -38,8 +38,19 @@ def test_table_text(capsys):
 
 def test_stiffness_json_schema(capsys):
     status, out, _ = run(
-        capsys, "stiffness", "rus6", "--pose", "0.01", "-0.02", "0.7", "3", "-2", "5",
-        "--k-link", "1e5", "--json",
+        capsys,
+        "stiffness",
+        "rus6",
+        "--pose",
+        "0.01",
+        "-0.02",
+        "0.7",
+        "3",
+        "-2",
+        "5",
+        "--k-link",
+        "1e5",
+        "--json",
     )
     assert status == 0
     document = json.loads(out)
@@ -59,14 +70,20 @@ BAD_INVOCATIONS = {
     "unknown-mechanism": (["table", "rus9"], "unknown mechanism"),
     "missing-file": (["table", "/no/such.toml"], "unknown mechanism"),
     "unreachable": (["stiffness", "rus6", "--pose", "0", "0", "1.5", "0", "0", "0"], "leg 1"),
-    "singular": (["stiffness", "rus6", "--pose", "0", "0", "0.8072865039360633", "0", "0", "0"],
-                 "singular configuration"),
+    "singular": (
+        ["stiffness", "rus6", "--pose", "0", "0", "0.8072865039360633", "0", "0", "0"],
+        "singular configuration",
+    ),
     "pose-count": (["stiffness", "rus6", "--pose", "0", "0", "0.68"], "6 values"),
     "pose-nan": (["stiffness", "rus6", "--pose", "0", "0", "nan", "0", "0", "0"], "finite"),
-    "k-link-negative": (["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0",
-                         "--k-link", "-1"], "--k-link"),
-    "k-link-zero": (["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0",
-                     "--k-link", "0"], "--k-link"),
+    "k-link-negative": (
+        ["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0", "--k-link", "-1"],
+        "--k-link",
+    ),
+    "k-link-zero": (
+        ["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0", "--k-link", "0"],
+        "--k-link",
+    ),
     "k-act-inf": (["table", "rus6", "--k-act", "inf"], "--k-act"),
     "k-act-nan": (["table", "rus6", "--k-act", "nan"], "--k-act"),
     "k-act-text": (["table", "rus6", "--k-act", "stiff"], "--k-act"),
@@ -91,7 +108,9 @@ def test_bad_design_file_through_the_console_script(tmp_path):
     path.write_text('name = "x"\n[geometry]\nbase_radius = -1\n', encoding="utf-8")
     proc = subprocess.run(
         [sys.executable, "-m", "pkmkit.cli", "table", str(path)],
-        capture_output=True, text=True, check=False,
+        capture_output=True,
+        text=True,
+        check=False,
     )
     assert proc.returncode == 2 and proc.stdout == ""
     _assert_one_line(proc.stderr, "geometry.base_radius")

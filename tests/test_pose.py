@@ -22,7 +22,9 @@ def test_reorder_round_trip():
     there = reorder(M, BOOK_AXES, CARTESIAN_AXES)
     np.testing.assert_array_equal(there[0], M[3, [3, 4, 5, 0, 1, 2]])
     np.testing.assert_array_equal(reorder(there, CARTESIAN_AXES, BOOK_AXES), M)
-    np.testing.assert_array_equal(reorder(np.arange(6), BOOK_AXES, CARTESIAN_AXES), [3, 4, 5, 0, 1, 2])
+    np.testing.assert_array_equal(
+        reorder(np.arange(6), BOOK_AXES, CARTESIAN_AXES), [3, 4, 5, 0, 1, 2]
+    )
 
 
 def test_displaced_is_left_rotation():
@@ -32,9 +34,7 @@ def test_displaced_is_left_rotation():
     np.testing.assert_allclose(moved.position, [1.1, 0.2, 0.3])
 
 
-@pytest.mark.parametrize(
-    "args", [(np.nan, 0, 0), (0, np.inf, 0), (0, 0, 0, np.nan, 0, 0)]
-)
+@pytest.mark.parametrize("args", [(np.nan, 0, 0), (0, np.inf, 0), (0, 0, 0, np.nan, 0, 0)])
 def test_bad_pose_values(args):
     with pytest.raises(InvalidParameter):
         Pose.from_xyz_rpy(*args)

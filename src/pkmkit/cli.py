@@ -40,7 +40,9 @@ def _pose_from_args(values: Sequence[float]) -> Pose:
     """x y z (m) roll pitch yaw (degrees) → Pose."""
     if len(values) != 6:
         raise InvalidParameter(
-            "--pose", list(values), f"rus machines take 6 values x y z roll pitch yaw, got {len(values)}"
+            "--pose",
+            list(values),
+            f"rus machines take 6 values x y z roll pitch yaw, got {len(values)}",
         )
     if not all(math.isfinite(v) for v in values):
         raise InvalidParameter("--pose", list(values), "values must be finite")
@@ -97,8 +99,10 @@ def _cmd_stiffness(args: argparse.Namespace) -> None:
     x, y, z, roll, pitch, yaw = pose.xyz_rpy()
     links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
     print(f"{result.mechanism} ({result.method}, {links})")
-    print(f"pose: x={x:.6g} y={y:.6g} z={z:.6g} m, roll={roll:.6g} pitch={pitch:.6g} "
-          f"yaw={yaw:.6g} rad")
+    print(
+        f"pose: x={x:.6g} y={y:.6g} z={z:.6g} m, roll={roll:.6g} pitch={pitch:.6g} "
+        f"yaw={yaw:.6g} rad"
+    )
     print(f"condition numbers: A {result.condition_A:.4g}, B {result.condition_B:.4g}")
     if K is not None:
         print("stiffness K (N/m, N/rad, N·m/rad; rows = wrench, columns = displacement):")
@@ -132,11 +136,16 @@ def _build_parser() -> argparse.ArgumentParser:
     stiff = sub.add_parser("stiffness", help="stiffness and compliance at one pose")
     add_mechanism(stiff)
     stiff.add_argument(
-        "--pose", type=float, nargs="+", required=True, metavar="V",
+        "--pose",
+        type=float,
+        nargs="+",
+        required=True,
+        metavar="V",
         help="x y z in m, then roll pitch yaw in degrees (echoed back in SI)",
     )
-    stiff.add_argument("--k-link", type=float, help="lumped link stiffness (N·m/rad); "
-                       "omit for rigid links")
+    stiff.add_argument(
+        "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"
+    )
     stiff.add_argument("--method", choices=["analytic", "pinocchio"], default="analytic")
     stiff.add_argument("--json", action="store_true", help="print JSON instead of text")
     stiff.set_defaults(run=_cmd_stiffness)

@@ -172,9 +172,7 @@ class MachineDesign:
     def platform_points_local(self) -> np.ndarray:
         """r'_i = R_p (cos θ_pi, sin θ_pi, 0) in platform axes (m), shape (n, 3)."""
         angle = self._column("platform_angle")
-        points = self.platform_radius * np.stack(
-            [np.cos(angle), np.sin(angle), 0 * angle], axis=1
-        )
+        points = self.platform_radius * np.stack([np.cos(angle), np.sin(angle), 0 * angle], axis=1)
         points.setflags(write=False)
         return points
 

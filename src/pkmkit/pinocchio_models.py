@@ -26,6 +26,7 @@ __all__ = [
     "leg_model",
     "load_sidecar",
     "parse_sidecar",
+    "read_model_file",
 ]
 
 
@@ -49,8 +50,9 @@ def _joint_index(model: pin.Model, name: str, source: str) -> int:
     joint_id = model.getJointId(name)
     joint = model.joints[joint_id]
     if joint.shortname() not in _REVOLUTE:
-        raise ModelFileError(source, f"joint '{name}' must be a 1-dof revolute, is "
-                             f"{joint.shortname()}")
+        raise ModelFileError(
+            source, f"joint '{name}' must be a 1-dof revolute, is {joint.shortname()}"
+        )
     return joint_id
 
 
@@ -122,13 +124,17 @@ def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
         if not isinstance(data.get(key), list):
             raise ModelFileError(source, f"key '{key}' missing or not a list")
     pairs = data["closed_loop"]
-    if not all(isinstance(p, list) and len(p) == 2 and all(isinstance(n, str) for n in p)
-               for p in pairs):
+    if not all(
+        isinstance(p, list) and len(p) == 2 and all(isinstance(n, str) for n in p) for p in pairs
+    ):
         raise ModelFileError(source, "each 'closed_loop' entry must be a pair of frame names")
     types = [str(t).lower() for t in data["type"]]
     if len(types) != len(pairs) or any(t not in ("3d", "6d") for t in types):
-        raise ModelFileError(source, f"'type' must give '3d' or '6d' for each of the "
-                             f"{len(pairs)} closures, got {data['type']!r}")
+        raise ModelFileError(
+            source,
+            f"'type' must give '3d' or '6d' for each of the "
+            f"{len(pairs)} closures, got {data['type']!r}",
+        )
     return Sidecar(
         closed_loop=tuple((a, b) for a, b in pairs),
         types=tuple(types),
@@ -137,13 +143,17 @@ def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
     )
 
 
+def read_model_file(path: str | Path) -> str:
+    """Text of a model file, or :class:`ModelFileError` naming it."""
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise ModelFileError(str(path), f"cannot read: {err}") from err
+
+
 def load_sidecar(path: str | Path) -> Sidecar:
     """Read a sidecar file (see :func:`parse_sidecar`)."""
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as err:
-        raise ModelFileError(str(path), f"cannot read: {err.strerror}") from err
-    return parse_sidecar(text, str(path))
+    return parse_sidecar(read_model_file(path), str(path))
 
 
 def check_sidecar(model: pin.Model, sidecar: Sidecar, source: str = "<string>") -> None:

@@ -14,6 +14,7 @@ directions come from Pinocchio's kinematics of the model.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -22,7 +23,7 @@ from .design import MachineDesign
 from .errors import SingularConfiguration, UnreachablePose
 from .jacobians import DEFAULT_CONDITION_LIMIT, condition_number_A
 from .kinematics import inverse_kinematics
-from .pinocchio_models import LegModel, leg_model
+from .pinocchio_models import LegModel, leg_model, read_model_file
 from .pose import Pose
 from .result import StiffnessResult
 from .stiffness import check_stiffness
@@ -65,20 +66,40 @@ class PinocchioMachine:
         design: MachineDesign,
         leg_urdfs: dict[int, str] | None = None,
         limit: float = DEFAULT_CONDITION_LIMIT,
+        sources: dict[int, str] | None = None,
     ) -> None:
         self.design = design
         self.limit = limit
         texts = leg_urdfs or {leg.number: leg_urdf(design, leg.number) for leg in design.legs}
+        sources = sources or {}
         self.legs: list[LegModel] = [
-            leg_model(texts[leg.number], leg.number, f"leg{leg.number}.urdf")
+            leg_model(
+                texts[leg.number], leg.number, sources.get(leg.number, f"leg{leg.number}.urdf")
+            )
             for leg in design.legs
         ]
 
-    def close_leg(self, leg: LegModel, target: pin.SE3, theta1: float) -> tuple[np.ndarray, float]:
-        """Newton on SE(3) for the actuated and passive joints; virtual joints stay 0."""
+    @classmethod
+    def from_folder(cls, design: MachineDesign, folder: str | Path) -> PinocchioMachine:
+        """Load the legs from ``folder/leg<k>.urdf`` (as written by ``pkmkit urdf``)."""
+        texts, sources = {}, {}
+        for leg in design.legs:
+            path = Path(folder) / f"leg{leg.number}.urdf"
+            texts[leg.number], sources[leg.number] = read_model_file(path), str(path)
+        return cls(design, texts, sources=sources)
+
+    def close_leg(
+        self, leg: LegModel, target: pin.SE3, seed: np.ndarray
+    ) -> tuple[np.ndarray, float]:
+        """Newton on SE(3) for the actuated and passive joints from ``seed``.
+
+        The virtual joints keep their seed values (0 for the unloaded machine).
+
+        Raises:
+            UnreachablePose: if the residual does not fall to :data:`CLOSURE_TOLERANCE`.
+        """
         model, data = leg.model, leg.data
-        q = np.zeros(model.nq)
-        q[leg.actuated[0]] = theta1
+        q = np.array(seed, dtype=float)
         unknowns = leg.actuated + leg.passive
         residual = np.inf
         for _ in range(30):
@@ -92,17 +113,32 @@ class PinocchioMachine:
             try:
                 q[unknowns] += np.linalg.solve(J[:, unknowns], error)
             except np.linalg.LinAlgError as err:
-                raise SingularConfiguration("closure Jacobian", np.inf, self.limit,
-                                            leg=leg.number) from err
+                raise SingularConfiguration(
+                    "closure Jacobian", np.inf, self.limit, leg=leg.number
+                ) from err
         if not residual <= CLOSURE_TOLERANCE:
-            raise UnreachablePose(leg.number, "closure residual", residual,
-                                  "the leg's chain cannot close on the pose")
+            raise UnreachablePose(
+                leg.number, "closure residual", residual, "the leg's chain cannot close on the pose"
+            )
         return q, residual
 
-    def solve_leg(self, leg: LegModel, pose: Pose, theta1: float) -> LegSolution:
-        """Close ``leg`` on ``pose`` and extract its wrench, b_i1 and b_i2."""
+    def solve_leg(
+        self, leg: LegModel, pose: Pose, theta1: float, seed: np.ndarray | None = None
+    ) -> LegSolution:
+        """Close ``leg`` on ``pose`` and extract its wrench, b_i1 and b_i2.
+
+        The seed is θ_i1 on the actuated joint and 0 elsewhere, unless ``seed`` (a full
+        joint vector) is given.
+
+        Raises:
+            UnreachablePose: if the chain cannot close on the pose.
+            SingularConfiguration: if the passive (Hooke and spherical) columns lose rank.
+        """
         target = pin.SE3(np.asarray(pose.rotation), np.asarray(pose.position))
-        q, residual = self.close_leg(leg, target, theta1)
+        if seed is None:
+            seed = np.zeros(leg.model.nq)
+            seed[leg.actuated[0]] = theta1
+        q, residual = self.close_leg(leg, target, seed)
         model, data = leg.model, leg.data
         J = pin.computeFrameJacobian(model, data, q, leg.frame_id, pin.LOCAL_WORLD_ALIGNED)
         J = J[_BOOK_FROM_PINOCCHIO]
@@ -114,8 +150,9 @@ class PinocchioMachine:
         _, singular, _ = np.linalg.svd(scaled)
         cond = singular[0] / singular[-1] if singular[-1] > 0 else np.inf
         if cond > self.limit:
-            raise SingularConfiguration("passive columns (Hooke/spherical)", cond, self.limit,
-                                        leg=leg.number)
+            raise SingularConfiguration(
+                "passive columns (Hooke/spherical)", cond, self.limit, leg=leg.number
+            )
         _, _, vt = np.linalg.svd(passive.T)
         wrench = vt[-1]
         wrench *= (link2 @ wrench[3:]) / (wrench[3:] @ wrench[3:])

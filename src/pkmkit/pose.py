@@ -66,9 +66,7 @@ def _as_axes(axes: Sequence[str]) -> tuple[str, ...]:
     return axes
 
 
-def reorder(
-    array: np.ndarray, source: Sequence[str], target: Sequence[str]
-) -> np.ndarray:
+def reorder(array: np.ndarray, source: Sequence[str], target: Sequence[str]) -> np.ndarray:
     """Permute a 6-vector or a 6×6 matrix from axis order ``source`` to ``target``.
 
     Works on the last axis of a vector and on both axes of a matrix (stacked arrays

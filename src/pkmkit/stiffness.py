@@ -82,9 +82,7 @@ def compliance_from_joint_space(
     return 0.5 * (kappa + kappa.T)
 
 
-def stiffness_from_joint_space(
-    A: np.ndarray, B: np.ndarray, compliances: np.ndarray
-) -> np.ndarray:
+def stiffness_from_joint_space(A: np.ndarray, B: np.ndarray, compliances: np.ndarray) -> np.ndarray:
     """K = [J′ K_J⁻¹ J′ᵀ]⁻¹ of (6.23), evaluated as Aᵀ (B K_J⁻¹ Bᵀ)⁻¹ A.
 
     The two are equal for a square invertible A, since κ = A⁻¹ S A⁻ᵀ; the second form

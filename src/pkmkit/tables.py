@@ -86,9 +86,7 @@ def _k_link_label(k_link: float | None, k_act: float) -> str:
 
 def render_table(table: StiffnessTable) -> str:
     """Plain-text table in the chapter's layout, with units in the header."""
-    header = ["K_actuator", "K_link"] + [
-        f"{_LABELS[a]} ({_UNITS[a]})" for a in table.axes
-    ]
+    header = ["K_actuator", "K_link"] + [f"{_LABELS[a]} ({_UNITS[a]})" for a in table.axes]
     body = [
         [_number(table.k_act), _k_link_label(k, table.k_act)] + [_number(v) for v in row]
         for k, row in zip(table.k_links, table.diagonals)

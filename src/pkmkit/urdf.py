@@ -77,8 +77,9 @@ class _Builder:
     def __init__(self, name: str) -> None:
         self.robot = ET.Element("robot", name=name)
         for colour, rgba in _COLOURS.items():
-            ET.SubElement(ET.SubElement(self.robot, "material", name=colour), "color",
-                          rgba=_fmt(rgba))
+            ET.SubElement(
+                ET.SubElement(self.robot, "material", name=colour), "color", rgba=_fmt(rgba)
+            )
 
     def link(self, name: str, visuals: tuple = ()) -> None:
         link = ET.SubElement(self.robot, "link", name=name)
@@ -100,8 +101,9 @@ class _Builder:
         ET.SubElement(joint, "child", link=child)
         if kind == "revolute":
             ET.SubElement(joint, "axis", xyz=_fmt(axis))
-            ET.SubElement(joint, "limit", lower=f"-{_LIMIT}", upper=_LIMIT, effort="1000",
-                          velocity="10")
+            ET.SubElement(
+                joint, "limit", lower=f"-{_LIMIT}", upper=_LIMIT, effort="1000", velocity="10"
+            )
 
     def text(self) -> str:
         ET.indent(self.robot)
@@ -142,32 +144,49 @@ def _add_leg(b: _Builder, design: MachineDesign, leg: LegDesign, closed: bool) -
     k, l1, l2 = f"leg{leg.number}", leg.link1_length, leg.link2_length
     joint = b.joint
     b.link(f"{k}_bend_a", (("cylinder", (0.02, 0.05), (0, 0, 0), (0, 0, 0), "actuator"),))
-    joint(f"{k}_actuated", "revolute", "base", f"{k}_bend_a", design.base_points[index],
-          g["actuator"], (0, 0, 1))
+    joint(
+        f"{k}_actuated",
+        "revolute",
+        "base",
+        f"{k}_bend_a",
+        design.base_points[index],
+        g["actuator"],
+        (0, 0, 1),
+    )
     b.link(f"{k}_bend_b")
     joint(f"{k}_virtual_inplane", "revolute", f"{k}_bend_a", f"{k}_bend_b", axis=(0, 0, 1))
     b.link(f"{k}_link1", (_cylinder_x(l1, 0.010, "link1"),))
     joint(f"{k}_virtual_outofplane", "revolute", f"{k}_bend_b", f"{k}_link1", axis=(0, -1, 0))
     b.link(f"{k}_cross", (("sphere", (0.016,), (0, 0, 0), (0, 0, 0), "joint"),))
-    joint(f"{k}_passive_hooke1", "revolute", f"{k}_link1", f"{k}_cross", (l1, 0, 0),
-          axis=(0, 0, 1))
+    joint(f"{k}_passive_hooke1", "revolute", f"{k}_link1", f"{k}_cross", (l1, 0, 0), axis=(0, 0, 1))
     b.link(f"{k}_link2", (_cylinder_x(l2, 0.007, "link2"),))
-    joint(f"{k}_passive_hooke2", "revolute", f"{k}_cross", f"{k}_link2", rotation=g["hooke"],
-          axis=(0, 1, 0))
+    joint(
+        f"{k}_passive_hooke2",
+        "revolute",
+        f"{k}_cross",
+        f"{k}_link2",
+        rotation=g["hooke"],
+        axis=(0, 1, 0),
+    )
     if not closed:
         b.link(f"{k}_sph_centre", (("sphere", (0.012,), (0, 0, 0), (0, 0, 0), "joint"),))
         joint(f"{k}_sph_centre_frame", "fixed", f"{k}_link2", f"{k}_sph_centre", (l2, 0, 0))
         return
     b.link(f"{k}_sph_a")
-    joint(f"{k}_passive_sph1", "revolute", f"{k}_link2", f"{k}_sph_a", (l2, 0, 0),
-          axis=(0, 0, 1))
+    joint(f"{k}_passive_sph1", "revolute", f"{k}_link2", f"{k}_sph_a", (l2, 0, 0), axis=(0, 0, 1))
     b.link(f"{k}_sph_b")
     joint(f"{k}_passive_sph2", "revolute", f"{k}_sph_a", f"{k}_sph_b", axis=(0, 1, 0))
     b.link(f"{k}_sph_body", (("sphere", (0.012,), (0, 0, 0), (0, 0, 0), "joint"),))
     joint(f"{k}_passive_sph3", "revolute", f"{k}_sph_b", f"{k}_sph_body", axis=(1, 0, 0))
     b.link(f"{k}_platform")
-    joint(f"{k}_platform_frame", "fixed", f"{k}_sph_body", f"{k}_platform", g["platform_xyz"],
-          g["platform_rotation"])
+    joint(
+        f"{k}_platform_frame",
+        "fixed",
+        f"{k}_sph_body",
+        f"{k}_platform",
+        g["platform_xyz"],
+        g["platform_rotation"],
+    )
 
 
 def leg_urdf(design: MachineDesign, number: int) -> str:
@@ -182,18 +201,35 @@ def assembled_urdf(design: MachineDesign) -> str:
     """URDF text of the whole machine as a tree; the platform hangs on the first leg."""
     b = _Builder(design.name)
     thickness = 0.01
-    b.link("base", (("cylinder", (design.base_radius, thickness), (0, 0, -thickness / 2),
-                     (0, 0, 0), "base"),))
+    b.link(
+        "base",
+        (("cylinder", (design.base_radius, thickness), (0, 0, -thickness / 2), (0, 0, 0), "base"),),
+    )
     first = design.legs[0]
     for leg in design.legs:
         _add_leg(b, design, leg, closed=leg is first)
-    b.link("platform", (("cylinder", (design.platform_radius, thickness),
-                         (0, 0, thickness / 2), (0, 0, 0), "platform"),))
+    b.link(
+        "platform",
+        (
+            (
+                "cylinder",
+                (design.platform_radius, thickness),
+                (0, 0, thickness / 2),
+                (0, 0, 0),
+                "platform",
+            ),
+        ),
+    )
     b.joint("platform_frame", "fixed", f"leg{first.number}_platform", "platform")
     for leg, offset in zip(design.legs, design.platform_points_local):
         b.link(f"platform_anchor_{leg.number}")
-        b.joint(f"platform_anchor_{leg.number}_frame", "fixed", "platform",
-                f"platform_anchor_{leg.number}", offset)
+        b.joint(
+            f"platform_anchor_{leg.number}_frame",
+            "fixed",
+            "platform",
+            f"platform_anchor_{leg.number}",
+            offset,
+        )
     return b.text()
 
 
@@ -206,8 +242,7 @@ def loop_closure_sidecar(design: MachineDesign) -> str:
     """
     others = design.legs[1:]
     kinds = ["'3d'"] * len(others)
-    pairs = ", ".join(f"['leg{g.number}_sph_centre', 'platform_anchor_{g.number}']"
-                      for g in others)
+    pairs = ", ".join(f"['leg{g.number}_sph_centre', 'platform_anchor_{g.number}']" for g in others)
     motors = ", ".join(f"'leg{g.number}_actuated'" for g in design.legs)
     virtual = ", ".join(f"'{n}'" for g in design.legs for n in leg_joint_names(g.number)["virtual"])
     return (

@@ -1,0 +1,46 @@
+"""The constraint route on the assembled machine: a third check of J = B⁻¹A."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import random_reachable_poses
+from pkmkit import inverse_kinematics
+from pkmkit.constraint_route import ConstraintMachine
+from pkmkit.jacobians import velocity_jacobian
+from pkmkit.pinocchio_route import CLOSURE_TOLERANCE, PinocchioMachine
+
+REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
+
+
+@pytest.fixture
+def machine(design6):
+    return ConstraintMachine.from_folder(design6, REPO_MODELS / design6.name)
+
+
+def test_constraint_jacobian_inverts_B_inverse_A(machine, design6, pose):
+    legs = PinocchioMachine(design6)
+    for p in [pose, *random_reachable_poses(design6, 3, seed=11)]:
+        J_c = machine.closed_loop_jacobian(p, legs)
+        J = velocity_jacobian(inverse_kinematics(design6, p))
+        np.testing.assert_allclose(J @ J_c, np.eye(6), rtol=0, atol=1e-10)
+        assert np.abs(np.linalg.inv(J_c) - J).max() < 1e-10 * np.abs(J).max()
+
+
+def test_assembled_configuration_closes(machine, design6, pose):
+    legs = PinocchioMachine(design6)
+    solutions = dict(zip((g.number for g in legs.legs), legs.solve(pose)))
+    q = machine.configuration(solutions, legs)
+    assert machine.residual(q) <= CLOSURE_TOLERANCE
+    # Moving one actuated joint alone opens the loops.
+    q[machine.model.joints[machine.model.getJointId("leg2_actuated")].idx_q] += 1e-3
+    assert machine.residual(q) > 1e-5
+
+
+def test_sizes(machine, design6):
+    assert len(machine.actuated) == design6.n_legs
+    assert len(machine.constraints) == design6.n_legs - 1
+    assert all(c.residualSize() == 3 for c in machine.constraints)
