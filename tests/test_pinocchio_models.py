@@ -5,10 +5,11 @@ from __future__ import annotations
 import pytest
 
 from pkmkit import ModelFileError
+from pkmkit.assembly import loop_closure_sidecar
 from pkmkit.constraint_route import ConstraintMachine
 from pkmkit.pinocchio_models import leg_model, load_sidecar, parse_sidecar
 from pkmkit.pinocchio_route import PinocchioMachine
-from pkmkit.urdf import leg_urdf, loop_closure_sidecar
+from pkmkit.urdf import leg_urdf
 
 BAD_URDFS = {
     "not-xml": (lambda t: "robot name=x", "no XML"),

@@ -11,9 +11,10 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
+from pkmkit.assembly import assembled_urdf, model_files
 from pkmkit.cli import main
 from pkmkit.pinocchio_models import load_sidecar
-from pkmkit.urdf import assembled_urdf, leg_joint_names, leg_urdf, model_files
+from pkmkit.urdf import leg_joint_names, leg_urdf
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
 _NUMBER = re.compile(r"-?\d+\.?\d*(?:e-?\d+)?")

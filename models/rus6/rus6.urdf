@@ -18,6 +18,9 @@
   <material name="platform">
     <color rgba="0.2 0.7 0.35 1.0" />
   </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
   <link name="base">
     <visual>
       <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />

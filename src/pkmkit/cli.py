@@ -16,7 +16,7 @@ from typing import NoReturn
 import numpy as np
 
 from .errors import InvalidParameter, PkmError
-from .pose import CARTESIAN_AXES, Pose
+from .pose import CARTESIAN_AXES
 
 __all__ = ["main"]
 
@@ -36,18 +36,22 @@ def _format_matrix(matrix: np.ndarray, axes: Sequence[str]) -> str:
     return "\n".join([head, *rows])
 
 
-def _pose_from_args(values: Sequence[float]) -> Pose:
-    """x y z (m) roll pitch yaw (degrees) → Pose."""
-    if len(values) != 6:
+def _task_from_args(design, values: Sequence[float]) -> np.ndarray:
+    """Task coordinates from the CLI (m and degrees) to SI (m and rad)."""
+    from .task_space import TASK_UNITS
+
+    names = design.task_coordinates
+    if len(values) != len(names):
         raise InvalidParameter(
             "--pose",
             list(values),
-            f"rus machines take 6 values x y z roll pitch yaw, got {len(values)}",
+            f"{design.name} takes {len(names)} values ({' '.join(names)}), got {len(values)}",
         )
     if not all(math.isfinite(v) for v in values):
         raise InvalidParameter("--pose", list(values), "values must be finite")
-    x, y, z, roll, pitch, yaw = values
-    return Pose.from_xyz_rpy(x, y, z, *np.radians([roll, pitch, yaw]))
+    return np.array(
+        [math.radians(v) if TASK_UNITS[n] == "rad" else v for n, v in zip(names, values)]
+    )
 
 
 def _design(args: argparse.Namespace):
@@ -76,44 +80,53 @@ def _cmd_stiffness(args: argparse.Namespace) -> None:
     from .stiffness import check_stiffness
 
     design = _design(args)
-    pose = _pose_from_args(args.pose)
+    task = _task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
     if args.method == "pinocchio":
         from .pinocchio_route import pinocchio_stiffness
 
-        result = pinocchio_stiffness(design, pose, k_link)
+        result = pinocchio_stiffness(design, task, k_link)
     else:
-        result = analytic_stiffness(design, pose, k_link)
+        result = analytic_stiffness(design, task, k_link)
     K, C = result.stiffness_in(CARTESIAN_AXES), result.compliance_in(CARTESIAN_AXES)
     if args.json:
         document = {
             "mechanism": result.mechanism,
             "method": result.method,
-            "pose": [float(v) for v in pose.xyz_rpy()],
+            "pose": [float(v) for v in result.task],
             "axes": list(CARTESIAN_AXES),
             "stiffness": None if K is None else K.tolist(),
             "compliance": None if C is None else C.tolist(),
         }
         print(json.dumps(document, allow_nan=False))
         return
-    x, y, z, roll, pitch, yaw = pose.xyz_rpy()
+    from .task_space import TASK_UNITS
+
     links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
     print(f"{result.mechanism} ({result.method}, {links})")
-    print(
-        f"pose: x={x:.6g} y={y:.6g} z={z:.6g} m, roll={roll:.6g} pitch={pitch:.6g} "
-        f"yaw={yaw:.6g} rad"
+    task = ", ".join(
+        f"{n}={v:.6g} {TASK_UNITS[n]}" for n, v in zip(design.task_coordinates, result.task)
     )
-    print(f"condition numbers: A {result.condition_A:.4g}, B {result.condition_B:.4g}")
-    if K is not None:
+    x, y, z, roll, pitch, yaw = result.pose.xyz_rpy()
+    print(f"task coordinates: {task}")
+    print(
+        f"platform pose: x={x:.6g} y={y:.6g} z={z:.6g} m, "
+        f"roll={roll:.6g} pitch={pitch:.6g} yaw={yaw:.6g} rad"
+    )
+    which = "A" if design.passive_leg is None else "A·J_{n+1}"
+    print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
+    if K is None:
+        print("stiffness K: infinite in the directions the passive leg constrains (rigid links)")
+    else:
         print("stiffness K (N/m, N/rad, N·m/rad; rows = wrench, columns = displacement):")
         print(_format_matrix(K, CARTESIAN_AXES))
     if C is not None:
-        print("compliance C = K⁻¹ (m/N, rad/N, rad/(N·m)):")
+        print("compliance C (m/N, rad/N, rad/(N·m)):")
         print(_format_matrix(C, CARTESIAN_AXES))
 
 
 def _cmd_urdf(args: argparse.Namespace) -> None:
-    from .urdf import write_models
+    from .assembly import write_models
 
     design = _design(args)
     for path in write_models(design, args.out):
@@ -141,7 +154,9 @@ def _build_parser() -> argparse.ArgumentParser:
         nargs="+",
         required=True,
         metavar="V",
-        help="x y z in m, then roll pitch yaw in degrees (echoed back in SI)",
+        help="the machine's task coordinates, lengths in m and angles in degrees: "
+        "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
+        "rus4p, x y z for rus3p (echoed back in SI)",
     )
     stiff.add_argument(
         "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"

@@ -4,8 +4,8 @@ The assembled machine is one kinematic tree (the platform hangs on the first leg
 the loop closures of its sidecar, each a Pinocchio ``RigidConstraintModel``. With the
 virtual joints locked, the joint velocities that respect every closure form the null
 space of the stacked constraint Jacobian; expressing it in the actuated coordinates
-gives the platform twist per actuated rate, t = J_c θ̇, with J_c = (B⁻¹A)⁻¹ for a
-6-leg machine. No formula of the book is used.
+gives the platform twist per actuated rate, t = J_c θ̇: J_c = (B⁻¹A)⁻¹ for a 6-leg
+machine and J_{n+1} (A J_{n+1})⁻¹ B with a passive leg. No formula of the book is used.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from .assembly import assembled_urdf, loop_closure_sidecar
 from .design import MachineDesign
 from .errors import SingularConfiguration, UnreachablePose
 from .jacobians import DEFAULT_CONDITION_LIMIT
@@ -28,8 +29,7 @@ from .pinocchio_models import (
     read_model_file,
 )
 from .pinocchio_route import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
-from .pose import Pose
-from .urdf import assembled_urdf, loop_closure_sidecar
+from .analytic import PoseInput
 
 __all__ = ["ConstraintMachine"]
 
@@ -86,17 +86,25 @@ class ConstraintMachine:
         return cls(design, read_model_file(urdf_path), sidecar, source=str(urdf_path))
 
     def configuration(
-        self, solutions: dict[int, LegSolution], legs: PinocchioMachine
+        self,
+        solutions: dict[int, LegSolution],
+        legs: PinocchioMachine,
+        passive_q: np.ndarray | None = None,
     ) -> np.ndarray:
-        """Assembled joint values from legs closed one by one (matched by joint name)."""
+        """Assembled joint values from chains closed one by one (matched by joint name)."""
         q = np.zeros(self.model.nq)
-        for leg in legs.legs:
-            names = leg.model.names
-            for joint_id in range(1, leg.model.njoints):
-                name = names[joint_id]
+        chains = [(leg.model, solutions[leg.number].q) for leg in legs.legs]
+        if passive_q is not None:
+            passive = legs.passive.model
+            q_model = np.zeros(passive.model.nq)
+            q_model[passive.joints] = passive_q
+            chains.append((passive.model, q_model))
+        for model, values in chains:
+            for joint_id in range(1, model.njoints):
+                name = model.names[joint_id]
                 if self.model.existJointName(name):
                     index = self.model.joints[self.model.getJointId(name)].idx_q
-                    q[index] = solutions[leg.number].q[leg.model.joints[joint_id].idx_q]
+                    q[index] = values[model.joints[joint_id].idx_q]
         return q
 
     def residual(self, q: np.ndarray) -> float:
@@ -137,11 +145,18 @@ class ConstraintMachine:
         twists = frame_J[_BOOK_FROM_PINOCCHIO][:, columns] @ null
         return np.linalg.solve(actuated_part.T, twists.T).T
 
-    def closed_loop_jacobian(self, pose: Pose, legs: PinocchioMachine | None = None) -> np.ndarray:
-        """Close the machine on ``pose`` and return J_c of :meth:`platform_jacobian`."""
+    def closed_loop_jacobian(
+        self, pose: PoseInput = None, legs: PinocchioMachine | None = None
+    ) -> np.ndarray:
+        """Close the machine on ``pose`` and return J_c of :meth:`platform_jacobian`.
+
+        ``pose`` is as in :func:`pkmkit.analytic.platform_pose`; each chain is closed on
+        its own by the Pinocchio route, then the assembled closures are checked.
+        """
         legs = legs or PinocchioMachine(self.design, limit=self.limit)
-        solutions = dict(zip((g.number for g in legs.legs), legs.solve(pose)))
-        q = self.configuration(solutions, legs)
+        platform, _, passive_q = legs.platform(pose)
+        solutions = dict(zip((g.number for g in legs.legs), legs.solve(platform)))
+        q = self.configuration(solutions, legs, passive_q)
         residual = self.residual(q)
         if residual > CLOSURE_TOLERANCE:
             raise UnreachablePose(None, "assembled closure residual", residual)

@@ -15,6 +15,7 @@ from functools import cached_property
 import numpy as np
 
 from .errors import InvalidDesign
+from .passive_leg import PassiveLeg, passive_forward
 from .pose import Pose
 
 __all__ = ["LegDesign", "MachineDesign", "Workspace"]
@@ -102,6 +103,7 @@ class MachineDesign:
         description: Free text.
         workspace: Region used by maps, if any.
         table_note: Text printed under the design's comparison table.
+        passive_leg: The passive constraining leg of an n-dof machine (§6.3), if any.
         source: File the design was read from, if any.
     """
 
@@ -113,6 +115,7 @@ class MachineDesign:
     description: str = ""
     workspace: Workspace = field(default_factory=Workspace)
     table_note: str = ""
+    passive_leg: PassiveLeg | None = None
     source: str | None = None
 
     def __post_init__(self) -> None:
@@ -129,6 +132,45 @@ class MachineDesign:
         object.__setattr__(self, "legs", legs)
         if not isinstance(self.reference_pose, Pose):
             raise InvalidDesign("reference_pose", self.reference_pose, "must be a Pose")
+        if self.passive_leg is not None:
+            self._check_passive_leg()
+
+    def _check_passive_leg(self) -> None:
+        """n legs for n real joints, which span n dimensions; all six span six."""
+        leg = self.passive_leg
+        if leg.dof != self.n_legs:
+            raise InvalidDesign(
+                "passive_leg.joints",
+                [j.role for j in leg.joints],
+                f"{leg.dof} real joints for {self.n_legs} actuated legs",
+                self.source,
+            )
+        _, J = passive_forward(leg, np.zeros(6), self.reference_pose)
+        J = J.copy()
+        J[3:] /= max(float(np.linalg.norm(self.reference_pose.position)), self.base_radius)
+        for columns, size, what in ((leg.real, leg.dof, "real"), (range(6), 6, "all")):
+            singular = np.linalg.svd(J[:, list(columns)], compute_uv=False)
+            rank = int(np.sum(singular > 1e-9 * singular[0]))
+            if rank < size:
+                names = [leg.joints[i].name for i in columns]
+                raise InvalidDesign(
+                    "passive_leg.joints",
+                    names,
+                    f"{what} joints span {rank} of {size} dimensions at the reference pose",
+                    self.source,
+                )
+
+    @property
+    def task_coordinates(self) -> tuple[str, ...]:
+        """Names of the task coordinates (see :mod:`pkmkit.task_space`)."""
+        if self.passive_leg is None:
+            return ("x", "y", "z", "roll", "pitch", "yaw")
+        return self.passive_leg.task_coordinates
+
+    @property
+    def dof(self) -> int:
+        """Mobility of the platform."""
+        return len(self.task_coordinates)
 
     @property
     def n_legs(self) -> int:

@@ -15,6 +15,7 @@ from typing import Any
 
 from .design import LegDesign, MachineDesign, Workspace
 from .errors import InvalidDesign, UnknownMechanism
+from .passive_leg import PassiveJoint, PassiveLeg
 from .pose import Pose
 
 if sys.version_info >= (3, 11):
@@ -143,6 +144,16 @@ def _leg_columns(reader: _Reader) -> dict[str, list]:
 def design_from_dict(data: dict[str, Any], source: str | None = None) -> MachineDesign:
     """Build a validated design from a parsed TOML document."""
     reader = _Reader(data, source)
+    try:
+        return _design(reader)
+    except InvalidDesign as err:
+        if err.source is None and source is not None:
+            raise InvalidDesign(err.key, err.value, err.reason, source) from err
+        raise
+
+
+def _design(reader: _Reader) -> MachineDesign:
+    data = reader.data
     name = data.get("name")
     if not isinstance(name, str) or not name:
         raise reader.fail("name", name, "must be a non-empty string")
@@ -159,23 +170,19 @@ def design_from_dict(data: dict[str, Any], source: str | None = None) -> Machine
     )
     if select is not None and not valid:
         raise reader.fail("layout.legs", select, f"must list leg numbers from {numbers}")
-    keep = [i - 1 for i in (select or numbers)]
-    try:
-        legs = tuple(
-            LegDesign(
-                number=numbers[i],
-                base_angle=math.radians(columns["base_angle_deg"][i]),
-                platform_angle=math.radians(columns["platform_angle_deg"][i]),
-                beta=math.radians(columns["beta_deg"][i]),
-                branch=columns["branch"][i],
-                link1_length=columns["link1_length"][i],
-                link2_length=columns["link2_length"][i],
-                actuator_stiffness=k_act,
-            )
-            for i in keep
+    legs = tuple(
+        LegDesign(
+            number=numbers[i],
+            base_angle=math.radians(columns["base_angle_deg"][i]),
+            platform_angle=math.radians(columns["platform_angle_deg"][i]),
+            beta=math.radians(columns["beta_deg"][i]),
+            branch=columns["branch"][i],
+            link1_length=columns["link1_length"][i],
+            link2_length=columns["link2_length"][i],
+            actuator_stiffness=k_act,
         )
-    except InvalidDesign as err:
-        raise InvalidDesign(err.key, err.value, err.reason, source) from err
+        for i in [n - 1 for n in (select or numbers)]
+    )
     pose_table = reader.table("reference_pose")
     position = reader.numbers(pose_table, "position", "reference_pose.position", 3)
     rpy = reader.numbers(pose_table, "rpy_deg", "reference_pose.rpy_deg", 3)
@@ -189,16 +196,9 @@ def design_from_dict(data: dict[str, Any], source: str | None = None) -> Machine
         description=str(data.get("description", "")),
         workspace=_workspace(reader),
         table_note=_note(reader),
-        source=source,
+        passive_leg=_passive_leg(reader),
+        source=reader.source,
     )
-
-
-def _note(reader: _Reader) -> str:
-    notes = reader.table("notes", required=False)
-    note = notes.get("table", "")
-    if not isinstance(note, str):
-        raise reader.fail("notes.table", note, "must be a string")
-    return note
 
 
 def _workspace(reader: _Reader) -> Workspace:
@@ -209,10 +209,50 @@ def _workspace(reader: _Reader) -> Workspace:
             ranges[key] = tuple(reader.numbers(table, key, f"workspace.{key}", 2))
         else:
             fixed[key] = reader.number(table, key, f"workspace.{key}")
-    try:
-        return Workspace(ranges=ranges, fixed=fixed)
-    except InvalidDesign as err:
-        raise InvalidDesign(err.key, err.value, err.reason, reader.source) from err
+    return Workspace(ranges=ranges, fixed=fixed)
+
+
+_JOINT_KEYS = {"name", "type", "axis", "location", "role", "length"}
+
+
+def _passive_leg(reader: _Reader) -> PassiveLeg | None:
+    table = reader.table("passive_leg", required=False)
+    if not table:
+        return None
+    tasks = table.get("task_coordinates")
+    if not isinstance(tasks, list) or not all(isinstance(t, str) for t in tasks):
+        raise reader.fail("passive_leg.task_coordinates", tasks, "must be an array of names")
+    rows = table.get("joints")
+    if not isinstance(rows, list) or not all(isinstance(r, dict) for r in rows):
+        raise reader.fail("passive_leg.joints", rows, "must be an array of tables")
+    joints = []
+    for i, row in enumerate(rows):
+        path = f"passive_leg.joints[{i}]"
+        unknown = set(row) - _JOINT_KEYS
+        if unknown:
+            raise reader.fail(
+                f"{path}.{sorted(unknown)[0]}", row[sorted(unknown)[0]], "unknown key"
+            )
+        for key in ("name", "type", "role"):
+            if not isinstance(row.get(key), str):
+                raise reader.fail(f"{path}.{key}", row.get(key), "missing or not a string")
+        axis = reader.numbers(row, "axis", f"{path}.axis", 3)
+        location = reader.numbers(row, "location", f"{path}.location", 3)
+        length = reader.positive(row, "length", f"{path}.length") if "length" in row else 0.0
+        joints.append(
+            PassiveJoint(
+                row["name"], row["type"], tuple(axis), tuple(location), row["role"], length
+            )
+        )
+    return PassiveLeg(tuple(joints), tuple(tasks))
+
+
+def _note(reader: _Reader) -> str:
+    notes = reader.table("notes", required=False)
+    note = notes.get("table", "")
+    if not isinstance(note, str):
+        raise reader.fail("notes.table", note, "must be a string")
+    return note
 
 
 def load_design(mechanism: str | Path) -> MachineDesign:

@@ -15,10 +15,11 @@ import pinocchio as pin
 import yaml
 
 from .errors import ModelFileError
-from .urdf import leg_joint_names
+from .urdf import leg_joint_names, passive_joint_name
 
 __all__ = [
     "LegModel",
+    "PassiveLegModel",
     "Sidecar",
     "build_model",
     "check_sidecar",
@@ -26,11 +27,13 @@ __all__ = [
     "leg_model",
     "load_sidecar",
     "parse_sidecar",
+    "passive_leg_model",
     "read_model_file",
 ]
 
 
 _REVOLUTE = {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned"}
+_PRISMATIC = {"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"}
 
 
 def build_model(urdf: str, source: str = "<string>") -> pin.Model:
@@ -44,14 +47,14 @@ def build_model(urdf: str, source: str = "<string>") -> pin.Model:
         raise ModelFileError(source, f"URDF rejected by Pinocchio: {reason}") from err
 
 
-def _joint_index(model: pin.Model, name: str, source: str) -> int:
+def _joint_index(model: pin.Model, name: str, source: str, kind: str = "revolute") -> int:
     if not model.existJointName(name):
         raise ModelFileError(source, f"missing joint '{name}'")
     joint_id = model.getJointId(name)
     joint = model.joints[joint_id]
-    if joint.shortname() not in _REVOLUTE:
+    if joint.shortname() not in (_REVOLUTE if kind == "revolute" else _PRISMATIC):
         raise ModelFileError(
-            source, f"joint '{name}' must be a 1-dof revolute, is {joint.shortname()}"
+            source, f"joint '{name}' must be a 1-dof {kind}, is {joint.shortname()}"
         )
     return joint_id
 
@@ -99,6 +102,41 @@ def leg_model(urdf: str, number: int, source: str = "<string>") -> LegModel:
         **{role: [model.joints[j].idx_v for j in joint_ids] for role, joint_ids in ids.items()},
         hooke_joint=ids["passive"][0],
         sphere_joint=ids["passive"][2],
+    )
+
+
+@dataclass
+class PassiveLegModel:
+    """A Pinocchio model of the passive constraining leg.
+
+    Attributes:
+        model, data: The model and its workspace.
+        frame_id: The frame at the platform centre.
+        joints: Velocity index of each joint of the design's list, in chain order.
+    """
+
+    model: pin.Model
+    data: pin.Data
+    frame_id: int
+    joints: list[int]
+
+
+def passive_leg_model(urdf: str, design, source: str = "<string>") -> PassiveLegModel:
+    """Check and wrap the URDF of the passive leg (:func:`pkmkit.urdf.passive_leg_urdf`)."""
+    model = build_model(urdf, source)
+    if model.nv != 6:
+        raise ModelFileError(source, f"the passive leg must have 6 joints, has {model.nv}")
+    joint_ids = [
+        _joint_index(model, passive_joint_name(joint), source, joint.type)
+        for joint in design.passive_leg.joints
+    ]
+    if not model.existFrame("constraining_platform"):
+        raise ModelFileError(source, "missing frame 'constraining_platform'")
+    return PassiveLegModel(
+        model=model,
+        data=model.createData(),
+        frame_id=model.getFrameId("constraining_platform"),
+        joints=[model.joints[j].idx_v for j in joint_ids],
     )
 
 

@@ -19,11 +19,14 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from .analytic import PoseInput, platform_pose
 from .design import MachineDesign
 from .errors import SingularConfiguration, UnreachablePose
 from .jacobians import DEFAULT_CONDITION_LIMIT, condition_number_A
 from .kinematics import inverse_kinematics
+from .ndof import condition_number_AJ
 from .pinocchio_models import LegModel, leg_model, read_model_file
+from .pinocchio_passive import PinocchioPassiveLeg, constrained_compliance
 from .pose import Pose
 from .result import StiffnessResult
 from .stiffness import check_stiffness
@@ -67,6 +70,7 @@ class PinocchioMachine:
         leg_urdfs: dict[int, str] | None = None,
         limit: float = DEFAULT_CONDITION_LIMIT,
         sources: dict[int, str] | None = None,
+        passive_urdf: str | None = None,
     ) -> None:
         self.design = design
         self.limit = limit
@@ -78,6 +82,11 @@ class PinocchioMachine:
             )
             for leg in design.legs
         ]
+        self.passive = (
+            None
+            if design.passive_leg is None
+            else PinocchioPassiveLeg(design, passive_urdf, sources.get(0, ""))
+        )
 
     @classmethod
     def from_folder(cls, design: MachineDesign, folder: str | Path) -> PinocchioMachine:
@@ -86,7 +95,11 @@ class PinocchioMachine:
         for leg in design.legs:
             path = Path(folder) / f"leg{leg.number}.urdf"
             texts[leg.number], sources[leg.number] = read_model_file(path), str(path)
-        return cls(design, texts, sources=sources)
+        passive = None
+        if design.passive_leg is not None:
+            path = Path(folder) / "constraining_leg.urdf"
+            passive, sources[0] = read_model_file(path), str(path)
+        return cls(design, texts, sources=sources, passive_urdf=passive)
 
     def close_leg(
         self, leg: LegModel, target: pin.SE3, seed: np.ndarray
@@ -192,29 +205,56 @@ class PinocchioMachine:
             matrices.append(virtual_joint_stiffness(springs, compliances, J[:, leg.passive]))
         return matrices
 
-    def stiffness(self, pose: Pose | None = None, k_link: float | None = None) -> StiffnessResult:
-        """Stiffness and compliance of the machine at ``pose`` (book order)."""
-        pose = self.design.reference_pose if pose is None else pose
+    def platform(self, pose: PoseInput = None) -> tuple[Pose, np.ndarray, np.ndarray | None]:
+        """Platform pose, task coordinates and passive-leg joints, from the URDF models."""
+        forward = None if self.passive is None else self.passive.forward
+        return platform_pose(self.design, pose, forward)
+
+    def stiffness(self, pose: PoseInput = None, k_link: float | None = None) -> StiffnessResult:
+        """Stiffness and compliance of the machine at ``pose`` (book order).
+
+        ``pose`` is as in :func:`pkmkit.analytic.platform_pose`. With a passive leg and
+        rigid links the stiffness is infinite in the constrained directions: only the
+        compliance is returned.
+        """
         k_link = check_stiffness("k_link", k_link, allow_none=True)
+        pose, task, q = self.platform(pose)
         solutions = self.solve(pose)
         K = sum(self.leg_stiffnesses(pose, k_link, solutions))
         A, B1, _ = self.jacobians(pose, solutions)
         b = np.abs(np.diag(B1)) / (self.design.link1_lengths * self.design.link2_lengths)
-        C = np.linalg.inv(K)
+        if q is None:
+            cond_A = condition_number_A(A, self.design.platform_radius)
+            C = np.linalg.inv(K)
+        else:
+            leg = self.design.passive_leg
+            J_prime = self.passive.forward(q)[1]
+            J_real, J_virtual = J_prime[:, leg.real], J_prime[:, leg.virtual]
+            cond_A = condition_number_AJ(A, J_real)
+            if cond_A > self.limit:
+                raise SingularConfiguration("A·J_{n+1}", cond_A, self.limit)
+            if k_link is None:
+                C = constrained_compliance(K, J_real)
+                K = None
+            else:
+                virtual = np.full(len(leg.virtual), 1.0 / k_link)
+                C = constrained_compliance(K, J_real, J_virtual, virtual)
+                K = K + self.passive.stiffness(J_prime, k_link)
         return StiffnessResult(
             mechanism=self.design.name,
             method="pinocchio",
             pose=pose,
+            task=task,
             k_link=k_link,
             stiffness=K,
             compliance=0.5 * (C + C.T),
-            condition_A=condition_number_A(A, self.design.platform_radius),
+            condition_A=cond_A,
             condition_B=float(b.max() / b.min()),
         )
 
 
 def pinocchio_stiffness(
-    design: MachineDesign, pose: Pose | None = None, k_link: float | None = None
+    design: MachineDesign, pose: PoseInput = None, k_link: float | None = None
 ) -> StiffnessResult:
     """Stiffness of ``design`` at ``pose`` by the Pinocchio route (see module doc)."""
     return PinocchioMachine(design).stiffness(pose, k_link)

@@ -23,16 +23,18 @@ class StiffnessResult:
         mechanism: Name of the design.
         method: ``"analytic"`` or ``"pinocchio"``.
         pose: The platform pose.
+        task: Its task coordinates (SI), in the design's order.
         k_link: Lumped link stiffness (N·m/rad), or ``None`` for rigid links.
         stiffness: K (6×6), or ``None`` where it is infinite in some direction.
         compliance: C = K⁻¹ (6×6), or ``None`` where it is not defined.
-        condition_A: Dimensionless condition number of A.
+        condition_A: Dimensionless condition number of A (or of A·J_{n+1}).
         condition_B: Condition number of the normalised B.
     """
 
     mechanism: str
     method: str
     pose: Pose
+    task: np.ndarray
     k_link: float | None
     stiffness: np.ndarray | None
     compliance: np.ndarray | None

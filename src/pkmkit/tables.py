@@ -13,15 +13,35 @@ import numpy as np
 
 from .analytic import analytic_stiffness
 from .design import MachineDesign
-from .pose import CARTESIAN_AXES
+from .pose import BOOK_AXES, CARTESIAN_AXES
 
 __all__ = ["TABLE_K_LINKS", "StiffnessTable", "render_table", "stiffness_table", "table_json"]
 
 TABLE_K_LINKS: tuple[float | None, ...] = (*(10.0**e for e in range(3, 11)), None)
 """Rows of Table 6.1: K_link = 10³ … 10¹⁰ N·m/rad, then rigid links (None)."""
 
-_LABELS = {"x": "Kx", "y": "Ky", "z": "Kz", "rx": "Kθx", "ry": "Kθy", "rz": "Kθz"}
-_UNITS = {"x": "N/m", "y": "N/m", "z": "N/m", "rx": "N·m/rad", "ry": "N·m/rad", "rz": "N·m/rad"}
+_LABELS = {
+    "stiffness": {"x": "Kx", "y": "Ky", "z": "Kz", "rx": "Kθx", "ry": "Kθy", "rz": "Kθz"},
+    "compliance": {"x": "κx", "y": "κy", "z": "κz", "rx": "κθx", "ry": "κθy", "rz": "κθz"},
+}
+_UNITS = {
+    "stiffness": {
+        "x": "N/m",
+        "y": "N/m",
+        "z": "N/m",
+        "rx": "N·m/rad",
+        "ry": "N·m/rad",
+        "rz": "N·m/rad",
+    },
+    "compliance": {
+        "x": "m/N",
+        "y": "m/N",
+        "z": "m/N",
+        "rx": "rad/(N·m)",
+        "ry": "rad/(N·m)",
+        "rz": "rad/(N·m)",
+    },
+}
 
 
 @dataclass(frozen=True)
@@ -50,17 +70,28 @@ class StiffnessTable:
 def stiffness_table(
     design: MachineDesign,
     k_links: Sequence[float | None] = TABLE_K_LINKS,
-    axes: Sequence[str] = CARTESIAN_AXES,
     note: str = "",
 ) -> StiffnessTable:
-    """The analog of Table 6.1 for ``design`` at its reference pose."""
-    rows = [
-        np.diag(analytic_stiffness(design, None, k_link).stiffness_in(axes)) for k_link in k_links
-    ]
+    """The analog of Tables 6.1–6.4 for ``design`` at its reference pose.
+
+    A 6-dof machine gets the stiffness diagonal in the order of Table 6.1 (x y z rx ry
+    rz); a machine with a passive leg, whose rigid stiffness is infinite in the
+    constrained directions, the compliance diagonal in the order of Tables 6.2–6.4
+    (rx ry rz x y z).
+    """
+    quantity = "stiffness" if design.passive_leg is None else "compliance"
+    axes = CARTESIAN_AXES if quantity == "stiffness" else BOOK_AXES
+    rows = []
+    for k_link in k_links:
+        result = analytic_stiffness(design, None, k_link)
+        matrix = (
+            result.stiffness_in(axes) if quantity == "stiffness" else result.compliance_in(axes)
+        )
+        rows.append(np.diag(matrix))
     k_act = design.actuator_stiffnesses
     return StiffnessTable(
         mechanism=design.name,
-        quantity="stiffness",
+        quantity=quantity,
         axes=tuple(axes),
         k_act=float(k_act[0]) if np.all(k_act == k_act[0]) else float("nan"),
         k_links=tuple(k_links),
@@ -86,7 +117,8 @@ def _k_link_label(k_link: float | None, k_act: float) -> str:
 
 def render_table(table: StiffnessTable) -> str:
     """Plain-text table in the chapter's layout, with units in the header."""
-    header = ["K_actuator", "K_link"] + [f"{_LABELS[a]} ({_UNITS[a]})" for a in table.axes]
+    labels, units = _LABELS[table.quantity], _UNITS[table.quantity]
+    header = ["K_actuator", "K_link"] + [f"{labels[a]} ({units[a]})" for a in table.axes]
     body = [
         [_number(table.k_act), _k_link_label(k, table.k_act)] + [_number(v) for v in row]
         for k, row in zip(table.k_links, table.diagonals)

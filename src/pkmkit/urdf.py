@@ -1,17 +1,17 @@
-"""URDF models of the legs and of the assembled machine, and their loop-closure sidecar.
+"""URDF models of the actuated legs and of the passive constraining leg.
 
 Each actuated leg is the serial chain of the reference note, from the base to a frame at
 the platform centre::
 
-    leg<k>_actuated          revolute about the actuator axis a_i at B_i (q = θ_i1)
-    leg<k>_virtual_inplane   revolute, coaxial: in-plane bending of link 1
+    leg<k>_actuated           revolute about the actuator axis a_i at B_i (q = θ_i1)
+    leg<k>_virtual_inplane    revolute, coaxial: in-plane bending of link 1
     leg<k>_virtual_outofplane revolute about d_i × a_i: out-of-plane bending (θ_i2)
     (link 1, length l_i1)
-    leg<k>_passive_hooke1    revolute parallel to the actuator axis at B'_i
-    leg<k>_passive_hooke2    revolute normal to it and to link 2
+    leg<k>_passive_hooke1     revolute parallel to the actuator axis at B'_i
+    leg<k>_passive_hooke2     revolute normal to it and to link 2
     (link 2, length l_i2)
-    leg<k>_passive_sph1..3   three concurrent revolutes at P_i (spherical joint)
-    leg<k>_platform          frame at the platform centre, platform axes
+    leg<k>_passive_sph1..3    three concurrent revolutes at P_i (spherical joint)
+    leg<k>_platform           frame at the platform centre, platform axes
 
 Joint values are the book's: the actuated joint reads θ_i1 (link 1 along
 u_i = (−sin(θ_bi+β_i), cos(θ_bi+β_i), 0) at 0), the virtual joints are 0 when unloaded,
@@ -19,40 +19,31 @@ and the passive joints are 0 at the design's reference pose. Their zero position
 computed once from the reference pose when the file is written; the Pinocchio route
 then closes every leg by Newton's method on its own.
 
-The assembled machine is one tree: leg 1 carries the platform, every other leg ends at
-its spherical-joint centre, and the sidecar lists the 3-D point closures.
+The passive constraining leg (§6.3) is written from the joint list of the design file:
+``constraining_passive_<name>`` for its real joints, ``constraining_virtual_<name>`` for
+its virtual ones, and the frame ``constraining_platform`` at the platform centre.
 """
 
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 
 from .design import LegDesign, MachineDesign
 from .kinematics import inverse_kinematics
-from .pose import rpy_from_rotation
+from .passive_leg import PassiveJoint
+from .urdf_xml import UrdfBuilder, cylinder_along, sphere
 
 __all__ = [
-    "assembled_urdf",
+    "add_leg",
+    "add_passive_leg",
     "leg_joint_names",
     "leg_urdf",
-    "loop_closure_sidecar",
-    "model_files",
-    "write_models",
+    "passive_joint_name",
+    "passive_joint_names",
+    "passive_leg_urdf",
 ]
-
-_COLOURS = {
-    "base": (0.55, 0.57, 0.60, 1.0),
-    "actuator": (0.15, 0.15, 0.18, 1.0),
-    "link1": (0.16, 0.40, 0.80, 1.0),
-    "link2": (0.95, 0.55, 0.10, 1.0),
-    "joint": (0.20, 0.20, 0.22, 1.0),
-    "platform": (0.20, 0.70, 0.35, 1.0),
-}
-_LIMIT = repr(2 * math.pi)
 
 
 def leg_joint_names(number: int) -> dict[str, list[str]]:
@@ -66,53 +57,9 @@ def leg_joint_names(number: int) -> dict[str, list[str]]:
     }
 
 
-def _fmt(values) -> str:
-    """Shortest round-trip decimal form of each value (no negative zero)."""
-    return " ".join(repr(float(v) + 0.0) for v in values)
-
-
-class _Builder:
-    """Accumulates URDF links and joints."""
-
-    def __init__(self, name: str) -> None:
-        self.robot = ET.Element("robot", name=name)
-        for colour, rgba in _COLOURS.items():
-            ET.SubElement(
-                ET.SubElement(self.robot, "material", name=colour), "color", rgba=_fmt(rgba)
-            )
-
-    def link(self, name: str, visuals: tuple = ()) -> None:
-        link = ET.SubElement(self.robot, "link", name=name)
-        for shape, size, xyz, rpy, colour in visuals:
-            visual = ET.SubElement(link, "visual")
-            ET.SubElement(visual, "origin", xyz=_fmt(xyz), rpy=_fmt(rpy))
-            geometry = ET.SubElement(visual, "geometry")
-            if shape == "cylinder":
-                ET.SubElement(geometry, "cylinder", radius=_fmt([size[0]]), length=_fmt([size[1]]))
-            else:
-                ET.SubElement(geometry, "sphere", radius=_fmt([size[0]]))
-            ET.SubElement(visual, "material", name=colour)
-
-    def joint(self, name, kind, parent, child, xyz=(0, 0, 0), rotation=None, axis=None):
-        joint = ET.SubElement(self.robot, "joint", name=name, type=kind)
-        rpy = (0, 0, 0) if rotation is None else rpy_from_rotation(rotation)
-        ET.SubElement(joint, "origin", xyz=_fmt(xyz), rpy=_fmt(rpy))
-        ET.SubElement(joint, "parent", link=parent)
-        ET.SubElement(joint, "child", link=child)
-        if kind == "revolute":
-            ET.SubElement(joint, "axis", xyz=_fmt(axis))
-            ET.SubElement(
-                joint, "limit", lower=f"-{_LIMIT}", upper=_LIMIT, effort="1000", velocity="10"
-            )
-
-    def text(self) -> str:
-        ET.indent(self.robot)
-        return '<?xml version="1.0"?>\n' + ET.tostring(self.robot, encoding="unicode") + "\n"
-
-
 def _cylinder_x(length: float, radius: float, colour: str) -> tuple:
     """A cylinder from the frame origin along +x."""
-    return ("cylinder", (radius, length), (length / 2, 0, 0), (0, math.pi / 2, 0), colour)
+    return cylinder_along((1.0, 0.0, 0.0), (0.0, 0.0, 0.0), length, radius, colour)
 
 
 def _leg_geometry(design: MachineDesign, index: int) -> dict[str, np.ndarray]:
@@ -137,8 +84,12 @@ def _leg_geometry(design: MachineDesign, index: int) -> dict[str, np.ndarray]:
     }
 
 
-def _add_leg(b: _Builder, design: MachineDesign, leg: LegDesign, closed: bool) -> None:
-    """Append leg ``leg`` below link ``base``; ``closed`` ends it at the platform centre."""
+def add_leg(b: UrdfBuilder, design: MachineDesign, leg: LegDesign, closed: bool) -> None:
+    """Append ``leg`` below link ``base``.
+
+    ``closed`` ends it with the spherical joint and the platform-centre frame; otherwise
+    it ends at the spherical-joint centre, frame ``leg<k>_sph_centre``, for a 3-D closure.
+    """
     index = design.legs.index(leg)
     g = _leg_geometry(design, index)
     k, l1, l2 = f"leg{leg.number}", leg.link1_length, leg.link2_length
@@ -191,84 +142,72 @@ def _add_leg(b: _Builder, design: MachineDesign, leg: LegDesign, closed: bool) -
 
 def leg_urdf(design: MachineDesign, number: int) -> str:
     """URDF text of the serial chain of leg ``number``, base to platform centre."""
-    b = _Builder(f"{design.name}_leg{number}")
+    b = UrdfBuilder(f"{design.name}_leg{number}")
     b.link("base")
-    _add_leg(b, design, design.leg(number), closed=True)
+    add_leg(b, design, design.leg(number), closed=True)
     return b.text()
 
 
-def assembled_urdf(design: MachineDesign) -> str:
-    """URDF text of the whole machine as a tree; the platform hangs on the first leg."""
-    b = _Builder(design.name)
-    thickness = 0.01
-    b.link(
-        "base",
-        (("cylinder", (design.base_radius, thickness), (0, 0, -thickness / 2), (0, 0, 0), "base"),),
-    )
-    first = design.legs[0]
-    for leg in design.legs:
-        _add_leg(b, design, leg, closed=leg is first)
-    b.link(
-        "platform",
-        (
-            (
-                "cylinder",
-                (design.platform_radius, thickness),
-                (0, 0, thickness / 2),
-                (0, 0, 0),
-                "platform",
-            ),
-        ),
-    )
-    b.joint("platform_frame", "fixed", f"leg{first.number}_platform", "platform")
-    for leg, offset in zip(design.legs, design.platform_points_local):
-        b.link(f"platform_anchor_{leg.number}")
-        b.joint(
-            f"platform_anchor_{leg.number}_frame",
-            "fixed",
-            "platform",
-            f"platform_anchor_{leg.number}",
-            offset,
-        )
-    return b.text()
+def passive_joint_name(joint: PassiveJoint) -> str:
+    """URDF name of a joint of the passive leg: its role (real joints are passive)."""
+    return f"constraining_{'passive' if joint.role == 'real' else 'virtual'}_{joint.name}"
 
 
-def loop_closure_sidecar(design: MachineDesign) -> str:
-    """YAML sidecar of :func:`assembled_urdf`, in example-parallel-robots' convention.
+def passive_joint_names(design: MachineDesign) -> dict[str, list[str]]:
+    """The joints of the passive leg by role, in chain order."""
+    names: dict[str, list[str]] = {"passive": [], "virtual": []}
+    for joint in design.passive_leg.joints:
+        names["passive" if joint.role == "real" else "virtual"].append(passive_joint_name(joint))
+    return names
 
-    ``closed_loop`` pairs the frames that coincide, ``type`` gives each closure's kind
-    and ``name_mot`` the actuated joints; ``name_virtual`` lists the virtual joints,
-    whose stiffnesses come from the design file (k_act, k_link).
+
+def add_passive_leg(b: UrdfBuilder, design: MachineDesign) -> None:
+    """Append the passive leg below ``base``; its last frame is ``constraining_platform``.
+
+    Every joint frame is parallel to the world frame at the reference pose, at the
+    joint's location, so that the design's axes can be written as they are.
     """
-    others = design.legs[1:]
-    kinds = ["'3d'"] * len(others)
-    pairs = ", ".join(f"['leg{g.number}_sph_centre', 'platform_anchor_{g.number}']" for g in others)
-    motors = ", ".join(f"'leg{g.number}_actuated'" for g in design.legs)
-    virtual = ", ".join(f"'{n}'" for g in design.legs for n in leg_joint_names(g.number)["virtual"])
-    return (
-        f"# Loop closures of {design.name}.urdf (generated by pkmkit; do not edit).\n"
-        f"closed_loop: [{pairs}]\n"
-        f"type: [{', '.join(kinds)}]\n"
-        f"name_mot: [{motors}]\n"
-        f"name_virtual: [{virtual}]\n"
+    joints = design.passive_leg.joints
+    parent, previous = "base", np.zeros(3)
+    for index, joint in enumerate(joints):
+        location = np.array(joint.location)
+        child = f"constraining_body{index + 1}"
+        if joint.type == "prismatic":  # the moving rod: the upper half of the slide
+            half = np.array(joint.axis) * joint.length / 2
+            visuals = [cylinder_along(joint.axis, half, joint.length / 2, 0.007, "constraint")]
+        else:
+            visuals = [sphere(0.018, "constraint")]
+        following = joints[index + 1] if index + 1 < len(joints) else None
+        if following is not None and following.type == "prismatic":  # its housing
+            start = np.array(following.location) - location
+            visuals.append(
+                cylinder_along(following.axis, start, following.length / 2, 0.014, "constraint")
+            )
+        b.link(child, tuple(visuals))
+        b.joint(
+            passive_joint_name(joint),
+            joint.type,
+            parent,
+            child,
+            location - previous,
+            axis=joint.axis,
+        )
+        parent, previous = child, location
+    reference = design.reference_pose
+    b.link("constraining_platform")
+    b.joint(
+        "constraining_platform_frame",
+        "fixed",
+        parent,
+        "constraining_platform",
+        reference.position - previous,
+        reference.rotation,
     )
 
 
-def model_files(design: MachineDesign) -> dict[str, str]:
-    """File name → text of every generated model file of ``design``."""
-    files = {f"leg{g.number}.urdf": leg_urdf(design, g.number) for g in design.legs}
-    files[f"{design.name}.urdf"] = assembled_urdf(design)
-    files[f"{design.name}.yaml"] = loop_closure_sidecar(design)
-    return files
-
-
-def write_models(design: MachineDesign, out: str | Path) -> list[Path]:
-    """Write :func:`model_files` into ``out/<mechanism>/``; return the paths written."""
-    folder = Path(out) / design.name
-    folder.mkdir(parents=True, exist_ok=True)
-    paths = []
-    for name, text in model_files(design).items():
-        path = folder / name
-        path.write_text(text, encoding="utf-8")
-        paths.append(path)
-    return paths
+def passive_leg_urdf(design: MachineDesign) -> str:
+    """URDF text of the passive constraining leg, base to platform centre."""
+    b = UrdfBuilder(f"{design.name}_constraining_leg")
+    b.link("base")
+    add_passive_leg(b, design)
+    return b.text()

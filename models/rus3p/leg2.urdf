@@ -1,0 +1,135 @@
+<?xml version="1.0"?>
+<robot name="rus3p_leg2">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg2_bend_a">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.02" length="0.05" />
+      </geometry>
+      <material name="actuator" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated" type="revolute">
+    <origin xyz="0.10991172607313579 0.10207552337178566 0.0" rpy="1.5707963267948966 0.0 2.319245869927625" />
+    <parent link="base" />
+    <child link="leg2_bend_a" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_bend_b" />
+  <joint name="leg2_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_bend_a" />
+    <child link="leg2_bend_b" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_link1">
+    <visual>
+      <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.01" length="0.46" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_bend_b" />
+    <child link="leg2_link1" />
+    <axis xyz="0.0 -1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_cross">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.016" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke1" type="revolute">
+    <origin xyz="0.46 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_link1" />
+    <child link="leg2_cross" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_link2">
+    <visual>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.36" />
+      </geometry>
+      <material name="link2" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
+    <parent link="leg2_cross" />
+    <child link="leg2_link2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_sph_a" />
+  <joint name="leg2_passive_sph1" type="revolute">
+    <origin xyz="0.36 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_link2" />
+    <child link="leg2_sph_a" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_sph_b" />
+  <joint name="leg2_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_sph_a" />
+    <child link="leg2_sph_b" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_sph_body">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.012" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_sph_b" />
+    <child link="leg2_sph_body" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_platform" />
+  <joint name="leg2_platform_frame" type="fixed">
+    <origin xyz="0.02668912492314405 -0.016958157164256308 -0.05099128863275759" rpy="1.304724618681423 -0.6464059869867943 2.3847536098458475" />
+    <parent link="leg2_sph_body" />
+    <child link="leg2_platform" />
+  </joint>
+</robot>

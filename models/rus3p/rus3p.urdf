@@ -1,0 +1,432 @@
+<?xml version="1.0"?>
+<robot name="rus3p">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base">
+    <visual>
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.15" length="0.01" />
+      </geometry>
+      <material name="base" />
+    </visual>
+  </link>
+  <link name="leg2_bend_a">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.02" length="0.05" />
+      </geometry>
+      <material name="actuator" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated" type="revolute">
+    <origin xyz="0.10991172607313579 0.10207552337178566 0.0" rpy="1.5707963267948966 0.0 2.319245869927625" />
+    <parent link="base" />
+    <child link="leg2_bend_a" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_bend_b" />
+  <joint name="leg2_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_bend_a" />
+    <child link="leg2_bend_b" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_link1">
+    <visual>
+      <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.01" length="0.46" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_bend_b" />
+    <child link="leg2_link1" />
+    <axis xyz="0.0 -1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_cross">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.016" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke1" type="revolute">
+    <origin xyz="0.46 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_link1" />
+    <child link="leg2_cross" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_link2">
+    <visual>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.36" />
+      </geometry>
+      <material name="link2" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
+    <parent link="leg2_cross" />
+    <child link="leg2_link2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_sph_centre">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.012" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg2_sph_centre_frame" type="fixed">
+    <origin xyz="0.36 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_link2" />
+    <child link="leg2_sph_centre" />
+  </joint>
+  <link name="leg4_bend_a">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.02" length="0.05" />
+      </geometry>
+      <material name="actuator" />
+    </visual>
+  </link>
+  <joint name="leg4_actuated" type="revolute">
+    <origin xyz="-0.14335585938112647 0.04414858526723923 0.0" rpy="1.5707963267948966 0.0 -1.8695443348587661" />
+    <parent link="base" />
+    <child link="leg4_bend_a" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_bend_b" />
+  <joint name="leg4_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_bend_a" />
+    <child link="leg4_bend_b" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_link1">
+    <visual>
+      <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.01" length="0.46" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_bend_b" />
+    <child link="leg4_link1" />
+    <axis xyz="0.0 -1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_cross">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.016" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke1" type="revolute">
+    <origin xyz="0.46 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_link1" />
+    <child link="leg4_cross" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_link2">
+    <visual>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.36" />
+      </geometry>
+      <material name="link2" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
+    <parent link="leg4_cross" />
+    <child link="leg4_link2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_sph_centre">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.012" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg4_sph_centre_frame" type="fixed">
+    <origin xyz="0.36 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_link2" />
+    <child link="leg4_sph_centre" />
+  </joint>
+  <link name="leg6_bend_a">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.02" length="0.05" />
+      </geometry>
+      <material name="actuator" />
+    </visual>
+  </link>
+  <joint name="leg6_actuated" type="revolute">
+    <origin xyz="0.03344413330799057 -0.1462241086390249 0.0" rpy="1.5707963267948966 0.0 0.22485076753442873" />
+    <parent link="base" />
+    <child link="leg6_bend_a" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_bend_b" />
+  <joint name="leg6_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_bend_a" />
+    <child link="leg6_bend_b" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_link1">
+    <visual>
+      <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.01" length="0.46" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_bend_b" />
+    <child link="leg6_link1" />
+    <axis xyz="0.0 -1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_cross">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.016" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg6_passive_hooke1" type="revolute">
+    <origin xyz="0.46 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_link1" />
+    <child link="leg6_cross" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_link2">
+    <visual>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.36" />
+      </geometry>
+      <material name="link2" />
+    </visual>
+  </link>
+  <joint name="leg6_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.150588315067156" />
+    <parent link="leg6_cross" />
+    <child link="leg6_link2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_sph_centre">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.012" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg6_sph_centre_frame" type="fixed">
+    <origin xyz="0.36 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_link2" />
+    <child link="leg6_sph_centre" />
+  </joint>
+  <link name="constraining_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_base_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="constraining_body1" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+    <visual>
+      <origin xyz="0.0 0.0 0.17" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.014" length="0.34" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_base_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body1" />
+    <child link="constraining_body2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.51" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.34" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body2" />
+    <child link="constraining_body3" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_bend_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.68" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body3" />
+    <child link="constraining_body4" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_bend_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body4" />
+    <child link="constraining_body5" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_torsion" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body5" />
+    <child link="constraining_body6" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_platform" />
+  <joint name="constraining_platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body6" />
+    <child link="constraining_platform" />
+  </joint>
+  <link name="platform">
+    <visual>
+      <origin xyz="0.0 0.0 0.005" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.06" length="0.01" />
+      </geometry>
+      <material name="platform" />
+    </visual>
+  </link>
+  <joint name="platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_platform" />
+    <child link="platform" />
+  </joint>
+  <link name="platform_anchor_2" />
+  <joint name="platform_anchor_2_frame" type="fixed">
+    <origin xyz="0.05549667495391694 0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="platform" />
+    <child link="platform_anchor_2" />
+  </joint>
+  <link name="platform_anchor_4" />
+  <joint name="platform_anchor_4_frame" type="fixed">
+    <origin xyz="-0.04749901599174539 0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="platform" />
+    <child link="platform_anchor_4" />
+  </joint>
+  <link name="platform_anchor_6" />
+  <joint name="platform_anchor_6_frame" type="fixed">
+    <origin xyz="-0.007997658962171588 -0.05946458989284965 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="platform" />
+    <child link="platform_anchor_6" />
+  </joint>
+</robot>

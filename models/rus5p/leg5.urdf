@@ -1,0 +1,135 @@
+<?xml version="1.0"?>
+<robot name="rus5p_leg5">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg5_bend_a">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.02" length="0.05" />
+      </geometry>
+      <material name="actuator" />
+    </visual>
+  </link>
+  <joint name="leg5_actuated" type="revolute">
+    <origin xyz="-0.1433558593811265 -0.04414858526723919 0.0" rpy="1.5707963267948966 0.0 -1.2720483187310274" />
+    <parent link="base" />
+    <child link="leg5_bend_a" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_bend_b" />
+  <joint name="leg5_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_bend_a" />
+    <child link="leg5_bend_b" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_link1">
+    <visual>
+      <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.01" length="0.46" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_bend_b" />
+    <child link="leg5_link1" />
+    <axis xyz="0.0 -1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_cross">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.016" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_hooke1" type="revolute">
+    <origin xyz="0.46 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_link1" />
+    <child link="leg5_cross" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_link2">
+    <visual>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.36" />
+      </geometry>
+      <material name="link2" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671554" />
+    <parent link="leg5_cross" />
+    <child link="leg5_link2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_sph_a" />
+  <joint name="leg5_passive_sph1" type="revolute">
+    <origin xyz="0.36 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_link2" />
+    <child link="leg5_sph_a" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_sph_b" />
+  <joint name="leg5_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_sph_a" />
+    <child link="leg5_sph_b" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_sph_body">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.012" />
+      </geometry>
+      <material name="joint" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_sph_b" />
+    <child link="leg5_sph_body" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_platform" />
+  <joint name="leg5_platform_frame" type="fixed">
+    <origin xyz="0.0016042840864860762 0.016153666183861735 -0.057762317659441356" rpy="-1.1475928789653693 1.0623249553960614 -0.4823158496313165" />
+    <parent link="leg5_sph_body" />
+    <child link="leg5_platform" />
+  </joint>
+</robot>

@@ -1,0 +1,119 @@
+"""Task coordinates of a machine and the inverse kinematics of its passive leg.
+
+Task coordinates are named ``x y z roll pitch yaw`` (m, rad):
+
+* ``x y z`` is the platform centre;
+* for a 6-dof machine, ``roll pitch yaw`` give ``Q = rpy(roll, pitch, yaw)``;
+* for a machine with a passive leg, ``roll`` and ``pitch`` define the tool axis
+  ``Q e_z = rpy(roll, pitch, 0) e_z``, and the rest of Q is what the leg allows.
+
+The passive leg's inverse kinematics (§6.3.2.1) is solved by Newton's method on its
+real joints, for any chain: it only needs the chain's forward kinematics, so that the
+analytic route and the Pinocchio route each pass their own.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from .errors import InvalidParameter, UnreachablePose
+from .pose import Pose
+
+__all__ = ["TASK_UNITS", "solve_passive_ik", "task_array", "task_jacobian", "task_values"]
+
+TASK_UNITS = {"x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
+
+Forward = Callable[[np.ndarray], tuple[Pose, np.ndarray]]
+"""Maps the real-joint values to the platform pose and the real columns of J (6×n)."""
+
+
+def _tool_angles(axis: np.ndarray) -> tuple[float, float]:
+    """Roll and pitch of the tool axis a = rpy(roll, pitch, 0) e_z."""
+    return float(np.arctan2(-axis[1], np.hypot(axis[0], axis[2]))), float(
+        np.arctan2(axis[0], axis[2])
+    )
+
+
+def task_array(values, names: Sequence[str]) -> np.ndarray:
+    """Check and convert task-coordinate values (SI) given for the coordinates ``names``."""
+    array = np.asarray(values, dtype=float).ravel()
+    if array.size != len(names):
+        raise InvalidParameter(
+            "task coordinates", array.tolist(), f"need {len(names)} values ({' '.join(names)})"
+        )
+    if not np.all(np.isfinite(array)):
+        raise InvalidParameter("task coordinates", array.tolist(), "values must be finite")
+    return array
+
+
+def task_values(pose: Pose, names: Sequence[str]) -> np.ndarray:
+    """The task coordinates ``names`` of ``pose`` (tool-axis roll and pitch)."""
+    roll, pitch = _tool_angles(pose.rotation[:, 2])
+    values = {
+        "x": pose.position[0],
+        "y": pose.position[1],
+        "z": pose.position[2],
+        "roll": roll,
+        "pitch": pitch,
+    }
+    if "yaw" in names:
+        raise InvalidParameter("task coordinates", list(names), "yaw is not a passive-leg task")
+    return np.array([values[name] for name in names])
+
+
+def task_jacobian(pose: Pose, names: Sequence[str]) -> np.ndarray:
+    """d(task)/dt for a twist t = [ω; ṗ] (book order, world axes), shape (n, 6)."""
+    a = pose.rotation[:, 2]
+    rho = np.hypot(a[0], a[2])
+    rows = {
+        "x": np.r_[0, 0, 0, 1, 0, 0],
+        "y": np.r_[0, 0, 0, 0, 1, 0],
+        "z": np.r_[0, 0, 0, 0, 0, 1],
+    }
+    # ȧ = ω × a; the gradients of roll and pitch with respect to a, for |a| = 1.
+    cross = np.array([[0, a[2], -a[1]], [-a[2], 0, a[0]], [a[1], -a[0], 0]])  # ȧ = cross @ ω
+    d_roll = np.array([a[1] * a[0] / rho, -rho, a[1] * a[2] / rho])
+    d_pitch = np.array([a[2], 0.0, -a[0]]) / rho**2
+    rows["roll"] = np.r_[d_roll @ cross, 0, 0, 0]
+    rows["pitch"] = np.r_[d_pitch @ cross, 0, 0, 0]
+    return np.array([rows[name] for name in names])
+
+
+def solve_passive_ik(
+    target: np.ndarray,
+    names: Sequence[str],
+    forward: Forward,
+    seed: np.ndarray,
+    tolerance: float = 1e-12,
+) -> np.ndarray:
+    """Real-joint values of the passive leg that reach the task coordinates ``target``.
+
+    Raises:
+        UnreachablePose: (leg ``None``: the passive leg) if the target has z ≤ 0 or
+            Newton's method does not converge to ``tolerance``.
+    """
+    target = np.asarray(target, dtype=float)
+    if "z" in names and target[list(names).index("z")] <= 0:
+        raise UnreachablePose(
+            None, "z", float(target[list(names).index("z")]), "the platform must be above the base"
+        )
+    q = np.array(seed, dtype=float)
+    residual = np.inf
+    for _ in range(50):
+        pose, J_real = forward(q)
+        error = target - task_values(pose, names)
+        residual = float(np.abs(error).max())
+        if residual <= 1e-15:
+            break
+        step_matrix = task_jacobian(pose, names) @ J_real
+        try:
+            q = q + np.linalg.solve(step_matrix, error)
+        except np.linalg.LinAlgError:
+            break
+        if not np.all(np.isfinite(q)):
+            break
+    if not residual <= tolerance:
+        raise UnreachablePose(None, "task residual", residual, "passive-leg IK did not converge")
+    return q
