@@ -50,3 +50,68 @@ def random_reachable_poses(design, count: int, seed: int) -> list[Pose]:
             continue
         poses.append(candidate)
     return poses
+
+
+MACHINES = ["rus6", "rus5p", "rus4p", "rus3p"]
+PASSIVE_MACHINES = ["rus5p", "rus4p", "rus3p"]
+
+# Offsets from the reference task coordinates (m, degrees), applied where the machine
+# has the coordinate.
+TASK_OFFSETS = {
+    "reference": {},
+    "off-centre": {"x": 0.02, "y": -0.015},
+    "tilted": {"z": 0.02, "roll": 4.0, "pitch": -3.0},
+    "mixed": {"x": -0.025, "y": 0.01, "z": -0.03, "roll": -3.0, "pitch": 5.0, "yaw": 6.0},
+}
+
+
+@pytest.fixture(params=MACHINES)
+def design(request):
+    return load_design(request.param)
+
+
+@pytest.fixture(params=PASSIVE_MACHINES)
+def design_n(request):
+    return load_design(request.param)
+
+
+def task_sample(design, offsets: dict[str, float]) -> np.ndarray:
+    """The reference task coordinates of ``design`` moved by ``offsets`` (SI)."""
+    from pkmkit.analytic import platform_pose
+
+    task = platform_pose(design)[1].copy()
+    for i, name in enumerate(design.task_coordinates):
+        value = offsets.get(name, 0.0)
+        task[i] += np.radians(value) if name in ("roll", "pitch", "yaw") else value
+    return task
+
+
+@pytest.fixture(params=list(TASK_OFFSETS), ids=list(TASK_OFFSETS))
+def task_offsets(request) -> dict[str, float]:
+    return TASK_OFFSETS[request.param]
+
+
+def random_reachable_tasks(design, count: int, seed: int) -> list[np.ndarray]:
+    """Random task coordinates around the reference, kept if the machine reaches them."""
+    from pkmkit import PkmError, analytic_stiffness
+
+    rng = np.random.default_rng(seed)
+    tasks = []
+    while len(tasks) < count:
+        offsets = {name: rng.uniform(-0.04, 0.04) for name in ("x", "y", "z")}
+        offsets.update({name: rng.uniform(-8.0, 8.0) for name in ("roll", "pitch", "yaw")})
+        candidate = task_sample(design, offsets)
+        try:
+            analytic_stiffness(design, candidate)
+        except PkmError:
+            continue
+        tasks.append(candidate)
+    return tasks
+
+
+def cli_pose_args(design, task) -> list[str]:
+    """The ``--pose`` values of task coordinates: lengths in m, angles in degrees."""
+    return [
+        f"{np.degrees(v) if n in ('roll', 'pitch', 'yaw') else v:.12g}"
+        for n, v in zip(design.task_coordinates, task)
+    ]

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import random_reachable_poses
+from conftest import random_reachable_poses, random_reachable_tasks, task_sample
 from pkmkit import inverse_kinematics
 from pkmkit.constraint_route import ConstraintMachine
 from pkmkit.jacobians import velocity_jacobian
@@ -19,6 +19,24 @@ REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
 @pytest.fixture
 def machine(design6):
     return ConstraintMachine.from_folder(design6, REPO_MODELS / design6.name)
+
+
+def test_constraint_jacobian_of_n_dof_machines(design_n, task_offsets):
+    """J_c = J_{n+1} (A J_{n+1})⁻¹ B of the analytic model, from the constraints alone."""
+    from pkmkit.analytic import passive_jacobian, platform_pose
+    from pkmkit.jacobians import jacobian_A, jacobian_B1
+    from pkmkit.ndof import closed_loop_jacobian
+
+    machine = ConstraintMachine.from_folder(design_n, REPO_MODELS / design_n.name)
+    legs = PinocchioMachine(design_n)
+    for task in [task_sample(design_n, task_offsets), *random_reachable_tasks(design_n, 2, 5)]:
+        J_c = machine.closed_loop_jacobian(task, legs)
+        pose, _, q = platform_pose(design_n, task)
+        kin = inverse_kinematics(design_n, pose)
+        J_real = passive_jacobian(design_n, q)[:, design_n.passive_leg.real]
+        expected = closed_loop_jacobian(jacobian_A(kin), jacobian_B1(kin), J_real, 1e6)
+        assert J_c.shape == (6, design_n.dof)
+        assert np.abs(J_c - expected).max() < 1e-10 * np.abs(expected).max()
 
 
 def test_constraint_jacobian_inverts_B_inverse_A(machine, design6, pose):

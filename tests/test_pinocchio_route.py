@@ -6,7 +6,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from conftest import random_reachable_poses
+from conftest import MACHINES, cli_pose_args, random_reachable_tasks, task_sample
 from pkmkit import (
     Pose,
     SingularConfiguration,
@@ -24,7 +24,7 @@ from pkmkit.urdf import leg_joint_names
 def machines():
     from pkmkit import load_design
 
-    return {"rus6": PinocchioMachine(load_design("rus6"))}
+    return {name: PinocchioMachine(load_design(name)) for name in MACHINES}
 
 
 @pytest.fixture
@@ -32,19 +32,27 @@ def machine(machines, design6):
     return machines[design6.name]
 
 
-def _poses(design6, pose):
-    return [pose, *random_reachable_poses(design6, 3, seed=hash(pose.position.tobytes()) % 1000)]
+@pytest.fixture
+def any_machine(machines, design):
+    return machines[design.name]
+
+
+def _tasks(design, offsets):
+    return [task_sample(design, offsets), *random_reachable_tasks(design, 2, seed=len(offsets))]
 
 
 def _rel(a, b):
     return np.abs(a - b).max() / np.abs(b).max()
 
 
-def test_A_B_B2_equal_analytic(machine, design6, pose):
+def test_A_B_B2_equal_analytic(any_machine, design, task_offsets):
     """Rounding level agreement; 1e-10 leaves room for the conditioning of the solves."""
-    for p in _poses(design6, pose):
-        kin = inverse_kinematics(design6, p)
-        A, B1, B2 = machine.jacobians(p)
+    from pkmkit.analytic import platform_pose
+
+    for task in _tasks(design, task_offsets):
+        p = platform_pose(design, task)[0]
+        kin = inverse_kinematics(design, p)
+        A, B1, B2 = any_machine.jacobians(any_machine.platform(task)[0])
         assert _rel(A, jacobian_A(kin)) < 1e-10
         assert _rel(B1, jacobian_B1(kin)) < 1e-10
         assert _rel(B2, jacobian_B2(kin)) < 1e-10
@@ -63,12 +71,20 @@ def test_legs_close_and_match_analytic_angles(machine, design6, pose):
 
 
 @pytest.mark.parametrize("k_link", [None, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8])
-def test_virtual_joint_stiffness_equals_book(machine, design6, pose, k_link):
-    """VJM over the legs = (6.12) for rigid links, (6.23) for flexible links, to 1e-9."""
-    for p in _poses(design6, pose):
-        ours = machine.stiffness(p, k_link).stiffness
-        book = analytic_stiffness(design6, p, k_link).stiffness
-        assert np.linalg.norm(ours - book) / np.linalg.norm(book) < 1e-9
+def test_virtual_joint_stiffness_equals_book(any_machine, design, task_offsets, k_link):
+    """VJM over the legs (and the passive leg) = the book's model, to 1e-9 relative:
+    (6.12)/(6.23) for rus6, (6.78) compliance and (6.97) stiffness with a passive leg."""
+    for task in _tasks(design, task_offsets):
+        ours = any_machine.stiffness(task, k_link)
+        book = analytic_stiffness(design, task, k_link)
+        assert ours.pose.position == pytest.approx(book.pose.position, abs=1e-13)
+        pairs = [(ours.compliance, book.compliance)]
+        if book.stiffness is not None:
+            pairs.append((ours.stiffness, book.stiffness))
+        else:
+            assert ours.stiffness is None
+        for a, b in pairs:
+            assert np.linalg.norm(a - b) / np.linalg.norm(b) < 1e-9
 
 
 @pytest.mark.parametrize("k_link", [None, 1e4])
@@ -123,39 +139,31 @@ def test_roles_follow_names(machine):
             assert getattr(leg, role) == indices
 
 
-def test_function_and_cli_use_the_pinocchio_route(design6, capsys):
+@pytest.mark.parametrize("k_link", [None, 1e5])
+def test_function_and_cli_use_the_pinocchio_route(design, capsys, k_link):
     import json
 
-    result = pinocchio_stiffness(design6, None, 1e5)
+    result = pinocchio_stiffness(design, None, k_link)
     assert result.method == "pinocchio"
-    status = main(
-        [
-            "stiffness",
-            design6.name,
-            "--pose",
-            "0",
-            "0",
-            "0.68",
-            "0",
-            "0",
-            "0",
-            "--k-link",
-            "1e5",
-            "--method",
-            "pinocchio",
-            "--json",
-        ]
-    )
+    argv = ["stiffness", design.name, "--pose", *cli_pose_args(design, result.task)]
+    argv += ["--method", "pinocchio", "--json"]
+    if k_link is not None:
+        argv += ["--k-link", str(k_link)]
+    status = main(argv)
     document = json.loads(capsys.readouterr().out)
     assert status == 0 and document["method"] == "pinocchio"
-    K = np.array(document["stiffness"])
-    assert _rel(K, result.stiffness_in(document["axes"])) < 1e-12
+    assert document["pose"] == pytest.approx(result.task.tolist(), abs=1e-12)
+    C = np.array(document["compliance"])
+    assert _rel(C, result.compliance_in(document["axes"])) < 1e-12
+    if result.stiffness is None:
+        assert document["stiffness"] is None
+    else:
+        assert _rel(np.array(document["stiffness"]), result.stiffness_in(document["axes"])) < 1e-12
 
 
-def test_from_committed_folder_equals_generated(design6):
+def test_from_committed_folder_equals_generated(design, any_machine):
     from pathlib import Path
 
-    folder = Path(__file__).resolve().parents[1] / "models" / design6.name
-    loaded = PinocchioMachine.from_folder(design6, folder).stiffness(None, 1e4).stiffness
-    generated = PinocchioMachine(design6).stiffness(None, 1e4).stiffness
-    assert _rel(loaded, generated) < 1e-12
+    folder = Path(__file__).resolve().parents[1] / "models" / design.name
+    loaded = PinocchioMachine.from_folder(design, folder).stiffness(None, 1e4).stiffness
+    assert _rel(loaded, any_machine.stiffness(None, 1e4).stiffness) < 1e-12

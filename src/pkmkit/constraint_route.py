@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from .analytic import PoseInput
 from .assembly import assembled_urdf, loop_closure_sidecar
 from .design import MachineDesign
 from .errors import SingularConfiguration, UnreachablePose
@@ -29,7 +30,6 @@ from .pinocchio_models import (
     read_model_file,
 )
 from .pinocchio_route import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
-from .analytic import PoseInput
 
 __all__ = ["ConstraintMachine"]
 
