@@ -1,0 +1,51 @@
+"""The passive leg's screw kinematics, against its URDF model and finite differences."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pkmkit import InvalidParameter, Pose
+from pkmkit.passive_leg import passive_forward
+from pkmkit.pinocchio_passive import PinocchioPassiveLeg
+from pkmkit.task_space import task_jacobian, task_values
+
+
+def test_screw_model_equals_urdf_model(design_n):
+    """Product of exponentials (numpy) and the generated URDF (Pinocchio) agree."""
+    pinocchio_leg = PinocchioPassiveLeg(design_n)
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        q = rng.uniform(-0.4, 0.4, 6)
+        ours, J = passive_forward(design_n.passive_leg, q, design_n.reference_pose)
+        theirs, J_pin = pinocchio_leg.forward(q)
+        np.testing.assert_allclose(ours.position, theirs.position, atol=1e-14)
+        np.testing.assert_allclose(ours.rotation, theirs.rotation, atol=1e-14)
+        np.testing.assert_allclose(J, J_pin, atol=1e-14)
+
+
+@pytest.mark.parametrize("names", [("x", "y", "z", "roll", "pitch"), ("x", "z", "roll", "pitch")])
+def test_task_jacobian_matches_finite_differences(names):
+    """d(task)/dt by central differences of task_values along each unit twist."""
+    pose = Pose.from_xyz_rpy(0.02, -0.01, 0.7, 0.1, -0.2, 0.3)
+    analytic = task_jacobian(pose, names)
+    h = 1e-6
+    for k in range(6):
+        twist = np.zeros(6)
+        twist[k] = h
+        numeric = (
+            task_values(pose.displaced(twist), names) - task_values(pose.displaced(-twist), names)
+        ) / (2 * h)
+        np.testing.assert_allclose(numeric, analytic[:, k], atol=1e-8)
+
+
+def test_tool_axis_angles():
+    """roll, pitch define the tool axis rpy(roll, pitch, 0) e_z, whatever the yaw."""
+    pose = Pose.from_xyz_rpy(0, 0, 0.7, 0.1, -0.2, 0.9)
+    axis = pose.rotation[:, 2]
+    roll, pitch = task_values(pose, ("roll", "pitch"))
+    np.testing.assert_allclose(
+        Pose.from_xyz_rpy(0, 0, 0, roll, pitch, 0).rotation[:, 2], axis, atol=1e-15
+    )
+    with pytest.raises(InvalidParameter):
+        task_values(pose, ("x", "yaw"))
