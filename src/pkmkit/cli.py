@@ -7,6 +7,7 @@ bad numbers) is printed as one line on stderr, and the exit status is 2.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import sys
@@ -133,6 +134,47 @@ def _cmd_urdf(args: argparse.Namespace) -> None:
         print(path)
 
 
+def _cmd_show(args: argparse.Namespace) -> None:
+    import time
+
+    from .stiffness import check_stiffness
+    from .viewer import MachineViewer, animation_path
+
+    design = _design(args)
+    task = None if args.pose is None else _task_from_args(design, args.pose)
+    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    viewer = MachineViewer(design)
+    viewer.display(task)
+    if args.ellipsoid:
+        viewer.show_ellipsoid(task, k_link)
+    if args.wrench is not None:
+        if len(args.wrench) != 6:
+            raise InvalidParameter("--wrench", args.wrench, "need fx fy fz mx my mz")
+        moved = viewer.show_deflection(args.wrench, task, k_link, args.scale)
+        print("deflection dx dy dz (m), dθx dθy dθz (rad): " + " ".join(f"{v:.4g}" for v in moved))
+    if args.animate:
+        frames = viewer.animate(animation_path(design))
+        print(f"animation: {frames} frames along the workspace")
+    if args.html:
+        print(viewer.save_html(args.html))
+        return
+    print(f"meshcat viewer: {viewer.url}")
+    print("press Ctrl-C to stop" if args.seconds is None else f"serving for {args.seconds:g} s")
+    with contextlib.suppress(KeyboardInterrupt):
+        time.sleep(1e9 if args.seconds is None else args.seconds)
+
+
+def _cmd_report(args: argparse.Namespace) -> None:
+    from .report import write_report
+
+    if args.resolution < 2:
+        raise InvalidParameter("--resolution", args.resolution, "need at least 2 points a side")
+    paths = write_report(args.out, html=not args.no_html, resolution=args.resolution)
+    print(f"report written to {args.out}/:")
+    for path in paths:
+        print(f"  {path}")
+
+
 def _build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="pkmkit", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -164,6 +206,47 @@ def _build_parser() -> argparse.ArgumentParser:
     stiff.add_argument("--method", choices=["analytic", "pinocchio"], default="analytic")
     stiff.add_argument("--json", action="store_true", help="print JSON instead of text")
     stiff.set_defaults(run=_cmd_stiffness)
+
+    show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
+    add_mechanism(show)
+    show.add_argument(
+        "--pose",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="task coordinates as for 'stiffness' (default: reference pose)",
+    )
+    show.add_argument("--k-link", type=float, help="link stiffness for the ellipsoid (N·m/rad)")
+    show.add_argument(
+        "--ellipsoid", action="store_true", help="draw the translational compliance ellipsoid"
+    )
+    show.add_argument(
+        "--wrench",
+        type=float,
+        nargs="+",
+        metavar="W",
+        help="draw the deflection under fx fy fz (N) mx my mz (N·m)",
+    )
+    show.add_argument("--scale", type=float, default=10.0, help="magnification of the deflection")
+    show.add_argument("--animate", action="store_true", help="sweep through the workspace")
+    show.add_argument("--html", help="write a self-contained HTML page instead of serving")
+    show.add_argument("--seconds", type=float, help="serve this long, then exit")
+    show.set_defaults(run=_cmd_show)
+
+    report = sub.add_parser(
+        "report", help="tables, maps, figures and Meshcat pages of all machines"
+    )
+    report.add_argument(
+        "--out", default="pkmkit-report", help="output folder (default: %(default)s)"
+    )
+    report.add_argument("--no-html", action="store_true", help="skip the Meshcat pages")
+    report.add_argument(
+        "--resolution",
+        type=int,
+        default=31,
+        help="map grid points along each axis (default: %(default)s)",
+    )
+    report.set_defaults(run=_cmd_report, k_act=None)
 
     urdf = sub.add_parser("urdf", help="write the URDF models and loop-closure sidecar")
     add_mechanism(urdf)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -83,7 +84,7 @@ class PassiveJoint:
         axis, point = np.array(self.axis), np.array(self.location)
         if self.type == "prismatic":
             return np.concatenate([np.zeros(3), axis])
-        return np.concatenate([axis, np.cross(point, axis)])
+        return np.concatenate([axis, _cross(point, axis)])
 
 
 @dataclass(frozen=True)
@@ -123,6 +124,11 @@ class PassiveLeg:
         object.__setattr__(self, "joints", joints)
         object.__setattr__(self, "task_coordinates", tasks)
 
+    @cached_property
+    def screws(self) -> tuple[np.ndarray, ...]:
+        """The joints' unit screws at the reference pose (see :attr:`PassiveJoint.screw`)."""
+        return tuple(joint.screw for joint in self.joints)
+
     @property
     def real(self) -> list[int]:
         """Indices of the real joints, chain order."""
@@ -139,6 +145,13 @@ class PassiveLeg:
         return len(self.real)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b for 3-vectors (np.cross costs ~30 µs a call on small arrays)."""
+    return np.array(
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    )
+
+
 def _exp(screw: np.ndarray, q: float) -> tuple[np.ndarray, np.ndarray]:
     """Rotation and translation of exp(ξ q) for a unit revolute or prismatic screw."""
     w, v = screw[:3], screw[3:]
@@ -146,7 +159,7 @@ def _exp(screw: np.ndarray, q: float) -> tuple[np.ndarray, np.ndarray]:
         return np.eye(3), v * q
     W = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
     R = np.eye(3) + math.sin(q) * W + (1 - math.cos(q)) * W @ W
-    return R, (np.eye(3) - R) @ np.cross(w, v) + w * (w @ v) * q
+    return R, (np.eye(3) - R) @ _cross(w, v) + w * (w @ v) * q
 
 
 def passive_forward(leg: PassiveLeg, q: np.ndarray, reference: Pose) -> tuple[Pose, np.ndarray]:
@@ -158,13 +171,12 @@ def passive_forward(leg: PassiveLeg, q: np.ndarray, reference: Pose) -> tuple[Po
     """
     R, p = np.eye(3), np.zeros(3)
     columns = []
-    for joint, value in zip(leg.joints, q):
-        screw = joint.screw
+    for screw, value in zip(leg.screws, q):
         w = R @ screw[:3]
-        v = R @ screw[3:] + np.cross(p, w)
+        v = R @ screw[3:] + _cross(p, w)
         columns.append((w, v))
         Rk, pk = _exp(screw, float(value))
         R, p = R @ Rk, R @ pk + p
     position = R @ reference.position + p
-    J = np.array([np.concatenate([w, v + np.cross(w, position)]) for w, v in columns]).T
+    J = np.array([np.concatenate([w, v + _cross(w, position)]) for w, v in columns]).T
     return Pose(position, R @ reference.rotation), J

@@ -7,9 +7,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .pose import BOOK_AXES, Pose, reorder
+from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
 
-__all__ = ["StiffnessResult"]
+__all__ = ["DISPLAY_AXES", "StiffnessResult"]
+
+DISPLAY_AXES = {"stiffness": CARTESIAN_AXES, "compliance": BOOK_AXES}
+"""Axis order in which each quantity is shown: Table 6.1 for stiffness, Tables 6.2–6.4
+for compliance."""
 
 
 @dataclass(frozen=True)
@@ -40,6 +44,15 @@ class StiffnessResult:
     compliance: np.ndarray | None
     condition_A: float
     condition_B: float
+
+    @property
+    def quantity(self) -> str:
+        """``"stiffness"`` when K is finite, else ``"compliance"`` (rigid n-dof machines)."""
+        return "compliance" if self.stiffness is None else "stiffness"
+
+    def matrix_in(self, quantity: str, axes: Sequence[str]) -> np.ndarray | None:
+        """K or C (by ``quantity``) with rows and columns in the order ``axes``."""
+        return self.stiffness_in(axes) if quantity == "stiffness" else self.compliance_in(axes)
 
     def stiffness_in(self, axes: Sequence[str]) -> np.ndarray | None:
         """K with rows and columns in the order ``axes``."""

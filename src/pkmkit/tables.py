@@ -13,9 +13,17 @@ import numpy as np
 
 from .analytic import analytic_stiffness
 from .design import MachineDesign
-from .pose import BOOK_AXES, CARTESIAN_AXES
+from .result import DISPLAY_AXES
 
-__all__ = ["TABLE_K_LINKS", "StiffnessTable", "render_table", "stiffness_table", "table_json"]
+__all__ = [
+    "TABLE_K_LINKS",
+    "StiffnessTable",
+    "render_markdown",
+    "render_table",
+    "stiffness_table",
+    "table_cells",
+    "table_json",
+]
 
 TABLE_K_LINKS: tuple[float | None, ...] = (*(10.0**e for e in range(3, 11)), None)
 """Rows of Table 6.1: K_link = 10³ … 10¹⁰ N·m/rad, then rigid links (None)."""
@@ -80,14 +88,11 @@ def stiffness_table(
     (rx ry rz x y z).
     """
     quantity = "stiffness" if design.passive_leg is None else "compliance"
-    axes = CARTESIAN_AXES if quantity == "stiffness" else BOOK_AXES
-    rows = []
-    for k_link in k_links:
-        result = analytic_stiffness(design, None, k_link)
-        matrix = (
-            result.stiffness_in(axes) if quantity == "stiffness" else result.compliance_in(axes)
-        )
-        rows.append(np.diag(matrix))
+    axes = DISPLAY_AXES[quantity]
+    rows = [
+        np.diag(analytic_stiffness(design, None, k_link).matrix_in(quantity, axes))
+        for k_link in k_links
+    ]
     k_act = design.actuator_stiffnesses
     return StiffnessTable(
         mechanism=design.name,
@@ -115,14 +120,20 @@ def _k_link_label(k_link: float | None, k_act: float) -> str:
     return _number(k_link)
 
 
-def render_table(table: StiffnessTable) -> str:
-    """Plain-text table in the chapter's layout, with units in the header."""
+def table_cells(table: StiffnessTable) -> tuple[list[str], list[list[str]]]:
+    """Header and rows of the table as strings, in the chapter's layout."""
     labels, units = _LABELS[table.quantity], _UNITS[table.quantity]
     header = ["K_actuator", "K_link"] + [f"{labels[a]} ({units[a]})" for a in table.axes]
-    body = [
+    rows = [
         [_number(table.k_act), _k_link_label(k, table.k_act)] + [_number(v) for v in row]
         for k, row in zip(table.k_links, table.diagonals)
     ]
+    return header, rows
+
+
+def render_table(table: StiffnessTable) -> str:
+    """Plain-text table in the chapter's layout, with units in the header."""
+    header, body = table_cells(table)
     widths = [max(len(r[i]) for r in [header, *body]) for i in range(len(header))]
     lines = [
         f"{table.mechanism}: {table.quantity} at the reference pose "
@@ -134,6 +145,21 @@ def render_table(table: StiffnessTable) -> str:
     if table.note:
         lines += ["", *table.note.strip().splitlines()]
     return "\n".join(lines)
+
+
+def render_markdown(table: StiffnessTable) -> str:
+    """The table as Markdown, with its note under it."""
+    header, body = table_cells(table)
+    lines = [
+        f"### {table.mechanism}: {table.quantity} at the reference pose",
+        "",
+        "| " + " | ".join(header) + " |",
+        "|" + "---:|" * len(header),
+        *("| " + " | ".join(row) + " |" for row in body),
+    ]
+    if table.note:
+        lines += ["", " ".join(table.note.split())]
+    return "\n".join(lines) + "\n"
 
 
 def table_json(table: StiffnessTable) -> dict:

@@ -1,0 +1,24 @@
+"""Regenerate the committed URDF models and sidecars of every bundled design.
+
+Usage: python scripts/generate_models.py [--out models]
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import pkmkit
+from pkmkit.assembly import write_models
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="models")
+    args = parser.parse_args()
+    for name in pkmkit.available_designs():
+        for path in write_models(pkmkit.load_design(name), args.out):
+            print(path)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,237 @@
+"""Stiffness maps over a grid of task coordinates (the setting of Fig. 6.4).
+
+A map evaluates the analytic model at every point of a 2-D grid of two task
+coordinates, the others held fixed. It keeps the six diagonal terms and the six
+eigenvalues of the stiffness matrix, or of the compliance matrix where the stiffness is
+infinite (rigid links with a passive leg). Points that the machine cannot reach, or
+where it is singular, are gaps (NaN, with ``valid`` False), never zeros; points whose
+condition number exceeds ``flag_limit`` are kept but flagged.
+
+Maps are data; :mod:`pkmkit.figures` draws them and :func:`save_map` writes them.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .analytic import analytic_stiffness, platform_pose
+from .design import MachineDesign
+from .errors import InvalidDesign, PkmError
+from .progress import progress
+from .result import DISPLAY_AXES
+from .task_space import TASK_UNITS
+
+__all__ = ["DEFAULT_FLAG_LIMIT", "WorkspaceMap", "compute_map", "save_map"]
+
+DEFAULT_FLAG_LIMIT = 1e3
+"""Condition number of A (or A·J_{n+1}) above which a map point is flagged."""
+
+QUANTITY_UNITS = {
+    "stiffness": {
+        "x": "N/m",
+        "y": "N/m",
+        "z": "N/m",
+        "rx": "N·m/rad",
+        "ry": "N·m/rad",
+        "rz": "N·m/rad",
+    },
+    "compliance": {
+        "x": "m/N",
+        "y": "m/N",
+        "z": "m/N",
+        "rx": "rad/(N·m)",
+        "ry": "rad/(N·m)",
+        "rz": "rad/(N·m)",
+    },
+}
+
+
+@dataclass(frozen=True)
+class WorkspaceMap:
+    """Diagonal terms and eigenvalues of K (or C) on a grid of task coordinates.
+
+    Attributes:
+        mechanism: Design name.
+        quantity: ``"stiffness"`` or ``"compliance"``.
+        k_link: Link stiffness (N·m/rad) or ``None`` for rigid links.
+        grid_names: The two task coordinates of the grid (first varies along columns).
+        u, v: Their values (SI), shapes (nu,) and (nv,).
+        fixed: The other task coordinates (SI).
+        axes: Order of the six diagonal terms.
+        diagonal: Shape (nv, nu, 6); NaN at gaps.
+        eigenvalues: Shape (nv, nu, 6), ascending; NaN at gaps.
+        condition: Condition number of A (or A·J_{n+1}), shape (nv, nu); NaN at gaps.
+        valid: Shape (nv, nu): the model was evaluated there.
+        flagged: Shape (nv, nu): valid, but closer to singular than ``flag_limit``.
+        gaps: Why points are gaps: exception name → count.
+    """
+
+    mechanism: str
+    quantity: str
+    k_link: float | None
+    grid_names: tuple[str, str]
+    u: np.ndarray
+    v: np.ndarray
+    fixed: dict[str, float]
+    axes: tuple[str, ...]
+    diagonal: np.ndarray
+    eigenvalues: np.ndarray
+    condition: np.ndarray
+    valid: np.ndarray
+    flagged: np.ndarray
+    gaps: dict[str, int] = field(default_factory=dict)
+
+    def task_at(self, row: int, column: int, design: MachineDesign) -> np.ndarray:
+        """Task coordinates of grid point (row, column), in the design's order."""
+        values = dict(self.fixed)
+        values[self.grid_names[0]] = self.u[column]
+        values[self.grid_names[1]] = self.v[row]
+        return np.array([values[n] for n in design.task_coordinates])
+
+
+def _grid(design: MachineDesign, resolution: int):
+    ranges = design.workspace.ranges
+    if len(ranges) != 2:
+        raise InvalidDesign("workspace", sorted(ranges), "a map needs exactly two ranges")
+    reference = dict(zip(design.task_coordinates, platform_pose(design)[1]))
+    unknown = set(ranges) | set(design.workspace.fixed)
+    unknown -= set(design.task_coordinates)
+    if unknown:
+        raise InvalidDesign(
+            f"workspace.{sorted(unknown)[0]}", None, f"not a task coordinate of {design.name}"
+        )
+    fixed = {
+        n: design.workspace.fixed.get(n, reference[n])
+        for n in design.task_coordinates
+        if n not in ranges
+    }
+    names = tuple(n for n in design.task_coordinates if n in ranges)
+    u, v = (np.linspace(*ranges[n], resolution) for n in names)
+    return names, u, v, fixed
+
+
+def compute_map(
+    design: MachineDesign,
+    k_link: float | None = None,
+    resolution: int = 31,
+    flag_limit: float = DEFAULT_FLAG_LIMIT,
+    show_progress: bool = True,
+) -> WorkspaceMap:
+    """Evaluate the analytic model over the design's workspace grid (see module doc)."""
+    names, u, v, fixed = _grid(design, resolution)
+    quantity = "stiffness" if design.passive_leg is None or k_link is not None else "compliance"
+    axes = DISPLAY_AXES[quantity]
+    shape = (len(v), len(u))
+    diagonal = np.full((*shape, 6), np.nan)
+    eigenvalues = np.full((*shape, 6), np.nan)
+    condition = np.full(shape, np.nan)
+    gaps: Counter[str] = Counter()
+    partial = WorkspaceMap(
+        design.name,
+        quantity,
+        k_link,
+        names,
+        u,
+        v,
+        fixed,
+        axes,
+        diagonal,
+        eigenvalues,
+        condition,
+        np.zeros(shape, bool),
+        np.zeros(shape, bool),
+    )
+    points = [(r, c) for r in range(shape[0]) for c in range(shape[1])]
+    for row, column in progress(points, f"map {design.name}", show_progress):
+        try:
+            result = analytic_stiffness(design, partial.task_at(row, column, design), k_link)
+        except PkmError as err:
+            gaps[type(err).__name__] += 1
+            continue
+        matrix = result.matrix_in(quantity, axes)
+        diagonal[row, column] = np.diag(matrix)
+        eigenvalues[row, column] = np.linalg.eigvalsh(matrix)
+        condition[row, column] = result.condition_A
+    valid = np.isfinite(condition)
+    flagged = valid & (np.nan_to_num(condition) > flag_limit)
+    return WorkspaceMap(
+        design.name,
+        quantity,
+        k_link,
+        names,
+        u,
+        v,
+        fixed,
+        axes,
+        diagonal,
+        eigenvalues,
+        condition,
+        valid,
+        flagged,
+        dict(gaps),
+    )
+
+
+def save_map(workspace_map: WorkspaceMap, stem: str | Path) -> list[Path]:
+    """Write ``<stem>.npz`` (arrays and metadata) and ``<stem>.csv`` (one row a point)."""
+    m = workspace_map
+    stem = Path(stem)
+    units = QUANTITY_UNITS[m.quantity]
+    meta = {
+        "mechanism": m.mechanism,
+        "quantity": m.quantity,
+        "k_link": m.k_link,
+        "grid": list(m.grid_names),
+        "grid_units": [TASK_UNITS[n] for n in m.grid_names],
+        "fixed": m.fixed,
+        "axes": list(m.axes),
+        "units": [units[a] for a in m.axes],
+        "gaps": m.gaps,
+    }
+    npz = stem.with_suffix(".npz")
+    np.savez_compressed(
+        npz,
+        u=m.u,
+        v=m.v,
+        diagonal=m.diagonal,
+        eigenvalues=m.eigenvalues,
+        condition=m.condition,
+        valid=m.valid,
+        flagged=m.flagged,
+        metadata=json.dumps(meta),
+    )
+    csv = stem.with_suffix(".csv")
+    header = [
+        f"{m.grid_names[0]} ({TASK_UNITS[m.grid_names[0]]})",
+        f"{m.grid_names[1]} ({TASK_UNITS[m.grid_names[1]]})",
+        "valid",
+        "flagged",
+        "condition",
+    ]
+    letter = "K" if m.quantity == "stiffness" else "C"
+    header += [f"{letter}_{a} ({units[a]})" for a in m.axes]
+    header += [f"eigenvalue_{i + 1}" for i in range(6)]
+    lines = [",".join(header)]
+    for row in range(len(m.v)):
+        for column in range(len(m.u)):
+            values = [
+                m.u[column],
+                m.v[row],
+                int(m.valid[row, column]),
+                int(m.flagged[row, column]),
+                m.condition[row, column],
+                *m.diagonal[row, column],
+                *m.eigenvalues[row, column],
+            ]
+            lines.append(
+                ",".join(
+                    "" if isinstance(x, float) and np.isnan(x) else f"{x:.10g}" for x in values
+                )
+            )
+    csv.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return [npz, csv]

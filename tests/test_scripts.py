@@ -1,0 +1,32 @@
+"""Every example script runs (smoke test)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+ARGUMENTS = {
+    "table_6_1.py": [],
+    "compare_routes.py": ["--poses", "2"],
+    "generate_models.py": ["--out", "{tmp}"],
+    "benchmark.py": ["--poses", "200", "--map-poses", "2000", "--quick"],
+}
+
+
+@pytest.mark.parametrize("script", sorted(p.name for p in SCRIPTS.glob("*.py")))
+def test_script_runs(script, tmp_path):
+    assert script in ARGUMENTS, f"add {script} to the smoke test"
+    args = [a.format(tmp=tmp_path) for a in ARGUMENTS[script]]
+    proc = subprocess.run(
+        [sys.executable, str(SCRIPTS / script), *args],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip()
