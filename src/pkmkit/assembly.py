@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from .design import MachineDesign
 from .urdf import (
     add_leg,
@@ -53,13 +55,8 @@ def assembled_urdf(design: MachineDesign) -> str:
         carrier = "constraining_platform"
     else:
         carrier = f"leg{design.legs[0].number}_platform"
-    disc = (
-        "cylinder",
-        (design.platform_radius, _THICKNESS),
-        (0, 0, _THICKNESS / 2),
-        (0, 0, 0),
-        "platform",
-    )
+    centre = np.asarray(design.platform_offset) + (0.0, 0.0, _THICKNESS / 2)
+    disc = ("cylinder", (design.platform_radius, _THICKNESS), centre, (0, 0, 0), "platform")
     b.link("platform", (disc,))
     b.joint("platform_frame", "fixed", carrier, "platform")
     for leg, offset in zip(design.legs, design.platform_points_local):

@@ -102,6 +102,10 @@ class MachineDesign:
         reference_pose: The pose of the chapter's tables.
         description: Free text.
         workspace: Region used by maps, if any.
+        platform_offset: Centre of the circle of platform points in platform axes (m):
+            0 puts the platform frame (where stiffness is expressed) at that centre; a
+            tool centre point is set by moving the frame, e.g. (0, 0, 0.1) for a tool
+            tip 0.1 m below the attachment plane.
         table_note: Text printed under the design's comparison table.
         passive_leg: The passive constraining leg of an n-dof machine (§6.3), if any.
         source: File the design was read from, if any.
@@ -114,6 +118,7 @@ class MachineDesign:
     reference_pose: Pose
     description: str = ""
     workspace: Workspace = field(default_factory=Workspace)
+    platform_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
     table_note: str = ""
     passive_leg: PassiveLeg | None = None
     source: str | None = None
@@ -123,6 +128,12 @@ class MachineDesign:
             raise InvalidDesign("name", self.name, "must be a non-empty string", self.source)
         _check_positive("geometry.base_radius", self.base_radius, self.source)
         _check_positive("geometry.platform_radius", self.platform_radius, self.source)
+        offset = tuple(self.platform_offset)
+        if len(offset) != 3:
+            raise InvalidDesign("geometry.platform_offset", offset, "need 3 values", self.source)
+        for value in offset:
+            _check_finite("geometry.platform_offset", value, self.source)
+        object.__setattr__(self, "platform_offset", tuple(float(v) for v in offset))
         legs = tuple(self.legs)
         if not legs:
             raise InvalidDesign("legs", [], "a machine needs at least one leg", self.source)
@@ -212,9 +223,10 @@ class MachineDesign:
 
     @cached_property
     def platform_points_local(self) -> np.ndarray:
-        """r'_i = R_p (cos θ_pi, sin θ_pi, 0) in platform axes (m), shape (n, 3)."""
+        """r'_i = offset + R_p (cos θ_pi, sin θ_pi, 0) in platform axes (m), shape (n, 3)."""
         angle = self._column("platform_angle")
         points = self.platform_radius * np.stack([np.cos(angle), np.sin(angle), 0 * angle], axis=1)
+        points += np.asarray(self.platform_offset, dtype=float)
         points.setflags(write=False)
         return points
 

@@ -160,6 +160,9 @@ def _design(reader: _Reader) -> MachineDesign:
     geometry = reader.table("geometry")
     base_radius = reader.positive(geometry, "base_radius", "geometry.base_radius")
     platform_radius = reader.positive(geometry, "platform_radius", "geometry.platform_radius")
+    offset = (0.0, 0.0, 0.0)
+    if "platform_offset" in geometry:
+        offset = tuple(reader.numbers(geometry, "platform_offset", "geometry.platform_offset", 3))
     stiffness = reader.table("stiffness")
     k_act = reader.positive(stiffness, "k_act", "stiffness.k_act")
     columns = _leg_columns(reader)
@@ -195,6 +198,7 @@ def _design(reader: _Reader) -> MachineDesign:
         reference_pose=pose,
         description=str(data.get("description", "")),
         workspace=_workspace(reader),
+        platform_offset=offset,
         table_note=_note(reader),
         passive_leg=_passive_leg(reader),
         source=reader.source,
