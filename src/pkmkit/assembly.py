@@ -55,7 +55,7 @@ def assembled_urdf(design: MachineDesign) -> str:
         carrier = "constraining_platform"
     else:
         carrier = f"leg{design.legs[0].number}_platform"
-    centre = np.asarray(design.platform_offset) + (0.0, 0.0, _THICKNESS / 2)
+    centre = np.asarray(design.platform_offset) + np.array([0.0, 0.0, _THICKNESS / 2])
     disc = ("cylinder", (design.platform_radius, _THICKNESS), centre, (0, 0, 0), "platform")
     b.link("platform", (disc,))
     b.joint("platform_frame", "fixed", carrier, "platform")
