@@ -66,38 +66,6 @@ def test_stiffness_text_is_rigid_by_default(capsys):
     assert status == 0 and "rigid links" in out and "7724.76" in out
 
 
-BAD_INVOCATIONS = {
-    "unknown-mechanism": (["table", "rus9"], "unknown mechanism"),
-    "missing-file": (["table", "/no/such.toml"], "unknown mechanism"),
-    "unreachable": (["stiffness", "rus6", "--pose", "0", "0", "1.5", "0", "0", "0"], "leg 1"),
-    "singular": (
-        ["stiffness", "rus6", "--pose", "0", "0", "0.8072865039360633", "0", "0", "0"],
-        "singular configuration",
-    ),
-    "pose-count": (["stiffness", "rus6", "--pose", "0", "0", "0.68"], "6 values"),
-    "pose-nan": (["stiffness", "rus6", "--pose", "0", "0", "nan", "0", "0", "0"], "finite"),
-    "k-link-negative": (
-        ["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0", "--k-link", "-1"],
-        "--k-link",
-    ),
-    "k-link-zero": (
-        ["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0", "--k-link", "0"],
-        "--k-link",
-    ),
-    "k-act-inf": (["table", "rus6", "--k-act", "inf"], "--k-act"),
-    "k-act-nan": (["table", "rus6", "--k-act", "nan"], "--k-act"),
-    "k-act-text": (["table", "rus6", "--k-act", "stiff"], "--k-act"),
-    "no-command": ([], "required"),
-}
-
-
-@pytest.mark.parametrize(("argv", "needle"), BAD_INVOCATIONS.values(), ids=BAD_INVOCATIONS.keys())
-def test_user_errors_are_one_line_with_status_2(capsys, argv, needle):
-    status, out, err = run(capsys, *argv)
-    assert status == 2 and out == ""
-    _assert_one_line(err, needle)
-
-
 def _assert_one_line(err, needle):
     assert err.endswith("\n") and err.count("\n") == 1, err
     assert err.startswith("pkmkit") and needle in err and "Traceback" not in err

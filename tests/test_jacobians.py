@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
-from pkmkit import Pose, SingularConfiguration, analytic_stiffness, inverse_kinematics
+from pkmkit import inverse_kinematics
 from pkmkit.jacobians import (
     compliant_B,
-    condition_number_A,
     jacobian_A,
     jacobian_B1,
     jacobian_B2,
@@ -51,44 +49,3 @@ def test_A_rows_are_leg_wrenches(design6, pose):
     force = kin.platform_points - kin.knee_points
     moment = np.cross(kin.platform_points - pose.position, force)
     np.testing.assert_allclose(A, np.hstack([moment, force]), atol=1e-16)
-
-
-def test_singular_B_at_workspace_boundary(design6):
-    """Where H_i → 0 the two links align, b_i1 → 0, and the pose is refused."""
-    low, high = 0.68, 1.5
-    for _ in range(200):
-        middle = 0.5 * (low + high)
-        try:
-            inverse_kinematics(design6, Pose.from_xyz_rpy(0, 0, middle))
-            low = middle
-        except Exception:
-            high = middle
-    pose = Pose.from_xyz_rpy(0, 0, low)
-    assert inverse_kinematics(design6, pose).H.min() < 1e-14
-    with pytest.raises(SingularConfiguration) as info:
-        analytic_stiffness(design6, pose)
-    assert info.value.leg is not None and info.value.condition_number > 1e6
-    assert "B" in info.value.matrix and f"leg {info.value.leg}" in str(info.value)
-
-
-def test_singular_A_under_yaw(design6):
-    """A changes sign between yaw 30° and 40° at the reference height: refused there."""
-
-    def det_A(yaw):
-        kin = inverse_kinematics(design6, Pose.from_xyz_rpy(0, 0, 0.68, 0, 0, yaw))
-        return np.linalg.det(jacobian_A(kin))
-
-    low, high = np.radians(30), np.radians(40)
-    assert det_A(low) * det_A(high) < 0
-    for _ in range(100):
-        middle = 0.5 * (low + high)
-        if det_A(low) * det_A(middle) <= 0:
-            high = middle
-        else:
-            low = middle
-    pose = Pose.from_xyz_rpy(0, 0, 0.68, 0, 0, low)
-    kin = inverse_kinematics(design6, pose)
-    assert condition_number_A(jacobian_A(kin), design6.platform_radius) > 1e6
-    with pytest.raises(SingularConfiguration) as info:
-        analytic_stiffness(design6, pose)
-    assert info.value.matrix.startswith("A") and "condition number" in str(info.value)

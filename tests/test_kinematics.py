@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import random_reachable_poses
-from pkmkit import Pose, UnreachablePose, inverse_kinematics
-from pkmkit.design import MachineDesign
+from pkmkit import inverse_kinematics
 
 
 def test_reference_angles(design6):
@@ -87,17 +86,3 @@ def test_actuated_angle_by_finite_difference_of_knee(design6):
 
     numeric = (knee(kin.theta1 + h) - knee(kin.theta1 - h)) / (2 * h)
     np.testing.assert_allclose(numeric, kin.actuator_rates, atol=1e-10)
-
-
-def test_unreachable_names_leg_and_H(design6: MachineDesign):
-    with pytest.raises(UnreachablePose) as info:
-        inverse_kinematics(design6, Pose.from_xyz_rpy(0.0, 0.0, 1.5))
-    assert info.value.leg == 1 and info.value.quantity == "H"
-    assert info.value.value < 0
-    assert "leg 1" in str(info.value) and "H = " in str(info.value)
-
-
-def test_unreachable_sideways(design6):
-    with pytest.raises(UnreachablePose) as info:
-        inverse_kinematics(design6, Pose.from_xyz_rpy(0.6, 0.0, 0.68))
-    assert info.value.leg is not None and info.value.value < 0

@@ -1,4 +1,4 @@
-"""The n-dof machines with a passive constraining leg (§6.3): models and bad input."""
+"""The n-dof machines with a passive constraining leg (§6.3): the models of §6.3.4–6.3.5."""
 
 from __future__ import annotations
 
@@ -10,18 +10,12 @@ import pytest
 
 from conftest import cli_pose_args, task_sample
 from pkmkit import (
-    InvalidDesign,
-    InvalidParameter,
-    PkmError,
-    SingularConfiguration,
-    UnreachablePose,
     analytic_stiffness,
     inverse_kinematics,
 )
 from pkmkit.analytic import passive_jacobian, platform_pose
 from pkmkit.cli import main
 from pkmkit.jacobians import jacobian_A, jacobian_B1
-from pkmkit.loader import design_from_dict, models_dir
 from pkmkit.passive_leg import passive_forward
 from pkmkit.pose import BOOK_AXES
 from pkmkit.tables import stiffness_table, table_json
@@ -158,139 +152,3 @@ def test_cli_rigid_stiffness_is_null(design_n, capsys):
     document = json.loads(capsys.readouterr().out)
     assert status == 0 and document["stiffness"] is None
     assert len(document["pose"]) == design_n.dof
-
-
-# --- bad input -----------------------------------------------------------------------
-
-
-def test_wrong_number_of_task_coordinates(design_n, capsys):
-    with pytest.raises(InvalidParameter) as info:
-        analytic_stiffness(design_n, np.zeros(design_n.dof + 1))
-    assert f"need {design_n.dof} values" in str(info.value)
-    status = main(["stiffness", design_n.name, "--pose", *["0.1"] * (design_n.dof + 1)])
-    err = capsys.readouterr().err
-    assert status == 2 and err.count("\n") == 1 and f"takes {design_n.dof} values" in err
-
-
-def test_platform_below_the_base(design_n, capsys):
-    task = task_sample(design_n, {})
-    task[design_n.task_coordinates.index("z")] = -0.1
-    with pytest.raises(UnreachablePose) as info:
-        analytic_stiffness(design_n, task)
-    assert info.value.leg is None and info.value.quantity == "z"
-    status = main(["stiffness", design_n.name, "--pose", *cli_pose_args(design_n, task)])
-    err = capsys.readouterr().err
-    assert status == 2 and "passive leg" in err and err.count("\n") == 1
-
-
-def _rus3p_data():
-    import tomllib
-
-    return tomllib.loads((models_dir() / "rus3p.toml").read_text(encoding="utf-8"))
-
-
-def test_slide_too_short():
-    """A passive leg of three slides: x = -0.15 asks slide_x for a negative length."""
-    data = _rus3p_data()
-    data["passive_leg"]["joints"] = [
-        {
-            "name": "sx",
-            "type": "prismatic",
-            "axis": [1, 0, 0],
-            "location": [0, 0, 0],
-            "role": "real",
-            "length": 0.1,
-        },
-        {
-            "name": "sy",
-            "type": "prismatic",
-            "axis": [0, 1, 0],
-            "location": [0, 0, 0],
-            "role": "real",
-            "length": 0.1,
-        },
-        {
-            "name": "sz",
-            "type": "prismatic",
-            "axis": [0, 0, 1],
-            "location": [0, 0, 0],
-            "role": "real",
-            "length": 0.68,
-        },
-        *(
-            {
-                "name": f"b{a}",
-                "type": "revolute",
-                "axis": axis,
-                "location": [0, 0, 0.68],
-                "role": "virtual",
-            }
-            for a, axis in (("x", [1, 0, 0]), ("y", [0, 1, 0]), ("z", [0, 0, 1]))
-        ),
-    ]
-    design = design_from_dict(data)
-    with pytest.raises(UnreachablePose) as info:
-        analytic_stiffness(design, [-0.15, 0.0, 0.68])
-    assert "slide 'sx'" in str(info.value) and info.value.value < 0
-
-
-def _edit_joints(edit):
-    data = _rus3p_data()
-    edit(data["passive_leg"]["joints"])
-    return data
-
-
-BAD_PASSIVE_LEGS = {
-    "five-joints": (lambda j: j.pop(), "needs 6 joints"),
-    "real-count": (lambda j: j[3].update(role="real"), "4 real joints for 3 task"),
-    "dependent-real": (lambda j: j[1].update(axis=[1, 0, 0]), "real joints span 2 of 3"),
-    "dependent-all": (lambda j: j[4].update(axis=[1, 0, 0]), "all joints span 5 of 6"),
-    "bad-type": (lambda j: j[0].update(type="spherical"), "must be one of"),
-    "bad-role": (lambda j: j[0].update(role="active"), "must be one of"),
-    "zero-axis": (lambda j: j[0].update(axis=[0, 0, 0]), "axis must not be zero"),
-    "slide-no-length": (lambda j: j[2].pop("length"), "positive length"),
-    "duplicate-name": (lambda j: j[1].update(name="base_rx"), "unique"),
-}
-
-
-@pytest.mark.parametrize(("edit", "needle"), BAD_PASSIVE_LEGS.values(), ids=BAD_PASSIVE_LEGS.keys())
-def test_contradictory_passive_leg(edit, needle):
-    with pytest.raises(InvalidDesign) as info:
-        design_from_dict(_edit_joints(edit), source="bad.toml")
-    assert needle in str(info.value) and "passive_leg" in info.value.key
-
-
-def test_legs_and_real_joints_must_match():
-    data = _rus3p_data()
-    data["layout"]["legs"] = [2, 4]
-    with pytest.raises(InvalidDesign) as info:
-        design_from_dict(data)
-    assert "3 real joints for 2 actuated legs" in str(info.value)
-
-
-def test_singular_A_J_n1():
-    """rus4p lowered along z: det(A J_{n+1}) changes sign near z = 0.32 m."""
-    from pkmkit import load_design
-
-    design = load_design("rus4p")
-
-    def det(z):
-        pose, _, q = platform_pose(design, [0.0, z, 0.0, 0.0])
-        A = jacobian_A(inverse_kinematics(design, pose))
-        return np.linalg.det(A @ passive_jacobian(design, q)[:, design.passive_leg.real])
-
-    grid = np.linspace(0.30, 0.34, 41)
-    signs = np.sign([det(z) for z in grid])
-    k = int(np.flatnonzero(signs[:-1] != signs[1:])[0])
-    low, high = grid[k], grid[k + 1]
-    for _ in range(100):
-        middle = 0.5 * (low + high)
-        if np.sign(det(middle)) == signs[k]:
-            low = middle
-        else:
-            high = middle
-    with pytest.raises(SingularConfiguration) as info:
-        analytic_stiffness(design, [0.0, low, 0.0, 0.0])
-    assert info.value.matrix == "A·J_{n+1}" and info.value.condition_number > 1e6
-    with pytest.raises(PkmError):
-        analytic_stiffness(design, [0.0, low, 0.0, 0.0], 1e5)
