@@ -21,18 +21,15 @@ from pkmkit import (
     InvalidParameter,
     ModelFileError,
     PinocchioMachine,
-    Pose,
     SingularConfiguration,
     UnknownMechanism,
     UnreachablePose,
     analytic_stiffness,
-    inverse_kinematics,
     load_design,
 )
-from pkmkit.analytic import passive_jacobian, platform_pose
 from pkmkit.cli import main
-from pkmkit.jacobians import jacobian_A
 from pkmkit.loader import models_dir
+from singular_poses import rus4p_singular_height, rus6_boundary_height, rus6_singular_yaw
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
 REFERENCE_POSE = ["0", "0", "0.68", "0", "0", "0"]
@@ -193,54 +190,6 @@ def stiffness_case(id_, error, needle, mechanism, task, k_link=None, extra=(), f
     return Case(id_, error, needle, api, cli, flag)
 
 
-def _bisect(function, low, high, steps=100):
-    """A root of ``function`` between ``low`` and ``high`` (a sign change)."""
-    sign = np.sign(function(low))
-    for _ in range(steps):
-        middle = 0.5 * (low + high)
-        low, high = (middle, high) if np.sign(function(middle)) == sign else (low, middle)
-    return float(low)
-
-
-def _rus6_boundary_height():
-    """Just inside the workspace boundary above the centre: H_i → 0, b_i1 → 0."""
-    design = load_design("rus6")
-
-    def smallest_H(z):
-        try:
-            return inverse_kinematics(design, Pose.from_xyz_rpy(0, 0, z)).H.min()
-        except UnreachablePose as err:
-            return err.value
-
-    return _bisect(smallest_H, 0.68, 1.5)
-
-
-def _rus6_singular_yaw():
-    """Yaw (degrees) between 30° and 40° where det A changes sign at the reference height."""
-    design = load_design("rus6")
-
-    def det(yaw):
-        pose = Pose.from_xyz_rpy(0, 0, 0.68, 0, 0, np.radians(yaw))
-        return np.linalg.det(jacobian_A(inverse_kinematics(design, pose)))
-
-    return _bisect(det, 30.0, 40.0)
-
-
-def _rus4p_singular_height():
-    """rus4p lowered along z: det(A J_{n+1}) changes sign near z = 0.32 m."""
-    design = load_design("rus4p")
-
-    def det(z):
-        pose, _, q = platform_pose(design, [0.0, z, 0.0, 0.0])
-        A = jacobian_A(inverse_kinematics(design, pose))
-        return np.linalg.det(A @ passive_jacobian(design, q)[:, design.passive_leg.real])
-
-    grid = np.linspace(0.30, 0.34, 41)
-    signs = np.sign([det(z) for z in grid])
-    k = int(np.flatnonzero(signs[:-1] != signs[1:])[0])
-    return _bisect(det, grid[k], grid[k + 1])
-
-
 POSE_CASES = [
     stiffness_case(
         "unreachable", UnreachablePose, "leg 1: H = ", "rus6", ["0", "0", "1.5", "0", "0", "0"]
@@ -257,21 +206,21 @@ POSE_CASES = [
         SingularConfiguration,
         "B (b_i1 of (6.5)) of leg",
         "rus6",
-        lambda: ["0", "0", f"{_rus6_boundary_height()!r}", "0", "0", "0"],
+        lambda: ["0", "0", f"{rus6_boundary_height()!r}", "0", "0", "0"],
     ),
     stiffness_case(
         "singular-A",
         SingularConfiguration,
         "A of (6.4) has condition number",
         "rus6",
-        lambda: ["0", "0", "0.68", "0", "0", f"{_rus6_singular_yaw()!r}"],
+        lambda: ["0", "0", "0.68", "0", "0", f"{rus6_singular_yaw()!r}"],
     ),
     stiffness_case(
         "singular-AJ",
         SingularConfiguration,
         "A·J_{n+1}",
         "rus4p",
-        lambda: ["0", f"{_rus4p_singular_height()!r}", "0", "0"],
+        lambda: ["0", f"{rus4p_singular_height()!r}", "0", "0"],
     ),
     stiffness_case("pose-count-rus6", InvalidParameter, "6 values", "rus6", ["0", "0", "0.68"]),
     stiffness_case(

@@ -60,6 +60,12 @@ def _build_parser() -> argparse.ArgumentParser:
         help="folder of leg URDFs for --method pinocchio (default: generated from the design)",
     )
     stiff.add_argument("--json", action="store_true", help="print JSON instead of text")
+    stiff.add_argument(
+        "--flag-limit",
+        type=float,
+        default=1e3,
+        help="warn above this condition number (default: %(default)g)",
+    )
     stiff.set_defaults(run=commands.cmd_stiffness)
 
     show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
@@ -126,6 +132,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except PkmError as err:
         print(f"pkmkit: error: {err}".replace("\n", " "), file=sys.stderr)
         return EXIT_USER_ERROR
+    except BrokenPipeError:  # output piped into a reader that stopped (e.g. head)
+        sys.stderr.close()
     return 0
 
 

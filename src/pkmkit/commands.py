@@ -115,6 +115,8 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
     )
     which = "A" if design.passive_leg is None else "A·J_{n+1}"
     print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
+    if result.near_singular(args.flag_limit):
+        print(f"warning: near a singularity (a condition number exceeds {args.flag_limit:g})")
     if K is None:
         print("stiffness K: infinite in the directions the passive leg constrains (rigid links)")
     else:

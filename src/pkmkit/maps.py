@@ -29,7 +29,7 @@ from .task_space import TASK_UNITS
 __all__ = ["DEFAULT_FLAG_LIMIT", "WorkspaceMap", "compute_map", "save_map"]
 
 DEFAULT_FLAG_LIMIT = 1e3
-"""Condition number of A (or A·J_{n+1}) above which a map point is flagged."""
+"""Condition number of A (or A·J_{n+1}) or B above which a map point is flagged."""
 
 QUANTITY_UNITS = {
     "stiffness": {
@@ -130,6 +130,7 @@ def compute_map(
     diagonal = np.full((*shape, 6), np.nan)
     eigenvalues = np.full((*shape, 6), np.nan)
     condition = np.full(shape, np.nan)
+    flags = np.zeros(shape, bool)
     gaps: Counter[str] = Counter()
     partial = WorkspaceMap(
         design.name,
@@ -157,8 +158,9 @@ def compute_map(
         diagonal[row, column] = np.diag(matrix)
         eigenvalues[row, column] = np.linalg.eigvalsh(matrix)
         condition[row, column] = result.condition_A
+        flags[row, column] = result.near_singular(flag_limit)
     valid = np.isfinite(condition)
-    flagged = valid & (np.nan_to_num(condition) > flag_limit)
+    flagged = valid & flags
     return WorkspaceMap(
         design.name,
         quantity,

@@ -45,6 +45,14 @@ class StiffnessResult:
     condition_A: float
     condition_B: float
 
+    def near_singular(self, limit: float = 1e3) -> bool:
+        """True when A (or A·J_{n+1}) or B is closer to singular than ``limit``.
+
+        Such a result is still computed (up to the refusal limit of the solvers), but a
+        map flags it and the CLI warns.
+        """
+        return bool(self.condition_A > limit or self.condition_B > limit)
+
     @property
     def quantity(self) -> str:
         """``"stiffness"`` when K is finite, else ``"compliance"`` (rigid n-dof machines)."""
