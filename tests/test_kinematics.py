@@ -61,14 +61,34 @@ def test_branches_differ(design6):
     assert np.all(np.abs(up - down) > 0.1)
 
 
-def test_rate_vectors(design6, pose):
-    """d_i1 of (6.66) equals e_i of (6.55); d_i2 is l_i1 times the actuator axis."""
+def _q0(angle):
+    """Q_i0 of (6.47)."""
+    s, c = np.sin(angle), np.cos(angle)
+    return np.array([[-s, 0, c], [c, 0, s], [0, 1, 0]])
+
+
+def _q1(theta):
+    """Q_i1 of (6.46) and its derivative in θ_i1 (6.65)."""
+    s, c = np.sin(theta), np.cos(theta)
+    return np.array([[c, 0, s], [s, 0, -c], [0, 1, 0]]), np.array(
+        [[-s, 0, c], [c, 0, s], [0, 0, 0]]
+    )
+
+
+def test_knee_and_rates_match_6_45_to_6_66(design6, pose):
+    """The DH form of the flexible-link chain, (6.45)–(6.47) and (6.66) at θ_i2 = 0,
+    gives the same B'_i, d_i1 and d_i2 as the rigid-link forms (6.37)–(6.39), (6.55)."""
     kin = inverse_kinematics(design6, pose)
-    l1 = design6.link1_lengths[:, None]
-    u, z = design6.swing_axes, np.array([0.0, 0.0, 1.0])
-    s, c = np.sin(kin.theta1)[:, None], np.cos(kin.theta1)[:, None]
-    np.testing.assert_allclose(kin.actuator_rates, l1 * (-s * u + c * z), atol=1e-15)
-    np.testing.assert_allclose(kin.bending_rates, l1 * design6.actuator_axes, atol=1e-15)
+    for i, leg in enumerate(design6.legs):
+        q0 = _q0(leg.base_angle + leg.beta)
+        q1, dq1 = _q1(kin.theta1[i])
+        l1 = leg.link1_length
+        a2, da2 = np.array([l1, 0, 0]), np.array([0, l1, 0])
+        np.testing.assert_allclose(
+            kin.knee_points[i], kin.base_points[i] + q0 @ q1 @ a2, atol=1e-15
+        )
+        np.testing.assert_allclose(kin.actuator_rates[i], q0 @ dq1 @ a2, atol=1e-15)
+        np.testing.assert_allclose(kin.bending_rates[i], q0 @ q1 @ da2, atol=1e-15)
 
 
 def test_actuated_angle_by_finite_difference_of_knee(design6):

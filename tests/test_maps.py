@@ -57,7 +57,7 @@ def test_unreachable_points_are_gaps(tmp_path):
     m = compute_map(wide, resolution=11, show_progress=False)
     assert 0 < m.valid.sum() < m.valid.size
     assert np.isnan(m.diagonal[~m.valid]).all() and np.isfinite(m.diagonal[m.valid]).all()
-    assert sum(m.gaps.values()) == (~m.valid).sum() and "UnreachablePose" in m.gaps
+    assert sum(m.gaps.values()) == (~m.valid).sum() and "unreachable" in m.gaps
     npz, csv = save_map(m, tmp_path / "wide")
     data = np.load(npz)
     assert json.loads(str(data["metadata"]))["gaps"] == m.gaps

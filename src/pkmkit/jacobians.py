@@ -26,6 +26,8 @@ __all__ = [
     "jacobian_A",
     "jacobian_B1",
     "jacobian_B2",
+    "leg_b1",
+    "leg_b2",
     "velocity_jacobian",
 ]
 
@@ -34,19 +36,29 @@ DEFAULT_CONDITION_LIMIT = 1e6
 
 
 def jacobian_A(kin: LegKinematics) -> np.ndarray:
-    """A of (6.4) with rows m_i of (6.6), shape (n, 6), book order."""
+    """A of (6.4) with rows m_i of (6.6), shape (..., n, 6), book order."""
     link2 = kin.link2_vectors
-    return np.concatenate([np.cross(kin.platform_offsets, link2), link2], axis=1)
+    return np.concatenate([np.cross(kin.platform_offsets, link2), link2], axis=-1)
+
+
+def leg_b1(kin: LegKinematics) -> np.ndarray:
+    """b_i1 = (p_i − b'_i)ᵀ d_i1 of (6.11)/(6.76), m²/rad, shape (..., n)."""
+    return np.einsum("...i,...i->...", kin.link2_vectors, kin.actuator_rates)
+
+
+def leg_b2(kin: LegKinematics) -> np.ndarray:
+    """b_i2 = (p_i − b'_i)ᵀ d_i2 of (6.11)/(6.77), m²/rad, shape (..., n)."""
+    return np.einsum("...i,...i->...", kin.link2_vectors, kin.bending_rates)
 
 
 def jacobian_B1(kin: LegKinematics) -> np.ndarray:
-    """B of (6.5) (= B1 of (6.73)): b_i1 = (p_i − b'_i)ᵀ d_i1 on the diagonal, (n, n)."""
-    return np.diag(np.einsum("ij,ij->i", kin.link2_vectors, kin.actuator_rates))
+    """B of (6.5) (= B1 of (6.73)): b_i1 on the diagonal, shape (n, n)."""
+    return np.diag(leg_b1(kin))
 
 
 def jacobian_B2(kin: LegKinematics) -> np.ndarray:
-    """B2 of (6.74): b_i2 = (p_i − b'_i)ᵀ d_i2 on the diagonal, shape (n, n)."""
-    return np.diag(np.einsum("ij,ij->i", kin.link2_vectors, kin.bending_rates))
+    """B2 of (6.74): b_i2 on the diagonal, shape (n, n)."""
+    return np.diag(leg_b2(kin))
 
 
 def compliant_B(kin: LegKinematics) -> np.ndarray:

@@ -1,7 +1,7 @@
 """Stiffness maps over a grid of task coordinates (the setting of Fig. 6.4).
 
-A map evaluates the analytic model at every point of a 2-D grid of two task
-coordinates, the others held fixed. It keeps the six diagonal terms and the six
+A map evaluates the analytic model (batched route, :mod:`pkmkit.batch`) at every point
+of a 2-D grid of two task coordinates, the others held fixed. It keeps the six diagonal terms and the six
 eigenvalues of the stiffness matrix, or of the compliance matrix where the stiffness is
 infinite (rigid links with a passive leg). Points that the machine cannot reach, or
 where it is singular, are gaps (NaN, with ``valid`` False), never zeros; points whose
@@ -13,20 +13,20 @@ Maps are data; :mod:`pkmkit.figures` draws them and :func:`save_map` writes them
 from __future__ import annotations
 
 import json
-from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .analytic import analytic_stiffness, platform_pose
+from .analytic import platform_pose
+from .batch import STATUS_NAMES, iter_batches
 from .design import MachineDesign
-from .errors import InvalidDesign, PkmError
-from .progress import progress
+from .errors import InvalidDesign
+from .pose import BOOK_AXES
 from .result import DISPLAY_AXES
 from .task_space import TASK_UNITS
 
-__all__ = ["DEFAULT_FLAG_LIMIT", "WorkspaceMap", "compute_map", "save_map"]
+__all__ = ["DEFAULT_FLAG_LIMIT", "WorkspaceMap", "compute_map", "map_values", "save_map"]
 
 DEFAULT_FLAG_LIMIT = 1e3
 """Condition number of A (or A·J_{n+1}) or B above which a map point is flagged."""
@@ -65,10 +65,11 @@ class WorkspaceMap:
         axes: Order of the six diagonal terms.
         diagonal: Shape (nv, nu, 6); NaN at gaps.
         eigenvalues: Shape (nv, nu, 6), ascending; NaN at gaps.
-        condition: Condition number of A (or A·J_{n+1}), shape (nv, nu); NaN at gaps.
+        condition: Frobenius condition number of the dimensionless A (or A·J_{n+1}),
+            shape (nv, nu); NaN where unreachable.
         valid: Shape (nv, nu): the model was evaluated there.
         flagged: Shape (nv, nu): valid, but closer to singular than ``flag_limit``.
-        gaps: Why points are gaps: exception name → count.
+        gaps: Why points are gaps: ``"unreachable"`` or ``"singular"`` → count.
     """
 
     mechanism: str
@@ -115,6 +116,51 @@ def _grid(design: MachineDesign, resolution: int):
     return names, u, v, fixed
 
 
+def map_values(
+    design: MachineDesign,
+    tasks: np.ndarray,
+    k_link: float | None = None,
+    eigenvalues: bool = True,
+    flag_limit: float = DEFAULT_FLAG_LIMIT,
+    chunk_size: int = 65536,
+    show_progress: bool = True,
+) -> dict[str, np.ndarray]:
+    """Diagonal terms (display order) and eigenvalues of K or C at every task row.
+
+    Streams :func:`~pkmkit.batch.iter_batches` chunk by chunk and keeps only the
+    reductions, so that memory grows with N·12 numbers, not with N 6×6 matrices.
+    Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), ``condition``,
+    ``status`` and ``flagged`` (N,), and the ``quantity`` and ``axes`` used.
+    """
+    quantity = "stiffness" if design.passive_leg is None or k_link is not None else "compliance"
+    axes = DISPLAY_AXES[quantity]
+    order = [BOOK_AXES.index(a) for a in axes]
+    N = len(tasks)
+    out = {
+        "diagonal": np.full((N, 6), np.nan),
+        "eigenvalues": np.full((N, 6), np.nan),
+        "condition": np.full(N, np.nan),
+        "status": np.zeros(N, np.int8),
+    }
+    start = 0
+    for part in iter_batches(
+        design, tasks, k_link, chunk_size=chunk_size, show_progress=show_progress
+    ):
+        rows = slice(start, start + len(part.tasks))
+        matrices = part.stiffness if quantity == "stiffness" else part.compliance
+        out["diagonal"][rows] = np.diagonal(matrices, axis1=1, axis2=2)[:, order]
+        if eigenvalues and part.valid.any():
+            values = np.full((len(part.tasks), 6), np.nan)
+            values[part.valid] = np.linalg.eigvalsh(matrices[part.valid])
+            out["eigenvalues"][rows] = values
+        out["condition"][rows] = part.condition
+        out["status"][rows] = part.status
+        start += len(part.tasks)
+    out["flagged"] = (out["status"] == 0) & (np.nan_to_num(out["condition"]) > flag_limit)
+    out["quantity"], out["axes"] = quantity, axes
+    return out
+
+
 def compute_map(
     design: MachineDesign,
     k_link: float | None = None,
@@ -122,60 +168,39 @@ def compute_map(
     flag_limit: float = DEFAULT_FLAG_LIMIT,
     show_progress: bool = True,
 ) -> WorkspaceMap:
-    """Evaluate the analytic model over the design's workspace grid (see module doc)."""
+    """Evaluate the model over the design's workspace grid by the batched route."""
     names, u, v, fixed = _grid(design, resolution)
-    quantity = "stiffness" if design.passive_leg is None or k_link is not None else "compliance"
-    axes = DISPLAY_AXES[quantity]
-    shape = (len(v), len(u))
-    diagonal = np.full((*shape, 6), np.nan)
-    eigenvalues = np.full((*shape, 6), np.nan)
-    condition = np.full(shape, np.nan)
-    flags = np.zeros(shape, bool)
-    gaps: Counter[str] = Counter()
-    partial = WorkspaceMap(
-        design.name,
-        quantity,
-        k_link,
-        names,
-        u,
-        v,
-        fixed,
-        axes,
-        diagonal,
-        eigenvalues,
-        condition,
-        np.zeros(shape, bool),
-        np.zeros(shape, bool),
+    grid = {names[0]: np.tile(u, len(v)), names[1]: np.repeat(v, len(u))}
+    tasks = np.stack(
+        [
+            grid[n] if n in grid else np.full(len(u) * len(v), fixed[n])
+            for n in design.task_coordinates
+        ],
+        axis=1,
     )
-    points = [(r, c) for r in range(shape[0]) for c in range(shape[1])]
-    for row, column in progress(points, f"map {design.name}", show_progress):
-        try:
-            result = analytic_stiffness(design, partial.task_at(row, column, design), k_link)
-        except PkmError as err:
-            gaps[type(err).__name__] += 1
-            continue
-        matrix = result.matrix_in(quantity, axes)
-        diagonal[row, column] = np.diag(matrix)
-        eigenvalues[row, column] = np.linalg.eigvalsh(matrix)
-        condition[row, column] = result.condition_A
-        flags[row, column] = result.near_singular(flag_limit)
-    valid = np.isfinite(condition)
-    flagged = valid & flags
+    values = map_values(design, tasks, k_link, flag_limit=flag_limit, show_progress=show_progress)
+    shape = (len(v), len(u))
+    status = values["status"].reshape(shape)
+    gaps = {
+        name: int(np.sum(status == code))
+        for code, name in STATUS_NAMES.items()
+        if np.any(status == code)
+    }
     return WorkspaceMap(
         design.name,
-        quantity,
+        values["quantity"],
         k_link,
         names,
         u,
         v,
         fixed,
-        axes,
-        diagonal,
-        eigenvalues,
-        condition,
-        valid,
-        flagged,
-        dict(gaps),
+        values["axes"],
+        values["diagonal"].reshape(*shape, 6),
+        values["eigenvalues"].reshape(*shape, 6),
+        values["condition"].reshape(shape),
+        status == 0,
+        values["flagged"].reshape(shape),
+        gaps,
     )
 
 

@@ -23,7 +23,14 @@ import numpy as np
 from .errors import InvalidDesign
 from .pose import Pose
 
-__all__ = ["JOINT_TYPES", "ROLES", "PassiveJoint", "PassiveLeg", "passive_forward"]
+__all__ = [
+    "JOINT_TYPES",
+    "ROLES",
+    "PassiveJoint",
+    "PassiveLeg",
+    "passive_forward",
+    "passive_forward_batch",
+]
 
 JOINT_TYPES = ("revolute", "prismatic")
 ROLES = ("real", "virtual")
@@ -146,20 +153,47 @@ class PassiveLeg:
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a × b for 3-vectors (np.cross costs ~30 µs a call on small arrays)."""
-    return np.array(
-        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    """a × b over the last axis (np.cross costs ~30 µs a call on small arrays)."""
+    return np.stack(
+        [
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ],
+        axis=-1,
     )
 
 
-def _exp(screw: np.ndarray, q: float) -> tuple[np.ndarray, np.ndarray]:
-    """Rotation and translation of exp(ξ q) for a unit revolute or prismatic screw."""
-    w, v = screw[:3], screw[3:]
-    if not w.any():
-        return np.eye(3), v * q
-    W = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
-    R = np.eye(3) + math.sin(q) * W + (1 - math.cos(q)) * W @ W
-    return R, (np.eye(3) - R) @ _cross(w, v) + w * (w @ v) * q
+def passive_forward_batch(
+    leg: PassiveLeg, q: np.ndarray, reference: Pose
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Platform positions (..., 3), rotations (..., 3, 3) and J'_{n+1} (..., 6, 6) at joint
+    values ``q`` (..., 6): the product of exponentials, with batch dimensions in front."""
+    q = np.asarray(q, dtype=float)
+    shape = q.shape[:-1]
+    R = np.broadcast_to(np.eye(3), (*shape, 3, 3))
+    p = np.zeros((*shape, 3))
+    columns = []
+    for k, screw in enumerate(leg.screws):
+        w = R @ screw[:3]
+        v = R @ screw[3:] + _cross(p, w)
+        columns.append((w, v))
+        angle = q[..., k, None, None]
+        axis, linear = screw[:3], screw[3:]
+        if axis.any():
+            W = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+            Rk = np.eye(3) + np.sin(angle) * W + (1 - np.cos(angle)) * (W @ W)
+            pk = (np.eye(3) - Rk) @ _cross(axis, linear) + axis * (axis @ linear) * angle[..., 0]
+        else:
+            Rk = np.broadcast_to(np.eye(3), (*shape, 3, 3))
+            pk = linear * angle[..., 0]
+        p = (R @ pk[..., None])[..., 0] + p
+        R = R @ Rk
+    position = R @ reference.position + p
+    J = np.stack(
+        [np.concatenate([w, v + _cross(w, position)], axis=-1) for w, v in columns], axis=-1
+    )
+    return position, R @ reference.rotation, J
 
 
 def passive_forward(leg: PassiveLeg, q: np.ndarray, reference: Pose) -> tuple[Pose, np.ndarray]:
@@ -169,14 +203,5 @@ def passive_forward(leg: PassiveLeg, q: np.ndarray, reference: Pose) -> tuple[Po
         The pose, and the 6×6 matrix whose column k is the platform twist (book order,
         at the platform centre, world axes) per unit rate of joint k.
     """
-    R, p = np.eye(3), np.zeros(3)
-    columns = []
-    for screw, value in zip(leg.screws, q):
-        w = R @ screw[:3]
-        v = R @ screw[3:] + _cross(p, w)
-        columns.append((w, v))
-        Rk, pk = _exp(screw, float(value))
-        R, p = R @ Rk, R @ pk + p
-    position = R @ reference.position + p
-    J = np.array([np.concatenate([w, v + _cross(w, position)]) for w, v in columns]).T
-    return Pose(position, R @ reference.rotation), J
+    position, rotation, J = passive_forward_batch(leg, q, reference)
+    return Pose(position, rotation), J

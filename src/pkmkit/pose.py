@@ -37,26 +37,30 @@ CARTESIAN_AXES: tuple[str, ...] = ("x", "y", "z", "rx", "ry", "rz")
 """Axis order of Pinocchio's spatial vectors and of Table 6.1."""
 
 
-def rotation_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Rotation ``Rz(yaw) Ry(pitch) Rx(roll)`` (angles in rad), as a 3×3 array."""
+def rotation_rpy(roll, pitch, yaw) -> np.ndarray:
+    """Rotation ``Rz(yaw) Ry(pitch) Rx(roll)`` (angles in rad): 3×3, or (..., 3, 3) for
+    arrays of angles."""
     cr, sr = np.cos(roll), np.sin(roll)
     cp, sp = np.cos(pitch), np.sin(pitch)
     cy, sy = np.cos(yaw), np.sin(yaw)
-    return np.array(
+    R = np.array(
         [
             [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
             [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-            [-sp, cp * sr, cp * cr],
+            [-sp + 0 * cy, cp * sr, cp * cr],
         ]
     )
+    return np.moveaxis(R, (0, 1), (-2, -1))
 
 
 def rpy_from_rotation(R: np.ndarray) -> np.ndarray:
-    """Roll, pitch, yaw (rad) of a rotation matrix: the inverse of :func:`rotation_rpy`."""
-    pitch = np.arctan2(-R[2, 0], np.hypot(R[0, 0], R[1, 0]))
-    roll = np.arctan2(R[2, 1], R[2, 2])
-    yaw = np.arctan2(R[1, 0], R[0, 0])
-    return np.array([roll, pitch, yaw])
+    """Roll, pitch, yaw (rad) of a rotation matrix (or of (..., 3, 3) matrices, giving
+    (..., 3)): the inverse of :func:`rotation_rpy`."""
+    R = np.asarray(R)
+    pitch = np.arctan2(-R[..., 2, 0], np.hypot(R[..., 0, 0], R[..., 1, 0]))
+    roll = np.arctan2(R[..., 2, 1], R[..., 2, 2])
+    yaw = np.arctan2(R[..., 1, 0], R[..., 0, 0])
+    return np.stack([roll, pitch, yaw], axis=-1)
 
 
 def _as_axes(axes: Sequence[str]) -> tuple[str, ...]:

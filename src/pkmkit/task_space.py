@@ -21,19 +21,20 @@ import numpy as np
 from .errors import InvalidParameter, UnreachablePose
 from .pose import Pose
 
-__all__ = ["TASK_UNITS", "solve_passive_ik", "task_array", "task_jacobian", "task_values"]
+__all__ = [
+    "TASK_UNITS",
+    "solve_passive_ik",
+    "task_array",
+    "task_jacobian",
+    "task_jacobian_batch",
+    "task_values",
+    "task_values_batch",
+]
 
 TASK_UNITS = {"x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 
 Forward = Callable[[np.ndarray], tuple[Pose, np.ndarray]]
 """Maps the real-joint values to the platform pose and the real columns of J (6×n)."""
-
-
-def _tool_angles(axis: np.ndarray) -> tuple[float, float]:
-    """Roll and pitch of the tool axis a = rpy(roll, pitch, 0) e_z."""
-    return float(np.arctan2(-axis[1], np.hypot(axis[0], axis[2]))), float(
-        np.arctan2(axis[0], axis[2])
-    )
 
 
 def task_array(values, names: Sequence[str]) -> np.ndarray:
@@ -48,37 +49,63 @@ def task_array(values, names: Sequence[str]) -> np.ndarray:
     return array
 
 
-def task_values(pose: Pose, names: Sequence[str]) -> np.ndarray:
-    """The task coordinates ``names`` of ``pose`` (tool-axis roll and pitch)."""
-    roll, pitch = _tool_angles(pose.rotation[:, 2])
+def _tool_angles(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Roll and pitch of the tool axis a = rpy(roll, pitch, 0) e_z (last axis of ``axis``)."""
+    roll = np.arctan2(-axis[..., 1], np.hypot(axis[..., 0], axis[..., 2]))
+    return roll, np.arctan2(axis[..., 0], axis[..., 2])
+
+
+def task_values_batch(positions: np.ndarray, rotations: np.ndarray, names: Sequence[str]):
+    """Task coordinates ``names`` of poses (..., 3), (..., 3, 3) → (..., len(names))."""
+    if "yaw" in names:
+        raise InvalidParameter("task coordinates", list(names), "yaw is not a passive-leg task")
+    roll, pitch = _tool_angles(rotations[..., :, 2])
     values = {
-        "x": pose.position[0],
-        "y": pose.position[1],
-        "z": pose.position[2],
+        "x": positions[..., 0],
+        "y": positions[..., 1],
+        "z": positions[..., 2],
         "roll": roll,
         "pitch": pitch,
     }
-    if "yaw" in names:
-        raise InvalidParameter("task coordinates", list(names), "yaw is not a passive-leg task")
-    return np.array([values[name] for name in names])
+    return np.stack([values[name] for name in names], axis=-1)
+
+
+def task_values(pose: Pose, names: Sequence[str]) -> np.ndarray:
+    """The task coordinates ``names`` of ``pose`` (tool-axis roll and pitch)."""
+    return task_values_batch(pose.position, pose.rotation, names)
+
+
+def task_jacobian_batch(rotations: np.ndarray, names: Sequence[str]) -> np.ndarray:
+    """d(task)/dt for twists t = [ω; ṗ] (book order, world axes), shape (..., n, 6)."""
+    a = rotations[..., :, 2]
+    ax, ay, az = a[..., 0], a[..., 1], a[..., 2]
+    rho = np.hypot(ax, az)
+    zero, one = np.zeros_like(ax), np.ones_like(ax)
+    # ȧ = ω × a, and the gradients of roll and pitch with respect to a (|a| = 1).
+    d_roll = np.stack([ay * ax / rho, -rho, ay * az / rho], axis=-1)
+    d_pitch = np.stack([az, zero, -ax], axis=-1) / (rho**2)[..., None]
+    cross = np.stack(
+        [
+            np.stack([zero, az, -ay], -1),
+            np.stack([-az, zero, ax], -1),
+            np.stack([ay, -ax, zero], -1),
+        ],
+        axis=-2,
+    )  # ȧ = cross @ ω
+    rows = {
+        "x": np.stack([zero, zero, zero, one, zero, zero], -1),
+        "y": np.stack([zero, zero, zero, zero, one, zero], -1),
+        "z": np.stack([zero, zero, zero, zero, zero, one], -1),
+    }
+    for name, gradient in (("roll", d_roll), ("pitch", d_pitch)):
+        angular = np.einsum("...i,...ij->...j", gradient, cross)
+        rows[name] = np.concatenate([angular, np.zeros_like(angular)], axis=-1)
+    return np.stack([rows[name] for name in names], axis=-2)
 
 
 def task_jacobian(pose: Pose, names: Sequence[str]) -> np.ndarray:
     """d(task)/dt for a twist t = [ω; ṗ] (book order, world axes), shape (n, 6)."""
-    a = pose.rotation[:, 2]
-    rho = np.hypot(a[0], a[2])
-    rows = {
-        "x": np.r_[0, 0, 0, 1, 0, 0],
-        "y": np.r_[0, 0, 0, 0, 1, 0],
-        "z": np.r_[0, 0, 0, 0, 0, 1],
-    }
-    # ȧ = ω × a; the gradients of roll and pitch with respect to a, for |a| = 1.
-    cross = np.array([[0, a[2], -a[1]], [-a[2], 0, a[0]], [a[1], -a[0], 0]])  # ȧ = cross @ ω
-    d_roll = np.array([a[1] * a[0] / rho, -rho, a[1] * a[2] / rho])
-    d_pitch = np.array([a[2], 0.0, -a[0]]) / rho**2
-    rows["roll"] = np.r_[d_roll @ cross, 0, 0, 0]
-    rows["pitch"] = np.r_[d_pitch @ cross, 0, 0, 0]
-    return np.array([rows[name] for name in names])
+    return task_jacobian_batch(pose.rotation, names)
 
 
 def solve_passive_ik(

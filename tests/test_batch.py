@@ -1,0 +1,78 @@
+"""The batched route (NumPy stacks and the compiled kernel) against single poses."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from conftest import random_reachable_tasks
+from pkmkit import PinocchioMachine, analytic_stiffness, load_design
+from pkmkit.batch import SINGULAR, UNREACHABLE, batch_stiffness
+from pkmkit.batch_kernel import kernel_available
+from singular_poses import rus6_singular_yaw
+
+ENGINES = ["numpy", "kernel"]
+
+
+def _engines(design):
+    return ENGINES if design.passive_leg is None else ["numpy"]
+
+
+def _rel(a, b):
+    return np.abs(a - b).max() / np.abs(b).max()
+
+
+@pytest.mark.parametrize("k_link", [None, 1e3, 1e6])
+def test_batch_equals_single_pose(design, k_link):
+    """Both engines equal the single-pose analytic route to 1e-12 relative, pose by pose."""
+    tasks = np.array(random_reachable_tasks(design, 40, seed=4))
+    for engine in _engines(design):
+        batch = batch_stiffness(design, tasks, k_link, engine=engine, chunk_size=16)
+        assert batch.valid.all()
+        for i, task in enumerate(tasks):
+            single = analytic_stiffness(design, task, k_link)
+            assert _rel(batch.compliance[i], single.compliance) < 1e-12
+            if single.stiffness is None:
+                assert batch.stiffness is None
+            else:
+                assert _rel(batch.stiffness[i], single.stiffness) < 1e-12
+
+
+def test_kernel_is_compiled():
+    assert kernel_available(), "numba is a dependency: the compiled kernel must be there"
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_bad_poses_are_masked_not_spread(engine):
+    design = load_design("rus6")
+    tasks = np.array(random_reachable_tasks(design, 6, seed=2))
+    tasks[1] = [0, 0, 1.5, 0, 0, 0]  # unreachable
+    tasks[3] = [0, 0, 0.68, 0, 0, np.radians(rus6_singular_yaw())]  # singular A
+    tasks[4, 2] = np.nan  # not a pose
+    batch = batch_stiffness(design, tasks, 1e5, engine=engine)
+    assert batch.status.tolist() == [0, UNREACHABLE, 0, SINGULAR, UNREACHABLE, 0]
+    assert batch.failures() == {"unreachable": 2, "singular": 1}
+    assert np.isnan(batch.compliance[~batch.valid]).all()
+    assert np.isnan(batch.stiffness[~batch.valid]).all()
+    for i in np.flatnonzero(batch.valid):
+        single = analytic_stiffness(design, tasks[i], 1e5)
+        assert _rel(batch.stiffness[i], single.stiffness) < 1e-12
+
+
+def test_passive_leg_masks(design_n):
+    tasks = np.array(random_reachable_tasks(design_n, 3, seed=8))
+    tasks[0, design_n.task_coordinates.index("z")] = -0.2
+    batch = batch_stiffness(design_n, tasks, 1e4)
+    assert batch.status.tolist() == [UNREACHABLE, 0, 0]
+    single = analytic_stiffness(design_n, tasks[2], 1e4)
+    assert _rel(batch.compliance[2], single.compliance) < 1e-12
+
+
+def test_pinocchio_route_on_benchmark_poses():
+    """The Pinocchio route, as the benchmark times it, equals the analytic one to 1e-12."""
+    design = load_design("rus6")
+    machine = PinocchioMachine(design)
+    for task in random_reachable_tasks(design, 10, seed=9):
+        ours = machine.stiffness(task, 1e5)
+        book = analytic_stiffness(design, task, 1e5)
+        assert _rel(ours.stiffness, book.stiffness) < 1e-12
