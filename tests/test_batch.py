@@ -76,3 +76,32 @@ def test_pinocchio_route_on_benchmark_poses():
         ours = machine.stiffness(task, 1e5)
         book = analytic_stiffness(design, task, 1e5)
         assert _rel(ours.stiffness, book.stiffness) < 1e-12
+
+
+@pytest.mark.parametrize("k_link", [None, 1e5])
+def test_batched_pinocchio_route(k_link):
+    """The batched Pinocchio route (exact seeds, rank-1 VJM) equals the analytic route."""
+    from pkmkit.pinocchio_batch import PinocchioBatch
+
+    design = load_design("rus6")
+    tasks = np.array(random_reachable_tasks(design, 30, seed=12))
+    tasks[5] = [0, 0, 1.5, 0, 0, 0]
+    result = PinocchioBatch(PinocchioMachine(design)).stiffness(tasks, k_link)
+    assert result.status[5] == UNREACHABLE and result.valid.sum() == 29
+    for i in np.flatnonzero(result.valid):
+        single = analytic_stiffness(design, tasks[i], k_link)
+        assert _rel(result.stiffness[i], single.stiffness) < 1e-12
+        assert _rel(result.compliance[i], single.compliance) < 1e-12
+
+
+def test_vjm_closed_form_equals_block_form():
+    """With five passive columns, K = w wᵀ / (wᵀ S w) is the block method's answer."""
+    from pkmkit.virtual_joints import virtual_joint_stiffness
+
+    rng = np.random.default_rng(1)
+    springs, passive = rng.normal(size=(6, 3)), rng.normal(size=(6, 5))
+    compliances = np.array([1e-3, 2e-5, 3e-5])
+    fast = virtual_joint_stiffness(springs, compliances, passive)
+    block = virtual_joint_stiffness(springs, compliances, passive, method="block")
+    assert _rel(fast, block) < 1e-10
+    assert np.abs(fast @ passive).max() < 1e-12 * np.abs(fast).max()

@@ -6,6 +6,7 @@ virtual-joint method, and Pinocchio's loop-closure constraints on the assembled 
 """
 
 from .analytic import analytic_stiffness, platform_pose
+from .batch import BatchResult, batch_stiffness
 from .constraint_route import ConstraintMachine
 from .design import LegDesign, MachineDesign
 from .errors import (
@@ -28,6 +29,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BOOK_AXES",
+    "BatchResult",
     "CARTESIAN_AXES",
     "ConstraintMachine",
     "InvalidDesign",
@@ -45,6 +47,7 @@ __all__ = [
     "UnreachablePose",
     "analytic_stiffness",
     "available_designs",
+    "batch_stiffness",
     "inverse_kinematics",
     "load_design",
     "pinocchio_stiffness",

@@ -27,11 +27,11 @@ from .kinematics import inverse_kinematics
 from .ndof import condition_number_AJ
 from .pinocchio_models import LegModel, leg_model, read_model_file
 from .pinocchio_passive import PinocchioPassiveLeg, constrained_compliance
-from .pose import Pose
+from .pose import Pose, rpy_from_rotation
 from .result import StiffnessResult
 from .stiffness import check_stiffness
 from .urdf import leg_urdf
-from .virtual_joints import virtual_joint_stiffness
+from .virtual_joints import left_null_vector, virtual_joint_stiffness
 
 __all__ = ["CLOSURE_TOLERANCE", "LegSolution", "PinocchioMachine", "pinocchio_stiffness"]
 
@@ -103,10 +103,12 @@ class PinocchioMachine:
 
     def close_leg(
         self, leg: LegModel, target: pin.SE3, seed: np.ndarray
-    ) -> tuple[np.ndarray, float]:
+    ) -> tuple[np.ndarray, float, np.ndarray]:
         """Newton on SE(3) for the actuated and passive joints from ``seed``.
 
         The virtual joints keep their seed values (0 for the unloaded machine).
+        Returns the joint values, the residual and the frame Jacobian there
+        (LOCAL_WORLD_ALIGNED, Pinocchio's [v; ω] rows).
 
         Raises:
             UnreachablePose: if the residual does not fall to :data:`CLOSURE_TOLERANCE`.
@@ -116,15 +118,16 @@ class PinocchioMachine:
         unknowns = leg.actuated + leg.passive
         residual = np.inf
         for _ in range(30):
-            pin.forwardKinematics(model, data, q)
+            J = pin.computeFrameJacobian(model, data, q, leg.frame_id, pin.LOCAL_WORLD_ALIGNED)
             current = pin.updateFramePlacement(model, data, leg.frame_id)
             error = pin.log6(current.actInv(target)).vector
             residual = float(np.linalg.norm(error))
             if residual <= 1e-15 or not np.isfinite(residual):
                 break
-            J = pin.computeFrameJacobian(model, data, q, leg.frame_id, pin.LOCAL)
+            local = np.zeros((6, 6))  # LOCAL = diag(Rᵀ, Rᵀ) LOCAL_WORLD_ALIGNED
+            local[:3, :3] = local[3:, 3:] = current.rotation.T
             try:
-                q[unknowns] += np.linalg.solve(J[:, unknowns], error)
+                q[unknowns] += np.linalg.solve(local @ J[:, unknowns], error)
             except np.linalg.LinAlgError as err:
                 raise SingularConfiguration(
                     "closure Jacobian", np.inf, self.limit, leg=leg.number
@@ -133,50 +136,92 @@ class PinocchioMachine:
             raise UnreachablePose(
                 leg.number, "closure residual", residual, "the leg's chain cannot close on the pose"
             )
-        return q, residual
+        return q, residual, J
+
+    def seed(self, leg: LegModel, theta1: float, sphere: np.ndarray, pose: Pose) -> np.ndarray:
+        """Joint values that put ``leg`` on the analytic IK: θ_i1 and the passive angles
+        of the Hooke and spherical joints that point link 2 at the sphere centre
+        ``sphere`` (from the IK) and turn the platform frame onto ``pose``.
+
+        The frames come from the model's own placements; Newton then checks (and, if
+        needed, refines) the closure."""
+        model, data = leg.model, leg.data
+        q = np.zeros(model.nq)
+        q[leg.actuated[0]] = theta1
+        pin.forwardKinematics(model, data, q)
+        cross = data.oMi[leg.hooke_joint]
+        hooke = model.jointPlacements[leg.hooke_joint + 1].rotation
+        direction = cross.rotation.T @ (sphere - cross.translation)
+        direction /= np.linalg.norm(direction)
+        # Rz(h1) R_h Ry(h2) e_x = direction: h2 from the z-component, then h1.
+        a, b = hooke[2, 0], -hooke[2, 2]
+        radius = np.hypot(a, b)
+        phase = np.arctan2(b, a)
+        spread = np.arccos(np.clip(direction[2] / radius, -1.0, 1.0))
+        h2 = min(phase + spread, phase - spread, key=lambda h: abs(np.angle(np.exp(1j * h))))
+        link2 = hooke @ np.array([np.cos(h2), 0.0, -np.sin(h2)])
+        h1 = np.arctan2(direction[1], direction[0]) - np.arctan2(link2[1], link2[0])
+        spin = np.array([[np.cos(h1), -np.sin(h1), 0], [np.sin(h1), np.cos(h1), 0], [0, 0, 1]])
+        tilt = np.array([[np.cos(h2), 0, np.sin(h2)], [0, 1, 0], [-np.sin(h2), 0, np.cos(h2)]])
+        body = cross.rotation @ spin @ hooke @ tilt
+        fixed = model.frames[leg.frame_id].placement.rotation
+        yaw_pitch_roll = rpy_from_rotation(body.T @ pose.rotation @ fixed.T)
+        q[leg.passive] = [h1, h2, yaw_pitch_roll[2], yaw_pitch_roll[1], yaw_pitch_roll[0]]
+        return q
 
     def solve_leg(
-        self, leg: LegModel, pose: Pose, theta1: float, seed: np.ndarray | None = None
+        self,
+        leg: LegModel,
+        pose: Pose,
+        theta1: float,
+        seed: np.ndarray | None = None,
+        sphere: np.ndarray | None = None,
     ) -> LegSolution:
         """Close ``leg`` on ``pose`` and extract its wrench, b_i1 and b_i2.
 
-        The seed is θ_i1 on the actuated joint and 0 elsewhere, unless ``seed`` (a full
-        joint vector) is given.
+        The seed is :meth:`seed` when the IK's sphere centre is given, else ``seed`` (a
+        full joint vector), else θ_i1 on the actuated joint and 0 elsewhere.
 
         Raises:
             UnreachablePose: if the chain cannot close on the pose.
             SingularConfiguration: if the passive (Hooke and spherical) columns lose rank.
         """
         target = pin.SE3(np.asarray(pose.rotation), np.asarray(pose.position))
+        if seed is None and sphere is not None:
+            seed = self.seed(leg, theta1, sphere, pose)
         if seed is None:
             seed = np.zeros(leg.model.nq)
             seed[leg.actuated[0]] = theta1
-        q, residual = self.close_leg(leg, target, seed)
-        model, data = leg.model, leg.data
-        J = pin.computeFrameJacobian(model, data, q, leg.frame_id, pin.LOCAL_WORLD_ALIGNED)
+        q, residual, J = self.close_leg(leg, target, seed)
+        data = leg.data
         J = J[_BOOK_FROM_PINOCCHIO]
         passive = J[:, leg.passive]
         link2 = data.oMi[leg.sphere_joint].translation - data.oMi[leg.hooke_joint].translation
-        # Rank of the passive columns, with linear rows made dimensionless by |link 2|.
+        # The free wrench: reciprocal to the passive columns. Its norm, with the columns
+        # made dimensionless (linear rows / |link 2|) and of unit length, is the volume
+        # they span: 1 when orthogonal, 0 at a Hooke or spherical singularity.
         scaled = passive.copy()
         scaled[3:] /= np.linalg.norm(link2)
-        _, singular, _ = np.linalg.svd(scaled)
-        cond = singular[0] / singular[-1] if singular[-1] > 0 else np.inf
+        scaled /= np.linalg.norm(scaled, axis=0)
+        volume = np.linalg.norm(left_null_vector(scaled))
+        cond = np.inf if volume == 0 else 1.0 / volume
         if cond > self.limit:
             raise SingularConfiguration(
                 "passive columns (Hooke/spherical)", cond, self.limit, leg=leg.number
             )
-        _, _, vt = np.linalg.svd(passive.T)
-        wrench = vt[-1]
+        wrench = left_null_vector(passive)
         wrench *= (link2 @ wrench[3:]) / (wrench[3:] @ wrench[3:])
         b1 = float(wrench @ J[:, leg.actuated[0]])
         b2 = float(wrench @ J[:, leg.virtual[1]])
         return LegSolution(q, residual, J, wrench, b1, b2)
 
     def solve(self, pose: Pose) -> list[LegSolution]:
-        """Close every leg on ``pose`` (seeded by the analytic θ_i1)."""
-        theta1 = inverse_kinematics(self.design, pose).theta1
-        return [self.solve_leg(leg, pose, t) for leg, t in zip(self.legs, theta1)]
+        """Close every leg on ``pose``, seeded by the analytic IK (see :meth:`seed`)."""
+        kin = inverse_kinematics(self.design, pose)
+        return [
+            self.solve_leg(leg, pose, t, sphere=sphere)
+            for leg, t, sphere in zip(self.legs, kin.theta1, kin.platform_points)
+        ]
 
     def jacobians(
         self, pose: Pose, solutions: list[LegSolution] | None = None

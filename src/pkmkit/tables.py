@@ -11,8 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .analytic import analytic_stiffness
+from .analytic import analytic_stiffness, platform_pose
+from .batch import batch_stiffness
 from .design import MachineDesign
+from .pose import BOOK_AXES
 from .result import DISPLAY_AXES
 
 __all__ = [
@@ -89,10 +91,15 @@ def stiffness_table(
     """
     quantity = "stiffness" if design.passive_leg is None else "compliance"
     axes = DISPLAY_AXES[quantity]
-    rows = [
-        np.diag(analytic_stiffness(design, None, k_link).matrix_in(quantity, axes))
-        for k_link in k_links
-    ]
+    reference = platform_pose(design)[1][None, :]
+    order = [BOOK_AXES.index(a) for a in axes]
+    rows = []
+    for k_link in k_links:
+        batch = batch_stiffness(design, reference, k_link)
+        if not batch.valid.all():  # the reference pose itself is bad: say why
+            analytic_stiffness(design, None, k_link)
+        matrix = batch.stiffness if quantity == "stiffness" else batch.compliance
+        rows.append(np.diagonal(matrix[0])[order])
     k_act = design.actuator_stiffnesses
     return StiffnessTable(
         mechanism=design.name,

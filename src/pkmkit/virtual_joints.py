@@ -17,7 +17,19 @@ import numpy as np
 
 from .errors import InvalidParameter, SingularConfiguration
 
-__all__ = ["virtual_joint_stiffness"]
+__all__ = ["left_null_vector", "virtual_joint_stiffness"]
+
+_MINOR_ROWS = np.array([[r for r in range(6) if r != j] for j in range(6)])
+_SIGNS = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+
+
+def left_null_vector(P: np.ndarray) -> np.ndarray:
+    """w with wᵀ P = 0 for a 6×5 matrix P: the generalised cross product of its columns.
+
+    w_j = (−1)^j det(P without row j). Exact, without an SVD; |w| is the 5-volume
+    spanned by the columns, 0 when they lose rank.
+    """
+    return _SIGNS * np.linalg.det(P[_MINOR_ROWS])
 
 
 def virtual_joint_stiffness(
@@ -25,6 +37,7 @@ def virtual_joint_stiffness(
     spring_compliances: np.ndarray,
     passive_jacobian: np.ndarray | None = None,
     limit: float = 1e12,
+    method: str = "auto",
 ) -> np.ndarray:
     """Cartesian stiffness (6×6) of a chain by the virtual-joint method.
 
@@ -34,6 +47,9 @@ def virtual_joint_stiffness(
         spring_compliances: Diagonal of C_θ = K_θ⁻¹ (m,), ≥ 0; 0 is a rigid spring.
         passive_jacobian: J_q (6×p) of the passive joints, or ``None``.
         limit: Largest accepted condition number of the (equilibrated) block matrix.
+        method: ``"block"`` solves the block system; ``"auto"`` uses, when the passive
+            columns leave a 1-D space of wrenches (p = 5), its exact closed form
+            K = w wᵀ / (wᵀ S w) with w = :func:`left_null_vector` and S = J_θ C_θ J_θᵀ.
 
     Returns:
         K with ``K t`` the wrench for a small displacement ``t``; rank 6 − p when the
@@ -52,6 +68,12 @@ def virtual_joint_stiffness(
     S = (J * c) @ J.T
     Jq = np.zeros((6, 0)) if passive_jacobian is None else np.asarray(passive_jacobian, float)
     p = Jq.shape[1]
+    if p == 5 and method == "auto":
+        w = left_null_vector(Jq)
+        energy = w @ S @ w
+        if not energy > 0 or not np.isfinite(energy):
+            raise SingularConfiguration("VJM: wᵀ S w of the free wrench", np.inf, limit)
+        return np.outer(w, w) / energy
     # Scaling the passive columns is a change of passive coordinates: it leaves the
     # top-left block unchanged and balances the two blocks for the solver.
     norms = np.linalg.norm(Jq, axis=0)

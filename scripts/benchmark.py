@@ -1,0 +1,134 @@
+"""Benchmark the three ways of computing rus6's stiffness with flexible links.
+
+All in one process and one run: (a) a per-pose loop over the analytic model, (b) the
+batched analytic route, (c) the Pinocchio route (batched over poses), on the same random
+reachable poses; then a 10⁶-pose workspace map in chunks, with its peak memory. Each
+route's results are checked against the single-pose analytic results first.
+
+Usage: python scripts/benchmark.py [--poses 10000] [--map-poses 1000000] [--json FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import resource
+import time
+import tracemalloc
+
+import numpy as np
+
+import pkmkit
+from pkmkit.analytic import platform_pose
+from pkmkit.batch import batch_stiffness
+from pkmkit.maps import map_values
+from pkmkit.pinocchio_batch import PinocchioBatch
+
+K_LINK = 1e5
+
+
+def reachable_tasks(design, count: int, seed: int) -> np.ndarray:
+    """Random task coordinates around the reference pose that every leg reaches."""
+    rng = np.random.default_rng(seed)
+    reference = platform_pose(design)[1]
+    spread = np.array([0.03, 0.03, 0.03, *np.radians([5.0, 5.0, 5.0])])
+    tasks = np.zeros((0, 6))
+    while len(tasks) < count:
+        draw = reference + rng.uniform(-1, 1, (2 * count, 6)) * spread
+        ok = batch_stiffness(design, draw, K_LINK).valid
+        tasks = np.concatenate([tasks, draw[ok]])
+    return tasks[:count]
+
+
+def timed(function, minimum_seconds: float = 0.0):
+    """Run ``function`` (again until ``minimum_seconds`` have passed); best time, result."""
+    best, result, spent = np.inf, None, 0.0
+    while True:
+        start = time.perf_counter()
+        result = function()
+        elapsed = time.perf_counter() - start
+        best, spent = min(best, elapsed), spent + elapsed
+        if spent >= minimum_seconds:
+            return best, result
+
+
+def worst_gap(stacks: np.ndarray, reference: list[np.ndarray]) -> float:
+    return max(float(np.abs(s - r).max() / np.abs(r).max()) for s, r in zip(stacks, reference))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--poses", type=int, default=10_000)
+    parser.add_argument("--map-poses", type=int, default=1_000_000)
+    parser.add_argument("--json", help="write the figures to this file")
+    parser.add_argument("--quick", action="store_true", help="no repeats (smoke test)")
+    args = parser.parse_args()
+    design = pkmkit.load_design("rus6")
+    tasks = reachable_tasks(design, args.poses, seed=2026)
+    repeat = 0.0 if args.quick else 1.0
+
+    batch_stiffness(design, tasks[:64], K_LINK)  # compile the kernel before timing
+    loop_time, loop = timed(lambda: [pkmkit.analytic_stiffness(design, t, K_LINK) for t in tasks])
+    batch_time, batch = timed(lambda: batch_stiffness(design, tasks, K_LINK), repeat)
+    pinocchio = PinocchioBatch(pkmkit.PinocchioMachine(design))
+    pin_time, by_pinocchio = timed(lambda: pinocchio.stiffness(tasks, K_LINK))
+    single = [r.stiffness for r in loop]
+    gaps = {
+        "batched": worst_gap(batch.stiffness, single),
+        "pinocchio": worst_gap(by_pinocchio.stiffness, single),
+    }
+
+    map_tasks = reachable_tasks(design, 1, 1).repeat(args.map_poses, axis=0)
+    rng = np.random.default_rng(7)
+    map_tasks[:, :2] += rng.uniform(-0.03, 0.03, (args.map_poses, 2))
+    tracemalloc.start()
+    start = time.perf_counter()
+    values = map_values(design, map_tasks, K_LINK, show_progress=not args.quick)
+    map_seconds = time.perf_counter() - start
+    peak_mb = tracemalloc.get_traced_memory()[1] / 2**20
+    tracemalloc.stop()
+
+    n = len(tasks)
+    figures = {
+        "machine": design.name,
+        "poses": n,
+        "loop_poses_per_s": n / loop_time,
+        "batched_poses_per_s": n / batch_time,
+        "pinocchio_poses_per_s": n / pin_time,
+        "map_1e6_seconds": map_seconds,
+        "map_1e6_peak_mb": peak_mb,
+    }
+    rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(
+        f"{design.name}, k_link = {K_LINK:g} N·m/rad, {n} random reachable poses, "
+        f"{platform.machine()} with {__import__('os').cpu_count()} cores"
+    )
+    print(f"  (a) per-pose analytic loop: {figures['loop_poses_per_s']:>12,.0f} poses/s")
+    print(
+        f"  (b) batched analytic route: {figures['batched_poses_per_s']:>12,.0f} poses/s"
+        f"   (worst gap to (a): {gaps['batched']:.1e})"
+    )
+    print(
+        f"  (c) Pinocchio route:        {figures['pinocchio_poses_per_s']:>12,.0f} poses/s"
+        f"   (worst gap to (a): {gaps['pinocchio']:.1e})"
+    )
+    print(
+        f"  ratios: b/a = {figures['batched_poses_per_s'] / figures['loop_poses_per_s']:,.0f}, "
+        f"b/c = {figures['batched_poses_per_s'] / figures['pinocchio_poses_per_s']:,.0f}"
+    )
+    print(
+        f"  map of {args.map_poses:,} poses (diagonal and eigenvalues of K): "
+        f"{map_seconds:.2f} s, peak {peak_mb:.0f} MB allocated "
+        f"(process peak RSS {rss_mb:.0f} MB), {int(np.sum(values['status'] != 0))} gaps"
+    )
+    if max(gaps.values()) > 1e-12:
+        raise SystemExit(f"routes disagree: {gaps}")
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as out:
+            json.dump(figures, out, indent=1)
+            out.write("\n")
+
+
+if __name__ == "__main__":
+    main()
