@@ -29,8 +29,8 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BOOK_AXES",
-    "BatchResult",
     "CARTESIAN_AXES",
+    "BatchResult",
     "ConstraintMachine",
     "InvalidDesign",
     "InvalidParameter",
