@@ -12,7 +12,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .maps import QUANTITY_UNITS, WorkspaceMap
+from .maps import WorkspaceMap
+from .result import QUANTITY_UNITS
 from .task_space import TASK_UNITS
 
 if TYPE_CHECKING:  # pragma: no cover

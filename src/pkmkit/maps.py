@@ -23,32 +23,19 @@ from .batch import STATUS_NAMES, iter_batches
 from .design import MachineDesign
 from .errors import InvalidDesign
 from .pose import BOOK_AXES
-from .result import DISPLAY_AXES
+from .result import DISPLAY_AXES, QUANTITY_UNITS
 from .task_space import TASK_UNITS
 
-__all__ = ["DEFAULT_FLAG_LIMIT", "WorkspaceMap", "compute_map", "map_values", "save_map"]
+__all__ = [
+    "DEFAULT_FLAG_LIMIT",
+    "WorkspaceMap",
+    "compute_map",
+    "map_values",
+    "save_map",
+]
 
 DEFAULT_FLAG_LIMIT = 1e3
 """Condition number of A (or A·J_{n+1}) or B above which a map point is flagged."""
-
-QUANTITY_UNITS = {
-    "stiffness": {
-        "x": "N/m",
-        "y": "N/m",
-        "z": "N/m",
-        "rx": "N·m/rad",
-        "ry": "N·m/rad",
-        "rz": "N·m/rad",
-    },
-    "compliance": {
-        "x": "m/N",
-        "y": "m/N",
-        "z": "m/N",
-        "rx": "rad/(N·m)",
-        "ry": "rad/(N·m)",
-        "rz": "rad/(N·m)",
-    },
-}
 
 
 @dataclass(frozen=True)

@@ -8,8 +8,7 @@ and figures), the link-stiffness sweep of Fig. 6.3, and a static Meshcat page.
 from __future__ import annotations
 
 import json
-import sys
-import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -38,10 +37,6 @@ def k_link_sweep(design: MachineDesign, k_links=SWEEP_K_LINKS):
     return diagonals, rigid
 
 
-def _log(message: str) -> None:
-    print(message, file=sys.stderr, flush=True)
-
-
 def write_report(
     out: str | Path,
     machines=REPORT_MACHINES,
@@ -49,47 +44,67 @@ def write_report(
     resolution: int = 31,
     show_progress: bool = True,
 ) -> list[Path]:
-    """Write the report into ``out``; return the files written."""
+    """Write the report into ``out``; return the files written.
+
+    A progress bar on stderr follows the steps (table, map, figures, sweep, page).
+    """
+    import matplotlib.pyplot as plt
+    from tqdm import tqdm
+
     from .figures import k_link_figure, map_figure
 
     out = Path(out)
     written: list[Path] = []
+    steps = 5 if html else 4
+    bar = tqdm(
+        total=steps * len(machines),
+        unit="step",
+        disable=not show_progress,
+        bar_format="{desc:<22} {bar} {n_fmt}/{total_fmt} [{elapsed}]",
+    )
+
+    @contextmanager
+    def step(name: str, what: str):
+        bar.set_description(f"{name}: {what}")
+        yield
+        bar.update()
+
     for name in machines:
-        started = time.perf_counter()
         design = load_design(name)
         folder = out / name
         folder.mkdir(parents=True, exist_ok=True)
-        _log(f"{name}: table")
-        table = stiffness_table(design, note=design.table_note)
-        (folder / "table.md").write_text(render_markdown(table), encoding="utf-8")
-        document = json.dumps(table_json(table), indent=1, allow_nan=False)
-        (folder / "table.json").write_text(document + "\n", encoding="utf-8")
-        written += [folder / "table.md", folder / "table.json"]
-        workspace_map = compute_map(design, resolution=resolution, show_progress=show_progress)
-        written += save_map(workspace_map, folder / f"map_{workspace_map.quantity}")
-        for values in ("diagonal", "eigenvalues"):
-            figure = map_figure(workspace_map, values)
-            path = folder / f"map_{workspace_map.quantity}_{values}.png"
-            figure.savefig(path, dpi=110)
-            written.append(path)
-        _log(f"{name}: k_link sweep")
-        diagonals, rigid = k_link_sweep(design)
-        k_act = float(design.actuator_stiffnesses[0])
-        figure = k_link_figure(name, SWEEP_K_LINKS, diagonals, rigid, CARTESIAN_AXES, k_act)
-        figure.savefig(folder / "k_link_sweep.png", dpi=110)
-        written.append(folder / "k_link_sweep.png")
+        with step(name, "table"):
+            table = stiffness_table(design, note=design.table_note)
+            (folder / "table.md").write_text(render_markdown(table), encoding="utf-8")
+            document = json.dumps(table_json(table), indent=1, allow_nan=False)
+            (folder / "table.json").write_text(document + "\n", encoding="utf-8")
+            written += [folder / "table.md", folder / "table.json"]
+        with step(name, "map"):
+            workspace_map = compute_map(design, resolution=resolution, show_progress=False)
+            written += save_map(workspace_map, folder / f"map_{workspace_map.quantity}")
+        with step(name, "map figures"):
+            for values in ("diagonal", "eigenvalues"):
+                figure = map_figure(workspace_map, values)
+                path = folder / f"map_{workspace_map.quantity}_{values}.png"
+                figure.savefig(path, dpi=110)
+                plt.close(figure)
+                written.append(path)
+        with step(name, "k_link sweep"):
+            diagonals, rigid = k_link_sweep(design)
+            k_act = float(design.actuator_stiffnesses[0])
+            figure = k_link_figure(name, SWEEP_K_LINKS, diagonals, rigid, CARTESIAN_AXES, k_act)
+            figure.savefig(folder / "k_link_sweep.png", dpi=110)
+            plt.close(figure)
+            written.append(folder / "k_link_sweep.png")
         if html:
-            _log(f"{name}: meshcat page")
-            from .viewer import MachineViewer
+            with step(name, "meshcat page"):
+                from .viewer import MachineViewer
 
-            viewer = MachineViewer(design)
-            viewer.display()
-            viewer.show_ellipsoid()
-            written.append(viewer.save_html(folder / "scene.html"))
-        _log(f"{name}: done in {time.perf_counter() - started:.1f} s")
-    import matplotlib.pyplot as plt
-
-    plt.close("all")
+                viewer = MachineViewer(design)
+                viewer.display()
+                viewer.show_ellipsoid()
+                written.append(viewer.save_html(folder / "scene.html"))
+    bar.close()
     index = out / "README.md"
     index.write_text(_index(out, written), encoding="utf-8")
     return [index, *written]

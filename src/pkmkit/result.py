@@ -9,11 +9,31 @@ import numpy as np
 
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
 
-__all__ = ["DISPLAY_AXES", "StiffnessResult"]
+__all__ = ["DISPLAY_AXES", "QUANTITY_UNITS", "StiffnessResult"]
 
 DISPLAY_AXES = {"stiffness": CARTESIAN_AXES, "compliance": BOOK_AXES}
 """Axis order in which each quantity is shown: Table 6.1 for stiffness, Tables 6.2–6.4
 for compliance."""
+
+QUANTITY_UNITS = {
+    "stiffness": {
+        "x": "N/m",
+        "y": "N/m",
+        "z": "N/m",
+        "rx": "N·m/rad",
+        "ry": "N·m/rad",
+        "rz": "N·m/rad",
+    },
+    "compliance": {
+        "x": "m/N",
+        "y": "m/N",
+        "z": "m/N",
+        "rx": "rad/(N·m)",
+        "ry": "rad/(N·m)",
+        "rz": "rad/(N·m)",
+    },
+}
+"""Units of the diagonal terms of K and C, by axis."""
 
 
 @dataclass(frozen=True)

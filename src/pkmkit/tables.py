@@ -15,7 +15,7 @@ from .analytic import analytic_stiffness, platform_pose
 from .batch import batch_stiffness
 from .design import MachineDesign
 from .pose import BOOK_AXES
-from .result import DISPLAY_AXES
+from .result import DISPLAY_AXES, QUANTITY_UNITS
 
 __all__ = [
     "TABLE_K_LINKS",
@@ -33,24 +33,6 @@ TABLE_K_LINKS: tuple[float | None, ...] = (*(10.0**e for e in range(3, 11)), Non
 _LABELS = {
     "stiffness": {"x": "Kx", "y": "Ky", "z": "Kz", "rx": "Kθx", "ry": "Kθy", "rz": "Kθz"},
     "compliance": {"x": "κx", "y": "κy", "z": "κz", "rx": "κθx", "ry": "κθy", "rz": "κθz"},
-}
-_UNITS = {
-    "stiffness": {
-        "x": "N/m",
-        "y": "N/m",
-        "z": "N/m",
-        "rx": "N·m/rad",
-        "ry": "N·m/rad",
-        "rz": "N·m/rad",
-    },
-    "compliance": {
-        "x": "m/N",
-        "y": "m/N",
-        "z": "m/N",
-        "rx": "rad/(N·m)",
-        "ry": "rad/(N·m)",
-        "rz": "rad/(N·m)",
-    },
 }
 
 
@@ -129,7 +111,7 @@ def _k_link_label(k_link: float | None, k_act: float) -> str:
 
 def table_cells(table: StiffnessTable) -> tuple[list[str], list[list[str]]]:
     """Header and rows of the table as strings, in the chapter's layout."""
-    labels, units = _LABELS[table.quantity], _UNITS[table.quantity]
+    labels, units = _LABELS[table.quantity], QUANTITY_UNITS[table.quantity]
     header = ["K_actuator", "K_link"] + [f"{labels[a]} ({units[a]})" for a in table.axes]
     rows = [
         [_number(table.k_act), _k_link_label(k, table.k_act)] + [_number(v) for v in row]

@@ -11,6 +11,8 @@ meshcat is imported lazily, with a message that says how to install it.
 
 from __future__ import annotations
 
+import contextlib
+import io
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -70,7 +72,8 @@ class MachineViewer:
         model = self.closures.model
         visual = pin.buildGeomFromUrdfString(model, xml, pin.GeometryType.VISUAL)
         self.visualizer = MeshcatVisualizer(model, visual, visual)
-        self.visualizer.initViewer(viewer=meshcat.Visualizer())
+        with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL; we say it
+            self.visualizer.initViewer(viewer=meshcat.Visualizer())
         self.visualizer.loadViewerModel(rootNodeName=design.name)
         viewer = self.viewer
         viewer["/Grid"].set_property("visible", False)
