@@ -167,7 +167,9 @@ def _kernel(
 _compiled = None
 
 
-def kernel_evaluate(design: MachineDesign, tasks: np.ndarray, k_link: float | None, limit: float):
+def kernel_evaluate(
+    design: MachineDesign, tasks: np.ndarray, k_link: float | None, limit: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """K, C, status and condition of a chunk of tasks (x y z roll pitch yaw)."""
     global _compiled
     if numba is None:  # pragma: no cover

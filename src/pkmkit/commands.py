@@ -10,6 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from .design import MachineDesign
 from .errors import InvalidParameter
 from .pose import CARTESIAN_AXES
 
@@ -31,7 +32,7 @@ def _format_matrix(matrix: np.ndarray, axes: Sequence[str]) -> str:
     return "\n".join([head, *rows])
 
 
-def task_from_args(design, values: Sequence[float]) -> np.ndarray:
+def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray:
     """Task coordinates from the CLI (m and degrees) to SI (m and rad)."""
     from .task_space import TASK_UNITS
 
@@ -49,7 +50,7 @@ def task_from_args(design, values: Sequence[float]) -> np.ndarray:
     )
 
 
-def design_from_args(args: argparse.Namespace):
+def design_from_args(args: argparse.Namespace) -> MachineDesign:
     from .loader import load_design
     from .stiffness import check_stiffness
 

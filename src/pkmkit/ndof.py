@@ -50,7 +50,9 @@ def _mobility_map(A: np.ndarray, J_real: np.ndarray, limit: float) -> np.ndarray
     return np.linalg.solve((A @ J_real).T, J_real.T).T
 
 
-def closed_loop_jacobian(A: np.ndarray, B: np.ndarray, J_real: np.ndarray, limit: float):
+def closed_loop_jacobian(
+    A: np.ndarray, B: np.ndarray, J_real: np.ndarray, limit: float
+) -> np.ndarray:
     """t = J_{n+1} (A J_{n+1})⁻¹ B θ̇: platform twist per actuated rate (6×n)."""
     return _mobility_map(A, J_real, limit) @ B
 

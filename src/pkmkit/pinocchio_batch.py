@@ -83,7 +83,7 @@ class PinocchioBatch:
                 }
             )
 
-    def seeds(self, rotations: np.ndarray, theta1: np.ndarray, spheres: np.ndarray):
+    def seeds(self, rotations: np.ndarray, theta1: np.ndarray, spheres: np.ndarray) -> np.ndarray:
         """Joint values (N, legs, 8) putting every leg on the analytic IK (vectorised
         form of :meth:`PinocchioMachine.seed`)."""
         N, n = theta1.shape

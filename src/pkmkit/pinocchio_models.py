@@ -14,6 +14,7 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
+from .design import MachineDesign
 from .errors import ModelFileError
 from .urdf import leg_joint_names, passive_joint_name
 
@@ -121,7 +122,9 @@ class PassiveLegModel:
     joints: list[int]
 
 
-def passive_leg_model(urdf: str, design, source: str = "<string>") -> PassiveLegModel:
+def passive_leg_model(
+    urdf: str, design: MachineDesign, source: str = "<string>"
+) -> PassiveLegModel:
     """Check and wrap the URDF of the passive leg (:func:`pkmkit.urdf.passive_leg_urdf`)."""
     model = build_model(urdf, source)
     if model.nv != 6:

@@ -26,7 +26,9 @@ REPORT_MACHINES = ("rus6", "rus5p", "rus4p", "rus3p")
 SWEEP_K_LINKS = np.logspace(3, 10, 57)
 
 
-def k_link_sweep(design: MachineDesign, k_links=SWEEP_K_LINKS):
+def k_link_sweep(
+    design: MachineDesign, k_links: np.ndarray = SWEEP_K_LINKS
+) -> tuple[np.ndarray, np.ndarray | None]:
     """Stiffness diagonal (x y z rx ry rz) for each k_link, and the rigid one (or None)."""
     diagonals = np.array(
         [np.diag(analytic_stiffness(design, None, k).stiffness_in(CARTESIAN_AXES)) for k in k_links]
@@ -39,7 +41,7 @@ def k_link_sweep(design: MachineDesign, k_links=SWEEP_K_LINKS):
 
 def write_report(
     out: str | Path,
-    machines=REPORT_MACHINES,
+    machines: tuple[str, ...] = REPORT_MACHINES,
     html: bool = True,
     resolution: int = 31,
     show_progress: bool = True,

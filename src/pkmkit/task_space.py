@@ -55,7 +55,9 @@ def _tool_angles(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return roll, np.arctan2(axis[..., 0], axis[..., 2])
 
 
-def task_values_batch(positions: np.ndarray, rotations: np.ndarray, names: Sequence[str]):
+def task_values_batch(
+    positions: np.ndarray, rotations: np.ndarray, names: Sequence[str]
+) -> np.ndarray:
     """Task coordinates ``names`` of poses (..., 3), (..., 3, 3) → (..., len(names))."""
     if "yaw" in names:
         raise InvalidParameter("task coordinates", list(names), "yaw is not a passive-leg task")
