@@ -76,8 +76,8 @@ def poses(draw, design):
     from pkmkit.analytic import platform_pose
 
     reference = design.reference_pose
-    offsets = np.array([draw(st.floats(-0.035, 0.035)) for _ in range(3)])
-    angles = np.radians([draw(st.floats(-7.0, 7.0)) for _ in range(3)])
+    offsets = np.array([draw(st.floats(-0.06, 0.06)) for _ in range(3)])
+    angles = np.radians([draw(st.floats(-12.0, 12.0)) for _ in range(3)])
     candidate = Pose.from_xyz_rpy(*(reference.position + offsets), *angles)
     try:
         pose = platform_pose(

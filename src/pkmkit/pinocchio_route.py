@@ -1,11 +1,14 @@
 """The Pinocchio route: Jacobians and stiffness from the URDF leg models.
 
 For a platform pose, each leg's serial chain is closed onto the pose by Newton's method
-on SE(3) (seeded with the analytic θ_i1, passive joints at 0). The frame Jacobian at
-the platform-centre frame (LOCAL_WORLD_ALIGNED) is split into actuated, virtual and
-passive columns. The wrench reciprocal to the passive columns is the leg's row of A;
-its work on the actuated and out-of-plane virtual columns gives b_i1 and b_i2. The
-stiffness is the virtual-joint method applied to each leg, summed over the legs.
+on SE(3), to a residual of 1e-12. The seed is the analytic IK: θ_i1, and the Hooke and
+spherical angles that point link 2 at the IK's sphere centre (:meth:`PinocchioMachine.
+seed`), so that Newton usually only confirms the closure. The frame Jacobian at the
+platform-centre frame (LOCAL_WORLD_ALIGNED) is split into actuated, virtual and passive
+columns. The wrench reciprocal to the passive columns (their generalised cross
+product) is the leg's row of A; its work on the actuated and out-of-plane virtual
+columns gives b_i1 and b_i2. The stiffness is the virtual-joint method applied to each
+leg, summed over the legs (plus the passive leg's, for an n-dof machine).
 
 Apart from the seed, no closed-form leg geometry enters this route: points and
 directions come from Pinocchio's kinematics of the model.
