@@ -28,6 +28,7 @@ from .kinematics import solve_legs
 from .passive_leg import passive_forward_batch
 from .pose import rotation_rpy
 from .progress import progress
+from .stacks import equilibrate, frobenius_condition, safe_inverse
 from .stiffness import check_stiffness
 from .task_space import task_jacobian_batch, task_values_batch
 
@@ -81,29 +82,6 @@ class BatchResult:
         }
 
 
-def _frobenius_condition(M: np.ndarray, M_inv: np.ndarray) -> np.ndarray:
-    return np.linalg.norm(M, axis=(-2, -1)) * np.linalg.norm(M_inv, axis=(-2, -1))
-
-
-def _equilibrate(M: np.ndarray, columns: bool) -> np.ndarray:
-    """Rows (then columns) scaled to unit norm, as condition_number_A (AJ) does."""
-    M = M / np.linalg.norm(M, axis=-1, keepdims=True)
-    return M / np.linalg.norm(M, axis=-2, keepdims=True) if columns else M
-
-
-def _safe_inverse(M: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Inverses of the stack M where ``ok`` and M is invertible; the mask of those."""
-    inverse = np.full_like(M, np.nan)
-    rows = np.flatnonzero(ok)
-    if rows.size:
-        det = np.linalg.det(M[rows])
-        good = rows[np.isfinite(det) & (np.abs(det) > 1e-300)]
-        inverse[good] = np.linalg.inv(M[good])
-        ok = np.zeros_like(ok)
-        ok[good] = True
-    return inverse, ok
-
-
 def _passive_poses(design: MachineDesign, tasks: np.ndarray, status: np.ndarray):
     """Vectorised Newton on the passive leg: joint values and poses of every task."""
     leg, names = design.passive_leg, design.task_coordinates
@@ -123,7 +101,7 @@ def _passive_poses(design: MachineDesign, tasks: np.ndarray, status: np.ndarray)
         if rows.size == 0:
             break
         step_matrix = task_jacobian_batch(rotation[moving], names) @ J[moving][..., leg.real]
-        inverse, solvable = _safe_inverse(step_matrix, np.ones(len(rows), bool))
+        inverse, solvable = safe_inverse(step_matrix, np.ones(len(rows), bool))
         steps = np.einsum("pij,pj->pi", inverse[solvable], error[moving][solvable])
         q[rows[solvable][:, None], np.array(leg.real)[None, :]] += steps
         active[rows[~solvable]] = False
@@ -163,10 +141,10 @@ def _evaluate(design: MachineDesign, tasks: np.ndarray, k_link: float | None, li
             J_real, J_virtual = J_prime[..., real], J_prime[..., virtual]
             M = A @ J_real
             scaled = M
-        M_inv, invertible = _safe_inverse(M, status == OK)
-        tilde = _equilibrate(scaled, columns=design.passive_leg is not None)
-        tilde_inv, _ = _safe_inverse(tilde, invertible)
-        condition = np.where(invertible, _frobenius_condition(tilde, tilde_inv), np.inf)
+        M_inv, invertible = safe_inverse(M, status == OK)
+        tilde = equilibrate(scaled, columns=design.passive_leg is not None)
+        tilde_inv, _ = safe_inverse(tilde, invertible)
+        condition = np.where(invertible, frobenius_condition(tilde, tilde_inv), np.inf)
         status[(status == OK) & ~(condition <= limit)] = SINGULAR
         ok = status == OK
         if design.passive_leg is None:
@@ -183,7 +161,7 @@ def _evaluate(design: MachineDesign, tasks: np.ndarray, k_link: float | None, li
                 N_v = J_virtual - G @ (A @ J_virtual)
                 C = (G * legs[:, None, :]) @ np.swapaxes(G, -1, -2)
                 C = C + (N_v @ np.swapaxes(N_v, -1, -2)) * link
-                J_inv, _ = _safe_inverse(J_prime, ok)
+                J_inv, _ = safe_inverse(J_prime, ok)
                 passive = np.array(
                     [0.0 if j.role == "real" else k_link for j in design.passive_leg.joints]
                 )

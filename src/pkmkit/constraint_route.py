@@ -30,10 +30,10 @@ from .pinocchio_models import (
     read_model_file,
 )
 from .pinocchio_route import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
+from .pose import BOOK_FROM_PINOCCHIO
 
 __all__ = ["ConstraintMachine"]
 
-_BOOK_FROM_PINOCCHIO = [3, 4, 5, 0, 1, 2]
 _KINDS = {"3d": pin.ContactType.CONTACT_3D, "6d": pin.ContactType.CONTACT_6D}
 
 
@@ -142,7 +142,7 @@ class ConstraintMachine:
         if cond > self.limit:
             raise SingularConfiguration("actuated part of the closure null space", cond, self.limit)
         frame_J = pin.getFrameJacobian(model, data, self.platform_frame, pin.LOCAL_WORLD_ALIGNED)
-        twists = frame_J[_BOOK_FROM_PINOCCHIO][:, columns] @ null
+        twists = frame_J[BOOK_FROM_PINOCCHIO][:, columns] @ null
         return np.linalg.solve(actuated_part.T, twists.T).T
 
     def closed_loop_jacobian(

@@ -19,24 +19,16 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from .batch import (
-    OK,
-    SINGULAR,
-    UNREACHABLE,
-    BatchResult,
-    _equilibrate,
-    _frobenius_condition,
-    _safe_inverse,
-)
+from .batch import OK, SINGULAR, UNREACHABLE, BatchResult
 from .errors import InvalidParameter, PkmError
 from .kinematics import solve_legs
 from .pinocchio_route import CLOSURE_TOLERANCE, PinocchioMachine
-from .pose import rotation_rpy, rpy_from_rotation
-from .virtual_joints import _MINOR_ROWS, _SIGNS
+from .pose import BOOK_FROM_PINOCCHIO, rotation_rpy, rpy_from_rotation
+from .stacks import equilibrate, frobenius_condition, safe_inverse
+from .virtual_joints import left_null_vector
 
 __all__ = ["PinocchioBatch"]
 
-_BOOK_FROM_PINOCCHIO = [3, 4, 5, 0, 1, 2]
 _AXES = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2}
 
 
@@ -161,10 +153,10 @@ class PinocchioBatch:
                         break
                 jacobians[p, i] = J
                 link2[p, i] = oMi[sphere].translation - oMi[hooke].translation
-        J = jacobians[:, :, _BOOK_FROM_PINOCCHIO]
+        J = jacobians[:, :, BOOK_FROM_PINOCCHIO]
         legs = machine.legs
         passive = J[..., legs[0].passive]  # (N, n, 6, 5): same joint indices in every leg
-        wrench = _SIGNS * np.linalg.det(passive[..., _MINOR_ROWS, :])
+        wrench = left_null_vector(passive)
         # The volume of the dimensionless, normalised passive columns (see solve_leg):
         # minors scale with the row and column factors, so no second determinant.
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -193,13 +185,13 @@ class PinocchioBatch:
             K = np.einsum("pni,pnj,pn->pij", wrench, wrench, 1.0 / energy)
             scaled_A = wrench.copy()
             scaled_A[..., :3] /= design.platform_radius
-            tilde = _equilibrate(scaled_A, columns=False)
+            tilde = equilibrate(scaled_A, columns=False)
             ok = status == OK
-            tilde_inv, invertible = _safe_inverse(tilde, ok)
-            condition = _frobenius_condition(tilde, tilde_inv)
+            tilde_inv, invertible = safe_inverse(tilde, ok)
+            condition = frobenius_condition(tilde, tilde_inv)
             status[ok & ~(invertible & (condition <= limit))] = SINGULAR
             ok = status == OK
-            C, _ = _safe_inverse(K, ok)
+            C, _ = safe_inverse(K, ok)
         K[~ok], C[~ok] = np.nan, np.nan
         return BatchResult(
             design.name,

@@ -23,13 +23,11 @@ import pinocchio as pin
 from .design import MachineDesign
 from .errors import SingularConfiguration
 from .pinocchio_models import PassiveLegModel, passive_leg_model
-from .pose import Pose
+from .pose import BOOK_FROM_PINOCCHIO, Pose
 from .urdf import passive_leg_urdf
 from .virtual_joints import virtual_joint_stiffness
 
 __all__ = ["PinocchioPassiveLeg", "constrained_compliance"]
-
-_BOOK_FROM_PINOCCHIO = [3, 4, 5, 0, 1, 2]
 
 
 class PinocchioPassiveLeg:
@@ -51,7 +49,7 @@ class PinocchioPassiveLeg:
         pin.updateFramePlacements(m.model, m.data)
         placement = m.data.oMf[m.frame_id]
         pose = Pose(placement.translation.copy(), placement.rotation.copy())
-        return pose, J[_BOOK_FROM_PINOCCHIO][:, m.joints]
+        return pose, J[BOOK_FROM_PINOCCHIO][:, m.joints]
 
     def stiffness(self, J_prime: np.ndarray, k_link: float) -> np.ndarray:
         """The passive leg's Cartesian stiffness (virtual joints as springs of k_link)."""

@@ -30,7 +30,7 @@ from .kinematics import inverse_kinematics
 from .ndof import condition_number_AJ
 from .pinocchio_models import LegModel, leg_model, read_model_file
 from .pinocchio_passive import PinocchioPassiveLeg, constrained_compliance
-from .pose import Pose, rpy_from_rotation
+from .pose import BOOK_FROM_PINOCCHIO, Pose, rpy_from_rotation
 from .result import StiffnessResult
 from .stiffness import check_stiffness
 from .urdf import leg_urdf
@@ -40,8 +40,6 @@ __all__ = ["CLOSURE_TOLERANCE", "LegSolution", "PinocchioMachine", "pinocchio_st
 
 CLOSURE_TOLERANCE = 1e-12
 """Largest accepted closure residual of a leg (m and rad)."""
-
-_BOOK_FROM_PINOCCHIO = [3, 4, 5, 0, 1, 2]  # rows [v; ω] → [ω; v]
 
 
 @dataclass(frozen=True)
@@ -197,7 +195,7 @@ class PinocchioMachine:
             seed[leg.actuated[0]] = theta1
         q, residual, J = self.close_leg(leg, target, seed)
         data = leg.data
-        J = J[_BOOK_FROM_PINOCCHIO]
+        J = J[BOOK_FROM_PINOCCHIO]
         passive = J[:, leg.passive]
         link2 = data.oMi[leg.sphere_joint].translation - data.oMi[leg.hooke_joint].translation
         # The free wrench: reciprocal to the passive columns. Its norm, with the columns

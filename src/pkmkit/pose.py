@@ -23,6 +23,7 @@ from .errors import InvalidParameter
 
 __all__ = [
     "BOOK_AXES",
+    "BOOK_FROM_PINOCCHIO",
     "CARTESIAN_AXES",
     "Pose",
     "reorder",
@@ -35,6 +36,9 @@ BOOK_AXES: tuple[str, ...] = ("rx", "ry", "rz", "x", "y", "z")
 
 CARTESIAN_AXES: tuple[str, ...] = ("x", "y", "z", "rx", "ry", "rz")
 """Axis order of Pinocchio's spatial vectors and of Table 6.1."""
+
+BOOK_FROM_PINOCCHIO: list[int] = [CARTESIAN_AXES.index(axis) for axis in BOOK_AXES]
+"""Row index that takes a Pinocchio Jacobian ([v; ω]) to the book order ([ω; v])."""
 
 
 def rotation_rpy(roll, pitch, yaw) -> np.ndarray:

@@ -24,12 +24,13 @@ _SIGNS = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
 
 
 def left_null_vector(P: np.ndarray) -> np.ndarray:
-    """w with wᵀ P = 0 for a 6×5 matrix P: the generalised cross product of its columns.
+    """w with wᵀ P = 0 for a 6×5 matrix P (or a stack (..., 6, 5)): the generalised cross
+    product of its columns.
 
     w_j = (−1)^j det(P without row j). Exact, without an SVD; |w| is the 5-volume
     spanned by the columns, 0 when they lose rank.
     """
-    return _SIGNS * np.linalg.det(P[_MINOR_ROWS])
+    return _SIGNS * np.linalg.det(P[..., _MINOR_ROWS, :])
 
 
 def virtual_joint_stiffness(
