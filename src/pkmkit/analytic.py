@@ -21,12 +21,11 @@ from .errors import UnreachablePose
 from .jacobians import (
     DEFAULT_CONDITION_LIMIT,
     check_actuation,
+    checked_velocity_jacobian,
     compliant_B,
-    condition_number_A,
     jacobian_A,
     jacobian_B1,
     jacobian_B2,
-    velocity_jacobian,
 )
 from .kinematics import inverse_kinematics
 from .ndof import compliance_flexible, compliance_rigid, condition_number_AJ, stiffness_flexible
@@ -129,11 +128,9 @@ def analytic_stiffness(
     pose, task, q = platform_pose(design, pose)
     k_act = design.actuator_stiffnesses
     kin = inverse_kinematics(design, pose)
-    cond_B = check_actuation(kin, limit)
     A = jacobian_A(kin)
     if q is None:
-        J = velocity_jacobian(kin, limit)
-        cond_A = condition_number_A(A, design.platform_radius)
+        J, cond_A, cond_B = checked_velocity_jacobian(kin, limit)
         if k_link is None:
             K = stiffness_rigid(J, k_act)
             C = compliance_from_joint_space(A, jacobian_B1(kin), 1.0 / k_act)
@@ -143,6 +140,7 @@ def analytic_stiffness(
             K = stiffness_from_joint_space(A, B, compliances)
             C = compliance_from_joint_space(A, B, compliances)
     else:
+        cond_B = check_actuation(kin, limit)
         leg = design.passive_leg
         J_prime = passive_jacobian(design, q)
         J_real, J_virtual = J_prime[:, leg.real], J_prime[:, leg.virtual]

@@ -21,6 +21,7 @@ from .kinematics import LegKinematics
 __all__ = [
     "DEFAULT_CONDITION_LIMIT",
     "check_actuation",
+    "checked_velocity_jacobian",
     "compliant_B",
     "condition_number_A",
     "jacobian_A",
@@ -98,18 +99,32 @@ def check_actuation(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT) 
     return float(b1.max() / b1.min())
 
 
-def velocity_jacobian(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT) -> np.ndarray:
-    """J = B⁻¹ A of (6.7): θ̇ = J t, shape (n, 6) (rad per unit of t).
+def checked_velocity_jacobian(
+    kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT
+) -> tuple[np.ndarray, float, float]:
+    """J = B⁻¹ A of (6.7) with the condition numbers of A and B it was checked against.
+
+    Returns ``(J, cond_A, cond_B)``; cond_A is NaN when A is not square.
 
     Raises:
         SingularConfiguration: if B is singular (see :func:`check_actuation`) or if A
             is square and its condition number (:func:`condition_number_A`) exceeds
             ``limit``.
     """
-    check_actuation(kin, limit)
+    cond_B = check_actuation(kin, limit)
     A = jacobian_A(kin)
+    cond_A = float("nan")
     if A.shape[0] == A.shape[1]:
-        cond = condition_number_A(A, kin.design.platform_radius)
-        if cond > limit:
-            raise SingularConfiguration("A of (6.4)", cond, limit)
-    return np.linalg.solve(jacobian_B1(kin), A)
+        cond_A = condition_number_A(A, kin.design.platform_radius)
+        if cond_A > limit:
+            raise SingularConfiguration("A of (6.4)", cond_A, limit)
+    return np.linalg.solve(jacobian_B1(kin), A), cond_A, cond_B
+
+
+def velocity_jacobian(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT) -> np.ndarray:
+    """J = B⁻¹ A of (6.7): θ̇ = J t, shape (n, 6) (rad per unit of t).
+
+    Raises:
+        SingularConfiguration: as :func:`checked_velocity_jacobian`.
+    """
+    return checked_velocity_jacobian(kin, limit)[0]
