@@ -2,9 +2,7 @@
 
 The same route as :class:`~pkmkit.pinocchio_route.PinocchioMachine`, arranged for speed:
 
-* the seeds (analytic IK, then the Hooke and spherical angles that point each link 2 at
-  its sphere centre) are computed for all poses and legs at once, from the models' own
-  joint placements;
+* the seeds (:func:`~pkmkit.leg_seeds.seed_joints`) are computed for all poses at once;
 * the only per-pose work is Pinocchio's: one ``computeFrameJacobian`` and one closure
   check per leg (Newton runs only if the seed does not already close to 1e-12);
 * the rest is stacked NumPy over poses × legs: the free wrench as the generalised cross
@@ -22,26 +20,13 @@ import pinocchio as pin
 from .batch import OK, SINGULAR, UNREACHABLE, BatchResult
 from .errors import InvalidParameter, PkmError
 from .kinematics import solve_legs
+from .leg_seeds import seed_joints
 from .pinocchio_route import CLOSURE_TOLERANCE, PinocchioMachine
-from .pose import BOOK_FROM_PINOCCHIO, rotation_rpy, rpy_from_rotation
+from .pose import BOOK_FROM_PINOCCHIO, rotation_rpy
 from .stacks import equilibrate, frobenius_condition, safe_inverse
 from .virtual_joints import left_null_vector
 
 __all__ = ["PinocchioBatch"]
-
-_AXES = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2}
-
-
-def _rotation_about(axis: int, angle: np.ndarray) -> np.ndarray:
-    """Rotations about a coordinate axis, shape (..., 3, 3)."""
-    c, s = np.cos(angle), np.sin(angle)
-    one, zero = np.ones_like(angle), np.zeros_like(angle)
-    rows = {
-        0: [[one, zero, zero], [zero, c, -s], [zero, s, c]],
-        1: [[c, zero, s], [zero, one, zero], [-s, zero, c]],
-        2: [[c, -s, zero], [s, c, zero], [zero, zero, one]],
-    }[axis]
-    return np.moveaxis(np.array(rows), (0, 1), (-2, -1))
 
 
 class PinocchioBatch:
@@ -55,53 +40,19 @@ class PinocchioBatch:
                 "the batched Pinocchio route needs a machine without passive leg",
             )
         self.machine = machine
-        self.frames = []
-        for leg in machine.legs:
-            model, data = leg.model, leg.data
-            act = model.getJointId(model.names[1])
-            shortname = model.joints[act].shortname()
-            if shortname not in _AXES:
-                raise InvalidParameter("actuated joint", shortname, "expected RX, RY or RZ")
-            pin.forwardKinematics(model, data, np.zeros(model.nq))
-            before = model.jointPlacements[act]
-            after = before.actInv(data.oMi[leg.hooke_joint])  # actuator frame → cross
-            self.frames.append(
-                {
-                    "axis": _AXES[shortname],
-                    "before": (before.rotation.copy(), before.translation.copy()),
-                    "after": (after.rotation.copy(), after.translation.copy()),
-                    "hooke": model.jointPlacements[leg.hooke_joint + 1].rotation.copy(),
-                    "fixed": model.frames[leg.frame_id].placement.rotation.copy(),
-                }
-            )
 
     def seeds(self, rotations: np.ndarray, theta1: np.ndarray, spheres: np.ndarray) -> np.ndarray:
-        """Joint values (N, legs, 8) putting every leg on the analytic IK (vectorised
-        form of :meth:`PinocchioMachine.seed`)."""
-        N, n = theta1.shape
-        q = np.zeros((N, n, 8))
-        for i, (leg, f) in enumerate(zip(self.machine.legs, self.frames)):
-            spin = _rotation_about(f["axis"], theta1[:, i])
-            R_before, t_before = f["before"]
-            R_after, t_after = f["after"]
-            cross_R = R_before @ spin @ R_after
-            cross_t = t_before + (R_before @ spin @ t_after[:, None])[..., 0]
-            direction = np.einsum("pji,pj->pi", cross_R, spheres[:, i] - cross_t)
-            direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-            hooke = f["hooke"]
-            a, b = hooke[2, 0], -hooke[2, 2]
-            phase, radius = np.arctan2(b, a), np.hypot(a, b)
-            spread = np.arccos(np.clip(direction[:, 2] / radius, -1.0, 1.0))
-            options = np.stack([phase + spread, phase - spread])
-            wrapped = np.abs(np.angle(np.exp(1j * options)))
-            h2 = np.take_along_axis(options, np.argmin(wrapped, axis=0)[None], 0)[0]
-            link2 = np.stack([np.cos(h2), np.zeros_like(h2), -np.sin(h2)], axis=1) @ hooke.T
-            h1 = np.arctan2(direction[:, 1], direction[:, 0]) - np.arctan2(link2[:, 1], link2[:, 0])
-            body = cross_R @ _rotation_about(2, h1) @ hooke @ _rotation_about(1, h2)
-            rpy = rpy_from_rotation(np.swapaxes(body, -1, -2) @ rotations @ f["fixed"].T)
-            q[:, i, leg.actuated[0]] = theta1[:, i]
-            q[:, i, leg.passive] = np.stack([h1, h2, rpy[:, 2], rpy[:, 1], rpy[:, 0]], axis=1)
-        return q
+        """Joint values (N, legs, 8) putting every leg on the analytic IK."""
+        machine = self.machine
+        return np.stack(
+            [
+                seed_joints(
+                    leg, machine.seed_frames[leg.number], rotations, theta1[:, i], spheres[:, i]
+                )
+                for i, leg in enumerate(machine.legs)
+            ],
+            axis=1,
+        )
 
     def stiffness(
         self, tasks: np.ndarray, k_link: float | None = None, limit: float | None = None

@@ -27,10 +27,11 @@ from .design import MachineDesign
 from .errors import SingularConfiguration, UnreachablePose
 from .jacobians import DEFAULT_CONDITION_LIMIT, condition_number_A
 from .kinematics import inverse_kinematics
+from .leg_seeds import leg_frames, seed_joints
 from .ndof import condition_number_AJ
 from .pinocchio_models import LegModel, leg_model, read_model_file
 from .pinocchio_passive import PinocchioPassiveLeg, constrained_compliance
-from .pose import BOOK_FROM_PINOCCHIO, Pose, rpy_from_rotation
+from .pose import BOOK_FROM_PINOCCHIO, Pose
 from .result import StiffnessResult
 from .stiffness import check_stiffness
 from .urdf import leg_urdf
@@ -83,6 +84,7 @@ class PinocchioMachine:
             )
             for leg in design.legs
         ]
+        self.seed_frames = {leg.number: leg_frames(leg) for leg in self.legs}
         self.passive = (
             None
             if design.passive_leg is None
@@ -140,35 +142,10 @@ class PinocchioMachine:
         return q, residual, J
 
     def seed(self, leg: LegModel, theta1: float, sphere: np.ndarray, pose: Pose) -> np.ndarray:
-        """Joint values that put ``leg`` on the analytic IK: θ_i1 and the passive angles
-        of the Hooke and spherical joints that point link 2 at the sphere centre
-        ``sphere`` (from the IK) and turn the platform frame onto ``pose``.
-
-        The frames come from the model's own placements; Newton then checks (and, if
-        needed, refines) the closure."""
-        model, data = leg.model, leg.data
-        q = np.zeros(model.nq)
-        q[leg.actuated[0]] = theta1
-        pin.forwardKinematics(model, data, q)
-        cross = data.oMi[leg.hooke_joint]
-        hooke = model.jointPlacements[leg.hooke_joint + 1].rotation
-        direction = cross.rotation.T @ (sphere - cross.translation)
-        direction /= np.linalg.norm(direction)
-        # Rz(h1) R_h Ry(h2) e_x = direction: h2 from the z-component, then h1.
-        a, b = hooke[2, 0], -hooke[2, 2]
-        radius = np.hypot(a, b)
-        phase = np.arctan2(b, a)
-        spread = np.arccos(np.clip(direction[2] / radius, -1.0, 1.0))
-        h2 = min(phase + spread, phase - spread, key=lambda h: abs(np.angle(np.exp(1j * h))))
-        link2 = hooke @ np.array([np.cos(h2), 0.0, -np.sin(h2)])
-        h1 = np.arctan2(direction[1], direction[0]) - np.arctan2(link2[1], link2[0])
-        spin = np.array([[np.cos(h1), -np.sin(h1), 0], [np.sin(h1), np.cos(h1), 0], [0, 0, 1]])
-        tilt = np.array([[np.cos(h2), 0, np.sin(h2)], [0, 1, 0], [-np.sin(h2), 0, np.cos(h2)]])
-        body = cross.rotation @ spin @ hooke @ tilt
-        fixed = model.frames[leg.frame_id].placement.rotation
-        yaw_pitch_roll = rpy_from_rotation(body.T @ pose.rotation @ fixed.T)
-        q[leg.passive] = [h1, h2, yaw_pitch_roll[2], yaw_pitch_roll[1], yaw_pitch_roll[0]]
-        return q
+        """Joint values that put ``leg`` on the analytic IK (θ_i1, sphere centre): see
+        :func:`pkmkit.leg_seeds.seed_joints`."""
+        frames = self.seed_frames[leg.number]
+        return seed_joints(leg, frames, pose.rotation[None], np.array([theta1]), sphere[None])[0]
 
     def solve_leg(
         self,
