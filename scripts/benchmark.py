@@ -20,10 +20,10 @@ import tracemalloc
 import numpy as np
 
 import pkmkit
-from pkmkit.analytic import platform_pose
 from pkmkit.batch import batch_stiffness
-from pkmkit.maps import map_values
-from pkmkit.pinocchio_batch import PinocchioBatch
+from pkmkit.batch.pinocchio import PinocchioBatch
+from pkmkit.kinematics import platform_pose
+from pkmkit.outputs.maps import map_values
 
 K_LINK = 1e5
 

@@ -10,11 +10,9 @@ import argparse
 import numpy as np
 
 import pkmkit
-from pkmkit.analytic import passive_jacobian, platform_pose
-from pkmkit.constraint_route import ConstraintMachine
-from pkmkit.jacobians import jacobian_A, jacobian_B1
-from pkmkit.ndof import closed_loop_jacobian
-from pkmkit.pinocchio_route import PinocchioMachine
+from pkmkit.analytic import closed_loop_jacobian, jacobian_A, jacobian_B1
+from pkmkit.kinematics import passive_jacobian, platform_pose
+from pkmkit.pinocchio import ConstraintMachine, PinocchioMachine
 
 
 def main() -> None:

@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 
 import pkmkit
-from pkmkit.assembly import write_models
+from pkmkit.urdf import write_models
 
 
 def main() -> None:

@@ -6,7 +6,7 @@ Usage: python scripts/table_6_1.py
 from __future__ import annotations
 
 import pkmkit
-from pkmkit.tables import stiffness_table
+from pkmkit.outputs.tables import stiffness_table
 
 # Table 6.1 as printed (Kx, Ky, Kz in N/m; Kθx, Kθy, Kθz in N·m/rad), rigid links row.
 PRINTED_RIGID = (7724.76, 7724.76, 21045.4, 37.8818, 37.8818, 43.0695)

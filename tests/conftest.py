@@ -87,7 +87,7 @@ def design_n(request):
 
 def task_sample(design, offsets: dict[str, float]) -> np.ndarray:
     """The reference task coordinates of ``design`` moved by ``offsets`` (SI)."""
-    from pkmkit.analytic import platform_pose
+    from pkmkit.kinematics import platform_pose
 
     task = platform_pose(design)[1].copy()
     for i, name in enumerate(design.task_coordinates):

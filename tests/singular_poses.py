@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from pkmkit import Pose, UnreachablePose, inverse_kinematics, load_design
-from pkmkit.analytic import passive_jacobian, platform_pose
-from pkmkit.jacobians import jacobian_A
+from pkmkit.analytic import jacobian_A
+from pkmkit.kinematics import passive_jacobian, platform_pose
 
 
 def _bisect(function, low, high, steps=100):

@@ -11,7 +11,7 @@ from hypothesis import assume
 from hypothesis import strategies as st
 
 from pkmkit import PkmError, Pose, analytic_stiffness
-from pkmkit.loader import design_from_dict, models_dir
+from pkmkit.design import design_from_dict, models_dir
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -73,7 +73,7 @@ def designs(draw, names=("rus6", "rus5p", "rus4p", "rus3p")):
 @st.composite
 def poses(draw, design):
     """A reachable, non-singular platform pose of ``design`` near its reference pose."""
-    from pkmkit.analytic import platform_pose
+    from pkmkit.kinematics import platform_pose
 
     reference = design.reference_pose
     offsets = np.array([draw(st.floats(-0.06, 0.06)) for _ in range(3)])
@@ -90,6 +90,6 @@ def poses(draw, design):
 
 
 def _task_of(design, pose):
-    from pkmkit.task_space import task_values
+    from pkmkit.kinematics import task_values
 
     return task_values(pose, design.task_coordinates)

@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from pkmkit import InvalidParameter, analytic_stiffness, inverse_kinematics
-from pkmkit.jacobians import compliant_B, jacobian_A, jacobian_B1
-from pkmkit.stiffness import joint_compliances
+from pkmkit.analytic import compliant_B, jacobian_A, jacobian_B1, joint_compliances
 
 K_LINKS = [1e3, 1e4, 1e6, 1e8]
 

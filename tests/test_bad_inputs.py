@@ -28,7 +28,7 @@ from pkmkit import (
     load_design,
 )
 from pkmkit.cli import main
-from pkmkit.loader import models_dir
+from pkmkit.design import models_dir
 from singular_poses import rus4p_singular_height, rus6_boundary_height, rus6_singular_yaw
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"

@@ -7,8 +7,9 @@ import pytest
 
 from conftest import random_reachable_tasks
 from pkmkit import PinocchioMachine, analytic_stiffness, load_design
-from pkmkit.batch import SINGULAR, UNREACHABLE, batch_stiffness
-from pkmkit.batch_kernel import kernel_available
+from pkmkit.batch import batch_stiffness
+from pkmkit.batch.kernel import kernel_available
+from pkmkit.result import SINGULAR, UNREACHABLE
 from singular_poses import rus6_singular_yaw
 
 ENGINES = ["numpy", "kernel"]
@@ -81,7 +82,7 @@ def test_pinocchio_route_on_benchmark_poses():
 @pytest.mark.parametrize("k_link", [None, 1e5])
 def test_batched_pinocchio_route(k_link):
     """The batched Pinocchio route (exact seeds, rank-1 VJM) equals the analytic route."""
-    from pkmkit.pinocchio_batch import PinocchioBatch
+    from pkmkit.batch.pinocchio import PinocchioBatch
 
     design = load_design("rus6")
     tasks = np.array(random_reachable_tasks(design, 30, seed=12))
@@ -96,7 +97,7 @@ def test_batched_pinocchio_route(k_link):
 
 def test_vjm_closed_form_equals_block_form():
     """With five passive columns, K = w wᵀ / (wᵀ S w) is the block method's answer."""
-    from pkmkit.virtual_joints import virtual_joint_stiffness
+    from pkmkit.pinocchio import virtual_joint_stiffness
 
     rng = np.random.default_rng(1)
     springs, passive = rng.normal(size=(6, 3)), rng.normal(size=(6, 5))

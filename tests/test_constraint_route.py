@@ -9,9 +9,8 @@ import pytest
 
 from conftest import random_reachable_poses, random_reachable_tasks, task_sample
 from pkmkit import inverse_kinematics
-from pkmkit.constraint_route import ConstraintMachine
-from pkmkit.jacobians import velocity_jacobian
-from pkmkit.pinocchio_route import CLOSURE_TOLERANCE, PinocchioMachine
+from pkmkit.analytic import velocity_jacobian
+from pkmkit.pinocchio import CLOSURE_TOLERANCE, ConstraintMachine, PinocchioMachine
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
 
@@ -23,9 +22,8 @@ def machine(design6):
 
 def test_constraint_jacobian_of_n_dof_machines(design_n, task_offsets):
     """J_c = J_{n+1} (A J_{n+1})⁻¹ B of the analytic model, from the constraints alone."""
-    from pkmkit.analytic import passive_jacobian, platform_pose
-    from pkmkit.jacobians import jacobian_A, jacobian_B1
-    from pkmkit.ndof import closed_loop_jacobian
+    from pkmkit.analytic import closed_loop_jacobian, jacobian_A, jacobian_B1
+    from pkmkit.kinematics import passive_jacobian, platform_pose
 
     machine = ConstraintMachine.from_folder(design_n, REPO_MODELS / design_n.name)
     legs = PinocchioMachine(design_n)

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pkmkit.figures import k_link_figure, map_figure
-from pkmkit.maps import compute_map
-from pkmkit.report import k_link_sweep
+from pkmkit.outputs.figures import k_link_figure, map_figure
+from pkmkit.outputs.maps import compute_map
+from pkmkit.outputs.report import k_link_sweep
 
 
 @pytest.mark.parametrize("values", ["diagonal", "eigenvalues"])

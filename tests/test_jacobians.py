@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from pkmkit import inverse_kinematics
-from pkmkit.jacobians import (
+from pkmkit.analytic import (
     compliant_B,
     jacobian_A,
     jacobian_B1,

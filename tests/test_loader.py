@@ -7,7 +7,7 @@ import math
 import pytest
 
 from pkmkit import available_designs, load_design
-from pkmkit.loader import models_dir
+from pkmkit.design import models_dir
 
 RUS6_TEXT = (models_dir() / "rus6.toml").read_text(encoding="utf-8")
 

@@ -10,7 +10,7 @@ import pytest
 
 from pkmkit import analytic_stiffness
 from pkmkit.design import Workspace
-from pkmkit.maps import compute_map, save_map
+from pkmkit.outputs.maps import compute_map, save_map
 from pkmkit.result import DISPLAY_AXES
 
 

@@ -13,12 +13,11 @@ from pkmkit import (
     analytic_stiffness,
     inverse_kinematics,
 )
-from pkmkit.analytic import passive_jacobian, platform_pose
+from pkmkit.analytic import jacobian_A, jacobian_B1
 from pkmkit.cli import main
-from pkmkit.jacobians import jacobian_A, jacobian_B1
-from pkmkit.passive_leg import passive_forward
+from pkmkit.kinematics import passive_forward, passive_jacobian, platform_pose
+from pkmkit.outputs.tables import stiffness_table, table_json
 from pkmkit.pose import BOOK_AXES
-from pkmkit.tables import stiffness_table, table_json
 
 CONSTRAINED = {"rus5p": ["rz"], "rus4p": ["rz", "y"], "rus3p": ["rz"]}
 K_LINKS = [1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10]

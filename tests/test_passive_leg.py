@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 
 from pkmkit import InvalidParameter, Pose
-from pkmkit.passive_leg import passive_forward
-from pkmkit.pinocchio_passive import PinocchioPassiveLeg
-from pkmkit.task_space import task_jacobian, task_values
+from pkmkit.kinematics import passive_forward, task_jacobian, task_values
+from pkmkit.pinocchio import PinocchioPassiveLeg
 
 
 def test_screw_model_equals_urdf_model(design_n):

@@ -14,9 +14,9 @@ from pkmkit import (
     analytic_stiffness,
     inverse_kinematics,
 )
+from pkmkit.analytic import jacobian_A, jacobian_B1, jacobian_B2
 from pkmkit.cli import main
-from pkmkit.jacobians import jacobian_A, jacobian_B1, jacobian_B2
-from pkmkit.pinocchio_route import CLOSURE_TOLERANCE, PinocchioMachine, pinocchio_stiffness
+from pkmkit.pinocchio import CLOSURE_TOLERANCE, PinocchioMachine, pinocchio_stiffness
 from pkmkit.urdf import leg_joint_names
 
 
@@ -47,7 +47,7 @@ def _rel(a, b):
 
 def test_A_B_B2_equal_analytic(any_machine, design, task_offsets):
     """Rounding level agreement; 1e-10 leaves room for the conditioning of the solves."""
-    from pkmkit.analytic import platform_pose
+    from pkmkit.kinematics import platform_pose
 
     for task in _tasks(design, task_offsets):
         p = platform_pose(design, task)[0]

@@ -15,8 +15,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pkmkit import PinocchioMachine, Pose, analytic_stiffness, inverse_kinematics
-from pkmkit.analytic import platform_pose
-from pkmkit.loader import design_from_dict
+from pkmkit.design import design_from_dict
+from pkmkit.kinematics import platform_pose
 from strategies import designs, poses, rotated_data
 
 K_LINKS = st.sampled_from([None, 1e2, 1e3, 1e4, 1e5, 1e6, 1e8])
@@ -133,7 +133,7 @@ def test_ik_then_forward_kinematics_returns_the_pose(data):
         np.linalg.norm(platform - knee, axis=1), design.link2_lengths, rtol=1e-12
     )
     if design.passive_leg is not None:
-        from pkmkit.passive_leg import passive_forward
+        from pkmkit.kinematics import passive_forward
 
         q = platform_pose(design, pose)[2]
         again = passive_forward(design.passive_leg, q, design.reference_pose)[0]

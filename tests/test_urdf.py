@@ -11,10 +11,9 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
-from pkmkit.assembly import assembled_urdf, model_files
 from pkmkit.cli import main
-from pkmkit.pinocchio_models import load_sidecar
-from pkmkit.urdf import leg_joint_names, leg_urdf
+from pkmkit.pinocchio import load_sidecar
+from pkmkit.urdf import assembled_urdf, leg_joint_names, leg_urdf, model_files
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
 _NUMBER = re.compile(r"-?\d+\.?\d*(?:e-?\d+)?")

@@ -64,7 +64,7 @@ def _colour_counts(pixels: np.ndarray) -> dict[str, int]:
 
 
 def test_static_page_shows_the_machine(design, tmp_path):
-    from pkmkit.viewer import MachineViewer
+    from pkmkit.outputs.viewer import MachineViewer
 
     viewer = MachineViewer(design)
     viewer.display()

@@ -1,14 +1,15 @@
 """pkmkit: kinetostatics of parallel kinematic machines with revolute actuators.
 
 Implements the models of D. Zhang, *Parallel Robotic Machine Tools*, ch. 6, by three
-routes: the book's closed-form formulas, URDF leg models in Pinocchio with the
-virtual-joint method, and Pinocchio's loop-closure constraints on the assembled machine.
+routes: the book's closed-form formulas (:mod:`pkmkit.analytic`), URDF leg models in
+Pinocchio with the virtual-joint method, and Pinocchio's loop-closure constraints on
+the assembled machine (:mod:`pkmkit.pinocchio`); each also runs batched over many poses
+(:mod:`pkmkit.batch`).
 """
 
-from .analytic import analytic_stiffness, platform_pose
-from .batch import BatchResult, batch_stiffness
-from .constraint_route import ConstraintMachine
-from .design import LegDesign, MachineDesign
+from .analytic import analytic_stiffness
+from .batch import batch_stiffness
+from .design import LegDesign, MachineDesign, available_designs, load_design
 from .errors import (
     InvalidDesign,
     InvalidParameter,
@@ -18,12 +19,15 @@ from .errors import (
     UnknownMechanism,
     UnreachablePose,
 )
-from .kinematics import LegKinematics, inverse_kinematics
-from .loader import available_designs, load_design
-from .pinocchio_route import PinocchioMachine, pinocchio_stiffness
+from .kinematics import LegKinematics, inverse_kinematics, platform_pose
+from .pinocchio import (
+    ConstraintMachine,
+    PinocchioMachine,
+    pinocchio_stiffness,
+    virtual_joint_stiffness,
+)
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose
-from .result import StiffnessResult
-from .virtual_joints import virtual_joint_stiffness
+from .result import BatchResult, StiffnessResult
 
 __version__ = "0.1.0"
 

@@ -1,6 +1,6 @@
 """Platform poses and the axis conventions of pkmkit.
 
-Conventions (see ``shared/design/reference-machines.md``):
+Conventions:
 
 * SI units: m, rad, N, N·m.
 * World frame ``O-xyz`` at the base centre, z up; the pose is that of the platform
@@ -27,8 +27,11 @@ __all__ = [
     "CARTESIAN_AXES",
     "Pose",
     "reorder",
+    "rodrigues",
+    "rotation_about",
     "rotation_rpy",
     "rpy_from_rotation",
+    "skew",
 ]
 
 BOOK_AXES: tuple[str, ...] = ("rx", "ry", "rz", "x", "y", "z")
@@ -55,6 +58,24 @@ def rotation_rpy(roll, pitch, yaw) -> np.ndarray:
         ]
     )
     return np.moveaxis(R, (0, 1), (-2, -1))
+
+
+def skew(v: np.ndarray) -> np.ndarray:
+    """The matrix [v]× with [v]× u = v × u, for v (3,)."""
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+def rodrigues(axis: np.ndarray, angle) -> np.ndarray:
+    """Rotation by ``angle`` (rad; scalar or array (...)) about the unit ``axis`` (3,):
+    I + sin θ [a]× + (1 − cos θ) [a]×², shape (3, 3) or (..., 3, 3)."""
+    W = skew(np.asarray(axis, dtype=float))
+    angle = np.asarray(angle, dtype=float)[..., None, None]
+    return np.eye(3) + np.sin(angle) * W + (1 - np.cos(angle)) * (W @ W)
+
+
+def rotation_about(axis: int, angle) -> np.ndarray:
+    """Rotations about the coordinate axis ``axis`` (0: x, 1: y, 2: z), (..., 3, 3)."""
+    return rodrigues(np.eye(3)[axis], angle)
 
 
 def rpy_from_rotation(R: np.ndarray) -> np.ndarray:
@@ -90,9 +111,12 @@ def reorder(array: np.ndarray, source: Sequence[str], target: Sequence[str]) -> 
     raise InvalidParameter("array shape", array.shape, "expected (..., 6) or (..., 6, 6)")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Pose:
-    """A platform pose: the position of P (m) and the orientation Q, in world axes."""
+    """A platform pose: the position of P (m) and the orientation Q, in world axes.
+
+    Two poses are equal when their arrays are equal entry by entry.
+    """
 
     position: np.ndarray
     rotation: np.ndarray = field(default_factory=lambda: np.eye(3))
@@ -112,6 +136,17 @@ class Pose:
         rotation.setflags(write=False)
         object.__setattr__(self, "position", position)
         object.__setattr__(self, "rotation", rotation)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Pose):
+            return NotImplemented
+        return bool(
+            np.array_equal(self.position, other.position)
+            and np.array_equal(self.rotation, other.rotation)
+        )
+
+    def __hash__(self) -> int:
+        return hash((self.position.tobytes(), self.rotation.tobytes()))
 
     @classmethod
     def from_xyz_rpy(
@@ -146,10 +181,5 @@ class Pose:
         twist_book = np.asarray(twist_book, dtype=float)
         rotvec, dp = twist_book[:3], twist_book[3:]
         angle = np.linalg.norm(rotvec)
-        if angle < 1e-300:
-            R = np.eye(3)
-        else:
-            k = rotvec / angle
-            Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-            R = np.eye(3) + np.sin(angle) * Kx + (1 - np.cos(angle)) * Kx @ Kx
+        R = np.eye(3) if angle < 1e-300 else rodrigues(rotvec / angle, angle)
         return Pose(self.position + dp, R @ self.rotation)

@@ -1,15 +1,61 @@
-"""The result of a stiffness computation, whichever route produced it."""
+"""The results of a stiffness computation, whichever route produced them: one pose
+(:class:`StiffnessResult`) or many (:class:`BatchResult`), and the rules that every
+output applies to them (which quantity a machine reports, in which axis order, and
+when a pose counts as near-singular)."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
 
-__all__ = ["DISPLAY_AXES", "QUANTITY_UNITS", "StiffnessResult"]
+__all__ = [
+    "DEFAULT_FLAG_LIMIT",
+    "DISPLAY_AXES",
+    "OK",
+    "QUANTITY_UNITS",
+    "SINGULAR",
+    "STATUS_NAMES",
+    "UNREACHABLE",
+    "BatchResult",
+    "Quantity",
+    "StiffnessResult",
+    "diagonal_in",
+    "near_singular",
+    "reported_quantity",
+]
+
+Quantity = Literal["stiffness", "compliance"]
+
+DEFAULT_FLAG_LIMIT = 1e3
+"""Condition number above which a computed pose is flagged as near-singular."""
+
+OK, UNREACHABLE, SINGULAR = 0, 1, 2
+"""Status codes of the batched routes: computed, unreachable, refused as singular."""
+STATUS_NAMES = {UNREACHABLE: "unreachable", SINGULAR: "singular"}
+
+
+def reported_quantity(has_passive_leg: bool) -> Quantity:
+    """What a machine's tables and maps show: the stiffness of a 6-dof machine, the
+    compliance of a machine with a passive leg (whose rigid stiffness is infinite in
+    the directions the leg constrains)."""
+    return "compliance" if has_passive_leg else "stiffness"
+
+
+def near_singular(condition_A, condition_B, limit: float = DEFAULT_FLAG_LIMIT):
+    """True where A (or A·J_{n+1}) or B is closer to singular than ``limit``; the one
+    rule of single-pose results, batches and maps (NaN counts as not flagged)."""
+    return (np.nan_to_num(condition_A) > limit) | (np.nan_to_num(condition_B) > limit)
+
+
+def diagonal_in(matrices: np.ndarray, axes: Sequence[str]) -> np.ndarray:
+    """Diagonals (..., 6) of book-order matrices (..., 6, 6), in the order ``axes``."""
+    return reorder(np.diagonal(matrices, axis1=-2, axis2=-1), BOOK_AXES, axes)
+
 
 DISPLAY_AXES = {"stiffness": CARTESIAN_AXES, "compliance": BOOK_AXES}
 """Axis order in which each quantity is shown: Table 6.1 for stiffness, Tables 6.2–6.4
@@ -36,7 +82,7 @@ QUANTITY_UNITS = {
 """Units of the diagonal terms of K and C, by axis."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class StiffnessResult:
     """Cartesian stiffness and compliance at the platform centre, in world axes.
 
@@ -51,8 +97,10 @@ class StiffnessResult:
         k_link: Lumped link stiffness (N·m/rad), or ``None`` for rigid links.
         stiffness: K (6×6), or ``None`` where it is infinite in some direction.
         compliance: C = K⁻¹ (6×6), or ``None`` where it is not defined.
-        condition_A: Dimensionless condition number of A (or of A·J_{n+1}).
-        condition_B: Condition number of the normalised B.
+        condition_A: Condition number of the dimensionless A (or of A·J_{n+1}); NaN
+            where A is not square and there is no passive leg.
+        condition_B: Worst transmission condition l_i1 l_i2 / |b_i1| over the legs
+            (see :mod:`pkmkit.linalg`).
     """
 
     mechanism: str
@@ -71,7 +119,7 @@ class StiffnessResult:
         Such a result is still computed (up to the refusal limit of the solvers), but a
         map flags it and the CLI warns.
         """
-        return bool(self.condition_A > limit or self.condition_B > limit)
+        return bool(near_singular(self.condition_A, self.condition_B, limit))
 
     @property
     def quantity(self) -> str:
@@ -89,3 +137,47 @@ class StiffnessResult:
     def compliance_in(self, axes: Sequence[str]) -> np.ndarray | None:
         """C with rows and columns in the order ``axes``."""
         return None if self.compliance is None else reorder(self.compliance, BOOK_AXES, axes)
+
+
+@dataclass(frozen=True, eq=False)
+class BatchResult:
+    """Stiffness and compliance of N poses (book order, world axes, platform centre).
+
+    Attributes:
+        mechanism: Design name.
+        k_link: Link stiffness (N·m/rad), ``None`` for rigid links.
+        tasks: The task coordinates, shape (N, m), SI.
+        stiffness: Shape (N, 6, 6), NaN where masked; ``None`` where K is infinite
+            (rigid links with a passive leg).
+        compliance: Shape (N, 6, 6), NaN where masked.
+        status: :data:`OK`, :data:`UNREACHABLE` or :data:`SINGULAR`, shape (N,).
+        condition: Condition number of the dimensionless A or A·J_{n+1} (NaN where
+            unreachable), shape (N,).
+        condition_B: Worst transmission condition of the legs (NaN where unreachable).
+    """
+
+    mechanism: str
+    k_link: float | None
+    tasks: np.ndarray
+    stiffness: np.ndarray | None
+    compliance: np.ndarray
+    status: np.ndarray
+    condition: np.ndarray
+    condition_B: np.ndarray
+
+    @property
+    def valid(self) -> np.ndarray:
+        """Poses that were computed."""
+        return self.status == OK
+
+    def flagged(self, limit: float = DEFAULT_FLAG_LIMIT) -> np.ndarray:
+        """Computed poses closer to singular than ``limit`` (see :func:`near_singular`)."""
+        return self.valid & near_singular(self.condition, self.condition_B, limit)
+
+    def failures(self) -> dict[str, int]:
+        """Count of masked poses by reason."""
+        return {
+            name: int(np.sum(self.status == code))
+            for code, name in STATUS_NAMES.items()
+            if np.any(self.status == code)
+        }

@@ -1,0 +1,198 @@
+"""The implementations of the ``pkmkit`` commands (the parser is in :mod:`pkmkit.cli.main`)."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from ..design.machine import MachineDesign
+from ..errors import InvalidParameter
+from ..kinematics.task_space import TASK_UNITS
+from ..pose import CARTESIAN_AXES
+from ..validate import check_stiffness
+
+__all__ = [
+    "cmd_check",
+    "cmd_report",
+    "cmd_show",
+    "cmd_stiffness",
+    "cmd_table",
+    "cmd_urdf",
+    "design_from_args",
+    "task_from_args",
+]
+
+
+def _format_matrix(matrix: np.ndarray, axes: Sequence[str]) -> str:
+    head = "      " + "".join(f"{a:>14}" for a in axes)
+    rows = [f"{a:>6}" + "".join(f"{v:14.6g}" for v in row) for a, row in zip(axes, matrix)]
+    return "\n".join([head, *rows])
+
+
+def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray:
+    """Task coordinates from the CLI (m and degrees) to SI (m and rad)."""
+    names = design.task_coordinates
+    if len(values) != len(names):
+        raise InvalidParameter(
+            "--pose",
+            list(values),
+            f"{design.name} takes {len(names)} values ({' '.join(names)}), got {len(values)}",
+        )
+    if not all(math.isfinite(v) for v in values):
+        raise InvalidParameter("--pose", list(values), "values must be finite")
+    return np.array(
+        [math.radians(v) if TASK_UNITS[n] == "rad" else v for n, v in zip(names, values)]
+    )
+
+
+def design_from_args(args: argparse.Namespace) -> MachineDesign:
+    from ..design.loader import load_design
+
+    design = load_design(args.mechanism)
+    if args.k_act is not None:
+        design = design.with_actuator_stiffness(check_stiffness("--k-act", args.k_act))
+    return design
+
+
+def cmd_table(args: argparse.Namespace) -> None:
+    from ..outputs.tables import render_table, stiffness_table, table_json
+
+    design = design_from_args(args)
+    table = stiffness_table(design, note=design.table_note)
+    if args.json:
+        print(json.dumps(table_json(table), allow_nan=False))
+    else:
+        print(render_table(table))
+
+
+def cmd_stiffness(args: argparse.Namespace) -> None:
+    from ..analytic import analytic_stiffness
+
+    design = design_from_args(args)
+    task = task_from_args(design, args.pose)
+    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    if args.method == "pinocchio":
+        from ..pinocchio import PinocchioMachine
+
+        machine = (
+            PinocchioMachine(design)
+            if args.models is None
+            else PinocchioMachine.from_folder(design, args.models)
+        )
+        result = machine.stiffness(task, k_link)
+    else:
+        result = analytic_stiffness(design, task, k_link)
+    K, C = result.stiffness_in(CARTESIAN_AXES), result.compliance_in(CARTESIAN_AXES)
+    if args.json:
+        document = {
+            "mechanism": result.mechanism,
+            "method": result.method,
+            "pose": [float(v) for v in result.task],
+            "axes": list(CARTESIAN_AXES),
+            "stiffness": None if K is None else K.tolist(),
+            "compliance": None if C is None else C.tolist(),
+        }
+        print(json.dumps(document, allow_nan=False))
+        return
+    links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
+    print(f"{result.mechanism} ({result.method}, {links})")
+    task = ", ".join(
+        f"{n}={v:.6g} {TASK_UNITS[n]}" for n, v in zip(design.task_coordinates, result.task)
+    )
+    x, y, z, roll, pitch, yaw = result.pose.xyz_rpy()
+    print(f"task coordinates: {task}")
+    print(
+        f"platform pose: x={x:.6g} y={y:.6g} z={z:.6g} m, "
+        f"roll={roll:.6g} pitch={pitch:.6g} yaw={yaw:.6g} rad"
+    )
+    which = "A" if design.passive_leg is None else "A·J_{n+1}"
+    print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
+    if result.near_singular(args.flag_limit):
+        print(f"warning: near a singularity (a condition number exceeds {args.flag_limit:g})")
+    if K is None:
+        print("stiffness K: infinite in the directions the passive leg constrains (rigid links)")
+    else:
+        print("stiffness K (N/m, N/rad, N·m/rad; rows = wrench, columns = displacement):")
+        print(_format_matrix(K, CARTESIAN_AXES))
+    if C is not None:
+        print("compliance C (m/N, rad/N, rad/(N·m)):")
+        print(_format_matrix(C, CARTESIAN_AXES))
+
+
+def cmd_urdf(args: argparse.Namespace) -> None:
+    from ..urdf import write_models
+
+    design = design_from_args(args)
+    for path in write_models(design, args.out):
+        print(path)
+
+
+def cmd_show(args: argparse.Namespace) -> None:
+    import time
+
+    from ..outputs.viewer import MachineViewer, animation_path
+
+    design = design_from_args(args)
+    task = None if args.pose is None else task_from_args(design, args.pose)
+    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    viewer = MachineViewer(design)
+    viewer.display(task)
+    if args.ellipsoid:
+        viewer.show_ellipsoid(task, k_link)
+    if args.wrench is not None:
+        if len(args.wrench) != 6:
+            raise InvalidParameter("--wrench", args.wrench, "need fx fy fz mx my mz")
+        moved = viewer.show_deflection(args.wrench, task, k_link, args.scale)
+        print("deflection dx dy dz (m), dθx dθy dθz (rad): " + " ".join(f"{v:.4g}" for v in moved))
+    if args.animate:
+        frames = viewer.animate(animation_path(design))
+        print(f"animation: {frames} frames along the workspace")
+    if args.html:
+        print(viewer.save_html(args.html))
+        return
+    print(f"meshcat viewer: {viewer.url}")
+    print("press Ctrl-C to stop" if args.seconds is None else f"serving for {args.seconds:g} s")
+    with contextlib.suppress(KeyboardInterrupt):
+        time.sleep(1e9 if args.seconds is None else args.seconds)
+
+
+def cmd_report(args: argparse.Namespace) -> None:
+    from ..outputs.report import write_report
+
+    if args.resolution < 2:
+        raise InvalidParameter("--resolution", args.resolution, "need at least 2 points a side")
+    paths = write_report(args.out, html=not args.no_html, resolution=args.resolution)
+    print(f"report written to {args.out}/:")
+    for path in paths:
+        print(f"  {path}")
+
+
+def cmd_check(args: argparse.Namespace) -> None:
+    """Load a folder of model files and check the three routes against each other."""
+    from ..analytic import analytic_stiffness
+    from ..pinocchio import ConstraintMachine, PinocchioMachine
+
+    design = design_from_args(args)
+    legs = PinocchioMachine.from_folder(design, args.models)
+    closures = ConstraintMachine.from_folder(design, args.models)
+    book = analytic_stiffness(design, None, 1e5)
+    ours = legs.stiffness(None, 1e5)
+    gap = np.linalg.norm(ours.compliance - book.compliance) / np.linalg.norm(book.compliance)
+    J_c = closures.closed_loop_jacobian(None, legs)
+    print(
+        f"{args.models}: {len(legs.legs)} leg models"
+        f"{' and the passive leg' if legs.passive else ''}, "
+        f"{len(closures.constraints)} loop closures, {J_c.shape[1]} actuated joints"
+    )
+    print(f"reference pose, k_link = 1e5 N·m/rad: Pinocchio vs analytic compliance {gap:.2e}")
+    if not gap < 1e-9:
+        raise InvalidParameter(
+            "model folder",
+            str(args.models),
+            f"models disagree with the design (relative gap {gap:.2e})",
+        )

@@ -1,0 +1,146 @@
+"""The ``pkmkit`` command line.
+
+Every user error (unknown mechanism, bad design file, unreachable or singular pose,
+bad numbers) is printed as one line on stderr, and the exit status is 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from typing import NoReturn
+
+from ..errors import PkmError
+from . import commands
+
+__all__ = ["main"]
+
+EXIT_USER_ERROR = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose usage errors are one line, like ours."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message}\n")
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="pkmkit",
+        description="Kinetostatics and stiffness of parallel kinematic machines "
+        "(SI units; poses in m and degrees).",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def add_mechanism(p: argparse.ArgumentParser) -> None:
+        p.add_argument("mechanism", help="bundled design name (e.g. rus6) or a design TOML file")
+        p.add_argument("--k-act", type=float, help="actuator stiffness for every leg (N·m/rad)")
+
+    table = sub.add_parser("table", help="the analog of Table 6.1 at the reference pose")
+    add_mechanism(table)
+    table.add_argument("--json", action="store_true", help="print JSON instead of text")
+    table.set_defaults(run=commands.cmd_table)
+
+    stiff = sub.add_parser("stiffness", help="stiffness and compliance at one pose")
+    add_mechanism(stiff)
+    stiff.add_argument(
+        "--pose",
+        type=float,
+        nargs="+",
+        required=True,
+        metavar="V",
+        help="the machine's task coordinates, lengths in m and angles in degrees: "
+        "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
+        "rus4p, x y z for rus3p (echoed back in SI)",
+    )
+    stiff.add_argument(
+        "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"
+    )
+    stiff.add_argument(
+        "--method",
+        choices=["analytic", "pinocchio"],
+        default="analytic",
+        help="the book's closed forms, or the URDF leg models in Pinocchio (default: %(default)s)",
+    )
+    stiff.add_argument(
+        "--models",
+        help="folder of leg URDFs for --method pinocchio (default: generated from the design)",
+    )
+    stiff.add_argument("--json", action="store_true", help="print JSON instead of text")
+    stiff.add_argument(
+        "--flag-limit",
+        type=float,
+        default=1e3,
+        help="warn above this condition number (default: %(default)g)",
+    )
+    stiff.set_defaults(run=commands.cmd_stiffness)
+
+    show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
+    add_mechanism(show)
+    show.add_argument(
+        "--pose",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="task coordinates as for 'stiffness' (default: reference pose)",
+    )
+    show.add_argument("--k-link", type=float, help="link stiffness for the ellipsoid (N·m/rad)")
+    show.add_argument(
+        "--ellipsoid", action="store_true", help="draw the translational compliance ellipsoid"
+    )
+    show.add_argument(
+        "--wrench",
+        type=float,
+        nargs="+",
+        metavar="W",
+        help="draw the deflection under fx fy fz (N) mx my mz (N·m)",
+    )
+    show.add_argument("--scale", type=float, default=10.0, help="magnification of the deflection")
+    show.add_argument("--animate", action="store_true", help="sweep through the workspace")
+    show.add_argument("--html", help="write a self-contained HTML page instead of serving")
+    show.add_argument("--seconds", type=float, help="serve this long, then exit")
+    show.set_defaults(run=commands.cmd_show)
+
+    report = sub.add_parser(
+        "report", help="tables, maps, figures and Meshcat pages of all machines"
+    )
+    report.add_argument(
+        "--out", default="pkmkit-report", help="output folder (default: %(default)s)"
+    )
+    report.add_argument("--no-html", action="store_true", help="skip the Meshcat pages")
+    report.add_argument(
+        "--resolution",
+        type=int,
+        default=31,
+        help="map grid points along each axis (default: %(default)s)",
+    )
+    report.set_defaults(run=commands.cmd_report, k_act=None)
+
+    check = sub.add_parser("check", help="load a folder of model files and cross-check routes")
+    add_mechanism(check)
+    check.add_argument("--models", required=True, help="folder written by 'pkmkit urdf'")
+    check.set_defaults(run=commands.cmd_check)
+
+    urdf = sub.add_parser("urdf", help="write the URDF models and loop-closure sidecar")
+    add_mechanism(urdf)
+    urdf.add_argument("--out", required=True, help="output folder")
+    urdf.set_defaults(run=commands.cmd_urdf)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; return the exit status."""
+    try:
+        args = _build_parser().parse_args(argv)
+    except SystemExit as exit_:  # usage errors (status 2) and --help (status 0)
+        return int(exit_.code or 0)
+    try:
+        args.run(args)
+    except PkmError as err:
+        print(f"pkmkit: error: {err}".replace("\n", " "), file=sys.stderr)
+        return EXIT_USER_ERROR
+    except BrokenPipeError:  # output piped into a reader that stopped (e.g. head)
+        sys.stderr.close()
+    return 0

@@ -1,0 +1,260 @@
+"""Validated, frozen design data of a machine with R-U-S legs.
+
+A design holds the geometry of §6.2 and the parameters of (6.25)–(6.36) for every
+leg, the actuator stiffness, and the reference pose. It is checked when it is built,
+so that the kinematics never see a negative length or a branch index of 3. Designs are
+usually read from TOML files by :mod:`pkmkit.design.loader`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+
+import numpy as np
+
+from ..errors import InvalidDesign
+from ..pose import Pose
+from ..validate import is_real_number
+from .passive_leg import PassiveLeg
+
+__all__ = ["LegDesign", "MachineDesign", "Workspace"]
+
+
+def _check_positive(key: str, value: float, source: str | None = None) -> None:
+    if not is_real_number(value):
+        raise InvalidDesign(key, value, "must be a number", source)
+    if not math.isfinite(value) or value <= 0.0:
+        raise InvalidDesign(key, value, "must be positive and finite", source)
+
+
+def _check_finite(key: str, value: float, source: str | None = None) -> None:
+    if not is_real_number(value):
+        raise InvalidDesign(key, value, "must be a number", source)
+    if not math.isfinite(value):
+        raise InvalidDesign(key, value, "must be finite", source)
+
+
+@dataclass(frozen=True)
+class LegDesign:
+    """One actuated R-U-S leg (angles in rad, lengths in m, stiffness in N·m/rad).
+
+    Attributes:
+        number: 1-based label of the leg, used in messages and frame names.
+        base_angle: θ_bi, angle of O→B_i from the x-axis.
+        platform_angle: θ_pi, angle of P→P_i from the x'-axis.
+        beta: β_i, angle of the actuator axis from O→B_i (6.25)–(6.26).
+        branch: K_i = ±1, branch index of (6.33)–(6.34).
+        link1_length: l_i1, actuator to Hooke joint.
+        link2_length: l_i2, Hooke joint to spherical joint.
+        actuator_stiffness: k_act of the actuator.
+    """
+
+    number: int
+    base_angle: float
+    platform_angle: float
+    beta: float
+    branch: int
+    link1_length: float
+    link2_length: float
+    actuator_stiffness: float
+
+    def __post_init__(self) -> None:
+        leg = f"legs[{self.number}]"
+        for name in ("base_angle", "platform_angle", "beta"):
+            _check_finite(f"{leg}.{name}", getattr(self, name))
+        if isinstance(self.branch, bool) or self.branch not in (1, -1):
+            raise InvalidDesign(f"{leg}.branch", self.branch, "branch index must be +1 or -1")
+        for name in ("link1_length", "link2_length", "actuator_stiffness"):
+            _check_positive(f"{leg}.{name}", getattr(self, name))
+
+
+@dataclass(frozen=True)
+class Workspace:
+    """A rectangular grid region of task coordinates for maps (SI units).
+
+    ``ranges`` maps a task-coordinate name to ``(low, high)``; ``fixed`` maps the
+    remaining coordinates to a value.
+    """
+
+    ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
+    fixed: dict[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name, (low, high) in self.ranges.items():
+            _check_finite(f"workspace.{name}", low)
+            _check_finite(f"workspace.{name}", high)
+            if not low < high:
+                raise InvalidDesign(f"workspace.{name}", [low, high], "need low < high")
+        for name, value in self.fixed.items():
+            _check_finite(f"workspace.{name}", value)
+
+
+@dataclass(frozen=True)
+class MachineDesign:
+    """A parallel machine with R-U-S legs (lengths in m).
+
+    Attributes:
+        name: Short name (``"rus6"``).
+        base_radius: R_b, radius of the circle of base points B_i.
+        platform_radius: R_p, radius of the circle of platform points P_i.
+        legs: The actuated legs.
+        reference_pose: The pose of the chapter's tables.
+        description: Free text.
+        workspace: Region used by maps, if any.
+        platform_offset: Centre of the circle of platform points in platform axes (m):
+            0 puts the platform frame (where stiffness is expressed) at that centre; a
+            tool centre point is set by moving the frame, e.g. (0, 0, 0.1) for a tool
+            tip 0.1 m below the attachment plane.
+        table_note: Text printed under the design's comparison table.
+        passive_leg: The passive constraining leg of an n-dof machine (§6.3), if any.
+        source: File the design was read from, if any.
+    """
+
+    name: str
+    base_radius: float
+    platform_radius: float
+    legs: tuple[LegDesign, ...]
+    reference_pose: Pose
+    description: str = ""
+    workspace: Workspace = field(default_factory=Workspace)
+    platform_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    table_note: str = ""
+    passive_leg: PassiveLeg | None = None
+    source: str | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name:
+            raise InvalidDesign("name", self.name, "must be a non-empty string", self.source)
+        _check_positive("geometry.base_radius", self.base_radius, self.source)
+        _check_positive("geometry.platform_radius", self.platform_radius, self.source)
+        offset = tuple(self.platform_offset)
+        if len(offset) != 3:
+            raise InvalidDesign("geometry.platform_offset", offset, "need 3 values", self.source)
+        for value in offset:
+            _check_finite("geometry.platform_offset", value, self.source)
+        object.__setattr__(self, "platform_offset", tuple(float(v) for v in offset))
+        legs = tuple(self.legs)
+        if not legs:
+            raise InvalidDesign("legs", [], "a machine needs at least one leg", self.source)
+        numbers = [leg.number for leg in legs]
+        if len(set(numbers)) != len(numbers):
+            raise InvalidDesign("legs.number", numbers, "leg numbers must be unique", self.source)
+        object.__setattr__(self, "legs", legs)
+        if not isinstance(self.reference_pose, Pose):
+            raise InvalidDesign("reference_pose", self.reference_pose, "must be a Pose")
+        if self.passive_leg is not None:
+            self._check_passive_leg()
+
+    def _check_passive_leg(self) -> None:
+        """n legs for n real joints, which span n dimensions; all six span six."""
+        leg = self.passive_leg
+        if leg.dof != self.n_legs:
+            raise InvalidDesign(
+                "passive_leg.joints",
+                [j.role for j in leg.joints],
+                f"{leg.dof} real joints for {self.n_legs} actuated legs",
+                self.source,
+            )
+        J = leg.screws_at(self.reference_pose.position)
+        J[3:] /= max(float(np.linalg.norm(self.reference_pose.position)), self.base_radius)
+        for columns, size, what in ((leg.real, leg.dof, "real"), (range(6), 6, "all")):
+            singular = np.linalg.svd(J[:, list(columns)], compute_uv=False)
+            rank = int(np.sum(singular > 1e-9 * singular[0]))
+            if rank < size:
+                names = [leg.joints[i].name for i in columns]
+                raise InvalidDesign(
+                    "passive_leg.joints",
+                    names,
+                    f"{what} joints span {rank} of {size} dimensions at the reference pose",
+                    self.source,
+                )
+
+    @property
+    def task_coordinates(self) -> tuple[str, ...]:
+        """Names of the task coordinates (see :mod:`pkmkit.kinematics.task_space`)."""
+        if self.passive_leg is None:
+            return ("x", "y", "z", "roll", "pitch", "yaw")
+        return self.passive_leg.task_coordinates
+
+    @property
+    def dof(self) -> int:
+        """Mobility of the platform."""
+        return len(self.task_coordinates)
+
+    @property
+    def n_legs(self) -> int:
+        """Number of actuated legs."""
+        return len(self.legs)
+
+    def _column(self, name: str) -> np.ndarray:
+        values = np.array([getattr(leg, name) for leg in self.legs], dtype=float)
+        values.setflags(write=False)
+        return values
+
+    @cached_property
+    def link1_lengths(self) -> np.ndarray:
+        """l_i1 of every leg (m), shape (n,)."""
+        return self._column("link1_length")
+
+    @cached_property
+    def link2_lengths(self) -> np.ndarray:
+        """l_i2 of every leg (m), shape (n,)."""
+        return self._column("link2_length")
+
+    @cached_property
+    def branches(self) -> np.ndarray:
+        """K_i of every leg, shape (n,)."""
+        return self._column("branch")
+
+    @cached_property
+    def actuator_stiffnesses(self) -> np.ndarray:
+        """k_act of every leg (N·m/rad), shape (n,)."""
+        return self._column("actuator_stiffness")
+
+    @cached_property
+    def base_points(self) -> np.ndarray:
+        """b_i = R_b (cos θ_bi, sin θ_bi, 0) in world axes (m), shape (n, 3)."""
+        angle = self._column("base_angle")
+        points = self.base_radius * np.stack([np.cos(angle), np.sin(angle), 0 * angle], axis=1)
+        points.setflags(write=False)
+        return points
+
+    @cached_property
+    def platform_points_local(self) -> np.ndarray:
+        """r'_i = offset + R_p (cos θ_pi, sin θ_pi, 0) in platform axes (m), shape (n, 3)."""
+        angle = self._column("platform_angle")
+        points = self.platform_radius * np.stack([np.cos(angle), np.sin(angle), 0 * angle], axis=1)
+        points += np.asarray(self.platform_offset, dtype=float)
+        points.setflags(write=False)
+        return points
+
+    @cached_property
+    def actuator_axes(self) -> np.ndarray:
+        """Unit actuator axes a_i = (cos(θ_bi+β_i), sin(θ_bi+β_i), 0), shape (n, 3)."""
+        angle = self._column("base_angle") + self._column("beta")
+        axes = np.stack([np.cos(angle), np.sin(angle), 0 * angle], axis=1)
+        axes.setflags(write=False)
+        return axes
+
+    @cached_property
+    def swing_axes(self) -> np.ndarray:
+        """Unit vectors u_i = (−sin(θ_bi+β_i), cos(θ_bi+β_i), 0): link 1 at θ_i1 = 0."""
+        angle = self._column("base_angle") + self._column("beta")
+        axes = np.stack([-np.sin(angle), np.cos(angle), 0 * angle], axis=1)
+        axes.setflags(write=False)
+        return axes
+
+    def with_actuator_stiffness(self, k_act: float) -> MachineDesign:
+        """A copy of the design in which every actuator has stiffness ``k_act`` (N·m/rad)."""
+        _check_positive("k_act", k_act)
+        legs = tuple(replace(leg, actuator_stiffness=float(k_act)) for leg in self.legs)
+        return replace(self, legs=legs)
+
+    def leg(self, number: int) -> LegDesign:
+        """The leg labelled ``number``."""
+        for leg in self.legs:
+            if leg.number == number:
+                return leg
+        raise InvalidDesign("legs.number", number, f"no such leg in design '{self.name}'")

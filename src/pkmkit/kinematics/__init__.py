@@ -1,0 +1,31 @@
+"""Kinematics shared by every route: the closed-form R-U-S leg IK, the passive leg's
+screw kinematics and inverse kinematics, and the task coordinates of a pose."""
+
+from .legs import LegKinematics, actuator_frames, inverse_kinematics, solve_legs
+from .passive_leg import passive_forward, passive_forward_batch
+from .platform import (
+    PassiveSolution,
+    PoseInput,
+    passive_jacobian,
+    platform_pose,
+    solve_passive_leg,
+)
+from .task_space import TASK_UNITS, task_array, task_jacobian, task_values
+
+__all__ = [
+    "TASK_UNITS",
+    "LegKinematics",
+    "PassiveSolution",
+    "PoseInput",
+    "actuator_frames",
+    "inverse_kinematics",
+    "passive_forward",
+    "passive_forward_batch",
+    "passive_jacobian",
+    "platform_pose",
+    "solve_legs",
+    "solve_passive_leg",
+    "task_array",
+    "task_jacobian",
+    "task_values",
+]

@@ -1,0 +1,69 @@
+"""Serial kinematics of the passive constraining leg: the product of exponentials.
+
+Pure NumPy, independent of the URDF model that :mod:`pkmkit.urdf` writes for the
+Pinocchio route. Twists are in the book order ``[ω; v]`` (6.3); Jacobians are taken at
+the platform centre, in world axes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..design.passive_leg import PassiveLeg
+from ..pose import Pose, rodrigues
+
+__all__ = ["passive_forward", "passive_forward_batch"]
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b over the last axis (np.cross costs ~30 µs a call on small arrays)."""
+    return np.stack(
+        [
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ],
+        axis=-1,
+    )
+
+
+def passive_forward_batch(
+    leg: PassiveLeg, q: np.ndarray, reference: Pose
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Platform positions (..., 3), rotations (..., 3, 3) and J'_{n+1} (..., 6, 6) at joint
+    values ``q`` (..., 6): the product of exponentials, with batch dimensions in front."""
+    q = np.asarray(q, dtype=float)
+    shape = q.shape[:-1]
+    R = np.broadcast_to(np.eye(3), (*shape, 3, 3))
+    p = np.zeros((*shape, 3))
+    columns = []
+    for k, screw in enumerate(leg.screws):
+        w = R @ screw[:3]
+        v = R @ screw[3:] + _cross(p, w)
+        columns.append((w, v))
+        angle = q[..., k, None, None]
+        axis, linear = screw[:3], screw[3:]
+        if axis.any():
+            Rk = rodrigues(axis, angle[..., 0, 0])
+            pk = (np.eye(3) - Rk) @ _cross(axis, linear) + axis * (axis @ linear) * angle[..., 0]
+        else:
+            Rk = np.broadcast_to(np.eye(3), (*shape, 3, 3))
+            pk = linear * angle[..., 0]
+        p = (R @ pk[..., None])[..., 0] + p
+        R = R @ Rk
+    position = R @ reference.position + p
+    J = np.stack(
+        [np.concatenate([w, v + _cross(w, position)], axis=-1) for w, v in columns], axis=-1
+    )
+    return position, R @ reference.rotation, J
+
+
+def passive_forward(leg: PassiveLeg, q: np.ndarray, reference: Pose) -> tuple[Pose, np.ndarray]:
+    """Platform pose and J'_{n+1} of (6.49) at joint values ``q`` (6,).
+
+    Returns:
+        The pose, and the 6×6 matrix whose column k is the platform twist (book order,
+        at the platform centre, world axes) per unit rate of joint k.
+    """
+    position, rotation, J = passive_forward_batch(leg, q, reference)
+    return Pose(position, rotation), J

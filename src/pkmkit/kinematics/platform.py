@@ -1,0 +1,180 @@
+"""The platform pose of a machine from its task coordinates.
+
+For a 6-dof machine the task coordinates are the pose. For a machine with a passive
+leg, the leg's inverse kinematics (§6.3.2.1) completes it: Newton's method on the
+leg's real joints, for any chain, with poses stacked (a single pose is a stack of
+one). The solver needs only the chain's forward kinematics, so that the analytic route
+(the screw model of :mod:`pkmkit.kinematics.passive_leg`) and the Pinocchio route (the
+URDF model) each pass their own. Every pose that fails keeps the reason and the value
+that shows it, which a single-pose caller raises as
+:class:`~pkmkit.errors.UnreachablePose` and a batched caller masks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..design.machine import MachineDesign
+from ..errors import UnreachablePose
+from ..linalg import safe_inverse
+from ..pose import Pose
+from .passive_leg import passive_forward_batch
+from .task_space import task_array, task_jacobian_batch, task_values, task_values_batch
+
+__all__ = [
+    "ForwardBatch",
+    "PassiveSolution",
+    "PoseInput",
+    "passive_jacobian",
+    "platform_pose",
+    "solve_passive_leg",
+]
+
+PoseInput = Pose | Sequence[float] | np.ndarray | None
+"""A platform pose: ``None`` (the reference pose), a :class:`Pose`, or the task
+coordinates in SI units."""
+
+ForwardBatch = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]
+"""Passive-leg joint values (N, 6) → platform positions (N, 3), rotations (N, 3, 3) and
+J'_{n+1} (N, 6, 6; book order, at the platform centre, world axes)."""
+
+NEWTON_ITERATIONS = 50
+NEWTON_TOLERANCE = 1e-12
+"""Largest accepted task residual of the passive leg's IK (m and rad)."""
+
+_REACHED, _BELOW_BASE, _NO_CONVERGENCE, _SLIDE = 0, 1, 2, 3
+
+
+@dataclass(frozen=True, eq=False)
+class PassiveSolution:
+    """The passive leg solved for N task-coordinate rows.
+
+    Attributes:
+        q: Joint values (N, 6), chain order.
+        positions, rotations: Platform poses, (N, 3) and (N, 3, 3).
+        jacobian: J'_{n+1} at ``q``, (N, 6, 6).
+        reason: 0 where reached, else the code of the first failure, (N,).
+        value: The value that shows the failure (z, the residual or a slide length).
+        joint: Index of the offending slide where ``reason`` is a slide length.
+    """
+
+    q: np.ndarray
+    positions: np.ndarray
+    rotations: np.ndarray
+    jacobian: np.ndarray
+    reason: np.ndarray
+    value: np.ndarray
+    joint: np.ndarray
+
+    @property
+    def reached(self) -> np.ndarray:
+        """Rows whose pose the passive leg reaches."""
+        return self.reason == _REACHED
+
+    def error(self, row: int, design: MachineDesign) -> UnreachablePose | None:
+        """The :class:`UnreachablePose` of ``row``, or None where it was reached."""
+        code, value = int(self.reason[row]), float(self.value[row])
+        if code == _BELOW_BASE:
+            return UnreachablePose(None, "z", value, "the platform must be above the base")
+        if code == _NO_CONVERGENCE:
+            return UnreachablePose(None, "task residual", value, "passive-leg IK did not converge")
+        if code == _SLIDE:
+            name = design.passive_leg.joints[int(self.joint[row])].name
+            return UnreachablePose(None, f"length of slide '{name}'", value)
+        return None
+
+
+def solve_passive_leg(
+    design: MachineDesign, tasks: np.ndarray, forward: ForwardBatch | None = None
+) -> PassiveSolution:
+    """Joint values of the passive leg that reach each row of ``tasks`` (N, n), SI.
+
+    Newton's method on the real joints from the reference (all joints 0), the virtual
+    joints held at 0; ``forward`` is the leg's kinematics (default: the screw model).
+    """
+    leg, names = design.passive_leg, design.task_coordinates
+    if forward is None:
+
+        def forward(q):
+            return passive_forward_batch(leg, q, design.reference_pose)
+
+    tasks = np.asarray(tasks, dtype=float).reshape(-1, len(names))
+    N, real = len(tasks), np.array(leg.real)
+    q = np.zeros((N, 6))
+    reason, value, joint = np.zeros(N, np.int8), np.full(N, np.nan), np.zeros(N, int)
+    if "z" in names:
+        z = tasks[:, names.index("z")]
+        reason[z <= 0], value[z <= 0] = _BELOW_BASE, z[z <= 0]
+    active = reason == _REACHED
+    residual = np.full(N, np.inf)
+    for _ in range(NEWTON_ITERATIONS):
+        rows = np.flatnonzero(active)
+        if rows.size == 0:
+            break
+        position, rotation, J = forward(q[rows])
+        error = tasks[rows] - task_values_batch(position, rotation, names)
+        residual[rows] = np.abs(error).max(axis=1)
+        moving = residual[rows] > 1e-15
+        active[rows[~moving]] = False
+        rows = rows[moving]
+        step_matrix = task_jacobian_batch(rotation[moving], names) @ J[moving][..., real]
+        inverse, solvable = safe_inverse(step_matrix)
+        steps = np.einsum("pij,pj->pi", inverse[solvable], error[moving][solvable])
+        q[rows[solvable][:, None], real[None, :]] += steps
+        active[rows[~solvable]] = False
+        active[rows] &= np.all(np.isfinite(q[rows]), axis=1)
+    failed = (reason == _REACHED) & ~(residual <= NEWTON_TOLERANCE)
+    reason[failed], value[failed] = _NO_CONVERGENCE, residual[failed]
+    lengths = np.array([j.length if j.type == "prismatic" else np.inf for j in leg.joints])
+    slides = lengths + q
+    short = (reason == _REACHED) & np.any(slides <= 0, axis=1)
+    joint[short] = np.argmax(slides[short] <= 0, axis=1)
+    reason[short], value[short] = _SLIDE, slides[short, joint[short]]
+    q[~np.isfinite(q)] = 0.0  # failed rows: keep the final forward free of NaN
+    position, rotation, J = forward(q)
+    return PassiveSolution(q, position, rotation, J, reason, value, joint)
+
+
+def passive_jacobian(design: MachineDesign, q: np.ndarray) -> np.ndarray:
+    """J'_{n+1} of (6.49) at passive-leg joint values ``q`` (6×6, book order)."""
+    return passive_forward_batch(design.passive_leg, q, design.reference_pose)[2]
+
+
+def platform_pose(
+    design: MachineDesign, pose: PoseInput = None, forward: ForwardBatch | None = None
+) -> tuple[Pose, np.ndarray, np.ndarray | None]:
+    """The platform pose, its task coordinates, and the passive leg's joint values.
+
+    ``pose`` is ``None`` (the reference pose), a :class:`Pose`, or the task coordinates
+    (SI units; ``design.task_coordinates`` says which). For a machine with a passive
+    leg, :func:`solve_passive_leg` (with the leg's kinematics ``forward``) gives the
+    rest of the pose; a :class:`Pose` must be one that the leg allows.
+
+    Raises:
+        InvalidParameter: for the wrong number of task coordinates, or non-finite ones.
+        UnreachablePose: if the passive leg cannot reach the pose.
+    """
+    names = design.task_coordinates
+    if pose is None:
+        pose = design.reference_pose
+    if design.passive_leg is None:
+        if not isinstance(pose, Pose):
+            pose = Pose.from_xyz_rpy(*task_array(pose, names))
+        return pose, pose.xyz_rpy(), None
+    target = task_values(pose, names) if isinstance(pose, Pose) else task_array(pose, names)
+    solution = solve_passive_leg(design, target[None], forward)
+    error = solution.error(0, design)
+    if error is not None:
+        raise error
+    solved = Pose(solution.positions[0], solution.rotations[0])
+    if isinstance(pose, Pose):
+        gap = max(
+            np.abs(solved.position - pose.position).max(),
+            np.abs(solved.rotation - pose.rotation).max(),
+        )
+        if gap > 1e-9:
+            raise UnreachablePose(None, "distance to the allowed pose", float(gap))
+    return solved, target, solution.q[0]

@@ -1,0 +1,254 @@
+"""Stiffness maps over a grid of task coordinates (the setting of Fig. 6.4).
+
+A map evaluates the analytic model (batched route, :mod:`pkmkit.batch.analytic`) at every point
+of a 2-D grid of two task coordinates, the others held fixed. It keeps the six diagonal terms and the six
+eigenvalues of the stiffness matrix, or of the compliance matrix where the stiffness is
+infinite (rigid links with a passive leg). Points that the machine cannot reach, or
+where it is singular, are gaps (NaN, with ``valid`` False), never zeros; points whose
+condition number exceeds ``flag_limit`` are kept but flagged.
+
+Maps are data; :mod:`pkmkit.outputs.figures` draws them and :func:`save_map` writes them.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..batch.analytic import iter_batches
+from ..design.machine import MachineDesign
+from ..errors import InvalidDesign
+from ..kinematics.platform import platform_pose
+from ..kinematics.task_space import TASK_UNITS
+from ..result import (
+    DEFAULT_FLAG_LIMIT,
+    DISPLAY_AXES,
+    QUANTITY_UNITS,
+    STATUS_NAMES,
+    diagonal_in,
+    reported_quantity,
+)
+
+__all__ = [
+    "DEFAULT_FLAG_LIMIT",
+    "WorkspaceMap",
+    "compute_map",
+    "map_values",
+    "save_map",
+]
+
+
+@dataclass(frozen=True, eq=False)
+class WorkspaceMap:
+    """Diagonal terms and eigenvalues of K (or C) on a grid of task coordinates.
+
+    Attributes:
+        mechanism: Design name.
+        quantity: ``"stiffness"`` or ``"compliance"``.
+        k_link: Link stiffness (N·m/rad) or ``None`` for rigid links.
+        grid_names: The two task coordinates of the grid (first varies along columns).
+        u, v: Their values (SI), shapes (nu,) and (nv,).
+        fixed: The other task coordinates (SI).
+        axes: Order of the six diagonal terms.
+        diagonal: Shape (nv, nu, 6); NaN at gaps.
+        eigenvalues: Shape (nv, nu, 6), ascending; NaN at gaps.
+        condition: Frobenius condition number of the dimensionless A (or A·J_{n+1}),
+            shape (nv, nu); NaN where unreachable.
+        valid: Shape (nv, nu): the model was evaluated there.
+        flagged: Shape (nv, nu): valid, but closer to singular than ``flag_limit``.
+        gaps: Why points are gaps: ``"unreachable"`` or ``"singular"`` → count.
+    """
+
+    mechanism: str
+    quantity: str
+    k_link: float | None
+    grid_names: tuple[str, str]
+    u: np.ndarray
+    v: np.ndarray
+    fixed: dict[str, float]
+    axes: tuple[str, ...]
+    diagonal: np.ndarray
+    eigenvalues: np.ndarray
+    condition: np.ndarray
+    valid: np.ndarray
+    flagged: np.ndarray
+    gaps: dict[str, int] = field(default_factory=dict)
+
+    def task_at(self, row: int, column: int, design: MachineDesign) -> np.ndarray:
+        """Task coordinates of grid point (row, column), in the design's order."""
+        values = dict(self.fixed)
+        values[self.grid_names[0]] = self.u[column]
+        values[self.grid_names[1]] = self.v[row]
+        return np.array([values[n] for n in design.task_coordinates])
+
+
+def _grid(design: MachineDesign, resolution: int):
+    ranges = design.workspace.ranges
+    if len(ranges) != 2:
+        raise InvalidDesign("workspace", sorted(ranges), "a map needs exactly two ranges")
+    reference = dict(zip(design.task_coordinates, platform_pose(design)[1]))
+    unknown = set(ranges) | set(design.workspace.fixed)
+    unknown -= set(design.task_coordinates)
+    if unknown:
+        raise InvalidDesign(
+            f"workspace.{sorted(unknown)[0]}", None, f"not a task coordinate of {design.name}"
+        )
+    fixed = {
+        n: design.workspace.fixed.get(n, reference[n])
+        for n in design.task_coordinates
+        if n not in ranges
+    }
+    names = tuple(n for n in design.task_coordinates if n in ranges)
+    u, v = (np.linspace(*ranges[n], resolution) for n in names)
+    return names, u, v, fixed
+
+
+def map_values(
+    design: MachineDesign,
+    tasks: np.ndarray,
+    k_link: float | None = None,
+    eigenvalues: bool = True,
+    flag_limit: float = DEFAULT_FLAG_LIMIT,
+    chunk_size: int = 65536,
+    show_progress: bool = True,
+) -> dict[str, np.ndarray]:
+    """Diagonal terms (display order) and eigenvalues of K or C at every task row.
+
+    Streams :func:`~pkmkit.batch.analytic.iter_batches` chunk by chunk and keeps only the
+    reductions, so that memory grows with N·12 numbers, not with N 6×6 matrices.
+    Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), ``condition``,
+    ``status`` and ``flagged`` (N,), and the ``quantity`` and ``axes`` used.
+    """
+    quantity = reported_quantity(design.passive_leg is not None)
+    axes = DISPLAY_AXES[quantity]
+    N = len(tasks)
+    out = {
+        "diagonal": np.full((N, 6), np.nan),
+        "eigenvalues": np.full((N, 6), np.nan),
+        "condition": np.full(N, np.nan),
+        "status": np.zeros(N, np.int8),
+        "flagged": np.zeros(N, bool),
+    }
+    start = 0
+    for part in iter_batches(
+        design, tasks, k_link, chunk_size=chunk_size, show_progress=show_progress
+    ):
+        rows = slice(start, start + len(part.tasks))
+        matrices = part.stiffness if quantity == "stiffness" else part.compliance
+        out["diagonal"][rows] = diagonal_in(matrices, axes)
+        if eigenvalues and part.valid.any():
+            values = np.full((len(part.tasks), 6), np.nan)
+            values[part.valid] = np.linalg.eigvalsh(matrices[part.valid])
+            out["eigenvalues"][rows] = values
+        out["condition"][rows] = part.condition
+        out["status"][rows] = part.status
+        out["flagged"][rows] = part.flagged(flag_limit)
+        start += len(part.tasks)
+    out["quantity"], out["axes"] = quantity, axes
+    return out
+
+
+def compute_map(
+    design: MachineDesign,
+    k_link: float | None = None,
+    resolution: int = 31,
+    flag_limit: float = DEFAULT_FLAG_LIMIT,
+    show_progress: bool = True,
+) -> WorkspaceMap:
+    """Evaluate the model over the design's workspace grid by the batched route."""
+    names, u, v, fixed = _grid(design, resolution)
+    grid = {names[0]: np.tile(u, len(v)), names[1]: np.repeat(v, len(u))}
+    tasks = np.stack(
+        [
+            grid[n] if n in grid else np.full(len(u) * len(v), fixed[n])
+            for n in design.task_coordinates
+        ],
+        axis=1,
+    )
+    values = map_values(design, tasks, k_link, flag_limit=flag_limit, show_progress=show_progress)
+    shape = (len(v), len(u))
+    status = values["status"].reshape(shape)
+    gaps = {
+        name: int(np.sum(status == code))
+        for code, name in STATUS_NAMES.items()
+        if np.any(status == code)
+    }
+    return WorkspaceMap(
+        design.name,
+        values["quantity"],
+        k_link,
+        names,
+        u,
+        v,
+        fixed,
+        values["axes"],
+        values["diagonal"].reshape(*shape, 6),
+        values["eigenvalues"].reshape(*shape, 6),
+        values["condition"].reshape(shape),
+        status == 0,
+        values["flagged"].reshape(shape),
+        gaps,
+    )
+
+
+def save_map(workspace_map: WorkspaceMap, stem: str | Path) -> list[Path]:
+    """Write ``<stem>.npz`` (arrays and metadata) and ``<stem>.csv`` (one row a point)."""
+    m = workspace_map
+    stem = Path(stem)
+    units = QUANTITY_UNITS[m.quantity]
+    meta = {
+        "mechanism": m.mechanism,
+        "quantity": m.quantity,
+        "k_link": m.k_link,
+        "grid": list(m.grid_names),
+        "grid_units": [TASK_UNITS[n] for n in m.grid_names],
+        "fixed": m.fixed,
+        "axes": list(m.axes),
+        "units": [units[a] for a in m.axes],
+        "gaps": m.gaps,
+    }
+    npz = stem.with_suffix(".npz")
+    np.savez_compressed(
+        npz,
+        u=m.u,
+        v=m.v,
+        diagonal=m.diagonal,
+        eigenvalues=m.eigenvalues,
+        condition=m.condition,
+        valid=m.valid,
+        flagged=m.flagged,
+        metadata=json.dumps(meta),
+    )
+    csv = stem.with_suffix(".csv")
+    header = [
+        f"{m.grid_names[0]} ({TASK_UNITS[m.grid_names[0]]})",
+        f"{m.grid_names[1]} ({TASK_UNITS[m.grid_names[1]]})",
+        "valid",
+        "flagged",
+        "condition",
+    ]
+    letter = "K" if m.quantity == "stiffness" else "C"
+    header += [f"{letter}_{a} ({units[a]})" for a in m.axes]
+    header += [f"eigenvalue_{i + 1}" for i in range(6)]
+    lines = [",".join(header)]
+    for row in range(len(m.v)):
+        for column in range(len(m.u)):
+            values = [
+                m.u[column],
+                m.v[row],
+                int(m.valid[row, column]),
+                int(m.flagged[row, column]),
+                m.condition[row, column],
+                *m.diagonal[row, column],
+                *m.eigenvalues[row, column],
+            ]
+            lines.append(
+                ",".join(
+                    "" if isinstance(x, float) and np.isnan(x) else f"{x:.10g}" for x in values
+                )
+            )
+    csv.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return [npz, csv]

@@ -1,0 +1,163 @@
+"""The chapter's comparison tables (Table 6.1 and its analogs) as data and as text.
+
+:func:`stiffness_table` computes the rows; :func:`render_table` and
+:func:`table_json` only format them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..analytic import analytic_stiffness
+from ..batch.analytic import batch_stiffness
+from ..design.machine import MachineDesign
+from ..kinematics.platform import platform_pose
+from ..result import DISPLAY_AXES, QUANTITY_UNITS, diagonal_in, reported_quantity
+
+__all__ = [
+    "TABLE_K_LINKS",
+    "StiffnessTable",
+    "render_markdown",
+    "render_table",
+    "stiffness_table",
+    "table_cells",
+    "table_json",
+]
+
+TABLE_K_LINKS: tuple[float | None, ...] = (*(10.0**e for e in range(3, 11)), None)
+"""Rows of Table 6.1: K_link = 10³ … 10¹⁰ N·m/rad, then rigid links (None)."""
+
+_LABELS = {
+    "stiffness": {"x": "Kx", "y": "Ky", "z": "Kz", "rx": "Kθx", "ry": "Kθy", "rz": "Kθz"},
+    "compliance": {"x": "κx", "y": "κy", "z": "κz", "rx": "κθx", "ry": "κθy", "rz": "κθz"},
+}
+
+
+@dataclass(frozen=True, eq=False)
+class StiffnessTable:
+    """Diagonal stiffness terms at the reference pose for a list of link stiffnesses.
+
+    Attributes:
+        mechanism: Design name.
+        quantity: ``"stiffness"`` (this table) or ``"compliance"``.
+        axes: Column order (labels from ``x y z rx ry rz``).
+        k_act: Actuator stiffness of every leg (N·m/rad).
+        k_links: One entry per row, ``None`` for rigid links.
+        diagonals: Array (rows, 6) in the order ``axes``.
+        note: Text printed under the table (from the design), may be empty.
+    """
+
+    mechanism: str
+    quantity: str
+    axes: tuple[str, ...]
+    k_act: float
+    k_links: tuple[float | None, ...]
+    diagonals: np.ndarray
+    note: str = ""
+
+
+def stiffness_table(
+    design: MachineDesign,
+    k_links: Sequence[float | None] = TABLE_K_LINKS,
+    note: str = "",
+) -> StiffnessTable:
+    """The analog of Tables 6.1–6.4 for ``design`` at its reference pose.
+
+    A 6-dof machine gets the stiffness diagonal in the order of Table 6.1 (x y z rx ry
+    rz); a machine with a passive leg, whose rigid stiffness is infinite in the
+    constrained directions, the compliance diagonal in the order of Tables 6.2–6.4
+    (rx ry rz x y z).
+    """
+    quantity = reported_quantity(design.passive_leg is not None)
+    axes = DISPLAY_AXES[quantity]
+    reference = platform_pose(design)[1][None, :]
+    rows = []
+    for k_link in k_links:
+        batch = batch_stiffness(design, reference, k_link)
+        if not batch.valid.all():  # the reference pose itself is bad: say why
+            analytic_stiffness(design, None, k_link)
+        matrix = batch.stiffness if quantity == "stiffness" else batch.compliance
+        rows.append(diagonal_in(matrix[0], axes))
+    k_act = design.actuator_stiffnesses
+    return StiffnessTable(
+        mechanism=design.name,
+        quantity=quantity,
+        axes=tuple(axes),
+        k_act=float(k_act[0]) if np.all(k_act == k_act[0]) else float("nan"),
+        k_links=tuple(k_links),
+        diagonals=np.array(rows),
+        note=note,
+    )
+
+
+def _number(value: float) -> str:
+    """Six significant digits with thousands separators, as the chapter prints them."""
+    return format(float(value), ",.6g")
+
+
+def _k_link_label(k_link: float | None, k_act: float) -> str:
+    if k_link is None:
+        return "Rigid"
+    ratio = k_link / k_act
+    exponent = round(np.log10(ratio)) if ratio > 0 else 0
+    if exponent > 0 and np.isclose(ratio, 10.0**exponent, rtol=1e-12):
+        return f"10^{exponent} K_a"
+    return _number(k_link)
+
+
+def table_cells(table: StiffnessTable) -> tuple[list[str], list[list[str]]]:
+    """Header and rows of the table as strings, in the chapter's layout."""
+    labels, units = _LABELS[table.quantity], QUANTITY_UNITS[table.quantity]
+    header = ["K_actuator", "K_link"] + [f"{labels[a]} ({units[a]})" for a in table.axes]
+    rows = [
+        [_number(table.k_act), _k_link_label(k, table.k_act)] + [_number(v) for v in row]
+        for k, row in zip(table.k_links, table.diagonals)
+    ]
+    return header, rows
+
+
+def render_table(table: StiffnessTable) -> str:
+    """Plain-text table in the chapter's layout, with units in the header."""
+    header, body = table_cells(table)
+    widths = [max(len(r[i]) for r in [header, *body]) for i in range(len(header))]
+    lines = [
+        f"{table.mechanism}: {table.quantity} at the reference pose "
+        "(K_actuator and K_link in N·m/rad)",
+        "  ".join(h.ljust(w) for h, w in zip(header, widths)),
+        "  ".join("-" * w for w in widths),
+    ]
+    lines += ["  ".join(c.rjust(w) for c, w in zip(row, widths)) for row in body]
+    if table.note:
+        lines += ["", *table.note.strip().splitlines()]
+    return "\n".join(lines)
+
+
+def render_markdown(table: StiffnessTable) -> str:
+    """The table as Markdown, with its note under it."""
+    header, body = table_cells(table)
+    lines = [
+        f"### {table.mechanism}: {table.quantity} at the reference pose",
+        "",
+        "| " + " | ".join(header) + " |",
+        "|" + "---:|" * len(header),
+        *("| " + " | ".join(row) + " |" for row in body),
+    ]
+    if table.note:
+        lines += ["", " ".join(table.note.split())]
+    return "\n".join(lines) + "\n"
+
+
+def table_json(table: StiffnessTable) -> dict:
+    """The JSON document of ``pkmkit table --json``."""
+    return {
+        "mechanism": table.mechanism,
+        "quantity": table.quantity,
+        "axes": list(table.axes),
+        "rows": [
+            {"k_link": k, "diagonal": [float(v) for v in row]}
+            for k, row in zip(table.k_links, table.diagonals)
+        ],
+    }

@@ -1,0 +1,223 @@
+"""Meshcat inspection of a machine: the assembled URDF posed by the closed-loop solve.
+
+The scene is the generated assembled URDF (primitive visuals), posed by closing every
+chain on the platform pose (:class:`~pkmkit.constraint_route.ConstraintMachine`). Loop
+closures are marked with red spheres. Optionally the translational compliance ellipsoid
+and the deflection under a wrench are drawn at the platform centre. A scene can be
+served live or written as a self-contained HTML page.
+
+meshcat is imported lazily, with a message that says how to install it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from ..analytic import analytic_stiffness
+from ..design.machine import MachineDesign
+from ..errors import InvalidParameter, PkmError
+from ..kinematics.platform import PoseInput, platform_pose
+from ..pinocchio import ConstraintMachine, PinocchioMachine
+from ..pose import BOOK_AXES, CARTESIAN_AXES, reorder
+from ..urdf import assembled_urdf
+
+__all__ = ["MachineViewer", "animation_path"]
+
+_CLOSURE_COLOUR = 0xD62728
+_ELLIPSOID_COLOUR = 0x9467BD
+_DEFLECTION_COLOUR = 0xE377C2
+
+
+def _meshcat():
+    try:
+        import meshcat
+        import meshcat.geometry as geometry
+        import meshcat.transformations as transformations
+        from pinocchio.visualize import MeshcatVisualizer
+    except ImportError as err:  # pragma: no cover - meshcat is a dependency
+        raise ImportError("pkmkit's viewer needs meshcat: pip install meshcat") from err
+    return meshcat, geometry, transformations, MeshcatVisualizer
+
+
+def animation_path(design: MachineDesign, frames: int = 60) -> list[np.ndarray]:
+    """Task coordinates on an ellipse through the workspace ranges (a closed path)."""
+    reference = dict(zip(design.task_coordinates, platform_pose(design)[1]))
+    ranges = design.workspace.ranges
+    names = [n for n in design.task_coordinates if n in ranges][:2]
+    path = []
+    for t in np.linspace(0, 2 * np.pi, frames, endpoint=False):
+        values = dict(reference)
+        for name, phase in zip(names, (np.cos(t), np.sin(t))):
+            low, high = ranges[name]
+            values[name] = 0.5 * (low + high) + 0.4 * (high - low) * phase
+        path.append(np.array([values[n] for n in design.task_coordinates]))
+    return path
+
+
+class MachineViewer:
+    """A Meshcat scene of ``design`` (starts a local meshcat server)."""
+
+    def __init__(self, design: MachineDesign) -> None:
+        meshcat, _, transformations, MeshcatVisualizer = _meshcat()
+        self.design = design
+        xml = assembled_urdf(design)
+        self.closures = ConstraintMachine(design, xml)
+        self.legs = PinocchioMachine(design)
+        model = self.closures.model
+        visual = pin.buildGeomFromUrdfString(model, xml, pin.GeometryType.VISUAL)
+        self.visualizer = MeshcatVisualizer(model, visual, visual)
+        with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL; we say it
+            self.visualizer.initViewer(viewer=meshcat.Visualizer())
+        self.visualizer.loadViewerModel(rootNodeName=design.name)
+        viewer = self.viewer
+        viewer["/Grid"].set_property("visible", False)
+        viewer["/Axes"].set_property("visible", False)
+        viewer["/Background"].set_property("top_color", [1.0, 1.0, 1.0])
+        viewer["/Background"].set_property("bottom_color", [0.86, 0.88, 0.92])
+        height = float(design.reference_pose.position[2])
+        viewer["/Cameras/default"].set_transform(
+            transformations.translation_matrix([0, 0, 0.45 * height])
+        )
+        viewer["/Cameras/default/rotated/<object>"].set_property(
+            "position", [1.3 * height, 0.55 * height, 1.1 * height]
+        )
+
+    @property
+    def viewer(self):
+        """The underlying ``meshcat.Visualizer``."""
+        return self.visualizer.viewer
+
+    @property
+    def url(self) -> str:
+        """Address of the live viewer."""
+        return self.viewer.url()
+
+    def configuration(self, pose: PoseInput = None) -> np.ndarray:
+        """Joint values of the assembled model with every loop closed on ``pose``."""
+        platform, _, passive_q = self.legs.platform(pose)
+        solutions = dict(zip((g.number for g in self.legs.legs), self.legs.solve(platform)))
+        q = self.closures.configuration(solutions, self.legs, passive_q)
+        return q
+
+    def display(self, pose: PoseInput = None) -> np.ndarray:
+        """Pose the machine and mark its loop closures; return the joint values."""
+        _, geometry, transformations, _ = _meshcat()
+        q = self.configuration(pose)
+        self.visualizer.display(q)
+        model, data = self.closures.model, self.closures.data
+        pin.framesForwardKinematics(model, data, q)
+        for index, (first, _) in enumerate(self.closures.sidecar.closed_loop):
+            node = self.viewer[f"closures/{index}"]
+            node.set_object(
+                geometry.Sphere(0.017), geometry.MeshLambertMaterial(color=_CLOSURE_COLOUR)
+            )
+            position = data.oMf[model.getFrameId(first)].translation
+            node.set_transform(transformations.translation_matrix(position))
+        return q
+
+    def show_ellipsoid(
+        self, pose: PoseInput = None, k_link: float | None = None, size: float = 0.05
+    ) -> np.ndarray:
+        """Draw the translational compliance ellipsoid at the platform centre.
+
+        Its semi-axes are the square roots of the eigenvalues of the 3×3 translational
+        block of C (m/N), scaled so that the largest is ``size`` (m). Returns the radii
+        before scaling, in m/√N.
+        """
+        _, geometry, _, _ = _meshcat()
+        result = analytic_stiffness(self.design, pose, k_link)
+        block = result.compliance[3:, 3:]
+        values, vectors = np.linalg.eigh(block)
+        radii = np.sqrt(np.clip(values, 0.0, None))
+        scale = size / radii.max()
+        transform = np.eye(4)
+        transform[:3, :3] = vectors * np.sign(np.linalg.det(vectors))
+        transform[:3, 3] = result.pose.position
+        node = self.viewer["stiffness/ellipsoid"]
+        node.set_object(
+            geometry.Ellipsoid(np.maximum(radii * scale, 1e-4)),
+            geometry.MeshLambertMaterial(color=_ELLIPSOID_COLOUR, opacity=0.45, transparent=True),
+        )
+        node.set_transform(transform)
+        return radii
+
+    def show_deflection(
+        self,
+        wrench: Sequence[float],
+        pose: PoseInput = None,
+        k_link: float | None = None,
+        scale: float = 1.0,
+    ) -> np.ndarray:
+        """Draw the platform centre's displacement under ``wrench`` (N, N·m).
+
+        ``wrench`` is ``fx fy fz mx my mz`` (world axes, moment about the platform
+        centre). The displacement C w is drawn as a line, magnified ``scale`` times.
+        Returns the small displacement ``dx dy dz dθx dθy dθz`` (m, rad).
+        """
+        _, geometry, _, _ = _meshcat()
+        wrench = np.asarray(wrench, dtype=float)
+        if wrench.shape != (6,) or not np.all(np.isfinite(wrench)):
+            raise InvalidParameter("wrench", wrench.tolist(), "need 6 finite values")
+        result = analytic_stiffness(self.design, pose, k_link)
+        displacement = result.compliance @ reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
+        start = result.pose.position
+        end = start + scale * displacement[3:]
+        points = np.stack([start, end], axis=1).astype(np.float32)
+        self.viewer["stiffness/deflection"].set_object(
+            geometry.Line(
+                geometry.PointsGeometry(points),
+                geometry.LineBasicMaterial(color=_DEFLECTION_COLOUR, linewidth=4),
+            )
+        )
+        tip = self.viewer["stiffness/deflection_tip"]
+        tip.set_object(
+            geometry.Sphere(0.008), geometry.MeshLambertMaterial(color=_DEFLECTION_COLOUR)
+        )
+        tip.set_transform(
+            np.block([[np.eye(3), end[:, None]], [np.zeros((1, 3)), np.ones((1, 1))]])
+        )
+        return reorder(displacement, BOOK_AXES, CARTESIAN_AXES)
+
+    def animate(self, path: Sequence[PoseInput], fps: int = 20) -> int:
+        """Sweep the machine along ``path`` as a meshcat animation; return frames kept.
+
+        Poses that cannot be reached are skipped.
+        """
+        import meshcat.animation
+
+        animation = meshcat.animation.Animation(default_framerate=fps)
+        model, data = self.closures.model, self.closures.data
+        visual_model = self.visualizer.visual_model
+        visual_data = visual_model.createData()
+        kept = 0
+        for pose in path:
+            try:
+                q = self.configuration(pose)
+            except PkmError:
+                continue
+            pin.forwardKinematics(model, data, q)
+            pin.updateGeometryPlacements(model, data, visual_model, visual_data)
+            with animation.at_frame(self.viewer, kept) as frame:
+                for geometry_object, placement in zip(
+                    visual_model.geometryObjects, visual_data.oMg
+                ):
+                    name = self.visualizer.getViewerNodeName(
+                        geometry_object, pin.GeometryType.VISUAL
+                    )
+                    frame[name].set_transform(placement.homogeneous)
+            kept += 1
+        self.viewer.set_animation(animation, play=True, repetitions=0)
+        return kept
+
+    def save_html(self, path: str | Path) -> Path:
+        """Write the scene as a self-contained HTML page (three.js inlined)."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(self.viewer.static_html(), encoding="utf-8")
+        return path

@@ -1,0 +1,34 @@
+"""The Pinocchio routes: URDF leg models closed by Newton on SE(3), frame Jacobians split
+by joint role and the virtual-joint method (:mod:`~pkmkit.pinocchio.legs`), and the
+assembled tree with Pinocchio's loop-closure constraints
+(:mod:`~pkmkit.pinocchio.constraints`). No formula of the book is used here."""
+
+from .constraints import ConstraintMachine
+from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine, pinocchio_stiffness
+from .models import LegModel, build_model, leg_model, read_model_file
+from .passive import PinocchioPassiveLeg, constrained_compliance
+from .seeds import leg_frames, seed_joints
+from .sidecar import Sidecar, load_sidecar, parse_sidecar
+from .vjm import free_wrench, rank_one_stiffness, virtual_joint_stiffness
+
+__all__ = [
+    "CLOSURE_TOLERANCE",
+    "ConstraintMachine",
+    "LegModel",
+    "LegSolution",
+    "PinocchioMachine",
+    "PinocchioPassiveLeg",
+    "Sidecar",
+    "build_model",
+    "constrained_compliance",
+    "free_wrench",
+    "leg_frames",
+    "leg_model",
+    "load_sidecar",
+    "parse_sidecar",
+    "pinocchio_stiffness",
+    "rank_one_stiffness",
+    "read_model_file",
+    "seed_joints",
+    "virtual_joint_stiffness",
+]

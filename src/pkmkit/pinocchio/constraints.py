@@ -1,0 +1,154 @@
+"""The constraint route: the closed-loop platform Jacobian from Pinocchio's constraints.
+
+The assembled machine is one kinematic tree (the platform hangs on the first leg) plus
+the loop closures of its sidecar, each a Pinocchio ``RigidConstraintModel``. With the
+virtual joints locked, the joint velocities that respect every closure form the null
+space of the stacked constraint Jacobian; expressing it in the actuated coordinates
+gives the platform twist per actuated rate, t = J_c θ̇: J_c = (B⁻¹A)⁻¹ for a 6-leg
+machine and J_{n+1} (A J_{n+1})⁻¹ B with a passive leg. No formula of the book is used.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from ..design.machine import MachineDesign
+from ..errors import UnreachablePose
+from ..kinematics.platform import PoseInput
+from ..linalg import DEFAULT_CONDITION_LIMIT, check_condition, closure_null_space, condition_2norm
+from ..pose import BOOK_FROM_PINOCCHIO
+from ..urdf.assembly import assembled_urdf, loop_closure_sidecar
+from ..urdf.names import PLATFORM_FRAME, assembled_files
+from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
+from .models import build_model, read_model_file
+from .sidecar import Sidecar, check_sidecar, joint_velocity_indices, load_sidecar, parse_sidecar
+
+__all__ = ["ConstraintMachine"]
+
+_KINDS = {"3d": pin.ContactType.CONTACT_3D, "6d": pin.ContactType.CONTACT_6D}
+
+
+class ConstraintMachine:
+    """The assembled model of a design with its loop-closure constraints."""
+
+    def __init__(
+        self,
+        design: MachineDesign,
+        urdf: str | None = None,
+        sidecar: Sidecar | None = None,
+        source: str | None = None,
+        limit: float = DEFAULT_CONDITION_LIMIT,
+    ) -> None:
+        urdf_name, sidecar_name = assembled_files(design)
+        source = source or urdf_name
+        self.design = design
+        self.limit = limit
+        self.model = build_model(urdf or assembled_urdf(design), source)
+        self.data = self.model.createData()
+        self.sidecar = sidecar or parse_sidecar(loop_closure_sidecar(design), sidecar_name)
+        check_sidecar(self.model, self.sidecar, source)
+        self.constraints = []
+        for (first, second), kind in zip(self.sidecar.closed_loop, self.sidecar.types):
+            frame_a = self.model.frames[self.model.getFrameId(first)]
+            frame_b = self.model.frames[self.model.getFrameId(second)]
+            self.constraints.append(
+                pin.RigidConstraintModel(
+                    _KINDS[kind],
+                    self.model,
+                    frame_a.parentJoint,
+                    frame_a.placement,
+                    frame_b.parentJoint,
+                    frame_b.placement,
+                    pin.LOCAL,
+                )
+            )
+        self.constraint_data = [c.createData() for c in self.constraints]
+        self.platform_frame = self.model.getFrameId(PLATFORM_FRAME)
+        self.actuated = joint_velocity_indices(self.model, list(self.sidecar.motors))
+        locked = set(joint_velocity_indices(self.model, list(self.sidecar.virtual)).tolist())
+        self.free = np.array(
+            [i for i in range(self.model.nv) if i not in locked and i not in set(self.actuated)]
+        )
+
+    @classmethod
+    def from_folder(cls, design: MachineDesign, folder: str | Path) -> ConstraintMachine:
+        """Load ``folder/<name>.urdf`` and its sidecar ``folder/<name>.yaml``."""
+        urdf_name, sidecar_name = assembled_files(design)
+        urdf_path = Path(folder) / urdf_name
+        sidecar = load_sidecar(Path(folder) / sidecar_name)
+        return cls(design, read_model_file(urdf_path), sidecar, source=str(urdf_path))
+
+    def configuration(
+        self,
+        solutions: dict[int, LegSolution],
+        legs: PinocchioMachine,
+        passive_q: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """Assembled joint values from chains closed one by one (matched by joint name)."""
+        q = np.zeros(self.model.nq)
+        chains = [(leg.model, solutions[leg.number].q) for leg in legs.legs]
+        if passive_q is not None:
+            passive = legs.passive.model
+            q_model = np.zeros(passive.model.nq)
+            q_model[passive.joints] = passive_q
+            chains.append((passive.model, q_model))
+        for model, values in chains:
+            for joint_id in range(1, model.njoints):
+                name = model.names[joint_id]
+                if self.model.existJointName(name):
+                    index = self.model.joints[self.model.getJointId(name)].idx_q
+                    q[index] = values[model.joints[joint_id].idx_q]
+        return q
+
+    def residual(self, q: np.ndarray) -> float:
+        """Largest closure error at ``q`` (m for 3-D closures, m and rad for 6-D)."""
+        pin.forwardKinematics(self.model, self.data, q)
+        pin.updateFramePlacements(self.model, self.data)
+        worst = 0.0
+        for (first, second), kind in zip(self.sidecar.closed_loop, self.sidecar.types):
+            a = self.data.oMf[self.model.getFrameId(first)]
+            b = self.data.oMf[self.model.getFrameId(second)]
+            error = pin.log6(a.actInv(b)).vector if kind == "6d" else a.translation - b.translation
+            worst = max(worst, float(np.linalg.norm(error)))
+        return worst
+
+    def platform_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """J_c with t = J_c θ̇ (book order [ω; v], world axes at the platform centre)."""
+        model, data = self.model, self.data
+        pin.forwardKinematics(model, data, q)
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        rows = []
+        for cm, cd in zip(self.constraints, self.constraint_data):
+            cm.calc(model, data, cd)  # pin 4.1: required before getConstraintJacobian
+            rows.append(pin.getConstraintJacobian(model, data, cm, cd))
+        columns = np.concatenate([self.actuated, self.free])
+        n_act = len(self.actuated)
+        null = closure_null_space(np.vstack(rows)[:, columns], n_act, self.limit)
+        actuated_part = null[:n_act]
+        check_condition(
+            "actuated part of the closure null space", condition_2norm(actuated_part), self.limit
+        )
+        frame_J = pin.getFrameJacobian(model, data, self.platform_frame, pin.LOCAL_WORLD_ALIGNED)
+        twists = frame_J[BOOK_FROM_PINOCCHIO][:, columns] @ null
+        return np.linalg.solve(actuated_part.T, twists.T).T
+
+    def closed_loop_jacobian(
+        self, pose: PoseInput = None, legs: PinocchioMachine | None = None
+    ) -> np.ndarray:
+        """Close the machine on ``pose`` and return J_c of :meth:`platform_jacobian`.
+
+        ``pose`` is as in :func:`pkmkit.kinematics.platform.platform_pose`; each chain is
+        closed on its own by the Pinocchio route, then the assembled closures are checked.
+        """
+        legs = legs or PinocchioMachine(self.design, limit=self.limit)
+        platform, _, passive_q = legs.platform(pose)
+        solutions = dict(zip((g.number for g in legs.legs), legs.solve(platform)))
+        q = self.configuration(solutions, legs, passive_q)
+        residual = self.residual(q)
+        if residual > CLOSURE_TOLERANCE:
+            raise UnreachablePose(None, "assembled closure residual", residual)
+        return self.platform_jacobian(q)

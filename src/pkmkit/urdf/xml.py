@@ -1,0 +1,86 @@
+"""A small writer of URDF text: links with primitive visuals, joints, materials.
+
+Numbers are written in their shortest round-trip decimal form, so that a model file
+reads back to the same floats that wrote it.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+from ..pose import rpy_from_rotation
+
+__all__ = ["UrdfBuilder", "cylinder_along", "sphere"]
+
+_COLOURS = {
+    "base": (0.55, 0.57, 0.60, 1.0),
+    "actuator": (0.15, 0.15, 0.18, 1.0),
+    "link1": (0.16, 0.40, 0.80, 1.0),
+    "link2": (0.95, 0.55, 0.10, 1.0),
+    "joint": (0.20, 0.20, 0.22, 1.0),
+    "platform": (0.20, 0.70, 0.35, 1.0),
+    "constraint": (0.55, 0.35, 0.70, 1.0),
+}
+_LIMIT = repr(2 * math.pi)
+
+
+def _fmt(values) -> str:
+    """Shortest round-trip decimal form of each value (no negative zero)."""
+    return " ".join(repr(float(v) + 0.0) for v in values)
+
+
+class UrdfBuilder:
+    """Accumulates URDF links and joints."""
+
+    def __init__(self, name: str) -> None:
+        self.robot = ET.Element("robot", name=name)
+        for colour, rgba in _COLOURS.items():
+            ET.SubElement(
+                ET.SubElement(self.robot, "material", name=colour), "color", rgba=_fmt(rgba)
+            )
+
+    def link(self, name: str, visuals: tuple = ()) -> None:
+        link = ET.SubElement(self.robot, "link", name=name)
+        for shape, size, xyz, rpy, colour in visuals:
+            visual = ET.SubElement(link, "visual")
+            ET.SubElement(visual, "origin", xyz=_fmt(xyz), rpy=_fmt(rpy))
+            geometry = ET.SubElement(visual, "geometry")
+            if shape == "cylinder":
+                ET.SubElement(geometry, "cylinder", radius=_fmt([size[0]]), length=_fmt([size[1]]))
+            else:
+                ET.SubElement(geometry, "sphere", radius=_fmt([size[0]]))
+            ET.SubElement(visual, "material", name=colour)
+
+    def joint(self, name, kind, parent, child, xyz=(0, 0, 0), rotation=None, axis=None):
+        joint = ET.SubElement(self.robot, "joint", name=name, type=kind)
+        rpy = (0, 0, 0) if rotation is None else rpy_from_rotation(rotation)
+        ET.SubElement(joint, "origin", xyz=_fmt(xyz), rpy=_fmt(rpy))
+        ET.SubElement(joint, "parent", link=parent)
+        ET.SubElement(joint, "child", link=child)
+        if kind in ("revolute", "prismatic"):
+            ET.SubElement(joint, "axis", xyz=_fmt(axis))
+            limit = _LIMIT if kind == "revolute" else "1.0"
+            ET.SubElement(
+                joint, "limit", lower=f"-{limit}", upper=limit, effort="1000", velocity="10"
+            )
+
+    def text(self) -> str:
+        ET.indent(self.robot)
+        return '<?xml version="1.0"?>\n' + ET.tostring(self.robot, encoding="unicode") + "\n"
+
+
+def cylinder_along(axis, start, length: float, radius: float, colour: str) -> tuple:
+    """A cylinder from ``start`` along the unit vector ``axis`` (frame coordinates)."""
+    axis = np.asarray(axis, dtype=float)
+    pitch = math.acos(max(-1.0, min(1.0, axis[2])))
+    yaw = math.atan2(axis[1], axis[0]) if abs(axis[2]) < 1 - 1e-12 else 0.0
+    centre = np.asarray(start, dtype=float) + axis * length / 2
+    return ("cylinder", (radius, length), centre, (0.0, pitch, yaw), colour)
+
+
+def sphere(radius: float, colour: str, xyz=(0, 0, 0)) -> tuple:
+    """A sphere at ``xyz`` (frame coordinates)."""
+    return ("sphere", (radius,), xyz, (0, 0, 0), colour)
