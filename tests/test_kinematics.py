@@ -10,7 +10,7 @@ from pkmkit import inverse_kinematics
 
 
 def test_reference_angles(design6):
-    """The first check of the reference note: 116.03° (odd legs) and 119.58° (even legs)."""
+    """The first check of docs/design-notes.md: 116.03° (odd legs) and 119.58° (even legs)."""
     kin = inverse_kinematics(design6, design6.reference_pose)
     degrees = np.degrees(kin.theta1)
     assert degrees[0::2] == pytest.approx(116.03, abs=0.005)

@@ -65,7 +65,7 @@ def test_reproduces_printed_entry(table, row, column):
 def test_ktheta_z_differs_by_a_constant_ratio(table):
     """Kθz: our value, and the constant ratio of the printed column to it."""
     ours = table.diagonals[:, 5]
-    # Our rigid value, from the geometry of the chapter (see the reference note).
+    # Our rigid value, from the geometry of the chapter (see docs/design-notes.md).
     assert ours[-1] == pytest.approx(42.5735, abs=5e-5)
     ratios = np.array([float(p) for p in TABLE_6_1_KTHETA_Z]) / ours
     # Each printed value has at least 5 significant digits: the rounding moves the

@@ -11,8 +11,9 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
+from pkmkit import ModelFileError
 from pkmkit.cli import main
-from pkmkit.pinocchio import load_sidecar
+from pkmkit.pinocchio import compare_parsers, load_sidecar
 from pkmkit.urdf import assembled_urdf, leg_joint_names, leg_urdf, model_files
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
@@ -95,26 +96,33 @@ def test_visual_primitives(design6):
     assert 'name="platform"' in text and 'name="base"' in text
 
 
-def test_yourdfpy_loads_validates_and_agrees_with_pinocchio(design):
-    """Every generated URDF: yourdfpy's forward kinematics equals Pinocchio's."""
-    rng = np.random.default_rng(7)
+def test_yourdfpy_agrees_with_pinocchio(design):
+    """Every generated URDF reads alike with yourdfpy and with Pinocchio (the check that
+    model folders pass before use)."""
     for name, text in model_files(design).items():
-        if not name.endswith(".urdf"):
-            continue
-        robot = yourdfpy.URDF.load(io.StringIO(text), load_meshes=False)
-        assert robot.validate(), name
-        model = pin.buildModelFromXML(text)
-        data = model.createData()
-        for _ in range(3):
-            q = rng.uniform(-0.5, 0.5, model.nq)
-            cfg = {model.names[j]: q[model.joints[j].idx_q] for j in range(1, model.njoints)}
-            robot.update_cfg(cfg)
-            pin.framesForwardKinematics(model, data, q)
-            for link in robot.link_map:
-                frame = model.getFrameId(link, pin.FrameType.BODY)
-                np.testing.assert_allclose(
-                    robot.get_transform(link, "base"), data.oMf[frame].homogeneous, atol=1e-12
-                )
+        if name.endswith(".urdf"):
+            robot = yourdfpy.URDF.load(io.StringIO(text), load_meshes=False)
+            assert robot.validate(), name
+            compare_parsers(pin.buildModelFromXML(text), text, name)
+
+
+def test_second_parser_catches_disagreements(design6):
+    """A model that is not the one the text describes is refused, naming what differs."""
+    files = model_files(design6)
+    leg1 = files["leg1.urdf"]
+    with pytest.raises(ModelFileError, match="disagree on the joints"):
+        compare_parsers(pin.buildModelFromXML(leg1), files["leg2.urdf"], "leg2.urdf")
+    moved = leg1.replace('<origin xyz="0.46 0.0 0.0"', '<origin xyz="0.5 0.0 0.0"', 1)
+    assert moved != leg1
+    with pytest.raises(
+        ModelFileError, match=r"leg1.urdf: link 'leg1_cross' is placed 0.0[0-9]+ apart"
+    ):
+        compare_parsers(pin.buildModelFromXML(leg1), moved, "leg1.urdf")
+    prismatic = leg1.replace(
+        'name="leg1_passive_hooke1" type="revolute"', 'name="leg1_passive_hooke1" type="prismatic"'
+    )
+    with pytest.raises(ModelFileError, match="'leg1_passive_hooke1' is prismatic for yourdfpy"):
+        compare_parsers(pin.buildModelFromXML(leg1), prismatic, "leg1.urdf")
 
 
 def test_sidecar_convention(design):

@@ -24,14 +24,20 @@ def _chromium() -> str:
     pytest.skip("no Chromium on this machine")
 
 
-def screenshot(page: Path, png: Path) -> np.ndarray:
+@pytest.fixture
+def chromium() -> str:
+    """The browser, found (or the test skipped, outside CI) before any page is built."""
+    return _chromium()
+
+
+def screenshot(browser: str, page: Path, png: Path) -> np.ndarray:
     """Render ``page`` headless (WebGL by SwiftShader) and return the RGB pixels."""
     import matplotlib.image
 
     with tempfile.TemporaryDirectory() as profile:
         subprocess.run(
             [
-                _chromium(),
+                browser,
                 "--headless",
                 "--no-sandbox",
                 "--disable-gpu",
@@ -63,7 +69,7 @@ def _colour_counts(pixels: np.ndarray) -> dict[str, int]:
     }
 
 
-def test_static_page_shows_the_machine(design, tmp_path):
+def test_static_page_shows_the_machine(design, tmp_path, chromium):
     from pkmkit.outputs.viewer import MachineViewer
 
     viewer = MachineViewer(design)
@@ -71,7 +77,7 @@ def test_static_page_shows_the_machine(design, tmp_path):
     viewer.show_ellipsoid()
     page = viewer.save_html(tmp_path / f"{design.name}.html")
     assert page.stat().st_size > 500_000  # three.js is inlined: the page stands alone
-    pixels = screenshot(page, tmp_path / f"{design.name}.png")
+    pixels = screenshot(chromium, page, tmp_path / f"{design.name}.png")
     assert pixels.std() > 0.02, "blank screenshot"
     height, width = pixels.shape[:2]
     centre = pixels[height // 10 : 9 * height // 10, width // 4 : 3 * width // 4]

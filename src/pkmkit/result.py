@@ -12,11 +12,13 @@ from typing import Literal
 import numpy as np
 
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
+from .validate import check_option
 
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
     "DISPLAY_AXES",
     "OK",
+    "QUANTITIES",
     "QUANTITY_UNITS",
     "SINGULAR",
     "STATUS_NAMES",
@@ -30,6 +32,7 @@ __all__ = [
 ]
 
 Quantity = Literal["stiffness", "compliance"]
+QUANTITIES = ("stiffness", "compliance")
 
 DEFAULT_FLAG_LIMIT = 1e3
 """Condition number above which a computed pose is flagged as near-singular."""
@@ -126,8 +129,9 @@ class StiffnessResult:
         """``"stiffness"`` when K is finite, else ``"compliance"`` (rigid n-dof machines)."""
         return "compliance" if self.stiffness is None else "stiffness"
 
-    def matrix_in(self, quantity: str, axes: Sequence[str]) -> np.ndarray | None:
+    def matrix_in(self, quantity: Quantity, axes: Sequence[str]) -> np.ndarray | None:
         """K or C (by ``quantity``) with rows and columns in the order ``axes``."""
+        check_option("quantity", quantity, QUANTITIES)
         return self.stiffness_in(axes) if quantity == "stiffness" else self.compliance_in(axes)
 
     def stiffness_in(self, axes: Sequence[str]) -> np.ndarray | None:

@@ -189,6 +189,7 @@ def cmd_check(args: argparse.Namespace) -> None:
         f"{' and the passive leg' if legs.passive else ''}, "
         f"{len(closures.constraints)} loop closures, {J_c.shape[1]} actuated joints"
     )
+    print("every URDF read alike by Pinocchio and yourdfpy (link placements within 1e-12 m)")
     print(f"reference pose, k_link = 1e5 N·m/rad: Pinocchio vs analytic compliance {gap:.2e}")
     if not gap < 1e-9:
         raise InvalidParameter(

@@ -108,7 +108,7 @@ def _leg_columns(reader: _Reader) -> dict[str, list]:
         centres = reader.numbers(layout, "pair_centres_deg", "layout.pair_centres_deg", None)
         base_offset = reader.number(layout, "base_offset_deg", "layout.base_offset_deg")
         platform_offset = reader.number(layout, "platform_offset_deg", "layout.platform_offset_deg")
-        # Leg 2j+1 sits at c - offset and leg 2j+2 at c + offset (reference note).
+        # Leg 2j+1 sits at c - offset and leg 2j+2 at c + offset (docs/design-notes.md).
         columns["base_angle_deg"] = [c + s * base_offset for c in centres for s in (-1, 1)]
         columns["platform_angle_deg"] = [c + s * platform_offset for c in centres for s in (-1, 1)]
     unknown = set(legs) - set(_LEG_KEYS) - {"number"}

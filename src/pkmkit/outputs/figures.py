@@ -8,12 +8,13 @@ colour map's "bad" colour is transparent and the colour range ignores them.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
 from ..kinematics.task_space import TASK_UNITS
 from ..result import QUANTITY_UNITS
+from ..validate import check_option
 from .maps import WorkspaceMap
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -40,8 +41,12 @@ def _label(quantity: str, axis: str) -> str:
     return f"{letter}{_SYMBOL[axis]} ({QUANTITY_UNITS[quantity][axis]})"
 
 
-def map_figure(workspace_map: WorkspaceMap, values: str = "diagonal") -> Figure:
+MapValues = Literal["diagonal", "eigenvalues"]
+
+
+def map_figure(workspace_map: WorkspaceMap, values: MapValues = "diagonal") -> Figure:
     """Six panels over the grid: the diagonal terms (as Fig. 6.4) or the eigenvalues."""
+    check_option("values", values, ("diagonal", "eigenvalues"))
     plt = _pyplot()
     m = workspace_map
     data = m.diagonal if values == "diagonal" else m.eigenvalues

@@ -7,6 +7,7 @@ from .constraints import ConstraintMachine
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine, pinocchio_stiffness
 from .models import LegModel, build_model, leg_model, read_model_file
 from .passive import PinocchioPassiveLeg, constrained_compliance
+from .second_parser import compare_parsers
 from .seeds import leg_frames, seed_joints
 from .sidecar import Sidecar, load_sidecar, parse_sidecar
 from .vjm import free_wrench, rank_one_stiffness, virtual_joint_stiffness
@@ -20,6 +21,7 @@ __all__ = [
     "PinocchioPassiveLeg",
     "Sidecar",
     "build_model",
+    "compare_parsers",
     "constrained_compliance",
     "free_wrench",
     "leg_frames",

@@ -24,6 +24,7 @@ from ..urdf.assembly import assembled_urdf, loop_closure_sidecar
 from ..urdf.names import PLATFORM_FRAME, assembled_files
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
 from .models import build_model, read_model_file
+from .second_parser import compare_parsers
 from .sidecar import Sidecar, check_sidecar, joint_velocity_indices, load_sidecar, parse_sidecar
 
 __all__ = ["ConstraintMachine"]
@@ -75,11 +76,15 @@ class ConstraintMachine:
 
     @classmethod
     def from_folder(cls, design: MachineDesign, folder: str | Path) -> ConstraintMachine:
-        """Load ``folder/<name>.urdf`` and its sidecar ``folder/<name>.yaml``."""
+        """Load ``folder/<name>.urdf`` and its sidecar ``folder/<name>.yaml``; the URDF is
+        read by Pinocchio and by yourdfpy, which must agree."""
         urdf_name, sidecar_name = assembled_files(design)
         urdf_path = Path(folder) / urdf_name
         sidecar = load_sidecar(Path(folder) / sidecar_name)
-        return cls(design, read_model_file(urdf_path), sidecar, source=str(urdf_path))
+        text = read_model_file(urdf_path)
+        machine = cls(design, text, sidecar, source=str(urdf_path))
+        compare_parsers(machine.model, text, str(urdf_path))
+        return machine
 
     def configuration(
         self,

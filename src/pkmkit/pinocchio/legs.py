@@ -42,6 +42,7 @@ from ..urdf.names import PASSIVE_LEG_FILE, leg_file
 from ..validate import check_stiffness
 from .models import LegModel, leg_model, read_model_file
 from .passive import PinocchioPassiveLeg, constrained_compliance
+from .second_parser import compare_parsers
 from .seeds import leg_frames, seed_joints
 from .vjm import free_wrench, rank_one_stiffness
 
@@ -99,7 +100,9 @@ class PinocchioMachine:
 
     @classmethod
     def from_folder(cls, design: MachineDesign, folder: str | Path) -> PinocchioMachine:
-        """Load the legs from ``folder/leg<k>.urdf`` (as written by ``pkmkit urdf``)."""
+        """Load the legs from ``folder/leg<k>.urdf`` (as written by ``pkmkit urdf``), each
+        read by Pinocchio and by yourdfpy (:func:`~pkmkit.pinocchio.second_parser.
+        compare_parsers`)."""
         texts, sources = {}, {}
         for leg in design.legs:
             path = Path(folder) / leg_file(leg.number)
@@ -108,7 +111,12 @@ class PinocchioMachine:
         if design.passive_leg is not None:
             path = Path(folder) / PASSIVE_LEG_FILE
             passive, sources[0] = read_model_file(path), str(path)
-        return cls(design, texts, sources=sources, passive_urdf=passive)
+        machine = cls(design, texts, sources=sources, passive_urdf=passive)
+        for leg in machine.legs:
+            compare_parsers(leg.model, texts[leg.number], sources[leg.number])
+        if machine.passive is not None:
+            compare_parsers(machine.passive.model.model, passive, sources[0])
+        return machine
 
     def close_leg(
         self, leg: LegModel, target: pin.SE3, seed: np.ndarray

@@ -23,6 +23,8 @@ from ..urdf.names import (
 )
 
 __all__ = [
+    "PRISMATIC_JOINTS",
+    "REVOLUTE_JOINTS",
     "LegModel",
     "PassiveLegModel",
     "build_model",
@@ -32,8 +34,9 @@ __all__ = [
 ]
 
 
-_REVOLUTE = {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned"}
-_PRISMATIC = {"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"}
+# Pinocchio's 1-dof joint models, by the URDF type they come from.
+REVOLUTE_JOINTS = {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned"}
+PRISMATIC_JOINTS = {"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"}
 
 
 def build_model(urdf: str, source: str = "<string>") -> pin.Model:
@@ -52,7 +55,7 @@ def _joint_index(model: pin.Model, name: str, source: str, kind: str = "revolute
         raise ModelFileError(source, f"missing joint '{name}'")
     joint_id = model.getJointId(name)
     joint = model.joints[joint_id]
-    if joint.shortname() not in (_REVOLUTE if kind == "revolute" else _PRISMATIC):
+    if joint.shortname() not in (REVOLUTE_JOINTS if kind == "revolute" else PRISMATIC_JOINTS):
         raise ModelFileError(
             source, f"joint '{name}' must be a 1-dof {kind}, is {joint.shortname()}"
         )

@@ -1,6 +1,6 @@
 """URDF models of the actuated legs and of the passive constraining leg.
 
-Each actuated leg is the serial chain of the reference note, from the base to a frame at
+Each actuated leg is the serial chain of docs/design-notes.md, from the base to a frame at
 the platform centre::
 
     leg<k>_actuated           revolute about the actuator axis a_i at B_i (q = θ_i1)
