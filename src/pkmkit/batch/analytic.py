@@ -146,13 +146,13 @@ def batch_stiffness(
     design: MachineDesign,
     tasks: np.ndarray,
     k_link: float | None = None,
+    *,
+    engine: Engine = "auto",
     limit: float = DEFAULT_CONDITION_LIMIT,
     chunk_size: int = 16384,
-    show_progress: bool = False,
-    engine: Engine = "auto",
 ) -> BatchResult:
     """All of :func:`iter_batches` in one BatchResult (N 6×6 matrices in memory)."""
-    parts = list(iter_batches(design, tasks, k_link, limit, chunk_size, show_progress, engine))
+    parts = list(iter_batches(design, tasks, k_link, limit, chunk_size, False, engine))
     if not parts:
         empty = np.zeros((0, 6, 6))
         stiffness = None if design.passive_leg is not None and k_link is None else empty

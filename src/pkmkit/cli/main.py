@@ -43,15 +43,15 @@ def _build_parser() -> argparse.ArgumentParser:
     table.add_argument("--json", action="store_true", help="print JSON instead of text")
     table.set_defaults(run=commands.cmd_table)
 
+    def add_pose(p: argparse.ArgumentParser, required: bool, help: str) -> None:
+        p.add_argument("--pose", type=float, nargs="+", required=required, metavar="V", help=help)
+
     stiff = sub.add_parser("stiffness", help="stiffness and compliance at one pose")
     add_mechanism(stiff)
-    stiff.add_argument(
-        "--pose",
-        type=float,
-        nargs="+",
-        required=True,
-        metavar="V",
-        help="the machine's task coordinates, lengths in m and angles in degrees: "
+    add_pose(
+        stiff,
+        True,
+        "the machine's task coordinates, lengths in m and angles in degrees: "
         "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
         "rus4p, x y z for rus3p (echoed back in SI)",
     )
@@ -79,13 +79,7 @@ def _build_parser() -> argparse.ArgumentParser:
 
     show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
     add_mechanism(show)
-    show.add_argument(
-        "--pose",
-        type=float,
-        nargs="+",
-        metavar="V",
-        help="task coordinates as for 'stiffness' (default: reference pose)",
-    )
+    add_pose(show, False, "task coordinates as for 'stiffness' (default: reference pose)")
     show.add_argument("--k-link", type=float, help="link stiffness for the ellipsoid (N·m/rad)")
     show.add_argument(
         "--ellipsoid", action="store_true", help="draw the translational compliance ellipsoid"

@@ -36,6 +36,17 @@ def _check_finite(key: str, value: float, source: str | None = None) -> None:
         raise InvalidDesign(key, value, "must be finite", source)
 
 
+def _leg_column(name: str, doc: str) -> cached_property:
+    """A read-only array of one attribute of every leg, computed once."""
+
+    def column(self: MachineDesign) -> np.ndarray:
+        return self._column(name)
+
+    column.__doc__ = doc
+    column.__name__ = name
+    return cached_property(column)
+
+
 @dataclass(frozen=True)
 class LegDesign:
     """One actuated R-U-S leg (angles in rad, lengths in m, stiffness in N·m/rad).
@@ -193,25 +204,12 @@ class MachineDesign:
         values.setflags(write=False)
         return values
 
-    @cached_property
-    def link1_lengths(self) -> np.ndarray:
-        """l_i1 of every leg (m), shape (n,)."""
-        return self._column("link1_length")
-
-    @cached_property
-    def link2_lengths(self) -> np.ndarray:
-        """l_i2 of every leg (m), shape (n,)."""
-        return self._column("link2_length")
-
-    @cached_property
-    def branches(self) -> np.ndarray:
-        """K_i of every leg, shape (n,)."""
-        return self._column("branch")
-
-    @cached_property
-    def actuator_stiffnesses(self) -> np.ndarray:
-        """k_act of every leg (N·m/rad), shape (n,)."""
-        return self._column("actuator_stiffness")
+    link1_lengths = _leg_column("link1_length", "l_i1 of every leg (m), shape (n,).")
+    link2_lengths = _leg_column("link2_length", "l_i2 of every leg (m), shape (n,).")
+    branches = _leg_column("branch", "K_i of every leg, shape (n,).")
+    actuator_stiffnesses = _leg_column(
+        "actuator_stiffness", "k_act of every leg (N·m/rad), shape (n,)."
+    )
 
     @cached_property
     def base_points(self) -> np.ndarray:
