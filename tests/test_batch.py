@@ -9,6 +9,7 @@ from conftest import random_reachable_tasks
 from pkmkit import PinocchioMachine, analytic_stiffness, load_design
 from pkmkit.batch import batch_stiffness
 from pkmkit.batch.kernel import kernel_available
+from pkmkit.kinematics import platform_pose
 from pkmkit.result import SINGULAR, UNREACHABLE
 from singular_poses import rus6_singular_yaw
 
@@ -106,3 +107,15 @@ def test_vjm_closed_form_equals_block_form():
     block = virtual_joint_stiffness(springs, compliances, passive, method="block")
     assert _rel(fast, block) < 1e-10
     assert np.abs(fast @ passive).max() < 1e-12 * np.abs(fast).max()
+
+
+def test_engine_options_are_checked(design_n):
+    """A wrong engine, or the kernel on a machine it does not handle, is a PkmError."""
+    from pkmkit import InvalidParameter
+
+    tasks = platform_pose(design_n)[1][None, :]
+    with pytest.raises(InvalidParameter, match="engine"):
+        batch_stiffness(design_n, tasks, engine="fortran")
+    if kernel_available():
+        with pytest.raises(InvalidParameter, match="six legs, no passive leg"):
+            batch_stiffness(design_n, tasks, engine="kernel")

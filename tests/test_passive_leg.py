@@ -48,3 +48,34 @@ def test_tool_axis_angles():
     )
     with pytest.raises(InvalidParameter):
         task_values(pose, ("x", "yaw"))
+
+
+def test_one_newton_solver_for_one_and_many_poses(design_n):
+    """The batched solver gives each row what it gives that row alone, and keeps for
+    every failed row the quantity and the value that show why."""
+    from pkmkit import UnreachablePose
+    from pkmkit.kinematics import platform_pose, solve_passive_leg
+
+    names = design_n.task_coordinates
+    reference = platform_pose(design_n)[1]
+    rng = np.random.default_rng(3)
+    good = reference + rng.uniform(-0.01, 0.01, (5, len(names)))
+    below = reference.copy()
+    below[names.index("z")] = -0.2
+    lost = np.full_like(reference, np.nan)  # no Newton step can reach it
+    tasks = np.vstack([good, below, lost])
+    batch = solve_passive_leg(design_n, tasks)
+    assert batch.reached.tolist() == [True] * 5 + [False, False]
+    for row in range(5):
+        alone = solve_passive_leg(design_n, tasks[row][None])
+        np.testing.assert_allclose(batch.q[row], alone.q[0], atol=1e-14)
+        pose, _, q = platform_pose(design_n, tasks[row])
+        np.testing.assert_allclose(q, batch.q[row], atol=1e-14)
+        np.testing.assert_allclose(task_values(pose, names), tasks[row], atol=1e-12)
+    error = batch.error(5, design_n)
+    assert isinstance(error, UnreachablePose) and error.quantity == "z" and error.value == -0.2
+    error = batch.error(6, design_n)
+    assert error.leg is None and error.quantity == "task residual"
+    assert batch.error(0, design_n) is None
+    with pytest.raises(UnreachablePose, match="the passive leg: z = -0.2"):
+        platform_pose(design_n, below)

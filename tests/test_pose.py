@@ -45,3 +45,23 @@ def test_bad_rotation():
         Pose(np.zeros(3), 2 * np.eye(3))
     with pytest.raises(InvalidParameter):
         reorder(np.zeros(6), ("x", "y"), CARTESIAN_AXES)
+
+
+def test_value_objects_compare_by_value():
+    """Designs and poses compare by value; results holding arrays compare by identity."""
+    import pkmkit
+
+    first, second = pkmkit.load_design("rus5p"), pkmkit.load_design("rus5p")
+    assert first == second and first != pkmkit.load_design("rus4p")
+    assert Pose.from_xyz_rpy(0, 0, 0.68) == Pose.from_xyz_rpy(0, 0, 0.68)
+    assert Pose.from_xyz_rpy(0, 0, 0.68) != Pose.from_xyz_rpy(0, 0, 0.69)
+    assert len({Pose.from_xyz_rpy(0, 0, 0.68), Pose.from_xyz_rpy(0, 0, 0.68)}) == 1
+    result = pkmkit.analytic_stiffness(first)
+    assert result == result and result != pkmkit.analytic_stiffness(second)
+
+
+def test_vjm_method_is_checked():
+    from pkmkit import virtual_joint_stiffness
+
+    with pytest.raises(InvalidParameter, match="method"):
+        virtual_joint_stiffness(np.eye(6), np.ones(6), method="penalty")

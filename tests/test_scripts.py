@@ -33,9 +33,12 @@ def test_script_runs(script, tmp_path):
 
 
 def test_readme_python_example_runs():
-    """The README's Python API example, as written."""
+    """The README's Python API examples, as written, in order (later blocks build on
+    the names of earlier ones, as a reader's session would)."""
     readme = (SCRIPTS.parent / "README.md").read_text(encoding="utf-8")
     blocks = readme.split("```python\n")[1:]
-    assert blocks
+    assert len(blocks) >= 2
+    namespace: dict = {}
     for block in blocks:
-        exec(compile(block.split("```")[0], "README.md", "exec"), {})
+        exec(compile(block.split("```")[0], "README.md", "exec"), namespace)
+    assert namespace["batch"].status.tolist() == [0, 0]

@@ -102,9 +102,9 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
     links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
     print(f"{result.mechanism} ({result.method}, {links})")
     task = ", ".join(
-        f"{n}={v:.6g} {TASK_UNITS[n]}" for n, v in zip(design.task_coordinates, result.task)
+        f"{n}={v + 0.0:.6g} {TASK_UNITS[n]}" for n, v in zip(design.task_coordinates, result.task)
     )
-    x, y, z, roll, pitch, yaw = result.pose.xyz_rpy()
+    x, y, z, roll, pitch, yaw = result.pose.xyz_rpy() + 0.0  # no "-0"
     print(f"task coordinates: {task}")
     print(
         f"platform pose: x={x:.6g} y={y:.6g} z={z:.6g} m, "
