@@ -77,5 +77,5 @@ def test_one_newton_solver_for_one_and_many_poses(design_n):
     error = batch.error(6, design_n)
     assert error.leg is None and error.quantity == "task residual"
     assert batch.error(0, design_n) is None
-    with pytest.raises(UnreachablePose, match="the passive leg: z = -0.2"):
+    with pytest.raises(UnreachablePose, match=r"the passive leg: z = -0\.2"):
         platform_pose(design_n, below)
