@@ -50,11 +50,14 @@ class Case:
 # --- design files ---------------------------------------------------------------------
 
 
-def _edited(base: str, old: str, new: str, tmp: Path) -> Path:
+def _edited(base: str, old: str, new: str | None, tmp: Path) -> Path:
+    """A copy of a bundled design with ``old`` replaced by ``new`` (None: cut from
+    ``old`` to the end of the file)."""
     text = (models_dir() / f"{base}.toml").read_text(encoding="utf-8")
     assert old in text, old
     path = tmp / f"bad_{base}.toml"
-    path.write_text(text.replace(old, new, 1), encoding="utf-8")
+    edited = text[: text.index(old)] if new is None else text.replace(old, new, 1)
+    path.write_text(edited, encoding="utf-8")
     return path
 
 
@@ -116,9 +119,7 @@ DESIGN_CASES = [
         "geometry.platform_offset",
     ),
     design_case("leg-selection", "rus3p", "legs = [2, 4, 6]", "legs = [2, 4, 9]", "layout.legs"),
-    design_case(
-        "five-joints", "rus3p", _LAST_JOINT, '\n[unused]\nname = "torsion"', "needs 6 joints"
-    ),
+    design_case("five-joints", "rus3p", _LAST_JOINT, None, "needs 6 joints"),
     design_case(
         "real-count", "rus3p", 'role = "virtual"', 'role = "real"', "4 real joints for 3 task"
     ),

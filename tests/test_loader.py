@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 
@@ -36,3 +37,16 @@ def test_load_by_path(tmp_path):
     path = tmp_path / "copy.toml"
     path.write_text(RUS6_TEXT, encoding="utf-8")
     assert load_design(str(path)).source == str(path)
+
+
+def test_design_format_doc_is_generated_from_the_schema():
+    """docs/design-format.md is what the schema says (regenerate with
+    scripts/design_format.py)."""
+    from pkmkit.design.reference import format_reference
+    from pkmkit.design.schema import SCHEMA
+
+    doc = Path(__file__).resolve().parents[1] / "docs" / "design-format.md"
+    assert doc.read_text(encoding="utf-8") == format_reference() + "\n"
+    for table in SCHEMA:
+        for key in table.keys:
+            assert f"`{key.name}`" in doc.read_text(encoding="utf-8")

@@ -14,6 +14,7 @@ ARGUMENTS = {
     "compare_routes.py": ["--poses", "2"],
     "generate_models.py": ["--out", "{tmp}"],
     "benchmark.py": ["--poses", "200", "--map-poses", "2000", "--quick"],
+    "design_format.py": ["--out", "{tmp}/design-format.md"],
 }
 
 

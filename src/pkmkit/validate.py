@@ -9,12 +9,42 @@ from __future__ import annotations
 
 import math
 import numbers
+import re
 from collections.abc import Sequence
 from typing import Any
 
 from .errors import InvalidParameter
 
-__all__ = ["check_option", "check_stiffness", "is_real_number"]
+__all__ = [
+    "ANGLE_LIMIT_DEG",
+    "LENGTH_RANGE",
+    "NAME_PATTERN",
+    "STIFFNESS_RANGE",
+    "check_option",
+    "check_stiffness",
+    "in_range",
+    "is_real_number",
+]
+
+LENGTH_RANGE = (1e-4, 1e3)
+"""Accepted lengths and radii (m): from 0.1 mm to 1 km."""
+
+STIFFNESS_RANGE = (1e-3, 1e16)
+"""Accepted joint stiffness (N·m/rad, or N/m): the range over which the results are
+checked against a 50-digit reference (tests/test_precision.py)."""
+
+ANGLE_LIMIT_DEG = 1e4
+"""Largest accepted magnitude of an angle given in degrees."""
+
+NAME_PATTERN = re.compile(r"[A-Za-z0-9_-]{1,64}")
+"""Design names: they become file and folder names."""
+
+
+def in_range(value: float, bounds: tuple[float, float] | None) -> bool:
+    """True when ``value`` is finite and within the closed interval ``bounds``."""
+    if not math.isfinite(value):
+        return False
+    return bounds is None or bounds[0] <= value <= bounds[1]
 
 
 def is_real_number(value: Any) -> bool:
@@ -35,6 +65,9 @@ def check_stiffness(
         raise InvalidParameter(name, value, f"must be a number ({unit})")
     if not math.isfinite(value) or value <= 0:
         raise InvalidParameter(name, value, f"stiffness must be positive and finite ({unit})")
+    low, high = STIFFNESS_RANGE
+    if not in_range(value, STIFFNESS_RANGE):
+        raise InvalidParameter(name, value, f"stiffness must lie in {low:g} … {high:g} {unit}")
     return float(value)
 
 

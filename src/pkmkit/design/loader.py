@@ -1,38 +1,49 @@
 """Read design TOML files into :class:`~pkmkit.design.machine.MachineDesign` objects.
 
-A mechanism is named either by a bundled design (``"rus6"``, a file in ``models/``)
-or by the path of a TOML file. Every defect of the file is reported as
+A mechanism is named either by a bundled design (``"rus6"``, a file in ``models/``) or
+by the path of a TOML file: a name is a path when it contains a path separator or ends
+in ``.toml``, so that a local folder called ``rus6`` never hides the bundled design.
+Every key is checked against :mod:`pkmkit.design.schema`; every defect is reported as
 :class:`~pkmkit.errors.InvalidDesign` naming the key and the value.
 """
 
 from __future__ import annotations
 
+import difflib
 import math
+import os
+import stat
 import sys
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from ..errors import InvalidDesign, UnknownMechanism
+from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
 from ..pose import Pose
+from ..validate import NAME_PATTERN, in_range, is_real_number
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
+from .schema import SCHEMA, Key, Table
 
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover - exercised on Python 3.10 only
     import tomli as tomllib
 
-__all__ = ["available_designs", "design_from_dict", "load_design", "models_dir"]
+__all__ = ["MAX_DESIGN_BYTES", "available_designs", "design_from_dict", "load_design", "models_dir"]
 
-_LEG_KEYS = {
-    "link1_length": float,
-    "link2_length": float,
-    "beta_deg": float,
-    "branch": int,
-    "base_angle_deg": float,
-    "platform_angle_deg": float,
-}
+MAX_DESIGN_BYTES = 1_000_000
+"""Largest accepted design file (bytes)."""
+
+_TABLES = {table.name: table for table in SCHEMA}
+_LEG_KEYS = (
+    "link1_length",
+    "link2_length",
+    "beta_deg",
+    "branch",
+    "base_angle_deg",
+    "platform_angle_deg",
+)
 
 
 def models_dir() -> Path:
@@ -45,134 +56,173 @@ def available_designs() -> list[str]:
     return sorted(path.stem for path in models_dir().glob("*.toml"))
 
 
-class _Reader:
-    """Typed access to a parsed TOML document, raising InvalidDesign with key paths."""
+def _join(path: str, key: str) -> str:
+    return f"{path}.{key}" if path else key
 
-    def __init__(self, data: dict[str, Any], source: str | None) -> None:
-        self.data = data
-        self.source = source
+
+def _unknown(path: str, key: str, known: list[str]) -> str:
+    guess = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+    hint = f"did you mean '{guess[0]}'?" if guess else f"known here: {', '.join(sorted(known))}"
+    return f"unknown key '{path}' ({hint})"
+
+
+class _Checker:
+    """Checks a parsed document against the schema, raising InvalidDesign with key paths."""
+
+    def __init__(self, source: str | None, bundled: bool) -> None:
+        self.source, self.bundled = source, bundled
 
     def fail(self, key: str, value: Any, reason: str) -> InvalidDesign:
         return InvalidDesign(key, value, reason, self.source)
 
-    def table(self, key: str, required: bool = True) -> dict[str, Any]:
-        value = self.data.get(key)
-        if value is None:
-            if required:
-                raise self.fail(key, None, "missing table")
-            return {}
-        if not isinstance(value, dict):
-            raise self.fail(key, value, "must be a table")
-        return value
+    def table(self, data: dict, table: Table, path: str) -> dict[str, Any]:
+        """The keys of ``table`` in ``data`` (defaults filled in), unknown keys refused."""
+        if not isinstance(data, dict):
+            raise self.fail(path, data, "must be a table")
+        known = [k.name for k in table.keys]
+        known += [
+            t.name.split(".")[-1]
+            for t in SCHEMA
+            if table.name and t.name.startswith(f"{table.name}.")
+        ]
+        for key in data:
+            if key not in known:
+                raise self.fail(_join(path, key), data[key], _unknown(_join(path, key), key, known))
+        out = {}
+        for key in table.keys:
+            where = _join(path, key.name)
+            if key.name not in data:
+                if key.required:
+                    raise self.fail(where, None, "missing key")
+                if not table.open_keys:
+                    out[key.name] = key.default
+                continue
+            out[key.name] = self.value(data[key.name], key, where)
+        return out
 
-    def number(self, table: dict[str, Any], key: str, path: str) -> float:
-        if key not in table:
-            raise self.fail(path, None, "missing key")
-        value = table[key]
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise self.fail(path, value, f"must be a number, not {type(value).__name__}")
-        if not math.isfinite(value):
-            raise self.fail(path, value, "must be finite")
+    def number(self, value: Any, key: Key, where: str, whole: Any) -> float:
+        if not is_real_number(value):
+            raise self.fail(where, whole, f"must be a number, not {type(value).__name__}")
+        if not in_range(float(value), key.range):
+            span = "finite" if key.range is None else f"in {key.range[0]:g} … {key.range[1]:g}"
+            raise self.fail(where, whole, f"must be {span} {key.unit}".rstrip())
         return float(value)
 
-    def positive(self, table: dict[str, Any], key: str, path: str) -> float:
-        value = self.number(table, key, path)
-        if value <= 0:
-            raise self.fail(path, value, "must be positive and finite")
-        return value
-
-    def numbers(self, table: dict[str, Any], key: str, path: str, size: int | None) -> list:
-        if key not in table:
-            raise self.fail(path, None, "missing key")
-        value = table[key]
-        if not isinstance(value, list):
-            raise self.fail(path, value, "must be an array of numbers")
-        for item in value:
-            if isinstance(item, bool) or not isinstance(item, (int, float)):
-                raise self.fail(path, value, "must be an array of numbers")
-            if not math.isfinite(item):
-                raise self.fail(path, value, "entries must be finite")
-        if size is not None and len(value) != size:
-            raise self.fail(path, value, f"must have {size} entries, has {len(value)}")
-        return [float(item) for item in value]
-
-
-def _leg_columns(reader: _Reader) -> dict[str, list]:
-    """Expand [layout] and [legs] into one list per leg key, checking lengths."""
-    legs = reader.table("legs")
-    layout = reader.table("layout", required=False)
-    columns: dict[str, list] = {}
-    if layout:
-        if "base_angle_deg" in legs or "platform_angle_deg" in legs:
-            raise reader.fail("layout", layout, "give leg angles in [layout] or [legs], not both")
-        centres = reader.numbers(layout, "pair_centres_deg", "layout.pair_centres_deg", None)
-        base_offset = reader.number(layout, "base_offset_deg", "layout.base_offset_deg")
-        platform_offset = reader.number(layout, "platform_offset_deg", "layout.platform_offset_deg")
-        # Leg 2j+1 sits at c - offset and leg 2j+2 at c + offset (docs/design-notes.md).
-        columns["base_angle_deg"] = [c + s * base_offset for c in centres for s in (-1, 1)]
-        columns["platform_angle_deg"] = [c + s * platform_offset for c in centres for s in (-1, 1)]
-    unknown = set(legs) - set(_LEG_KEYS) - {"number"}
-    if unknown:
-        raise reader.fail(f"legs.{sorted(unknown)[0]}", legs[sorted(unknown)[0]], "unknown key")
-    for key, kind in _LEG_KEYS.items():
-        if key not in legs:
-            if key in columns:
-                continue
-            if key == "beta_deg":
-                columns[key] = [0.0]
-                continue
-            raise reader.fail(f"legs.{key}", None, "missing key")
-        value = legs[key]
-        items = value if isinstance(value, list) else [value]
-        for item in items:
-            if isinstance(item, bool) or not isinstance(item, (int, float)):
-                raise reader.fail(f"legs.{key}", value, f"must be a {kind.__name__} or an array")
-            if kind is int and not isinstance(item, int):
-                raise reader.fail(f"legs.{key}", value, "must be an integer (+1 or -1)")
-            if not math.isfinite(item):
-                raise reader.fail(f"legs.{key}", value, "must be finite")
-        columns[key] = items
-    sizes = {key: len(v) for key, v in columns.items() if len(v) != 1}
-    if len(set(sizes.values())) > 1:
-        raise reader.fail("legs", sizes, "leg arrays have inconsistent lengths")
-    n_legs = next(iter(sizes.values()), 1)
-    expanded = {key: v * n_legs if len(v) == 1 else v for key, v in columns.items()}
-    expanded["number"] = list(range(1, n_legs + 1))
-    return expanded
+    def value(self, value: Any, key: Key, where: str) -> Any:
+        kind = key.kind
+        if kind in ("string", "name"):
+            if not isinstance(value, str):
+                raise self.fail(where, value, "must be a string")
+            if kind == "name" and not NAME_PATTERN.fullmatch(value):
+                raise self.fail(where, value, f"must match {NAME_PATTERN.pattern}")
+            if key.choices and value not in key.choices:
+                raise self.fail(where, value, f"must be one of {', '.join(key.choices)}")
+            return value
+        scalar = not isinstance(value, list)
+        if kind == "integer" or (kind == "per-leg integer" and scalar):
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise self.fail(where, value, "must be an integer")
+            return value if kind == "integer" else [value]
+        if kind == "number" or (kind in ("per-leg number", "range or value") and scalar):
+            number = self.number(value, key, where, value)
+            return number if kind != "per-leg number" else [number]
+        if not isinstance(value, list) or not value:
+            raise self.fail(where, value, "must be a non-empty array")
+        if kind == "strings":
+            if not all(isinstance(v, str) for v in value):
+                raise self.fail(where, value, "must be an array of strings")
+            if len(set(value)) != len(value) or not set(value) <= set(key.choices or value):
+                raise self.fail(
+                    where, value, f"must be distinct names from {', '.join(key.choices)}"
+                )
+            return list(value)
+        if kind in ("integers", "per-leg integer"):
+            if not all(isinstance(v, int) and not isinstance(v, bool) for v in value):
+                raise self.fail(where, value, "must be an array of integers")
+            return list(value)
+        numbers = [self.number(v, key, where, value) for v in value]
+        size = {"vector": 3, "range or value": 2}.get(kind)
+        if size is not None and len(numbers) != size:
+            raise self.fail(where, value, f"must have {size} entries, has {len(numbers)}")
+        if kind == "range or value" and not numbers[0] < numbers[1]:
+            raise self.fail(where, value, "need low < high")
+        return numbers
 
 
-def design_from_dict(data: dict[str, Any], source: str | None = None) -> MachineDesign:
-    """Build a validated design from a parsed TOML document."""
-    reader = _Reader(data, source)
+def design_from_dict(
+    data: dict[str, Any], source: str | None = None, bundled: bool = False
+) -> MachineDesign:
+    """Build a validated design from a parsed TOML document.
+
+    ``bundled`` keeps the ``[notes]`` of the bundled designs, which comment on the
+    chapter's numbers; in any other file they are checked, then left out, since they
+    would be false of a changed copy (say where its numbers come from in
+    ``description``).
+    """
+    check = _Checker(source, bundled)
+    if not isinstance(data, dict):
+        raise check.fail("<document>", type(data).__name__, "a design is a table of keys")
+    tops = [t.name for t in SCHEMA if t.name and "." not in t.name]
+    known = tops + [k.name for k in _TABLES[""].keys]
+    for key in data:
+        if key not in known:
+            raise check.fail(key, data[key], _unknown(key, key, known))
+    top = check.table({k: v for k, v in data.items() if k not in tops}, _TABLES[""], "")
+    tables = {}
+    for name in tops:
+        schema = _TABLES[name]
+        if name not in data:
+            if schema.required:
+                raise check.fail(name, None, "missing table")
+            continue
+        tables[name] = check.table(data[name], schema, name)
+        if schema.bundled_only and not bundled:
+            del tables[name]  # they comment on the chapter's numbers, not on this file's
     try:
-        return _design(reader)
+        return _design(check, top, tables, data.get("passive_leg"))
     except InvalidDesign as err:
         if err.source is None and source is not None:
             raise InvalidDesign(err.key, err.value, err.reason, source) from err
         raise
 
 
-def _design(reader: _Reader) -> MachineDesign:
-    data = reader.data
-    name = data.get("name")
-    if not isinstance(name, str) or not name:
-        raise reader.fail("name", name, "must be a non-empty string")
-    geometry = reader.table("geometry")
-    base_radius = reader.positive(geometry, "base_radius", "geometry.base_radius")
-    platform_radius = reader.positive(geometry, "platform_radius", "geometry.platform_radius")
-    offset = (0.0, 0.0, 0.0)
-    if "platform_offset" in geometry:
-        offset = tuple(reader.numbers(geometry, "platform_offset", "geometry.platform_offset", 3))
-    stiffness = reader.table("stiffness")
-    k_act = reader.positive(stiffness, "k_act", "stiffness.k_act")
-    columns = _leg_columns(reader)
-    select = reader.table("layout", required=False).get("legs")
+def _leg_columns(check: _Checker, tables: dict[str, dict]) -> dict[str, list]:
+    """Expand [layout] and [legs] into one list per leg key, checking lengths."""
+    legs, layout = tables["legs"], tables.get("layout")
+    columns = {
+        key: legs[key] if isinstance(legs[key], list) else [legs[key]]
+        for key in _LEG_KEYS
+        if legs[key] is not None
+    }
+    if layout is not None:
+        if "base_angle_deg" in columns or "platform_angle_deg" in columns:
+            raise check.fail(
+                "layout", "[layout]", "give leg angles in [layout] or [legs], not both"
+            )
+        centres = layout["pair_centres_deg"]
+        for key, offset in (("base", "base_offset_deg"), ("platform", "platform_offset_deg")):
+            columns[f"{key}_angle_deg"] = [c + s * layout[offset] for c in centres for s in (-1, 1)]
+    for key in ("base_angle_deg", "platform_angle_deg"):
+        if key not in columns:
+            raise check.fail(f"legs.{key}", None, "missing key (or give a [layout])")
+    sizes = {key: len(v) for key, v in columns.items() if len(v) != 1}
+    if len(set(sizes.values())) > 1:
+        raise check.fail("legs", sizes, "leg arrays have inconsistent lengths")
+    n_legs = next(iter(sizes.values()), 1)
+    expanded = {key: v * n_legs if len(v) == 1 else v for key, v in columns.items()}
+    expanded["number"] = list(range(1, n_legs + 1))
+    return expanded
+
+
+def _design(check: _Checker, top: dict, tables: dict[str, dict], passive: Any) -> MachineDesign:
+    columns = _leg_columns(check, tables)
     numbers = columns["number"]
-    valid = isinstance(select, list) and all(
-        isinstance(i, int) and not isinstance(i, bool) and i in numbers for i in select
-    )
-    if select is not None and not valid:
-        raise reader.fail("layout.legs", select, f"must list leg numbers from {numbers}")
+    select = (tables.get("layout") or {}).get("legs")
+    if select is not None and (
+        len(set(select)) != len(select) or not all(i in numbers for i in select)
+    ):
+        raise check.fail("layout.legs", select, f"must list distinct leg numbers from {numbers}")
+    k_act = tables["stiffness"]["k_act"]
     legs = tuple(
         LegDesign(
             number=numbers[i],
@@ -186,91 +236,82 @@ def _design(reader: _Reader) -> MachineDesign:
         )
         for i in [n - 1 for n in (select or numbers)]
     )
-    pose_table = reader.table("reference_pose")
-    position = reader.numbers(pose_table, "position", "reference_pose.position", 3)
-    rpy = reader.numbers(pose_table, "rpy_deg", "reference_pose.rpy_deg", 3)
-    pose = Pose.from_xyz_rpy(*position, *(math.radians(a) for a in rpy))
+    pose = tables["reference_pose"]
+    ranges = {k: tuple(v) for k, v in tables.get("workspace", {}).items() if isinstance(v, list)}
+    fixed = {k: v for k, v in tables.get("workspace", {}).items() if not isinstance(v, list)}
+    geometry = tables["geometry"]
     return MachineDesign(
-        name=name,
-        base_radius=base_radius,
-        platform_radius=platform_radius,
+        name=top["name"],
+        base_radius=geometry["base_radius"],
+        platform_radius=geometry["platform_radius"],
         legs=legs,
-        reference_pose=pose,
-        description=str(data.get("description", "")),
-        workspace=_workspace(reader),
-        platform_offset=offset,
-        table_note=_note(reader),
-        passive_leg=_passive_leg(reader),
-        source=reader.source,
+        reference_pose=Pose.from_xyz_rpy(*pose["position"], *map(math.radians, pose["rpy_deg"])),
+        description=top["description"],
+        workspace=Workspace(ranges=ranges, fixed=fixed),
+        platform_offset=tuple(geometry["platform_offset"]),
+        table_note=(tables.get("notes") or {}).get("table", ""),
+        passive_leg=_passive_leg(check, tables, passive),
+        source=check.source,
     )
 
 
-def _workspace(reader: _Reader) -> Workspace:
-    table = reader.table("workspace", required=False)
-    ranges, fixed = {}, {}
-    for key, value in table.items():
-        if isinstance(value, list):
-            ranges[key] = tuple(reader.numbers(table, key, f"workspace.{key}", 2))
-        else:
-            fixed[key] = reader.number(table, key, f"workspace.{key}")
-    return Workspace(ranges=ranges, fixed=fixed)
-
-
-_JOINT_KEYS = {"name", "type", "axis", "location", "role", "length"}
-
-
-def _passive_leg(reader: _Reader) -> PassiveLeg | None:
-    table = reader.table("passive_leg", required=False)
-    if not table:
+def _passive_leg(check: _Checker, tables: dict[str, dict], raw: Any) -> PassiveLeg | None:
+    if "passive_leg" not in tables:
         return None
-    tasks = table.get("task_coordinates")
-    if not isinstance(tasks, list) or not all(isinstance(t, str) for t in tasks):
-        raise reader.fail("passive_leg.task_coordinates", tasks, "must be an array of names")
-    rows = table.get("joints")
+    rows = raw.get("joints")
     if not isinstance(rows, list) or not all(isinstance(r, dict) for r in rows):
-        raise reader.fail("passive_leg.joints", rows, "must be an array of tables")
+        raise check.fail("passive_leg.joints", rows, "must be an array of tables")
+    schema = _TABLES["passive_leg.joints"]
     joints = []
     for i, row in enumerate(rows):
-        path = f"passive_leg.joints[{i}]"
-        unknown = set(row) - _JOINT_KEYS
-        if unknown:
-            raise reader.fail(
-                f"{path}.{sorted(unknown)[0]}", row[sorted(unknown)[0]], "unknown key"
-            )
-        for key in ("name", "type", "role"):
-            if not isinstance(row.get(key), str):
-                raise reader.fail(f"{path}.{key}", row.get(key), "missing or not a string")
-        axis = reader.numbers(row, "axis", f"{path}.axis", 3)
-        location = reader.numbers(row, "location", f"{path}.location", 3)
-        length = reader.positive(row, "length", f"{path}.length") if "length" in row else 0.0
+        values = check.table(row, schema, f"passive_leg.joints[{i}]")
+        values["length"] = 0.0 if values["length"] is None else values["length"]
         joints.append(
-            PassiveJoint(
-                row["name"], row["type"], tuple(axis), tuple(location), row["role"], length
-            )
+            PassiveJoint(**{k: tuple(v) if isinstance(v, list) else v for k, v in values.items()})
         )
-    return PassiveLeg(tuple(joints), tuple(tasks))
+    return PassiveLeg(tuple(joints), tuple(tables["passive_leg"]["task_coordinates"]))
 
 
-def _note(reader: _Reader) -> str:
-    notes = reader.table("notes", required=False)
-    note = notes.get("table", "")
-    if not isinstance(note, str):
-        raise reader.fail("notes.table", note, "must be a string")
-    return note
-
-
-def load_design(mechanism: str | Path) -> MachineDesign:
-    """Load a design by bundled name (``"rus6"``) or by the path of a TOML file."""
-    path = Path(mechanism)
-    if path.suffix != ".toml" and not path.exists():
-        candidate = models_dir() / f"{mechanism}.toml"
-        if not candidate.is_file():
-            raise UnknownMechanism(str(mechanism), available_designs())
-        path = candidate
-    if not path.is_file():
-        raise UnknownMechanism(str(mechanism), available_designs())
+def _read(path: Path) -> str:
+    """The text of a design file: a regular file of at most MAX_DESIGN_BYTES."""
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
-        raise InvalidDesign("<file>", str(path), f"not valid TOML: {err}", str(path)) from err
-    return design_from_dict(data, source=str(path))
+        info = path.stat()
+        if not stat.S_ISREG(info.st_mode):
+            raise InvalidDesign("<file>", str(path), "not a regular file", str(path))
+        if info.st_size > MAX_DESIGN_BYTES:
+            raise InvalidDesign(
+                "<file>", info.st_size, f"larger than {MAX_DESIGN_BYTES} bytes", str(path)
+            )
+        with path.open("rb") as handle:
+            return handle.read(MAX_DESIGN_BYTES + 1).decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise InvalidDesign(
+            "<file>", str(path), f"not UTF-8 text: {err.reason}", str(path)
+        ) from err
+    except OSError as err:
+        raise InvalidDesign("<file>", str(path), f"cannot read: {err.strerror}", str(path)) from err
+
+
+def load_design(mechanism: str | os.PathLike) -> MachineDesign:
+    """Load a design by bundled name (``"rus6"``) or by the path of a TOML file."""
+    if not isinstance(mechanism, (str, os.PathLike)):
+        raise InvalidParameter("mechanism", mechanism, "must be a design name or a file path")
+    name = os.fspath(mechanism)
+    if not isinstance(name, str) or "\0" in name:
+        raise InvalidParameter("mechanism", mechanism, "must be a design name or a file path")
+    is_path = (
+        isinstance(mechanism, os.PathLike)
+        or os.sep in name
+        or "/" in name
+        or name.endswith(".toml")
+    )
+    bundled = not is_path and name in available_designs()
+    path = models_dir() / f"{name}.toml" if bundled else Path(name)
+    if not bundled and not (is_path and path.exists()):
+        raise UnknownMechanism(name[:200], available_designs())
+    try:
+        data = tomllib.loads(_read(path))
+    except (tomllib.TOMLDecodeError, RecursionError) as err:
+        reason = str(err).splitlines()[0] if str(err) else "nested too deeply"
+        raise InvalidDesign("<file>", str(path), f"not valid TOML: {reason}", str(path)) from err
+    return design_from_dict(data, source=str(path), bundled=bundled)

@@ -16,17 +16,22 @@ import numpy as np
 
 from ..errors import InvalidDesign
 from ..pose import Pose
-from ..validate import is_real_number
+from ..validate import LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
 from .passive_leg import PassiveLeg
 
 __all__ = ["LegDesign", "MachineDesign", "Workspace"]
 
 
-def _check_positive(key: str, value: float, source: str | None = None) -> None:
+def _check_positive(
+    key: str, value: float, source: str | None = None, bounds: tuple[float, float] = LENGTH_RANGE
+) -> None:
+    """A positive finite number within ``bounds`` (lengths by default)."""
     if not is_real_number(value):
         raise InvalidDesign(key, value, "must be a number", source)
     if not math.isfinite(value) or value <= 0.0:
         raise InvalidDesign(key, value, "must be positive and finite", source)
+    if not in_range(value, bounds):
+        raise InvalidDesign(key, value, f"must lie in {bounds[0]:g} … {bounds[1]:g}", source)
 
 
 def _check_finite(key: str, value: float, source: str | None = None) -> None:
@@ -77,8 +82,9 @@ class LegDesign:
             _check_finite(f"{leg}.{name}", getattr(self, name))
         if isinstance(self.branch, bool) or self.branch not in (1, -1):
             raise InvalidDesign(f"{leg}.branch", self.branch, "branch index must be +1 or -1")
-        for name in ("link1_length", "link2_length", "actuator_stiffness"):
+        for name in ("link1_length", "link2_length"):
             _check_positive(f"{leg}.{name}", getattr(self, name))
+        _check_positive(f"{leg}.actuator_stiffness", self.actuator_stiffness, None, STIFFNESS_RANGE)
 
 
 @dataclass(frozen=True)
@@ -136,8 +142,13 @@ class MachineDesign:
     source: str | None = None
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not self.name:
-            raise InvalidDesign("name", self.name, "must be a non-empty string", self.source)
+        if not isinstance(self.name, str) or not NAME_PATTERN.fullmatch(self.name):
+            raise InvalidDesign(
+                "name",
+                self.name,
+                f"must match {NAME_PATTERN.pattern} (it names files)",
+                self.source,
+            )
         _check_positive("geometry.base_radius", self.base_radius, self.source)
         _check_positive("geometry.platform_radius", self.platform_radius, self.source)
         offset = tuple(self.platform_offset)
@@ -157,6 +168,25 @@ class MachineDesign:
             raise InvalidDesign("reference_pose", self.reference_pose, "must be a Pose")
         if self.passive_leg is not None:
             self._check_passive_leg()
+        elif len(legs) != 6:
+            raise InvalidDesign(
+                "legs",
+                len(legs),
+                "a machine without a passive leg needs six legs: the models of §6.2 "
+                "(A square, B⁻¹A) are defined for six; fewer legs need a [passive_leg]",
+                self.source,
+            )
+        unknown = (set(self.workspace.ranges) | set(self.workspace.fixed)) - set(
+            self.task_coordinates
+        )
+        if unknown:
+            name = sorted(unknown)[0]
+            raise InvalidDesign(
+                f"workspace.{name}",
+                name,
+                f"not a task coordinate of '{self.name}' ({', '.join(self.task_coordinates)})",
+                self.source,
+            )
 
     def _check_passive_leg(self) -> None:
         """n legs for n real joints, which span n dimensions; all six span six."""
@@ -246,7 +276,7 @@ class MachineDesign:
 
     def with_actuator_stiffness(self, k_act: float) -> MachineDesign:
         """A copy of the design in which every actuator has stiffness ``k_act`` (N·m/rad)."""
-        _check_positive("k_act", k_act)
+        _check_positive("k_act", k_act, None, STIFFNESS_RANGE)
         legs = tuple(replace(leg, actuator_stiffness=float(k_act)) for leg in self.legs)
         return replace(self, legs=legs)
 

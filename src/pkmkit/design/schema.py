@@ -1,0 +1,294 @@
+"""The design-file schema: every table and key, with its type, unit, range and default.
+
+This is the one source of truth for the design format. The loader
+(:mod:`pkmkit.design.loader`) checks files against it, rejecting unknown keys with a
+suggestion, and ``docs/design-format.md`` is generated from it
+(:func:`pkmkit.design.reference.format_reference`); a test fails when the two differ.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+from ..validate import ANGLE_LIMIT_DEG, LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE
+
+__all__ = ["SCHEMA", "TASK_NAMES", "Key", "Table"]
+
+Kind = Literal[
+    "string",
+    "name",
+    "number",
+    "integer",
+    "vector",
+    "numbers",
+    "integers",
+    "strings",
+    "per-leg number",
+    "per-leg integer",
+    "range or value",
+]
+
+TASK_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
+@dataclass(frozen=True)
+class Key:
+    """One key of a table.
+
+    Attributes:
+        name: The key.
+        kind: Its type (``"vector"`` is 3 numbers; ``"per-leg …"`` a scalar for every
+            leg or an array of one value per leg; ``"range or value"`` [low, high] or one
+            number).
+        unit: Its unit, or ``""``.
+        description: What it means.
+        required: Whether it must be given (else ``default`` applies).
+        default: The value used when it is absent.
+        range: Closed interval of accepted values, or None for any finite value.
+        choices: Accepted strings, for string keys.
+    """
+
+    name: str
+    kind: Kind
+    unit: str
+    description: str
+    required: bool = True
+    default: Any = None
+    range: tuple[float, float] | None = None
+    choices: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of the design file (``name`` empty for the top level).
+
+    ``array`` marks an array of tables (``[[passive_leg.joints]]``); ``open_keys`` a
+    table whose key names come from ``open_keys`` (the workspace's task coordinates).
+    """
+
+    name: str
+    description: str
+    keys: tuple[Key, ...]
+    required: bool = True
+    array: bool = False
+    open_keys: tuple[str, ...] = ()
+    bundled_only: bool = False
+
+    def key(self, name: str) -> Key:
+        """The key called ``name``."""
+        return next(k for k in self.keys if k.name == name)
+
+
+_ANGLE = (-ANGLE_LIMIT_DEG, ANGLE_LIMIT_DEG)
+_COORDINATE = (-LENGTH_RANGE[1], LENGTH_RANGE[1])
+
+SCHEMA: tuple[Table, ...] = (
+    Table(
+        "",
+        "The top level of the file.",
+        (
+            Key("name", "name", "", f"Short name of the design ({NAME_PATTERN.pattern})."),
+            Key("description", "string", "", "Free text.", False, ""),
+        ),
+    ),
+    Table(
+        "geometry",
+        "Circles of the base and platform attachment points.",
+        (
+            Key(
+                "base_radius",
+                "number",
+                "m",
+                "R_b, radius of the base points B_i.",
+                range=LENGTH_RANGE,
+            ),
+            Key(
+                "platform_radius",
+                "number",
+                "m",
+                "R_p, radius of the platform points P_i.",
+                range=LENGTH_RANGE,
+            ),
+            Key(
+                "platform_offset",
+                "vector",
+                "m",
+                "Centre of the platform points in the platform frame; moving it moves the "
+                "frame in which stiffness is given (a tool centre point).",
+                False,
+                [0.0, 0.0, 0.0],
+                _COORDINATE,
+            ),
+        ),
+    ),
+    Table(
+        "layout",
+        "Paired attachment angles (leg 2j+1 at centre − offset, leg 2j+2 at centre + offset), "
+        "and an optional selection of the legs.",
+        (
+            Key("pair_centres_deg", "numbers", "deg", "Centres of the pairs.", range=_ANGLE),
+            Key(
+                "base_offset_deg", "number", "deg", "θ_b, offset of the base points.", range=_ANGLE
+            ),
+            Key(
+                "platform_offset_deg",
+                "number",
+                "deg",
+                "θ_p, offset of the platform points.",
+                range=_ANGLE,
+            ),
+            Key("legs", "integers", "", "The legs to keep, by number (all if absent).", False),
+        ),
+        required=False,
+    ),
+    Table(
+        "legs",
+        "The R-U-S legs: each value is a scalar (every leg) or an array (one per leg).",
+        (
+            Key(
+                "link1_length",
+                "per-leg number",
+                "m",
+                "l_i1, actuator to Hooke joint.",
+                range=LENGTH_RANGE,
+            ),
+            Key(
+                "link2_length",
+                "per-leg number",
+                "m",
+                "l_i2, Hooke to spherical joint.",
+                range=LENGTH_RANGE,
+            ),
+            Key(
+                "beta_deg",
+                "per-leg number",
+                "deg",
+                "β_i of (6.25)–(6.26): actuator axis from O→B_i.",
+                False,
+                0.0,
+                _ANGLE,
+            ),
+            Key("branch", "per-leg integer", "", "K_i of (6.33)–(6.34): +1 or −1.", range=(-1, 1)),
+            Key(
+                "base_angle_deg",
+                "per-leg number",
+                "deg",
+                "θ_bi (required without [layout]).",
+                False,
+                None,
+                _ANGLE,
+            ),
+            Key(
+                "platform_angle_deg",
+                "per-leg number",
+                "deg",
+                "θ_pi (required without [layout]).",
+                False,
+                None,
+                _ANGLE,
+            ),
+        ),
+    ),
+    Table(
+        "stiffness",
+        "Joint stiffness (the link stiffness k_link is given at run time).",
+        (
+            Key(
+                "k_act",
+                "number",
+                "N·m/rad",
+                "Actuator stiffness of every leg.",
+                range=STIFFNESS_RANGE,
+            ),
+        ),
+    ),
+    Table(
+        "reference_pose",
+        "The pose of the tables, and where the passive leg's joints are 0.",
+        (
+            Key("position", "vector", "m", "Platform centre.", range=_COORDINATE),
+            Key(
+                "rpy_deg",
+                "vector",
+                "deg",
+                "Roll, pitch, yaw: Q = Rz(yaw) Ry(pitch) Rx(roll).",
+                range=_ANGLE,
+            ),
+        ),
+    ),
+    Table(
+        "workspace",
+        "Region of the maps: a task coordinate of the machine with [low, high], or a "
+        "fixed value (m, rad).",
+        tuple(
+            Key(
+                n,
+                "range or value",
+                "m" if n in "xyz" else "rad",
+                f"Range or value of {n}.",
+                False,
+                range=_COORDINATE,
+            )
+            for n in TASK_NAMES
+        ),
+        required=False,
+        open_keys=TASK_NAMES,
+    ),
+    Table(
+        "passive_leg",
+        "The passive constraining leg of an n-dof machine (§6.3).",
+        (
+            Key(
+                "task_coordinates",
+                "strings",
+                "",
+                "The machine's task coordinates, one per real joint.",
+                choices=TASK_NAMES[:5],
+            ),
+        ),
+        required=False,
+    ),
+    Table(
+        "passive_leg.joints",
+        "Its six joints, base to platform (world axes at the reference pose).",
+        (
+            Key("name", "string", "", "Joint name (an identifier, unique)."),
+            Key("type", "string", "", "Joint type.", choices=("revolute", "prismatic")),
+            Key("axis", "vector", "", "Joint axis (normalised on loading).", range=_COORDINATE),
+            Key(
+                "location",
+                "vector",
+                "m",
+                "A point of the axis; the start of a slide.",
+                range=_COORDINATE,
+            ),
+            Key(
+                "role",
+                "string",
+                "",
+                "A free joint, or a lumped link compliance (k_link).",
+                choices=("real", "virtual"),
+            ),
+            Key(
+                "length",
+                "number",
+                "m",
+                "Extent of a slide at the reference pose (prismatic only).",
+                False,
+                None,
+                LENGTH_RANGE,
+            ),
+        ),
+        required=False,
+        array=True,
+    ),
+    Table(
+        "notes",
+        "Notes of the bundled designs on the chapter's numbers; in any other file they "
+        "are checked but not printed, since they would be false of a changed copy.",
+        (Key("table", "string", "", "Printed under the design's table.", False, ""),),
+        required=False,
+        bundled_only=True,
+    ),
+)
