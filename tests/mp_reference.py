@@ -118,3 +118,23 @@ def stiffness_ndof(design, k_link):
 
 def _np(matrix):
     return np.array([[float(matrix[i, j]) for j in range(matrix.cols)] for i in range(matrix.rows)])
+
+
+def stiffness_at(design, pose, J_prime, k_link):
+    """(K, C) at any pose: (6.12)/(6.23) without a passive leg (``J_prime`` None), else
+    (6.97) and its inverse, or (None, (6.78)) for rigid links. ``pose`` and ``J_prime``
+    (J'_{n+1} there) are taken as exact inputs; the legs are solved in 50 digits."""
+    if J_prime is None:
+        return stiffness_6dof(design, pose, k_link)
+    A, b1, b2 = leg_terms(design, pose)
+    J = mp.matrix([[mp.mpf(float(v)) for v in row] for row in J_prime])
+    leg = design.passive_leg
+    c = leg_compliances(design, b1, b2, k_link)
+    if k_link is None:
+        J_real = mp.matrix([[J[r, col] for col in leg.real] for r in range(6)])
+        G = J_real * mp.inverse(A * J_real)
+        return None, _np(G * mp.diag(c) * G.T)
+    Kp = mp.diag([0 if j.role == "real" else mp.mpf(float(k_link)) for j in leg.joints])
+    J_inv = mp.inverse(J)
+    K = J_inv.T * Kp * J_inv + A.T * mp.diag([1 / ci for ci in c]) * A
+    return _np(K), _np(mp.inverse(K))

@@ -7,11 +7,20 @@ import numpy as np
 import pytest
 
 import mp_reference
-from pkmkit import Pose, SingularConfiguration, analytic_stiffness, load_design
+from pkmkit import (
+    Pose,
+    SingularConfiguration,
+    UnreachablePose,
+    analytic_stiffness,
+    inverse_kinematics,
+    load_design,
+)
+from pkmkit.kinematics import passive_jacobian, platform_pose
+from pkmkit.validate import STIFFNESS_RANGE
 from singular_poses import rus6_singular_yaw
 
-K_LINKS = [1e0, 1e3, 1e6, 1e9, 1e12, 1e15, None]
-K_ACTS = [10.0, 1e3, 1e8]
+K_LINKS = [1e-3, 1e0, 1e3, 1e6, 1e9, 1e12, 1e16, None]
+K_ACTS = [1e-3, 10.0, 1e3, 1e8, 1e16]  # the ends of the accepted range (pkmkit.validate)
 
 
 def _rel(a, b):
@@ -66,3 +75,58 @@ def test_near_singularity_accurate_or_refused():
         _, C = mp_reference.stiffness_6dof(design, pose, 1e5)
         assert _rel(result.compliance, C) < max(1e-13, result.condition_A**2 * 1e-16)
     assert refused and accepted
+
+
+def test_stiffness_range_is_the_tested_one():
+    assert (min(K_ACTS), max(K_ACTS)) == STIFFNESS_RANGE
+    assert (min(k for k in K_LINKS if k), max(k for k in K_LINKS if k)) == STIFFNESS_RANGE
+
+
+def _stretch_height(design):
+    """The height above the reference where the legs reach full stretch (H_i = 0)."""
+    names, reference = design.task_coordinates, platform_pose(design)[1]
+    z = names.index("z")
+
+    def reached(height):
+        task = reference.copy()
+        task[z] = height
+        try:
+            pose = platform_pose(design, task)[0]
+            return inverse_kinematics(design, pose).H.min() >= 0
+        except UnreachablePose:
+            return False
+
+    low, high = reference[z], 2.0
+    for _ in range(200):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if reached(middle) else (low, middle)
+    return reference, z, low
+
+
+@pytest.mark.parametrize("k_link", [1e5, None])
+def test_near_full_stretch_accurate_flagged_or_refused(design, k_link):
+    """Walking up to full stretch, every machine first computes, then flags, then refuses;
+    whatever it returns is within 1e-8 of the 50-digit reference."""
+    reference, z, stretch = _stretch_height(design)
+    verdicts = []
+    for distance in np.logspace(-1, -14, 27):
+        task = reference.copy()
+        task[z] = stretch - distance
+        try:
+            result = analytic_stiffness(design, task, k_link)
+        except SingularConfiguration as err:
+            assert err.matrix.startswith("B ") or err.matrix.startswith("A")
+            verdicts.append("refused")
+            continue
+        pose, _, q = platform_pose(design, task)
+        J_prime = None if q is None else passive_jacobian(design, q)
+        K, C = mp_reference.stiffness_at(design, pose, J_prime, k_link)
+        assert _rel(result.compliance, C) < 1e-8, (distance, result.condition_B)
+        if K is not None:
+            assert _rel(result.stiffness, K) < 1e-8, (distance, result.condition_B)
+        verdicts.append("flagged" if result.near_singular() else "ok")
+    assert verdicts[0] == "ok" and verdicts[-1] == "refused"
+    assert "flagged" in verdicts
+    # The order is monotone: never back to a better verdict on the way to the limit.
+    rank = {"ok": 0, "flagged": 1, "refused": 2}
+    assert all(rank[a] <= rank[b] for a, b in zip(verdicts, verdicts[1:])), verdicts

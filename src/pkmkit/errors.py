@@ -13,6 +13,7 @@ __all__ = [
     "InvalidDesign",
     "InvalidParameter",
     "ModelFileError",
+    "NumericalFailure",
     "PkmError",
     "SingularConfiguration",
     "UnknownMechanism",
@@ -122,3 +123,17 @@ class ModelFileError(PkmError):
         self.path = path
         self.reason = reason
         super().__init__(f"{path}: {reason}")
+
+
+class NumericalFailure(PkmError):
+    """A computed result is not finite (it would overflow, or lose all its digits).
+
+    Attributes:
+        quantity: What was computed (``"stiffness"``, ``"compliance"``).
+        reason: Why it is refused.
+    """
+
+    def __init__(self, quantity: str, reason: str) -> None:
+        self.quantity = quantity
+        self.reason = reason
+        super().__init__(f"no trustworthy {quantity}: {reason}")

@@ -11,8 +11,11 @@ most k times it, and cheap enough for the compiled kernel, which repeats it
 The checks:
 
 * A of (6.4): angular columns divided by the platform radius R_p, rows of unit length;
-* B of (6.5): each leg's transmission, l_i1 l_i2 / |b_i1| (the inverse cosine of the
-  transmission angle), refused leg by leg;
+* B of (6.5): each leg's κ_B = (l_i1 l_i2 / |b_i1|)², the squared inverse cosine of the
+  transmission angle, refused leg by leg. b_i1 → 0 where H_i of (6.35) → 0 (full
+  stretch), and there the closed-form IK amplifies rounding errors as 1/H_i, i.e. as
+  κ_B: the relative error of K and C is about 10⁻¹⁵ κ_B (tests/test_precision.py), so
+  the refusal limit 10⁶ keeps it below 10⁻⁸;
 * A·J_{n+1}: rows and columns of unit length;
 * a leg's passive (Hooke and spherical) columns: the inverse of the 5-volume they span,
   made dimensionless;
@@ -134,10 +137,10 @@ def check_condition(matrix: str, condition: float, limit: float, leg: int | None
 
 
 def transmission_condition(b1: np.ndarray, l1: np.ndarray, l2: np.ndarray) -> np.ndarray:
-    """l_i1 l_i2 / |b_i1| per leg (..., n): 1 for a perpendicular transmission, ``inf``
-    when link 2 is normal to the actuator's motion (B of (6.5) singular)."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        values = (l1 * l2) / np.abs(b1)
+    """κ_B = (l_i1 l_i2 / b_i1)² per leg (..., n): 1 for a perpendicular transmission,
+    ``inf`` when link 2 is normal to the actuator's motion (B of (6.5) singular)."""
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        values = ((l1 * l2) / np.asarray(b1)) ** 2
     return np.where(np.isnan(values), np.inf, values)
 
 

@@ -11,12 +11,14 @@ from typing import Literal
 
 import numpy as np
 
+from .errors import NumericalFailure
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
 from .validate import check_option
 
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
     "DISPLAY_AXES",
+    "NOT_FINITE",
     "OK",
     "QUANTITIES",
     "QUANTITY_UNITS",
@@ -37,9 +39,10 @@ QUANTITIES = ("stiffness", "compliance")
 DEFAULT_FLAG_LIMIT = 1e3
 """Condition number above which a computed pose is flagged as near-singular."""
 
-OK, UNREACHABLE, SINGULAR = 0, 1, 2
-"""Status codes of the batched routes: computed, unreachable, refused as singular."""
-STATUS_NAMES = {UNREACHABLE: "unreachable", SINGULAR: "singular"}
+OK, UNREACHABLE, SINGULAR, NOT_FINITE = 0, 1, 2, 3
+"""Status codes of the batched routes: computed, unreachable, refused as singular, and
+refused because the result would not be finite."""
+STATUS_NAMES = {UNREACHABLE: "unreachable", SINGULAR: "singular", NOT_FINITE: "not finite"}
 
 
 def reported_quantity(has_passive_leg: bool) -> Quantity:
@@ -102,7 +105,7 @@ class StiffnessResult:
         compliance: C = K⁻¹ (6×6), or ``None`` where it is not defined.
         condition_A: Condition number of the dimensionless A (or of A·J_{n+1}); NaN
             where A is not square and there is no passive leg.
-        condition_B: Worst transmission condition l_i1 l_i2 / |b_i1| over the legs
+        condition_B: Worst transmission condition (l_i1 l_i2 / b_i1)² over the legs
             (see :mod:`pkmkit.linalg`).
     """
 
@@ -115,6 +118,12 @@ class StiffnessResult:
     compliance: np.ndarray | None
     condition_A: float
     condition_B: float
+
+    def __post_init__(self) -> None:
+        for name in ("stiffness", "compliance"):
+            matrix = getattr(self, name)
+            if matrix is not None and not np.all(np.isfinite(matrix)):
+                raise NumericalFailure(name, f"not finite at the pose {self.task.tolist()}")
 
     def near_singular(self, limit: float = 1e3) -> bool:
         """True when A (or A·J_{n+1}) or B is closer to singular than ``limit``.
@@ -154,7 +163,8 @@ class BatchResult:
         stiffness: Shape (N, 6, 6), NaN where masked; ``None`` where K is infinite
             (rigid links with a passive leg).
         compliance: Shape (N, 6, 6), NaN where masked.
-        status: :data:`OK`, :data:`UNREACHABLE` or :data:`SINGULAR`, shape (N,).
+        status: :data:`OK`, :data:`UNREACHABLE`, :data:`SINGULAR` or :data:`NOT_FINITE`,
+            shape (N,).
         condition: Condition number of the dimensionless A or A·J_{n+1} (NaN where
             unreachable), shape (N,).
         condition_B: Worst transmission condition of the legs (NaN where unreachable).

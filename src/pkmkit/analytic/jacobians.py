@@ -78,8 +78,8 @@ def compliant_B(kin: LegKinematics) -> np.ndarray:
 def check_actuation(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT) -> float:
     """Refuse a leg whose b_i1 vanishes (B singular); return the condition number of B.
 
-    Each leg's transmission condition l_i1 l_i2 / |b_i1| is the inverse cosine of its
-    transmission angle (:func:`pkmkit.linalg.transmission_condition`).
+    Each leg's transmission condition (l_i1 l_i2 / b_i1)² is the squared inverse cosine
+    of its transmission angle (:func:`pkmkit.linalg.transmission_condition`).
     """
     design = kin.design
     numbers = [leg.number for leg in design.legs]

@@ -46,7 +46,7 @@ from ..linalg import (
 )
 from ..pose import rotation_rpy
 from ..progress import progress
-from ..result import OK, SINGULAR, UNREACHABLE, BatchResult
+from ..result import NOT_FINITE, OK, SINGULAR, UNREACHABLE, BatchResult
 from ..validate import check_option, check_stiffness
 
 __all__ = ["Engine", "batch_stiffness", "iter_batches"]
@@ -139,6 +139,10 @@ def iter_batches(
         for matrix in (K, C):
             if matrix is not None:
                 matrix[~finite] = np.nan
+                status[(status == OK) & ~np.all(np.isfinite(matrix), axis=(1, 2))] = NOT_FINITE
+        for matrix in (K, C):
+            if matrix is not None:
+                matrix[status != OK] = np.nan
         yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)
 
 

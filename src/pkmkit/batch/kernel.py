@@ -93,7 +93,7 @@ def _kernel(
             Lz = rz - l1[i] * s1
             b1 = l1[i] * (-s1 * (Lx * swing[i, 0] + Ly * swing[i, 1]) + c1 * Lz)
             b2 = l1[i] * (Lx * axes[i, 0] + Ly * axes[i, 1] + Lz * axes[i, 2])
-            transmission = l1[i] * l2[i] / abs(b1) if b1 != 0.0 else np.inf
+            transmission = (l1[i] * l2[i] / b1) ** 2 if b1 != 0.0 else np.inf
             worst_B = max(worst_B, transmission)
             if not transmission <= limit:
                 state = 2
