@@ -3,6 +3,8 @@ reference (mpmath); and accuracy near a singularity, where pkmkit refuses or is 
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -129,4 +131,4 @@ def test_near_full_stretch_accurate_flagged_or_refused(design, k_link):
     assert "flagged" in verdicts
     # The order is monotone: never back to a better verdict on the way to the limit.
     rank = {"ok": 0, "flagged": 1, "refused": 2}
-    assert all(rank[a] <= rank[b] for a, b in zip(verdicts, verdicts[1:])), verdicts
+    assert all(rank[a] <= rank[b] for a, b in itertools.pairwise(verdicts)), verdicts
