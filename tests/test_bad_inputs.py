@@ -16,11 +16,9 @@ import numpy as np
 import pytest
 
 from pkmkit import (
-    ConstraintMachine,
     InvalidDesign,
     InvalidParameter,
     ModelFileError,
-    PinocchioMachine,
     SingularConfiguration,
     UnknownMechanism,
     UnreachablePose,
@@ -29,6 +27,8 @@ from pkmkit import (
 )
 from pkmkit.cli import main
 from pkmkit.design import models_dir
+from pkmkit.kinematics import platform_pose
+from pkmkit.pinocchio import load_model_folder
 from singular_poses import rus4p_singular_height, rus6_boundary_height, rus6_singular_yaw
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
@@ -332,28 +332,70 @@ def _broken_folder(mechanism: str, file: str, edit: Callable[[str], str], tmp: P
     return folder
 
 
-def model_case(id_, mechanism, file, edit, needle):
-    def api(tmp):
-        folder = _broken_folder(mechanism, file, edit, tmp)
-        design = load_design(mechanism)
-        PinocchioMachine.from_folder(design, folder)
-        return ConstraintMachine.from_folder(design, folder)
+def model_case(id_, mechanism, file, edit, needle, command="check"):
+    """A broken model folder, read by ``check`` or by ``stiffness --method pinocchio``."""
 
-    return Case(
-        id_,
-        ModelFileError,
-        needle,
-        api,
-        lambda tmp: [
-            "check",
+    def api(tmp):
+        return load_model_folder(load_design(mechanism), _broken_folder(mechanism, file, edit, tmp))
+
+    def cli(tmp):
+        folder = str(_broken_folder(mechanism, file, edit, tmp))
+        if command == "check":
+            return ["check", mechanism, "--models", folder]
+        pose = [str(v) for v in platform_pose(load_design(mechanism))[1]]
+        return [
+            "stiffness",
             mechanism,
+            "--method",
+            "pinocchio",
             "--models",
-            str(_broken_folder(mechanism, file, edit, tmp)),
-        ],
-    )
+            folder,
+            "--pose",
+            *pose,
+        ]
+
+    return Case(id_, ModelFileError, needle, api, cli)
+
+
+def _leg2_as_leg1(text: str) -> str:
+    """leg2's chain (another leg's geometry) under leg1's names."""
+    return (REPO_MODELS / "rus6" / "leg2.urdf").read_text(encoding="utf-8").replace("leg2", "leg1")
 
 
 MODEL_CASES = [
+    model_case(
+        "urdf-hooke-offset",
+        "rus6",
+        "leg1.urdf",
+        lambda t: t.replace('<origin xyz="0.46 0.0 0.0"', '<origin xyz="0.5 0.0 0.0"', 1),
+        "joint 'leg1_passive_hooke1' (B'_i) is [",
+        command="stiffness",
+    ),
+    model_case(
+        "urdf-moved-platform-frame",
+        "rus6",
+        "leg1.urdf",
+        lambda t: t.replace(
+            '<origin xyz="0.0016042840864860797', '<origin xyz="0.0116042840864860797'
+        ),
+        "leg1.urdf: joint 'leg1_passive_hooke1' (B'_i) is [",
+        command="stiffness",
+    ),
+    model_case(
+        "urdf-other-leg",
+        "rus6",
+        "leg1.urdf",
+        _leg2_as_leg1,
+        "leg1.urdf: joint 'leg1_actuated' is [",
+        command="stiffness",
+    ),
+    model_case(
+        "sidecar-motor-is-passive",
+        "rus6",
+        "rus6.yaml",
+        lambda t: t.replace("name_mot: ['leg1_actuated'", "name_mot: ['leg1_passive_hooke1'"),
+        "name_mot (the actuated joints): unexpected ['leg1_passive_hooke1']",
+    ),
     model_case("urdf-not-xml", "rus6", "leg2.urdf", lambda t: "robot name=x", "no XML"),
     model_case(
         "urdf-truncated", "rus6", "leg3.urdf", lambda t: t[: len(t) // 2], "rejected by Pinocchio"

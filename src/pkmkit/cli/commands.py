@@ -77,12 +77,12 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
     task = task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
     if args.method == "pinocchio":
-        from ..pinocchio import PinocchioMachine
+        from ..pinocchio import PinocchioMachine, load_model_folder
 
         machine = (
             PinocchioMachine(design)
             if args.models is None
-            else PinocchioMachine.from_folder(design, args.models)
+            else load_model_folder(design, args.models)[0]
         )
         result = machine.stiffness(task, k_link)
     else:
@@ -175,11 +175,10 @@ def cmd_report(args: argparse.Namespace) -> None:
 def cmd_check(args: argparse.Namespace) -> None:
     """Load a folder of model files and check the three routes against each other."""
     from ..analytic import analytic_stiffness
-    from ..pinocchio import ConstraintMachine, PinocchioMachine
+    from ..pinocchio import GEOMETRY_TOLERANCE, load_model_folder
 
     design = design_from_args(args)
-    legs = PinocchioMachine.from_folder(design, args.models)
-    closures = ConstraintMachine.from_folder(design, args.models)
+    legs, closures = load_model_folder(design, args.models)
     book = analytic_stiffness(design, None, 1e5)
     ours = legs.stiffness(None, 1e5)
     gap = np.linalg.norm(ours.compliance - book.compliance) / np.linalg.norm(book.compliance)
@@ -190,6 +189,11 @@ def cmd_check(args: argparse.Namespace) -> None:
         f"{len(closures.constraints)} loop closures, {J_c.shape[1]} actuated joints"
     )
     print("every URDF read alike by Pinocchio and yourdfpy (link placements within 1e-12 m)")
+    print(
+        "geometry at the reference pose equal to the design's (joints, frames and rates "
+        f"within {GEOMETRY_TOLERANCE:g} m); sidecar names the actuated, virtual and closure "
+        "frames of the design"
+    )
     print(f"reference pose, k_link = 1e5 N·m/rad: Pinocchio vs analytic compliance {gap:.2e}")
     if not gap < 1e-9:
         raise InvalidParameter(

@@ -10,10 +10,12 @@ from .passive import PinocchioPassiveLeg, constrained_compliance
 from .second_parser import compare_parsers
 from .seeds import leg_frames, seed_joints
 from .sidecar import Sidecar, load_sidecar, parse_sidecar
+from .verify import GEOMETRY_TOLERANCE, load_model_folder
 from .vjm import free_wrench, rank_one_stiffness, virtual_joint_stiffness
 
 __all__ = [
     "CLOSURE_TOLERANCE",
+    "GEOMETRY_TOLERANCE",
     "ConstraintMachine",
     "LegModel",
     "LegSolution",
@@ -26,6 +28,7 @@ __all__ = [
     "free_wrench",
     "leg_frames",
     "leg_model",
+    "load_model_folder",
     "load_sidecar",
     "parse_sidecar",
     "pinocchio_stiffness",

@@ -8,6 +8,12 @@ reads model files; it never imports their writers.
 
 from __future__ import annotations
 
+import contextlib
+import os
+import stat
+import sys
+import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,6 +29,7 @@ from ..urdf.names import (
 )
 
 __all__ = [
+    "MAX_MODEL_BYTES",
     "PRISMATIC_JOINTS",
     "REVOLUTE_JOINTS",
     "LegModel",
@@ -39,15 +46,45 @@ REVOLUTE_JOINTS = {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRe
 PRISMATIC_JOINTS = {"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"}
 
 
+MAX_MODEL_BYTES = 10_000_000
+"""Largest accepted model file (bytes)."""
+
+
+@contextlib.contextmanager
+def _stderr_captured() -> Iterator[list[str]]:
+    """Collect what C++ code writes on file descriptor 2 (urdfdom prints its reasons
+    there) instead of letting it reach the terminal."""
+    lines: list[str] = []
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile(mode="w+b") as capture:
+        os.dup2(capture.fileno(), 2)
+        try:
+            yield lines
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            capture.seek(0)
+            text = capture.read(65536).decode("utf-8", "replace")
+            lines += [line.strip() for line in text.splitlines() if line.strip()]
+
+
 def build_model(urdf: str, source: str = "<string>") -> pin.Model:
-    """Build a Pinocchio model from URDF text; ``source`` names it in errors."""
-    if not urdf.lstrip().startswith("<"):
+    """Build a Pinocchio model from URDF text; ``source`` names it in errors.
+
+    urdfdom's own diagnostics are captured and their first reason goes into the
+    :class:`ModelFileError`, so that a bad file gives one line, not several.
+    """
+    if not isinstance(urdf, str) or not urdf.lstrip().startswith("<"):
         raise ModelFileError(source, "not a URDF document (no XML)")
-    try:
-        return pin.buildModelFromXML(urdf)
-    except (RuntimeError, ValueError) as err:
-        reason = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
-        raise ModelFileError(source, f"URDF rejected by Pinocchio: {reason}") from err
+    with _stderr_captured() as diagnostics:
+        try:
+            return pin.buildModelFromXML(urdf)
+        except (RuntimeError, ValueError) as err:
+            failure = err
+    said = [line for line in diagnostics if line.lower().startswith("error")]
+    reason = said[0].split(":", 1)[-1].strip() if said else str(failure).strip().splitlines()[0]
+    raise ModelFileError(source, f"URDF rejected by Pinocchio: {reason}") from failure
 
 
 def _joint_index(model: pin.Model, name: str, source: str, kind: str = "revolute") -> int:
@@ -73,6 +110,7 @@ class LegModel:
         actuated, virtual, passive: Velocity indices of the joints of each role, in
             chain order (virtual: in-plane, out-of-plane; passive: Hooke 1–2, spherical 1–3).
         hooke_joint, sphere_joint: Joint ids whose origins are B'_i and P_i.
+        source: The file (or name) the model was read from, for messages.
     """
 
     number: int
@@ -84,6 +122,7 @@ class LegModel:
     passive: list[int]
     hooke_joint: int
     sphere_joint: int
+    source: str = "<string>"
 
 
 def leg_model(urdf: str, number: int, source: str = "<string>") -> LegModel:
@@ -105,6 +144,7 @@ def leg_model(urdf: str, number: int, source: str = "<string>") -> LegModel:
         **{role: [model.joints[j].idx_v for j in joint_ids] for role, joint_ids in ids.items()},
         hooke_joint=ids["passive"][0],
         sphere_joint=ids["passive"][2],
+        source=source,
     )
 
 
@@ -122,6 +162,7 @@ class PassiveLegModel:
     data: pin.Data
     frame_id: int
     joints: list[int]
+    source: str = "<string>"
 
 
 def passive_leg_model(
@@ -143,12 +184,23 @@ def passive_leg_model(
         data=model.createData(),
         frame_id=model.getFrameId(PASSIVE_PLATFORM_FRAME),
         joints=[model.joints[j].idx_v for j in joint_ids],
+        source=source,
     )
 
 
-def read_model_file(path: str | Path) -> str:
-    """Text of a model file, or :class:`ModelFileError` naming it."""
+def read_model_file(path: str | Path, limit: int = MAX_MODEL_BYTES) -> str:
+    """Text of a model file (a regular file of at most ``limit`` bytes), or
+    :class:`ModelFileError` naming it. FIFOs, devices and folders are refused before
+    they are opened, so that nothing blocks or reads without end."""
     try:
-        return Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as err:
-        raise ModelFileError(str(path), f"cannot read: {err}") from err
+        info = os.stat(path)
+        if not stat.S_ISREG(info.st_mode):
+            raise ModelFileError(str(path), "not a regular file")
+        if info.st_size > limit:
+            raise ModelFileError(str(path), f"larger than {limit} bytes ({info.st_size})")
+        with open(path, "rb") as handle:
+            return handle.read(limit + 1).decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise ModelFileError(str(path), f"not UTF-8 text ({err.reason})") from err
+    except OSError as err:
+        raise ModelFileError(str(path), f"cannot read: {err.strerror or err}") from err

@@ -33,12 +33,29 @@ class Sidecar:
     virtual: tuple[str, ...] = ()
 
 
-def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
-    """Parse and check a sidecar: ``closed_loop`` pairs, one ``type`` each, ``name_mot``."""
+MAX_SIDECAR_BYTES = 1_000_000
+"""Largest accepted sidecar (bytes)."""
+
+
+def _plain_yaml(text: str, source: str):
+    """The YAML document, parsed safely: anchors and aliases (the "billion laughs"
+    expansion) are refused before anything is built."""
+    if len(text) > MAX_SIDECAR_BYTES:
+        raise ModelFileError(source, f"sidecar larger than {MAX_SIDECAR_BYTES} bytes")
     try:
-        data = yaml.safe_load(text)
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+                raise ModelFileError(source, "YAML anchors and aliases are not accepted")
+        return yaml.safe_load(text)
     except yaml.YAMLError as err:
         raise ModelFileError(source, f"not valid YAML: {str(err).splitlines()[0]}") from err
+    except RecursionError as err:
+        raise ModelFileError(source, "not valid YAML: nested too deeply") from err
+
+
+def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
+    """Parse and check a sidecar: ``closed_loop`` pairs, one ``type`` each, ``name_mot``."""
+    data = _plain_yaml(text, source)
     if not isinstance(data, dict):
         raise ModelFileError(source, "sidecar must be a mapping")
     for key in ("closed_loop", "type", "name_mot"):
@@ -66,7 +83,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
 
 def load_sidecar(path: str | Path) -> Sidecar:
     """Read a sidecar file (see :func:`parse_sidecar`)."""
-    return parse_sidecar(read_model_file(path), str(path))
+    return parse_sidecar(read_model_file(path, MAX_SIDECAR_BYTES), str(path))
 
 
 def check_sidecar(model: pin.Model, sidecar: Sidecar, source: str = "<string>") -> None:
