@@ -6,6 +6,7 @@ Usage: python scripts/generate_models.py [--out models]
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import pkmkit
 from pkmkit.urdf import write_models
@@ -16,7 +17,8 @@ def main() -> None:
     parser.add_argument("--out", default="models")
     args = parser.parse_args()
     for name in pkmkit.available_designs():
-        for path in write_models(pkmkit.load_design(name), args.out):
+        design = pkmkit.load_design(name)
+        for path in write_models(design, Path(args.out) / design.name, force=True):
             print(path)
 
 

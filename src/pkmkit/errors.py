@@ -14,6 +14,7 @@ __all__ = [
     "InvalidParameter",
     "ModelFileError",
     "NumericalFailure",
+    "OutputError",
     "PkmError",
     "SingularConfiguration",
     "UnknownMechanism",
@@ -137,3 +138,17 @@ class NumericalFailure(PkmError):
         self.quantity = quantity
         self.reason = reason
         super().__init__(f"no trustworthy {quantity}: {reason}")
+
+
+class OutputError(PkmError):
+    """An output file or folder cannot be written, or would overwrite a user's file.
+
+    Attributes:
+        path: The file or folder.
+        reason: What is wrong.
+    """
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path = path
+        self.reason = reason
+        super().__init__(f"{path}: {reason}")

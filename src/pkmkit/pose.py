@@ -122,8 +122,13 @@ class Pose:
     rotation: np.ndarray = field(default_factory=lambda: np.eye(3))
 
     def __post_init__(self) -> None:
-        position = np.asarray(self.position, dtype=float)
-        rotation = np.asarray(self.rotation, dtype=float)
+        try:
+            position = np.asarray(self.position, dtype=float)
+            rotation = np.asarray(self.rotation, dtype=float)
+        except (TypeError, ValueError) as err:
+            raise InvalidParameter(
+                "pose", (self.position, self.rotation), "must be numbers"
+            ) from err
         if position.shape != (3,) or not np.all(np.isfinite(position)):
             raise InvalidParameter("pose position", self.position, "need 3 finite values (m)")
         if rotation.shape != (3, 3) or not np.all(np.isfinite(rotation)):
@@ -159,7 +164,10 @@ class Pose:
         yaw: float = 0.0,
     ) -> Pose:
         """Pose from a position (m) and roll, pitch, yaw angles (rad)."""
-        values = np.array([x, y, z, roll, pitch, yaw], dtype=float)
+        try:
+            values = np.array([x, y, z, roll, pitch, yaw], dtype=float)
+        except (TypeError, ValueError) as err:
+            raise InvalidParameter("pose", [x, y, z, roll, pitch, yaw], "must be numbers") from err
         if not np.all(np.isfinite(values)):
             raise InvalidParameter("pose", values.tolist(), "values must be finite")
         return cls(values[:3], rotation_rpy(*values[3:]))

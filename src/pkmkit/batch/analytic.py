@@ -33,7 +33,7 @@ from ..analytic import (
     stiffness_from_legs,
     virtual_residual,
 )
-from ..design.machine import MachineDesign
+from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter
 from ..kinematics.legs import solve_legs
 from ..kinematics.platform import solve_passive_leg
@@ -116,9 +116,15 @@ def iter_batches(
     ``engine`` is ``"numpy"``, ``"kernel"`` (compiled; six legs without a passive leg)
     or ``"auto"`` (the kernel where it applies and numba is installed).
     """
+    require_design(design)
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     check_option("engine", engine, ENGINES)
-    tasks = np.asarray(tasks, dtype=float)
+    try:
+        tasks = np.asarray(tasks, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise InvalidParameter(
+            "tasks", type(tasks).__name__, "must be an array of numbers"
+        ) from err
     if tasks.ndim != 2 or tasks.shape[1] != design.dof:
         raise InvalidParameter("tasks", tasks.shape, f"need shape (N, {design.dof})")
     evaluate = _evaluate

@@ -13,10 +13,21 @@ import numpy as np
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from ..kinematics.task_space import TASK_UNITS
+from ..outputs.maps import MAX_RESOLUTION
 from ..pose import CARTESIAN_AXES
 from ..validate import check_stiffness
 
+MAX_SECONDS = 86400.0
+"""Longest serving time of ``pkmkit show`` (s)."""
+MAX_SCALE = 1e6
+"""Largest magnification of a drawn deflection."""
+MAX_FPS = 120.0
+"""Largest frame rate of an animation."""
+
 __all__ = [
+    "MAX_FPS",
+    "MAX_SCALE",
+    "MAX_SECONDS",
     "cmd_check",
     "cmd_report",
     "cmd_show",
@@ -128,19 +139,36 @@ def cmd_urdf(args: argparse.Namespace) -> None:
     from ..urdf import write_models
 
     design = design_from_args(args)
-    for path in write_models(design, args.out):
+    for path in write_models(design, args.out, force=args.force):
         print(path)
 
 
+def _bounded(name: str, value: float | None, high: float) -> None:
+    """A positive finite option not above ``high``."""
+    if value is not None and not (math.isfinite(value) and 0 < value <= high):
+        raise InvalidParameter(name, value, f"must lie in (0, {high:g}]")
+
+
 def cmd_show(args: argparse.Namespace) -> None:
-    import time
+    from ..outputs.viewer import MachineViewer
 
-    from ..outputs.viewer import MachineViewer, animation_path
-
+    _bounded("--seconds", args.seconds, MAX_SECONDS)
+    _bounded("--scale", args.scale, MAX_SCALE)
+    _bounded("--fps", args.fps, MAX_FPS)
+    if args.html is not None and not args.html.strip():
+        raise InvalidParameter("--html", args.html, "needs a file name")
     design = design_from_args(args)
     task = None if args.pose is None else task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
-    viewer = MachineViewer(design)
+    with MachineViewer(design, host=args.host) as viewer:
+        _show(viewer, design, task, k_link, args)
+
+
+def _show(viewer, design: MachineDesign, task, k_link: float | None, args) -> None:
+    import time
+
+    from ..outputs.viewer import animation_path
+
     viewer.display(task)
     if args.ellipsoid:
         viewer.show_ellipsoid(task, k_link)
@@ -150,10 +178,10 @@ def cmd_show(args: argparse.Namespace) -> None:
         moved = viewer.show_deflection(args.wrench, task, k_link, args.scale)
         print("deflection dx dy dz (m), dθx dθy dθz (rad): " + " ".join(f"{v:.4g}" for v in moved))
     if args.animate:
-        frames = viewer.animate(animation_path(design))
+        frames = viewer.animate(animation_path(design), fps=args.fps)
         print(f"animation: {frames} frames along the workspace")
-    if args.html:
-        print(viewer.save_html(args.html))
+    if args.html is not None:
+        print(viewer.save_html(args.html, force=args.force))
         return
     print(f"meshcat viewer: {viewer.url}")
     print("press Ctrl-C to stop" if args.seconds is None else f"serving for {args.seconds:g} s")
@@ -164,9 +192,13 @@ def cmd_show(args: argparse.Namespace) -> None:
 def cmd_report(args: argparse.Namespace) -> None:
     from ..outputs.report import write_report
 
-    if args.resolution < 2:
-        raise InvalidParameter("--resolution", args.resolution, "need at least 2 points a side")
-    paths = write_report(args.out, html=not args.no_html, resolution=args.resolution)
+    if not 2 <= args.resolution <= MAX_RESOLUTION:
+        raise InvalidParameter(
+            "--resolution", args.resolution, f"need 2 … {MAX_RESOLUTION} points a side"
+        )
+    paths = write_report(
+        args.out, html=not args.no_html, resolution=args.resolution, force=args.force
+    )
     print(f"report written to {args.out}/:")
     for path in paths:
         print(f"  {path}")

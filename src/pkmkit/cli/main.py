@@ -7,11 +7,14 @@ bad numbers) is printed as one line on stderr, and the exit status is 2.
 from __future__ import annotations
 
 import argparse
+import re
+import signal
 import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
 from ..errors import PkmError
+from ..outputs.maps import MAX_RESOLUTION
 from . import commands
 
 __all__ = ["main"]
@@ -19,8 +22,17 @@ __all__ = ["main"]
 EXIT_USER_ERROR = 2
 
 
+# Values after --pose and --wrench may be negative in any float notation (-1e-3, -.5).
+_NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|nan)$", re.IGNORECASE)
+
+
 class _Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose usage errors are one line, like ours."""
+    """An ArgumentParser whose usage errors are one line, like ours, and that reads
+    negative numbers in any float notation as values, not as options."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE_NUMBER
 
     def error(self, message: str) -> NoReturn:
         self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message}\n")
@@ -91,10 +103,32 @@ def _build_parser() -> argparse.ArgumentParser:
         metavar="W",
         help="draw the deflection under fx fy fz (N) mx my mz (N·m)",
     )
-    show.add_argument("--scale", type=float, default=10.0, help="magnification of the deflection")
+    show.add_argument(
+        "--scale",
+        type=float,
+        default=10.0,
+        help=f"magnification of the deflection, 0 < scale ≤ {commands.MAX_SCALE:g} "
+        "(default: %(default)g)",
+    )
     show.add_argument("--animate", action="store_true", help="sweep through the workspace")
-    show.add_argument("--html", help="write a self-contained HTML page instead of serving")
-    show.add_argument("--seconds", type=float, help="serve this long, then exit")
+    show.add_argument(
+        "--fps",
+        type=float,
+        default=20.0,
+        help=f"frames per second of the animation, 0 < fps ≤ {commands.MAX_FPS:g}",
+    )
+    show.add_argument("--html", help="write a self-contained HTML page FILE instead of serving")
+    show.add_argument(
+        "--seconds",
+        type=float,
+        help=f"serve this long (0 < s ≤ {commands.MAX_SECONDS:g}), then exit",
+    )
+    show.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="address the live viewer listens on (default: %(default)s)",
+    )
+    show.add_argument("--force", action="store_true", help="overwrite a page pkmkit did not write")
     show.set_defaults(run=commands.cmd_show)
 
     report = sub.add_parser(
@@ -108,8 +142,9 @@ def _build_parser() -> argparse.ArgumentParser:
         "--resolution",
         type=int,
         default=31,
-        help="map grid points along each axis (default: %(default)s)",
+        help=f"map grid points along each axis, 2 … {MAX_RESOLUTION} (default: %(default)s)",
     )
+    report.add_argument("--force", action="store_true", help="overwrite files pkmkit did not write")
     report.set_defaults(run=commands.cmd_report, k_act=None)
 
     check = sub.add_parser("check", help="load a folder of model files and cross-check routes")
@@ -119,7 +154,8 @@ def _build_parser() -> argparse.ArgumentParser:
 
     urdf = sub.add_parser("urdf", help="write the URDF models and loop-closure sidecar")
     add_mechanism(urdf)
-    urdf.add_argument("--out", required=True, help="output folder")
+    urdf.add_argument("--out", required=True, help="output folder (the folder that --models reads)")
+    urdf.add_argument("--force", action="store_true", help="overwrite files pkmkit did not write")
     urdf.set_defaults(run=commands.cmd_urdf)
     return parser
 
@@ -130,6 +166,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = _build_parser().parse_args(argv)
     except SystemExit as exit_:  # usage errors (status 2) and --help (status 0)
         return int(exit_.code or 0)
+    previous = signal.signal(signal.SIGTERM, _terminated)
     try:
         args.run(args)
     except PkmError as err:
@@ -137,4 +174,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USER_ERROR
     except BrokenPipeError:  # output piped into a reader that stopped (e.g. head)
         sys.stderr.close()
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     return 0
+
+
+def _terminated(signum: int, frame: object) -> None:
+    """SIGTERM ends the command as Ctrl-C does, so that servers and staging folders are
+    cleaned up on the way out."""
+    raise KeyboardInterrupt

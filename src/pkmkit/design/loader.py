@@ -307,7 +307,11 @@ def load_design(mechanism: str | os.PathLike) -> MachineDesign:
     )
     bundled = not is_path and name in available_designs()
     path = models_dir() / f"{name}.toml" if bundled else Path(name)
-    if not bundled and not (is_path and path.exists()):
+    try:
+        found = bundled or (is_path and path.exists())
+    except OSError:  # a name too long for the file system, for one
+        found = False
+    if not found:
         raise UnknownMechanism(name[:200], available_designs())
     try:
         data = tomllib.loads(_read(path))

@@ -14,12 +14,12 @@ from functools import cached_property
 
 import numpy as np
 
-from ..errors import InvalidDesign
+from ..errors import InvalidDesign, InvalidParameter
 from ..pose import Pose
 from ..validate import LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
 from .passive_leg import PassiveLeg
 
-__all__ = ["LegDesign", "MachineDesign", "Workspace"]
+__all__ = ["LegDesign", "MachineDesign", "Workspace", "require_design"]
 
 
 def _check_positive(
@@ -286,3 +286,13 @@ class MachineDesign:
             if leg.number == number:
                 return leg
         raise InvalidDesign("legs.number", number, f"no such leg in design '{self.name}'")
+
+
+def require_design(design: object) -> MachineDesign:
+    """``design`` itself if it is a :class:`MachineDesign`, else InvalidParameter (the
+    entry points of every route call this first)."""
+    if not isinstance(design, MachineDesign):
+        raise InvalidParameter(
+            "design", type(design).__name__, "must be a MachineDesign (see pkmkit.load_design)"
+        )
+    return design

@@ -13,8 +13,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..design.machine import MachineDesign
-from ..errors import UnreachablePose
+from ..design.machine import MachineDesign, require_design
+from ..errors import InvalidParameter, UnreachablePose
 from ..pose import Pose
 
 __all__ = ["LegKinematics", "actuator_frames", "inverse_kinematics", "solve_legs"]
@@ -115,7 +115,9 @@ def inverse_kinematics(design: MachineDesign, pose: Pose) -> LegKinematics:
         UnreachablePose: if H_i < 0 for some leg (naming the leg and H_i), or the
             leg's E_i = F_i = 0 so that (6.33)–(6.34) are undefined.
     """
-    kin = solve_legs(design, pose.position, pose.rotation)
+    if not isinstance(pose, Pose):
+        raise InvalidParameter("pose", pose, "must be a Pose")
+    kin = solve_legs(require_design(design), pose.position, pose.rotation)
     link2 = kin.platform_points - kin.base_points
     for i, leg in enumerate(design.legs):
         u = design.swing_axes[i]

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..design.machine import MachineDesign
-from ..errors import UnreachablePose
+from ..design.machine import MachineDesign, require_design
+from ..errors import InvalidParameter, UnreachablePose
 from ..linalg import safe_inverse
 from ..pose import Pose
 from .passive_leg import passive_forward_batch
@@ -157,9 +157,11 @@ def platform_pose(
         InvalidParameter: for the wrong number of task coordinates, or non-finite ones.
         UnreachablePose: if the passive leg cannot reach the pose.
     """
-    names = design.task_coordinates
+    names = require_design(design).task_coordinates
     if pose is None:
         pose = design.reference_pose
+    elif not isinstance(pose, (Pose, Sequence, np.ndarray)):
+        raise InvalidParameter("pose", pose, "must be a Pose, task coordinates or None")
     if design.passive_leg is None:
         if not isinstance(pose, Pose):
             pose = Pose.from_xyz_rpy(*task_array(pose, names))

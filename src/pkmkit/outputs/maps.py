@@ -13,14 +13,15 @@ Maps are data; :mod:`pkmkit.outputs.figures` draws them and :func:`save_map` wri
 from __future__ import annotations
 
 import json
+import numbers
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..batch.analytic import iter_batches
-from ..design.machine import MachineDesign
-from ..errors import InvalidDesign
+from ..design.machine import MachineDesign, require_design
+from ..errors import InvalidDesign, InvalidParameter
 from ..kinematics.platform import platform_pose
 from ..kinematics.task_space import TASK_UNITS
 from ..result import (
@@ -85,7 +86,17 @@ class WorkspaceMap:
         return np.array([values[n] for n in design.task_coordinates])
 
 
+MAX_RESOLUTION = 1001
+"""Largest map grid: 1001 points a side (10⁶ poses)."""
+
+
 def _grid(design: MachineDesign, resolution: int):
+    require_design(design)
+    if isinstance(resolution, bool) or not isinstance(resolution, numbers.Integral):
+        raise InvalidParameter("resolution", resolution, "must be an integer")
+    if not 2 <= resolution <= MAX_RESOLUTION:
+        raise InvalidParameter("resolution", resolution, f"need 2 … {MAX_RESOLUTION} points a side")
+    resolution = int(resolution)
     ranges = design.workspace.ranges
     if len(ranges) != 2:
         raise InvalidDesign("workspace", sorted(ranges), "a map needs exactly two ranges")

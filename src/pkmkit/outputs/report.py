@@ -16,6 +16,7 @@ import numpy as np
 from ..analytic import analytic_stiffness
 from ..design.loader import load_design
 from ..design.machine import MachineDesign
+from ..files import output_folder
 from ..pose import CARTESIAN_AXES
 from .maps import compute_map, save_map
 from .tables import render_markdown, stiffness_table, table_json
@@ -45,17 +46,29 @@ def write_report(
     html: bool = True,
     resolution: int = 31,
     show_progress: bool = True,
+    force: bool = False,
 ) -> list[Path]:
-    """Write the report into ``out``; return the files written.
+    """Write the report into ``out`` whole, or nothing at all; return the files written.
 
-    A progress bar on stderr follows the steps (table, map, figures, sweep, page).
+    A progress bar on stderr follows the steps (table, map, figures, sweep, page). The
+    files are staged and moved into ``out`` at the end (:func:`pkmkit.files.output_folder`),
+    so that a failure leaves ``out`` as it was and a user's files are never overwritten
+    unless ``force``.
     """
+    target = Path(out)
+    with output_folder(target, force) as staging:
+        paths = _write_into(staging, machines, html, resolution, show_progress)
+    return [target / path.relative_to(staging) for path in paths]
+
+
+def _write_into(
+    out: Path, machines: tuple[str, ...], html: bool, resolution: int, show_progress: bool
+) -> list[Path]:
     import matplotlib.pyplot as plt
     from tqdm import tqdm
 
     from .figures import k_link_figure, map_figure
 
-    out = Path(out)
     written: list[Path] = []
     steps = 5 if html else 4
     bar = tqdm(
@@ -102,10 +115,11 @@ def write_report(
             with step(name, "meshcat page"):
                 from .viewer import MachineViewer
 
-                viewer = MachineViewer(design)
-                viewer.display()
-                viewer.show_ellipsoid()
-                written.append(viewer.save_html(folder / "scene.html"))
+                with MachineViewer(design) as viewer:
+                    viewer.display()
+                    viewer.show_ellipsoid()
+                    (folder / "scene.html").write_text(viewer.html(), encoding="utf-8")
+                    written.append(folder / "scene.html")
     bar.close()
     index = out / "README.md"
     index.write_text(_index(out, written), encoding="utf-8")

@@ -11,8 +11,15 @@ meshcat is imported lazily, with a message that says how to install it.
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import io
+import os
+import select
+import signal
+import subprocess
+import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -22,6 +29,7 @@ import pinocchio as pin
 from ..analytic import analytic_stiffness
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter, PkmError
+from ..files import write_text
 from ..kinematics.platform import PoseInput, platform_pose
 from ..pinocchio import ConstraintMachine, PinocchioMachine
 from ..pose import BOOK_AXES, CARTESIAN_AXES, reorder
@@ -60,10 +68,53 @@ def animation_path(design: MachineDesign, frames: int = 60) -> list[np.ndarray]:
     return path
 
 
-class MachineViewer:
-    """A Meshcat scene of ``design`` (starts a local meshcat server)."""
+SERVER_START_SECONDS = 60.0
+"""How long the viewer waits for its meshcat server to start."""
 
-    def __init__(self, design: MachineDesign) -> None:
+
+def _start_server(host: str) -> tuple[subprocess.Popen, str]:
+    """Start :mod:`pkmkit.outputs.meshcat_server` on ``host``; its process and ZMQ URL."""
+    process = subprocess.Popen(
+        [sys.executable, "-u", "-m", "pkmkit.outputs.meshcat_server", "--host", host],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    atexit.register(_stop_server, process)
+    deadline = time.monotonic() + SERVER_START_SECONDS
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([process.stdout], [], [], 0.5)
+        line = process.stdout.readline().decode("utf-8", "replace").strip() if ready else ""
+        if line.startswith("zmq_url="):
+            process.stdout.readline()  # web_url=…: asked of the server later
+            return process, line.split("=", 1)[1]
+        if process.poll() is not None:
+            break
+    _stop_server(process)
+    raise InvalidParameter("--host", host, "the meshcat server did not start on this address")
+
+
+def _stop_server(process: subprocess.Popen) -> None:
+    """Stop a meshcat server (and anything it started)."""
+    if process.poll() is None:
+        with contextlib.suppress(ProcessLookupError, PermissionError):
+            os.killpg(process.pid, signal.SIGTERM)
+        try:
+            process.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError, PermissionError):
+                os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+    if process.stdout is not None:
+        process.stdout.close()
+
+
+class MachineViewer:
+    """A Meshcat scene of ``design``; it starts a meshcat server on ``host`` (this
+    machine only, by default), which :meth:`close` stops (also at exit). Use it as a
+    context manager to stop the server on any error."""
+
+    def __init__(self, design: MachineDesign, host: str = "127.0.0.1") -> None:
         meshcat, _, transformations, MeshcatVisualizer = _meshcat()
         self.design = design
         xml = assembled_urdf(design)
@@ -72,8 +123,13 @@ class MachineViewer:
         model = self.closures.model
         visual = pin.buildGeomFromUrdfString(model, xml, pin.GeometryType.VISUAL)
         self.visualizer = MeshcatVisualizer(model, visual, visual)
-        with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL; we say it
-            self.visualizer.initViewer(viewer=meshcat.Visualizer())
+        self._server, zmq_url = _start_server(host)
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints its URL
+                self.visualizer.initViewer(viewer=meshcat.Visualizer(zmq_url=zmq_url))
+        except Exception:
+            self.close()
+            raise
         self.visualizer.loadViewerModel(rootNodeName=design.name)
         viewer = self.viewer
         viewer["/Grid"].set_property("visible", False)
@@ -87,6 +143,16 @@ class MachineViewer:
         viewer["/Cameras/default/rotated/<object>"].set_property(
             "position", [1.3 * height, 0.55 * height, 1.1 * height]
         )
+
+    def close(self) -> None:
+        """Stop the meshcat server."""
+        _stop_server(self._server)
+
+    def __enter__(self) -> MachineViewer:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
     @property
     def viewer(self):
@@ -184,7 +250,7 @@ class MachineViewer:
         )
         return reorder(displacement, BOOK_AXES, CARTESIAN_AXES)
 
-    def animate(self, path: Sequence[PoseInput], fps: int = 20) -> int:
+    def animate(self, path: Sequence[PoseInput], fps: float = 20.0) -> int:
         """Sweep the machine along ``path`` as a meshcat animation; return frames kept.
 
         Poses that cannot be reached are skipped.
@@ -215,9 +281,11 @@ class MachineViewer:
         self.viewer.set_animation(animation, play=True, repetitions=0)
         return kept
 
-    def save_html(self, path: str | Path) -> Path:
-        """Write the scene as a self-contained HTML page (three.js inlined)."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(self.viewer.static_html(), encoding="utf-8")
-        return path
+    def html(self) -> str:
+        """The scene as a self-contained HTML page (three.js inlined)."""
+        return self.viewer.static_html()
+
+    def save_html(self, path: str | Path, force: bool = False) -> Path:
+        """Write :meth:`html` to ``path``, whole; a file that pkmkit did not write is not
+        overwritten unless ``force``."""
+        return write_text(path, self.html(), force)

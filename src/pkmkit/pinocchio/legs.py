@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..design.machine import MachineDesign
+from ..design.machine import MachineDesign, require_design
 from ..errors import SingularConfiguration, UnreachablePose
 from ..kinematics.legs import inverse_kinematics
 from ..kinematics.platform import PoseInput, platform_pose
@@ -83,7 +83,7 @@ class PinocchioMachine:
         sources: dict[int, str] | None = None,
         passive_urdf: str | None = None,
     ) -> None:
-        self.design = design
+        self.design = require_design(design)
         self.limit = limit
         texts = leg_urdfs or {leg.number: leg_urdf(design, leg.number) for leg in design.legs}
         sources = sources or {}

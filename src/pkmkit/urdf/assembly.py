@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..design.machine import MachineDesign
+from ..files import output_folder
 from .legs import add_leg, add_passive_leg, leg_urdf, passive_leg_urdf
 from .names import (
     PASSIVE_LEG_FILE,
@@ -104,13 +105,13 @@ def model_files(design: MachineDesign) -> dict[str, str]:
     return files
 
 
-def write_models(design: MachineDesign, out: str | Path) -> list[Path]:
-    """Write :func:`model_files` into ``out/<mechanism>/``; return the paths written."""
-    folder = Path(out) / design.name
-    folder.mkdir(parents=True, exist_ok=True)
-    paths = []
-    for name, text in model_files(design).items():
-        path = folder / name
-        path.write_text(text, encoding="utf-8")
-        paths.append(path)
-    return paths
+def write_models(design: MachineDesign, folder: str | Path, force: bool = False) -> list[Path]:
+    """Write :func:`model_files` into ``folder`` (the folder that ``--models`` reads),
+    whole or not at all; return the paths written. Files that pkmkit did not write are
+    not overwritten unless ``force`` (:func:`pkmkit.files.output_folder`)."""
+    folder = Path(folder)
+    files = model_files(design)
+    with output_folder(folder, force) as staging:
+        for name, text in files.items():
+            (staging / name).write_text(text, encoding="utf-8")
+    return [folder / name for name in files]
