@@ -7,18 +7,24 @@ and exit with status 2. No case may return a number (NaN or otherwise).
 
 from __future__ import annotations
 
-import shutil
-from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 import pytest
 
+from corpus import (
+    REFERENCE_POSE,
+    REPO_MODELS,
+    Case,
+    design_case,
+    model_case,
+    stiffness_case,
+)
+from corpus_more import MORE_CASES
 from pkmkit import (
     InvalidDesign,
     InvalidParameter,
     ModelFileError,
+    OutputError,
     SingularConfiguration,
     UnknownMechanism,
     UnreachablePose,
@@ -27,48 +33,9 @@ from pkmkit import (
 )
 from pkmkit.cli import main
 from pkmkit.design import models_dir
-from pkmkit.kinematics import platform_pose
-from pkmkit.pinocchio import load_model_folder
 from singular_poses import rus4p_singular_height, rus6_boundary_height, rus6_singular_yaw
 
-REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
-REFERENCE_POSE = ["0", "0", "0.68", "0", "0", "0"]
-
-
-@dataclass(frozen=True)
-class Case:
-    """A bad input: ``api`` must raise ``error``; ``cli`` gives the argv of the same input."""
-
-    id: str
-    error: type[Exception]
-    needle: str
-    api: Callable[[Path], object]
-    cli: Callable[[Path], list[str]]
-    cli_needle: str | None = None  # where the CLI names the input by its flag instead
-
-
 # --- design files ---------------------------------------------------------------------
-
-
-def _edited(base: str, old: str, new: str | None, tmp: Path) -> Path:
-    """A copy of a bundled design with ``old`` replaced by ``new`` (None: cut from
-    ``old`` to the end of the file)."""
-    text = (models_dir() / f"{base}.toml").read_text(encoding="utf-8")
-    assert old in text, old
-    path = tmp / f"bad_{base}.toml"
-    edited = text[: text.index(old)] if new is None else text.replace(old, new, 1)
-    path.write_text(edited, encoding="utf-8")
-    return path
-
-
-def design_case(id_, base, old, new, needle, error=InvalidDesign):
-    return Case(
-        id_,
-        error,
-        needle,
-        lambda tmp: load_design(_edited(base, old, new, tmp)),
-        lambda tmp: ["table", str(_edited(base, old, new, tmp))],
-    )
 
 
 _SLIDE = 'name = "slide"\ntype = "prismatic"'
@@ -165,30 +132,6 @@ DESIGN_CASES = [
 ]
 
 # --- mechanisms, poses and numbers ------------------------------------------------------
-
-
-def stiffness_case(id_, error, needle, mechanism, task, k_link=None, extra=(), flag=None):
-    """A stiffness request; ``task`` is in CLI units (m, degrees) or a callable giving it."""
-
-    def values():
-        return task() if callable(task) else task
-
-    def api(tmp):
-        design = load_design(mechanism)
-        raw = [float(v) for v in values()]
-        si = [
-            np.radians(v) if n in ("roll", "pitch", "yaw") else v
-            for n, v in zip(design.task_coordinates, raw)
-        ] + raw[len(design.task_coordinates) :]
-        if "--k-act" in extra:
-            design = design.with_actuator_stiffness(float(extra[extra.index("--k-act") + 1]))
-        return analytic_stiffness(design, si, None if k_link is None else float(k_link))
-
-    def cli(tmp):
-        argv = ["stiffness", mechanism, "--pose", *[str(v) for v in values()], *extra]
-        return [*argv, "--k-link", str(k_link)] if k_link is not None else argv
-
-    return Case(id_, error, needle, api, cli, flag)
 
 
 POSE_CASES = [
@@ -320,43 +263,6 @@ POSE_CASES.append(
 # --- model files ------------------------------------------------------------------------
 
 
-def _broken_folder(mechanism: str, file: str, edit: Callable[[str], str], tmp: Path) -> Path:
-    folder = tmp / f"models_{mechanism}"
-    if not folder.exists():
-        shutil.copytree(REPO_MODELS / mechanism, folder)
-    path = folder / file
-    if edit is None:
-        path.unlink()
-    else:
-        path.write_text(edit(path.read_text(encoding="utf-8")), encoding="utf-8")
-    return folder
-
-
-def model_case(id_, mechanism, file, edit, needle, command="check"):
-    """A broken model folder, read by ``check`` or by ``stiffness --method pinocchio``."""
-
-    def api(tmp):
-        return load_model_folder(load_design(mechanism), _broken_folder(mechanism, file, edit, tmp))
-
-    def cli(tmp):
-        folder = str(_broken_folder(mechanism, file, edit, tmp))
-        if command == "check":
-            return ["check", mechanism, "--models", folder]
-        pose = [str(v) for v in platform_pose(load_design(mechanism))[1]]
-        return [
-            "stiffness",
-            mechanism,
-            "--method",
-            "pinocchio",
-            "--models",
-            folder,
-            "--pose",
-            *pose,
-        ]
-
-    return Case(id_, ModelFileError, needle, api, cli)
-
-
 def _leg2_as_leg1(text: str) -> str:
     """leg2's chain (another leg's geometry) under leg1's names."""
     return (REPO_MODELS / "rus6" / "leg2.urdf").read_text(encoding="utf-8").replace("leg2", "leg1")
@@ -458,12 +364,32 @@ MODEL_CASES = [
     ),
 ]
 
-CORPUS = DESIGN_CASES + POSE_CASES + MODEL_CASES
+CORPUS = DESIGN_CASES + POSE_CASES + MODEL_CASES + MORE_CASES
+
+EXCEPTIONS = {
+    InvalidDesign,
+    InvalidParameter,
+    ModelFileError,
+    OutputError,
+    SingularConfiguration,
+    UnknownMechanism,
+    UnreachablePose,
+}
 
 
 def test_corpus_is_large_and_named_once():
-    assert len(CORPUS) >= 30
+    assert len(CORPUS) >= 150
     assert len({case.id for case in CORPUS}) == len(CORPUS)
+    assert {case.error for case in CORPUS} == EXCEPTIONS  # every class of the hierarchy
+
+
+def _listing(folder: Path) -> dict[str, float]:
+    """Every file below ``folder`` with its modification time."""
+    return {
+        str(p.relative_to(folder)): p.lstat().st_mtime_ns
+        for p in folder.rglob("*")
+        if not p.is_dir() or p.is_symlink()
+    }
 
 
 @pytest.mark.parametrize("case", CORPUS, ids=[case.id for case in CORPUS])
@@ -475,9 +401,17 @@ def test_api_raises_its_error(case, tmp_path):
 
 
 @pytest.mark.parametrize("case", CORPUS, ids=[case.id for case in CORPUS])
-def test_cli_prints_one_line_and_exits_2(case, tmp_path, capsys):
-    status = main(case.cli(tmp_path))
-    out, err = capsys.readouterr()
-    assert status == 2 and out == ""
+def test_cli_prints_one_line_and_exits_2(case, tmp_path, capfd, monkeypatch):
+    """One line on stderr (captured at the file descriptor, where C++ libraries write),
+    nothing on stdout, status 2, and no file written or changed anywhere below the
+    working folder."""
+    argv = case.cli(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    before = _listing(tmp_path)
+    capfd.readouterr()
+    status = main(argv)
+    out, err = capfd.readouterr()
+    assert status == 2 and out == "", (status, out)
     assert err.startswith("pkmkit") and err.endswith("\n") and err.count("\n") == 1, err
     assert (case.cli_needle or case.needle) in err and "Traceback" not in err
+    assert _listing(tmp_path) == before, "partial output left behind"

@@ -11,6 +11,7 @@ import pytest
 
 from pkmkit import analytic_stiffness, load_design
 from pkmkit.cli import main
+from pkmkit.design import models_dir
 from pkmkit.pose import CARTESIAN_AXES
 
 
@@ -82,3 +83,70 @@ def test_bad_design_file_through_the_console_script(tmp_path):
     )
     assert proc.returncode == 2 and proc.stdout == ""
     _assert_one_line(proc.stderr, "geometry.base_radius")
+
+
+def test_negative_values_and_numpy_scalars_are_accepted(capsys):
+    """Valid inputs that used to be refused: a negative pose value in exponent notation
+    after --pose, and NumPy scalars as stiffness."""
+    import numpy as np
+
+    from pkmkit import analytic_stiffness, load_design
+
+    assert main(["stiffness", "rus6", "--pose", "-1e-3", "0", "0.68", "0", "-.5", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "x=-0.001 m" in out and "pitch=-0.00872665 rad" in out
+    design = load_design("rus6")
+    same = analytic_stiffness(design, None, np.int64(100000))
+    assert same.k_link == 1e5 and isinstance(same.k_link, float)
+
+
+def test_bundled_name_beside_a_local_folder(tmp_path, monkeypatch, capsys):
+    """A folder called rus6 in the working folder does not hide the bundled design; a
+    path to a design file is a path."""
+    (tmp_path / "rus6").mkdir()
+    monkeypatch.chdir(tmp_path)
+    assert main(["table", "rus6", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["mechanism"] == "rus6"
+
+
+def test_report_of_a_user_design(tmp_path, capsys):
+    """`pkmkit report my.toml` works end to end on a user's design file, twice (the
+    second run replaces its own files), and refuses a folder holding a user's file."""
+    text = (models_dir() / "rus3p.toml").read_text(encoding="utf-8")
+    design = tmp_path / "my.toml"
+    design.write_text(text.replace('name = "rus3p"', 'name = "mine"'), encoding="utf-8")
+    out = tmp_path / "report"
+    argv = ["report", str(design), "--out", str(out), "--no-html", "--resolution", "4"]
+    assert main(argv) == 0 and main(argv) == 0
+    assert (out / "mine" / "table.md").exists() and (out / "README.md").exists()
+    table = (out / "mine" / "table.md").read_text(encoding="utf-8")
+    assert "Known discrepancy" not in table  # the bundled notes stay with the bundled file
+    (out / "notes.txt").write_text("mine", encoding="utf-8")
+    capsys.readouterr()
+    assert main(argv) == 2
+    assert "notes.txt: exists and was not written by pkmkit" in capsys.readouterr().err
+    assert main([*argv, "--force"]) == 0
+
+
+def test_urdf_folder_is_the_models_folder(tmp_path, capsys):
+    """`urdf --out DIR` writes the folder that `--models DIR` reads."""
+    assert main(["urdf", "rus4p", "--out", str(tmp_path / "m")]) == 0
+    assert main(["check", "rus4p", "--models", str(tmp_path / "m")]) == 0
+    assert (
+        main(
+            [
+                "stiffness",
+                "rus4p",
+                "--pose",
+                "0",
+                "0.68",
+                "0",
+                "0",
+                "--method",
+                "pinocchio",
+                "--models",
+                str(tmp_path / "m"),
+            ]
+        )
+        == 0
+    )

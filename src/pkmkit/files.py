@@ -52,8 +52,12 @@ def _check_target(target: Path) -> Path:
 
 
 @contextlib.contextmanager
-def output_folder(target: str | Path, force: bool = False) -> Iterator[Path]:
+def output_folder(target: str | Path, force: bool = False, own: bool = True) -> Iterator[Path]:
     """Stage the files of ``target`` and move them in when the block succeeds.
+
+    ``own`` marks a folder that pkmkit fills (a report, a model folder): it must be new,
+    empty or pkmkit's own (every file in its manifest), which is checked before any work
+    is done. Otherwise only the files written are checked, when they are moved in.
 
     Raises:
         OutputError: if ``target`` is not a folder, is not writable, or holds a file of
@@ -61,6 +65,15 @@ def output_folder(target: str | Path, force: bool = False) -> Iterator[Path]:
     """
     target = Path(target)
     anchor = _check_target(target)
+    if own and not force and target.is_dir():
+        ours = _written_before(target)
+        foreign = [n for n in _files(target) if n not in ours and n != MANIFEST]
+        if foreign:
+            raise OutputError(
+                str(target / foreign[0]),
+                "exists and was not written by pkmkit (use --force to overwrite it, or "
+                "choose a new folder)",
+            )
     try:
         staging = Path(tempfile.mkdtemp(prefix=".pkmkit-staging-", dir=anchor))
     except OSError as err:
@@ -100,6 +113,6 @@ def write_text(path: str | Path, text: str, force: bool = False) -> Path:
     path = Path(path)
     if not path.name or path.name in (".", ".."):
         raise OutputError(str(path), "needs a file name")
-    with output_folder(path.parent, force) as staging:
+    with output_folder(path.parent, force, own=False) as staging:
         (staging / path.name).write_text(text, encoding="utf-8")
     return path

@@ -1,6 +1,6 @@
-"""The ``pkmkit`` command line: the parser (:mod:`~pkmkit.cli.main`) and the commands
+"""The ``pkmkit`` command line: the parser (:mod:`~pkmkit.cli.parser`) and the commands
 (:mod:`~pkmkit.cli.commands`)."""
 
-from .main import main
+from .parser import main
 
 __all__ = ["main"]

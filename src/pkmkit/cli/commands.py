@@ -1,4 +1,4 @@
-"""The implementations of the ``pkmkit`` commands (the parser is in :mod:`pkmkit.cli.main`)."""
+"""The implementations of the ``pkmkit`` commands (the parser is in :mod:`pkmkit.cli.parser`)."""
 
 from __future__ import annotations
 
@@ -190,14 +190,15 @@ def _show(viewer, design: MachineDesign, task, k_link: float | None, args) -> No
 
 
 def cmd_report(args: argparse.Namespace) -> None:
-    from ..outputs.report import write_report
+    from ..outputs.report import REPORT_MACHINES, write_report
 
     if not 2 <= args.resolution <= MAX_RESOLUTION:
         raise InvalidParameter(
             "--resolution", args.resolution, f"need 2 … {MAX_RESOLUTION} points a side"
         )
+    machines = tuple(args.mechanisms) or REPORT_MACHINES
     paths = write_report(
-        args.out, html=not args.no_html, resolution=args.resolution, force=args.force
+        args.out, machines, html=not args.no_html, resolution=args.resolution, force=args.force
     )
     print(f"report written to {args.out}/:")
     for path in paths:

@@ -16,6 +16,7 @@ import numpy as np
 from ..analytic import analytic_stiffness
 from ..design.loader import load_design
 from ..design.machine import MachineDesign
+from ..errors import InvalidParameter
 from ..files import output_folder
 from ..pose import CARTESIAN_AXES
 from .maps import compute_map, save_map
@@ -42,7 +43,7 @@ def k_link_sweep(
 
 def write_report(
     out: str | Path,
-    machines: tuple[str, ...] = REPORT_MACHINES,
+    machines: tuple[str | Path, ...] = REPORT_MACHINES,
     html: bool = True,
     resolution: int = 31,
     show_progress: bool = True,
@@ -55,14 +56,18 @@ def write_report(
     so that a failure leaves ``out`` as it was and a user's files are never overwritten
     unless ``force``.
     """
+    designs = [load_design(m) for m in machines]  # every name checked before any work
+    names = [d.name for d in designs]
+    if len(set(names)) != len(names):
+        raise InvalidParameter("machines", names, "two designs have the same name")
     target = Path(out)
     with output_folder(target, force) as staging:
-        paths = _write_into(staging, machines, html, resolution, show_progress)
+        paths = _write_into(staging, designs, html, resolution, show_progress)
     return [target / path.relative_to(staging) for path in paths]
 
 
 def _write_into(
-    out: Path, machines: tuple[str, ...], html: bool, resolution: int, show_progress: bool
+    out: Path, designs: list[MachineDesign], html: bool, resolution: int, show_progress: bool
 ) -> list[Path]:
     import matplotlib.pyplot as plt
     from tqdm import tqdm
@@ -72,7 +77,7 @@ def _write_into(
     written: list[Path] = []
     steps = 5 if html else 4
     bar = tqdm(
-        total=steps * len(machines),
+        total=steps * len(designs),
         unit="step",
         disable=not show_progress,
         bar_format="{desc:<22} {bar} {n_fmt}/{total_fmt} [{elapsed}]",
@@ -84,8 +89,8 @@ def _write_into(
         yield
         bar.update()
 
-    for name in machines:
-        design = load_design(name)
+    for design in designs:
+        name = design.name
         folder = out / name
         folder.mkdir(parents=True, exist_ok=True)
         with step(name, "table"):

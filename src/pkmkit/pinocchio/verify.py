@@ -25,7 +25,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..design.machine import MachineDesign
-from ..errors import ModelFileError
+from ..errors import ModelFileError, PkmError
 from ..kinematics.legs import inverse_kinematics
 from ..urdf.assembly import loop_closure_sidecar
 from ..urdf.names import (
@@ -65,7 +65,12 @@ def verify_legs(machine: PinocchioMachine) -> None:
     pose = design.reference_pose
     kin = inverse_kinematics(design, pose)
     for i, leg in enumerate(machine.legs):
-        solution = machine.solve_leg(leg, pose, kin.theta1[i], sphere=kin.platform_points[i])
+        try:
+            solution = machine.solve_leg(leg, pose, kin.theta1[i], sphere=kin.platform_points[i])
+        except PkmError as err:
+            raise ModelFileError(
+                leg.source, f"the leg does not reach the design's reference pose ({err})"
+            ) from err
         model, data = leg.model, leg.data
         pin.computeJointJacobians(model, data, solution.q)
         names = leg_joint_names(leg.number)

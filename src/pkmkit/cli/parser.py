@@ -38,7 +38,7 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message}\n")
 
 
-def _build_parser() -> argparse.ArgumentParser:
+def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="pkmkit",
         description="Kinetostatics and stiffness of parallel kinematic machines "
@@ -131,8 +131,12 @@ def _build_parser() -> argparse.ArgumentParser:
     show.add_argument("--force", action="store_true", help="overwrite a page pkmkit did not write")
     show.set_defaults(run=commands.cmd_show)
 
-    report = sub.add_parser(
-        "report", help="tables, maps, figures and Meshcat pages of all machines"
+    report = sub.add_parser("report", help="tables, maps, figures and Meshcat pages of machines")
+    report.add_argument(
+        "mechanisms",
+        nargs="*",
+        metavar="MECH",
+        help="bundled design names or design TOML files (default: the bundled machines)",
     )
     report.add_argument(
         "--out", default="pkmkit-report", help="output folder (default: %(default)s)"
@@ -163,7 +167,7 @@ def _build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the exit status."""
     try:
-        args = _build_parser().parse_args(argv)
+        args = build_parser().parse_args(argv)
     except SystemExit as exit_:  # usage errors (status 2) and --help (status 0)
         return int(exit_.code or 0)
     previous = signal.signal(signal.SIGTERM, _terminated)
