@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
+import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -122,3 +125,57 @@ def test_show_cli_bad_input(capsys):
     assert err.count("\n") == 1 and "passive leg" in err
     assert main(["show", "rus6", "--wrench", "1", "2", "--html", "x.html"]) == 2
     assert "--wrench" in capsys.readouterr().err
+
+
+def _listening(port: int) -> set[str]:
+    """IPv4 addresses listening on ``port`` (from /proc/net/tcp)."""
+    addresses = set()
+    for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
+        local, state = line.split()[1], line.split()[3]
+        host, hex_port = local.split(":")
+        if state == "0A" and int(hex_port, 16) == port:
+            addresses.add(".".join(str(int(host[i : i + 2], 16)) for i in (6, 4, 2, 0)))
+    return addresses
+
+
+def _servers_of(parent: int) -> list[int]:
+    """Processes running pkmkit's meshcat server whose parent is ``parent``."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            command = (entry / "cmdline").read_bytes().replace(b"\0", b" ")
+            ppid = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        if b"pkmkit.outputs.meshcat_server" in command and ppid == parent:
+            found.append(int(entry.name))
+    return found
+
+
+@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_live_viewer_is_local_and_stops_with_its_command(stop):
+    """`pkmkit show` serves on 127.0.0.1 only, and a signal stops its meshcat server."""
+    command = [sys.executable, "-m", "pkmkit.cli", "show", "rus3p", "--seconds", "120"]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        url = ""
+        deadline = time.monotonic() + 60
+        while "meshcat viewer:" not in url and time.monotonic() < deadline:
+            url = process.stdout.readline()
+            assert url or process.poll() is None, process.stderr.read()
+        port = int(url.rsplit(":", 1)[1].split("/")[0])
+        assert _listening(port) == {"127.0.0.1"}
+        servers = _servers_of(process.pid)
+        assert len(servers) == 1
+        process.send_signal(stop)
+        assert process.wait(timeout=30) == 0
+        deadline = time.monotonic() + 10
+        while any(Path(f"/proc/{pid}").exists() for pid in servers) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not any(Path(f"/proc/{pid}/cmdline").exists() for pid in servers), "orphan server"
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()

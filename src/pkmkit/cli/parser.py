@@ -10,8 +10,11 @@ import argparse
 import re
 import signal
 import sys
+import warnings
 from collections.abc import Sequence
 from typing import NoReturn
+
+import numpy as np
 
 from ..errors import PkmError
 from ..outputs.maps import MAX_RESOLUTION
@@ -172,9 +175,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(exit_.code or 0)
     previous = signal.signal(signal.SIGTERM, _terminated)
     try:
-        args.run(args)
+        # Floating-point trouble that no check foresaw is an error, never a NaN in the
+        # output; the code that expects NaN (masks of the batched routes) says so locally.
+        with np.errstate(divide="raise", over="raise", invalid="raise"), warnings.catch_warnings():
+            warnings.simplefilter("error", RuntimeWarning)
+            args.run(args)
     except PkmError as err:
         print(f"pkmkit: error: {err}".replace("\n", " "), file=sys.stderr)
+        return EXIT_USER_ERROR
+    except (FloatingPointError, RuntimeWarning) as err:
+        print(f"pkmkit: error: numerical failure: {err}".replace("\n", " "), file=sys.stderr)
         return EXIT_USER_ERROR
     except BrokenPipeError:  # output piped into a reader that stopped (e.g. head)
         sys.stderr.close()
