@@ -16,7 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..design.machine import MachineDesign
-from ..errors import UnreachablePose
+from ..errors import ModelFileError
 from ..kinematics.platform import PoseInput
 from ..linalg import DEFAULT_CONDITION_LIMIT, check_condition, closure_null_space, condition_2norm
 from ..pose import BOOK_FROM_PINOCCHIO
@@ -47,6 +47,7 @@ class ConstraintMachine:
         source = source or urdf_name
         self.design = design
         self.limit = limit
+        self.source = source
         self.model = build_model(urdf or assembled_urdf(design), source)
         self.data = self.model.createData()
         self.sidecar = sidecar or parse_sidecar(loop_closure_sidecar(design), sidecar_name)
@@ -155,5 +156,9 @@ class ConstraintMachine:
         q = self.configuration(solutions, legs, passive_q)
         residual = self.residual(q)
         if residual > CLOSURE_TOLERANCE:
-            raise UnreachablePose(None, "assembled closure residual", residual)
+            raise ModelFileError(
+                self.source,
+                f"the assembled tree does not close where its legs do (residual "
+                f"{residual:.3g} > {CLOSURE_TOLERANCE:g}): its closures are not the legs' ones",
+            )
         return self.platform_jacobian(q)
