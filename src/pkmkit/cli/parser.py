@@ -106,32 +106,27 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="W",
         help="draw the deflection under fx fy fz (N) mx my mz (N·m)",
     )
-    show.add_argument(
-        "--scale",
-        type=float,
-        default=10.0,
-        help=f"magnification of the deflection, 0 < scale ≤ {commands.MAX_SCALE:g} "
-        "(default: %(default)g)",
-    )
+
+    def add_bounded(p: argparse.ArgumentParser, flag: str, default, high: float, what: str):
+        shown = "" if default is None else f" (default: {default:g})"
+        p.add_argument(flag, type=float, default=default, help=f"{what}, in (0, {high:g}]{shown}")
+
+    def add_force(p: argparse.ArgumentParser, what: str) -> None:
+        p.add_argument(
+            "--force", action="store_true", help=f"overwrite {what} not written by pkmkit"
+        )
+
+    add_bounded(show, "--scale", 10.0, commands.MAX_SCALE, "magnification of the deflection")
     show.add_argument("--animate", action="store_true", help="sweep through the workspace")
-    show.add_argument(
-        "--fps",
-        type=float,
-        default=20.0,
-        help=f"frames per second of the animation, 0 < fps ≤ {commands.MAX_FPS:g}",
-    )
+    add_bounded(show, "--fps", 20.0, commands.MAX_FPS, "frames per second of the animation")
     show.add_argument("--html", help="write a self-contained HTML page FILE instead of serving")
-    show.add_argument(
-        "--seconds",
-        type=float,
-        help=f"serve this long (0 < s ≤ {commands.MAX_SECONDS:g}), then exit",
-    )
+    add_bounded(show, "--seconds", None, commands.MAX_SECONDS, "serve this long (s), then exit")
     show.add_argument(
         "--host",
         default="127.0.0.1",
         help="address the live viewer listens on (default: %(default)s)",
     )
-    show.add_argument("--force", action="store_true", help="overwrite a page pkmkit did not write")
+    add_force(show, "a page")
     show.set_defaults(run=commands.cmd_show)
 
     report = sub.add_parser("report", help="tables, maps, figures and Meshcat pages of machines")
@@ -151,7 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=31,
         help=f"map grid points along each axis, 2 … {MAX_RESOLUTION} (default: %(default)s)",
     )
-    report.add_argument("--force", action="store_true", help="overwrite files pkmkit did not write")
+    add_force(report, "files")
     report.set_defaults(run=commands.cmd_report, k_act=None)
 
     check = sub.add_parser("check", help="load a folder of model files and cross-check routes")
@@ -162,7 +157,7 @@ def build_parser() -> argparse.ArgumentParser:
     urdf = sub.add_parser("urdf", help="write the URDF models and loop-closure sidecar")
     add_mechanism(urdf)
     urdf.add_argument("--out", required=True, help="output folder (the folder that --models reads)")
-    urdf.add_argument("--force", action="store_true", help="overwrite files pkmkit did not write")
+    add_force(urdf, "files")
     urdf.set_defaults(run=commands.cmd_urdf)
     return parser
 
