@@ -15,6 +15,7 @@ __all__ = [
     "ModelFileError",
     "NumericalFailure",
     "OutputError",
+    "PathError",
     "PkmError",
     "SingularConfiguration",
     "UnknownMechanism",
@@ -112,11 +113,11 @@ class SingularConfiguration(PkmError):
         )
 
 
-class ModelFileError(PkmError):
-    """A URDF or sidecar file given to pkmkit is malformed.
+class PathError(PkmError):
+    """A problem with a file or folder.
 
     Attributes:
-        path: The file (or ``"<string>"`` for in-memory text).
+        path: The file or folder (or ``"<string>"`` for in-memory text).
         reason: What is wrong with it.
     """
 
@@ -124,6 +125,10 @@ class ModelFileError(PkmError):
         self.path = path
         self.reason = reason
         super().__init__(f"{path}: {reason}")
+
+
+class ModelFileError(PathError):
+    """A URDF or sidecar file given to pkmkit is malformed, or is not the design's."""
 
 
 class NumericalFailure(PkmError):
@@ -140,15 +145,5 @@ class NumericalFailure(PkmError):
         super().__init__(f"no trustworthy {quantity}: {reason}")
 
 
-class OutputError(PkmError):
-    """An output file or folder cannot be written, or would overwrite a user's file.
-
-    Attributes:
-        path: The file or folder.
-        reason: What is wrong.
-    """
-
-    def __init__(self, path: str, reason: str) -> None:
-        self.path = path
-        self.reason = reason
-        super().__init__(f"{path}: {reason}")
+class OutputError(PathError):
+    """An output file or folder cannot be written, or would overwrite a user's file."""
