@@ -15,7 +15,7 @@ from pkmkit import (
 )
 from pkmkit.analytic import jacobian_A, jacobian_B1
 from pkmkit.cli import main
-from pkmkit.kinematics import passive_forward, passive_jacobian, platform_pose
+from pkmkit.kinematics import chain_forward, passive_jacobian, platform_pose
 from pkmkit.outputs.tables import stiffness_table, table_json
 from pkmkit.pose import BOOK_AXES
 
@@ -88,8 +88,8 @@ def test_J_n1_matches_finite_differences_of_the_passive_leg(design_n, task_offse
     for k in range(6):
         step = np.zeros(6)
         step[k] = h
-        before = passive_forward(design_n.passive_leg, q - step, design_n.reference_pose)[0]
-        after = passive_forward(design_n.passive_leg, q + step, design_n.reference_pose)[0]
+        before = chain_forward(design_n.passive_leg, q - step, design_n.reference_pose)[0]
+        after = chain_forward(design_n.passive_leg, q + step, design_n.reference_pose)[0]
         np.testing.assert_allclose(_twist(before, after, h), J[:, k], atol=1e-8)
 
 
@@ -108,9 +108,7 @@ def test_actuated_rates_match_finite_differences_of_the_ik(design_n, task_offset
         step[k] = h
         angles = []
         for sign in (1, -1):
-            moved = passive_forward(design_n.passive_leg, q + sign * step, design_n.reference_pose)[
-                0
-            ]
+            moved = chain_forward(design_n.passive_leg, q + sign * step, design_n.reference_pose)[0]
             moved_q = platform_pose(design_n, moved)[2]
             np.testing.assert_allclose(moved_q, q + sign * step, atol=1e-10)
             angles.append(inverse_kinematics(design_n, moved).theta1)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from pkmkit import InvalidParameter, Pose
-from pkmkit.kinematics import passive_forward, task_jacobian, task_values
+from pkmkit.kinematics import chain_forward, task_jacobian, task_values
 from pkmkit.pinocchio import PinocchioPassiveLeg
 
 
@@ -16,7 +16,7 @@ def test_screw_model_equals_urdf_model(design_n):
     rng = np.random.default_rng(3)
     for _ in range(10):
         q = rng.uniform(-0.4, 0.4, 6)
-        ours, J = passive_forward(design_n.passive_leg, q, design_n.reference_pose)
+        ours, J = chain_forward(design_n.passive_leg, q, design_n.reference_pose)
         theirs, J_pin = pinocchio_leg.forward(q)
         np.testing.assert_allclose(ours.position, theirs.position, atol=1e-14)
         np.testing.assert_allclose(ours.rotation, theirs.rotation, atol=1e-14)

@@ -133,9 +133,9 @@ def test_ik_then_forward_kinematics_returns_the_pose(data):
         np.linalg.norm(platform - knee, axis=1), design.link2_lengths, rtol=1e-12
     )
     if design.passive_leg is not None:
-        from pkmkit.kinematics import passive_forward
+        from pkmkit.kinematics import chain_forward
 
         q = platform_pose(design, pose)[2]
-        again = passive_forward(design.passive_leg, q, design.reference_pose)[0]
+        again = chain_forward(design.passive_leg, q, design.reference_pose)[0]
         np.testing.assert_allclose(again.position, pose.position, atol=1e-12)
         np.testing.assert_allclose(again.rotation, pose.rotation, atol=1e-12)

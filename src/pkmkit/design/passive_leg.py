@@ -5,7 +5,7 @@ fixed to its last body. Each joint is revolute or prismatic, *real* (a free join
 the mechanism) or *virtual* (a lumped link compliance, 0 when unloaded). Axes and
 locations are given in world axes at the design's reference pose, where every joint
 coordinate is 0; each joint is carried along by the joints before it. Its kinematics
-are in :mod:`pkmkit.kinematics.passive_leg`.
+are in :mod:`pkmkit.kinematics.screws`.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 screw kinematics and inverse kinematics, and the task coordinates of a pose."""
 
 from .legs import LegKinematics, actuator_frames, inverse_kinematics, solve_legs
-from .passive_leg import passive_forward, passive_forward_batch
+from .screws import chain_forward, chain_forward_batch
 from .platform import (
     PassiveSolution,
     PoseInput,
@@ -19,8 +19,8 @@ __all__ = [
     "PoseInput",
     "actuator_frames",
     "inverse_kinematics",
-    "passive_forward",
-    "passive_forward_batch",
+    "chain_forward",
+    "chain_forward_batch",
     "passive_jacobian",
     "platform_pose",
     "solve_legs",

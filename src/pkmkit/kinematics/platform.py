@@ -4,7 +4,7 @@ For a 6-dof machine the task coordinates are the pose. For a machine with a pass
 leg, the leg's inverse kinematics (§6.3.2.1) completes it: Newton's method on the
 leg's real joints, for any chain, with poses stacked (a single pose is a stack of
 one). The solver needs only the chain's forward kinematics, so that the analytic route
-(the screw model of :mod:`pkmkit.kinematics.passive_leg`) and the Pinocchio route (the
+(the screw model of :mod:`pkmkit.kinematics.screws`) and the Pinocchio route (the
 URDF model) each pass their own. Every pose that fails keeps the reason and the value
 that shows it, which a single-pose caller raises as
 :class:`~pkmkit.errors.UnreachablePose` and a batched caller masks.
@@ -21,7 +21,7 @@ from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter, UnreachablePose
 from ..linalg import safe_inverse
 from ..pose import Pose
-from .passive_leg import passive_forward_batch
+from .screws import chain_forward_batch
 from .task_space import task_array, task_jacobian_batch, task_values, task_values_batch
 
 __all__ = [
@@ -99,7 +99,7 @@ def solve_passive_leg(
     if forward is None:
 
         def forward(q):
-            return passive_forward_batch(leg, q, design.reference_pose)
+            return chain_forward_batch(leg, q, design.reference_pose)
 
     tasks = np.asarray(tasks, dtype=float).reshape(-1, len(names))
     N, real = len(tasks), np.array(leg.real)
@@ -140,7 +140,7 @@ def solve_passive_leg(
 
 def passive_jacobian(design: MachineDesign, q: np.ndarray) -> np.ndarray:
     """J'_{n+1} of (6.49) at passive-leg joint values ``q`` (6×6, book order)."""
-    return passive_forward_batch(design.passive_leg, q, design.reference_pose)[2]
+    return chain_forward_batch(design.passive_leg, q, design.reference_pose)[2]
 
 
 def platform_pose(

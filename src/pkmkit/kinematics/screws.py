@@ -1,18 +1,27 @@
-"""Serial kinematics of the passive constraining leg: the product of exponentials.
+"""Serial kinematics of a chain of joint screws: the product of exponentials.
 
-Pure NumPy, independent of the URDF model that :mod:`pkmkit.urdf` writes for the
-Pinocchio route. Twists are in the book order ``[ω; v]`` (6.3); Jacobians are taken at
-the platform centre, in world axes.
+Any chain with ``screws`` (the unit screws of its joints at the reference pose, where
+every joint value is 0) works: the passive constraining leg of §6.3 and the legs of a
+chain design. Pure NumPy, independent of the URDF models that :mod:`pkmkit.urdf` writes
+for the Pinocchio route. Twists are in the book order ``[ω; v]`` (6.3); Jacobians are
+taken at the platform centre, in world axes.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..design.passive_leg import PassiveLeg
+from typing import Protocol
+
 from ..pose import Pose, rodrigues
 
-__all__ = ["passive_forward", "passive_forward_batch"]
+__all__ = ["ScrewChain", "chain_forward", "chain_forward_batch"]
+
+
+class ScrewChain(Protocol):
+    """Anything with the unit screws [ω; v] of its joints at the reference pose."""
+
+    screws: tuple[np.ndarray, ...]
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -27,11 +36,12 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     )
 
 
-def passive_forward_batch(
-    leg: PassiveLeg, q: np.ndarray, reference: Pose
+def chain_forward_batch(
+    leg: ScrewChain, q: np.ndarray, reference: Pose
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Platform positions (..., 3), rotations (..., 3, 3) and J'_{n+1} (..., 6, 6) at joint
-    values ``q`` (..., 6): the product of exponentials, with batch dimensions in front."""
+    """Platform positions (..., 3), rotations (..., 3, 3) and the chain's Jacobian
+    (..., 6, n) at joint values ``q`` (..., n): the product of exponentials, with batch
+    dimensions in front. For the passive leg the Jacobian is J'_{n+1} of (6.49)."""
     q = np.asarray(q, dtype=float)
     shape = q.shape[:-1]
     R = np.broadcast_to(np.eye(3), (*shape, 3, 3))
@@ -58,12 +68,12 @@ def passive_forward_batch(
     return position, R @ reference.rotation, J
 
 
-def passive_forward(leg: PassiveLeg, q: np.ndarray, reference: Pose) -> tuple[Pose, np.ndarray]:
-    """Platform pose and J'_{n+1} of (6.49) at joint values ``q`` (6,).
+def chain_forward(leg: ScrewChain, q: np.ndarray, reference: Pose) -> tuple[Pose, np.ndarray]:
+    """Platform pose and the chain's Jacobian at joint values ``q`` (n,).
 
     Returns:
-        The pose, and the 6×6 matrix whose column k is the platform twist (book order,
+        The pose, and the 6×n matrix whose column k is the platform twist (book order,
         at the platform centre, world axes) per unit rate of joint k.
     """
-    position, rotation, J = passive_forward_batch(leg, q, reference)
+    position, rotation, J = chain_forward_batch(leg, q, reference)
     return Pose(position, rotation), J

@@ -1,0 +1,259 @@
+"""Machines whose legs are given as joint chains: design data.
+
+Each leg is a serial chain of 1-dof joints from the base to the platform. Axes and
+locations are in world axes at the reference pose, where every joint value is 0 and the
+chain's end frame is the platform frame; each joint is carried along by the joints
+before it. A joint is *actuated* (a motor, stiffness k_act), *passive* (free) or
+*virtual* (a lumped link compliance, 0 when unloaded). Universal and spherical joints
+are 2 or 3 revolutes at one location. Prismatic actuators have their stiffness in N/m,
+revolute ones in N·m/rad. Kinematics are in :mod:`pkmkit.kinematics.chains`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Literal
+
+import numpy as np
+
+from ..errors import InvalidDesign
+from ..pose import Pose
+from ..validate import NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
+from .machine import Workspace
+
+__all__ = ["CHAIN_ROLES", "Chain", "ChainDesign", "ChainJoint", "joint_screw"]
+
+CHAIN_ROLES = ("actuated", "passive", "virtual")
+Role = Literal["actuated", "passive", "virtual"]
+JointType = Literal["revolute", "prismatic"]
+TASK_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
+def joint_screw(kind: str, axis, location) -> np.ndarray:
+    """Unit screw [ω; v] of a joint at the reference pose, about the world origin."""
+    axis, point = np.asarray(axis, dtype=float), np.asarray(location, dtype=float)
+    if kind == "prismatic":
+        return np.concatenate([np.zeros(3), axis])
+    return np.concatenate([axis, np.cross(point, axis)])
+
+
+def _vector(key: str, value, unit_length: bool) -> tuple[float, float, float]:
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise InvalidDesign(key, value, "must be 3 finite numbers") from err
+    if array.shape != (3,) or not np.all(np.isfinite(array)):
+        raise InvalidDesign(key, value, "must be 3 finite numbers")
+    if unit_length and not abs(float(np.linalg.norm(array)) - 1.0) <= 1e-9:
+        reason = "must not be zero" if not array.any() else "must be a unit vector"
+        raise InvalidDesign(key, value, f"axis {reason} (|axis| = {np.linalg.norm(array):.6g})")
+    return tuple(float(v) for v in array)
+
+
+@dataclass(frozen=True)
+class ChainJoint:
+    """One joint of a chain (world axes at the reference pose; m).
+
+    Attributes:
+        name: Joint name (an identifier, unique in its chain).
+        type: ``"revolute"`` or ``"prismatic"``.
+        axis: Unit axis.
+        location: A point of the axis (m).
+        role: ``"actuated"``, ``"passive"`` or ``"virtual"``.
+        stiffness: N·m/rad (revolute) or N/m (prismatic); ``None``: the design's k_act
+            for actuated joints, the run-time k_link for virtual ones.
+    """
+
+    name: str
+    type: JointType
+    axis: tuple[float, float, float]
+    location: tuple[float, float, float]
+    role: Role
+    stiffness: float | None = None
+
+    def __post_init__(self) -> None:
+        key = f"joints[{self.name}]"
+        if not isinstance(self.name, str) or not self.name.isidentifier():
+            raise InvalidDesign(f"{key}.name", self.name, "must be an identifier")
+        if self.type not in ("revolute", "prismatic"):
+            raise InvalidDesign(f"{key}.type", self.type, "must be one of revolute, prismatic")
+        if self.role not in CHAIN_ROLES:
+            raise InvalidDesign(
+                f"{key}.role", self.role, f"must be one of {', '.join(CHAIN_ROLES)}"
+            )
+        object.__setattr__(self, "axis", _vector(f"{key}.axis", self.axis, True))
+        object.__setattr__(self, "location", _vector(f"{key}.location", self.location, False))
+        if self.stiffness is not None:
+            if not is_real_number(self.stiffness) or not in_range(self.stiffness, STIFFNESS_RANGE):
+                raise InvalidDesign(
+                    f"{key}.stiffness",
+                    self.stiffness,
+                    f"must lie in {STIFFNESS_RANGE[0]:g} … {STIFFNESS_RANGE[1]:g}",
+                )
+            if self.role == "passive":
+                raise InvalidDesign(f"{key}.stiffness", self.stiffness, "a passive joint is free")
+            object.__setattr__(self, "stiffness", float(self.stiffness))
+
+    @property
+    def screw(self) -> np.ndarray:
+        """Unit screw [ω; v] at the reference pose, about the world origin."""
+        return joint_screw(self.type, self.axis, self.location)
+
+
+@dataclass(frozen=True)
+class Chain:
+    """A leg: its joints from the base to the platform."""
+
+    name: str
+    joints: tuple[ChainJoint, ...]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not NAME_PATTERN.fullmatch(self.name):
+            raise InvalidDesign("leg.name", self.name, f"must match {NAME_PATTERN.pattern}")
+        joints = tuple(self.joints)
+        names = [j.name for j in joints]
+        if not joints:
+            raise InvalidDesign(f"leg[{self.name}].joints", [], "a chain needs joints")
+        if len(set(names)) != len(names):
+            raise InvalidDesign(f"leg[{self.name}].joints", names, "joint names must be unique")
+        object.__setattr__(self, "joints", joints)
+
+    @cached_property
+    def screws(self) -> tuple[np.ndarray, ...]:
+        """The joints' unit screws at the reference pose."""
+        return tuple(joint.screw for joint in self.joints)
+
+    def indices(self, role: Role) -> list[int]:
+        """Indices of the joints of ``role``, chain order."""
+        return [i for i, j in enumerate(self.joints) if j.role == role]
+
+    @property
+    def closing(self) -> list[int]:
+        """Indices of the non-virtual joints: those that close the chain on a pose."""
+        return [i for i, j in enumerate(self.joints) if j.role != "virtual"]
+
+
+@dataclass(frozen=True)
+class ChainDesign:
+    """A machine whose legs are joint chains (module docstring).
+
+    Attributes:
+        name, description, source: As for :class:`~pkmkit.design.machine.MachineDesign`.
+        task_coordinates: Names from ``x y z roll pitch yaw``; all six, or a subset of
+            ``x y z roll pitch`` whose roll and pitch define the tool axis.
+        reference_pose: The platform frame where every joint value is 0.
+        k_act: Stiffness of actuated joints without their own.
+        legs: The chains; every one has six independent non-virtual joints, except at
+            most one (the constraining leg) with as many as the task coordinates.
+        workspace: Region used by maps.
+    """
+
+    name: str
+    task_coordinates: tuple[str, ...]
+    reference_pose: Pose
+    k_act: float
+    legs: tuple[Chain, ...]
+    description: str = ""
+    workspace: Workspace = field(default_factory=Workspace)
+    source: str | None = None
+
+    def __post_init__(self) -> None:
+        def fail(key, value, reason):
+            return InvalidDesign(key, value, reason, self.source)
+
+        if not isinstance(self.name, str) or not NAME_PATTERN.fullmatch(self.name):
+            raise fail("name", self.name, f"must match {NAME_PATTERN.pattern} (it names files)")
+        tasks = tuple(self.task_coordinates)
+        allowed = TASK_NAMES if len(tasks) == 6 else TASK_NAMES[:5]
+        if not tasks or len(set(tasks)) != len(tasks) or not set(tasks) <= set(allowed):
+            raise fail(
+                "task_coordinates",
+                list(tasks),
+                "all six of x y z roll pitch yaw, or distinct names from x y z roll pitch",
+            )
+        object.__setattr__(self, "task_coordinates", tasks)
+        if not is_real_number(self.k_act) or not in_range(self.k_act, STIFFNESS_RANGE):
+            raise fail("stiffness.k_act", self.k_act, "must lie in the stiffness range")
+        legs = tuple(self.legs)
+        names = [leg.name for leg in legs]
+        if not legs or len(set(names)) != len(names):
+            raise fail("leg", names, "a machine needs legs with unique names")
+        object.__setattr__(self, "legs", legs)
+        if not any(leg.indices("actuated") for leg in legs):
+            raise fail("leg.joints.role", "actuated", "no joint of the machine is actuated")
+        self._check_mobility()
+
+    def _check_mobility(self) -> None:
+        """Every leg follows the platform (six independent non-virtual joints), but at
+        most one, which has as many as the task coordinates."""
+        constraining = []
+        scale = max(float(np.linalg.norm(self.reference_pose.position)), 1e-3)
+        for leg in self.legs:
+            J = np.stack([leg.screws[i] for i in leg.closing], axis=1).copy()
+            J[3:] /= scale
+            singular = np.linalg.svd(J, compute_uv=False)
+            rank = int(np.sum(singular > 1e-9 * singular[0]))
+            if rank < len(leg.closing):
+                raise InvalidDesign(
+                    f"leg[{leg.name}].joints",
+                    [leg.joints[i].name for i in leg.closing],
+                    f"its non-virtual joints span {rank} of {len(leg.closing)} motions",
+                    self.source,
+                )
+            if rank < 6:
+                constraining.append((leg, rank))
+        m = len(self.task_coordinates)
+        shapes = [(leg.name, rank) for leg, rank in constraining]
+        if m == 6 and constraining or m < 6 and (len(constraining) != 1 or constraining[0][1] != m):
+            raise InvalidDesign(
+                "leg",
+                shapes,
+                f"with {m} task coordinates every leg must reach the platform with six "
+                f"independent non-virtual joints"
+                + ("" if m == 6 else f", but exactly one, with {m} (the constraining leg)"),
+                self.source,
+            )
+
+    @property
+    def dof(self) -> int:
+        """Mobility of the platform."""
+        return len(self.task_coordinates)
+
+    @property
+    def n_legs(self) -> int:
+        """Number of legs with an actuated joint."""
+        return sum(bool(leg.indices("actuated")) for leg in self.legs)
+
+    @property
+    def constraining_leg(self) -> Chain | None:
+        """The leg with fewer than six non-virtual joints, if the machine has one."""
+        return next((leg for leg in self.legs if len(leg.closing) < 6), None)
+
+    def joint_stiffness(self, leg: Chain, k_link: float | None) -> np.ndarray:
+        """Compliances (1/stiffness) of the actuated and virtual joints of ``leg``, in
+        chain order of :meth:`springs`; 0 for a rigid virtual joint (``k_link`` None)."""
+        values = []
+        for i in self.springs(leg):
+            joint = leg.joints[i]
+            if joint.stiffness is not None:
+                values.append(1.0 / joint.stiffness)
+            elif joint.role == "actuated":
+                values.append(1.0 / self.k_act)
+            else:
+                values.append(0.0 if k_link is None else 1.0 / k_link)
+        return np.array(values)
+
+    @staticmethod
+    def springs(leg: Chain) -> list[int]:
+        """Indices of the joints that carry a spring (actuated and virtual)."""
+        return [i for i, j in enumerate(leg.joints) if j.role != "passive"]
+
+    def with_actuator_stiffness(self, k_act: float) -> ChainDesign:
+        """A copy in which actuated joints without their own stiffness have ``k_act``."""
+        from dataclasses import replace
+
+        if not is_real_number(k_act) or not math.isfinite(k_act):
+            raise InvalidDesign("k_act", k_act, "must be a number")
+        return replace(self, k_act=float(k_act))
