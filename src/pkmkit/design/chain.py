@@ -206,7 +206,8 @@ class ChainDesign:
                 constraining.append((leg, rank))
         m = len(self.task_coordinates)
         shapes = [(leg.name, rank) for leg, rank in constraining]
-        if m == 6 and constraining or m < 6 and (len(constraining) != 1 or constraining[0][1] != m):
+        wrong = len(constraining) != 1 or constraining[0][1] != m
+        if (m == 6 and constraining) or (m < 6 and wrong):
             raise InvalidDesign(
                 "leg",
                 shapes,

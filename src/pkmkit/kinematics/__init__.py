@@ -2,7 +2,6 @@
 screw kinematics and inverse kinematics, and the task coordinates of a pose."""
 
 from .legs import LegKinematics, actuator_frames, inverse_kinematics, solve_legs
-from .screws import chain_forward, chain_forward_batch
 from .platform import (
     PassiveSolution,
     PoseInput,
@@ -10,6 +9,7 @@ from .platform import (
     platform_pose,
     solve_passive_leg,
 )
+from .screws import chain_forward, chain_forward_batch
 from .task_space import TASK_UNITS, task_array, task_jacobian, task_values
 
 __all__ = [
@@ -18,9 +18,9 @@ __all__ = [
     "PassiveSolution",
     "PoseInput",
     "actuator_frames",
-    "inverse_kinematics",
     "chain_forward",
     "chain_forward_batch",
+    "inverse_kinematics",
     "passive_jacobian",
     "platform_pose",
     "solve_legs",

@@ -9,9 +9,9 @@ taken at the platform centre, in world axes.
 
 from __future__ import annotations
 
-import numpy as np
-
 from typing import Protocol
+
+import numpy as np
 
 from ..pose import Pose, rodrigues
 
