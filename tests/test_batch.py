@@ -98,7 +98,7 @@ def test_batched_pinocchio_route(k_link):
 
 def test_vjm_closed_form_equals_block_form():
     """With five passive columns, K = w wᵀ / (wᵀ S w) is the block method's answer."""
-    from pkmkit.pinocchio import virtual_joint_stiffness
+    from pkmkit.vjm import virtual_joint_stiffness
 
     rng = np.random.default_rng(1)
     springs, passive = rng.normal(size=(6, 3)), rng.normal(size=(6, 5))

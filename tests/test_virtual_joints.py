@@ -10,7 +10,7 @@ import pinocchio as pin
 import pytest
 
 from pkmkit import InvalidParameter
-from pkmkit.pinocchio import virtual_joint_stiffness
+from pkmkit.vjm import virtual_joint_stiffness
 
 
 def _ur5() -> pin.Model:

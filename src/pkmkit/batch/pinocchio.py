@@ -7,9 +7,9 @@ The same route as :class:`~pkmkit.pinocchio.legs.PinocchioMachine`, arranged for
 * the only per-pose work is Pinocchio's: one ``computeFrameJacobian`` and one closure
   check per leg (Newton runs only if the seed does not already close to 1e-12);
 * the rest is stacked NumPy over poses × legs, by the functions the single-pose route
-  calls: the free wrench (:func:`~pkmkit.pinocchio.vjm.free_wrench`), b_i1 and b_i2,
+  calls: the free wrench (:func:`~pkmkit.vjm.free_wrench`), b_i1 and b_i2,
   the checks of :mod:`pkmkit.linalg`, and the rank-1 virtual-joint stiffness of each
-  leg (:func:`~pkmkit.pinocchio.vjm.rank_one_stiffness`).
+  leg (:func:`~pkmkit.vjm.rank_one_stiffness`).
 
 Model and Data objects are those of the machine, reused for every pose.
 """
@@ -22,15 +22,10 @@ import pinocchio as pin
 from ..errors import InvalidParameter, PkmError
 from ..kinematics.legs import solve_legs
 from ..linalg import condition_A, safe_inverse, symmetric, transmission_condition
-from ..pinocchio import (
-    CLOSURE_TOLERANCE,
-    PinocchioMachine,
-    free_wrench,
-    rank_one_stiffness,
-    seed_joints,
-)
+from ..pinocchio import CLOSURE_TOLERANCE, PinocchioMachine, seed_joints
 from ..pose import BOOK_FROM_PINOCCHIO, rotation_rpy
 from ..result import OK, SINGULAR, UNREACHABLE, BatchResult
+from ..vjm import free_wrench, rank_one_stiffness
 
 __all__ = ["PinocchioBatch"]
 

@@ -6,12 +6,11 @@ assembled tree with Pinocchio's loop-closure constraints
 from .constraints import ConstraintMachine
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine, pinocchio_stiffness
 from .models import LegModel, build_model, leg_model, read_model_file
-from .passive import PinocchioPassiveLeg, constrained_compliance
+from .passive import PinocchioPassiveLeg
 from .second_parser import compare_parsers
 from .seeds import leg_frames, seed_joints
 from .sidecar import Sidecar, load_sidecar, parse_sidecar
 from .verify import GEOMETRY_TOLERANCE, load_model_folder
-from .vjm import free_wrench, rank_one_stiffness, virtual_joint_stiffness
 
 __all__ = [
     "CLOSURE_TOLERANCE",
@@ -24,16 +23,12 @@ __all__ = [
     "Sidecar",
     "build_model",
     "compare_parsers",
-    "constrained_compliance",
-    "free_wrench",
     "leg_frames",
     "leg_model",
     "load_model_folder",
     "load_sidecar",
     "parse_sidecar",
     "pinocchio_stiffness",
-    "rank_one_stiffness",
     "read_model_file",
     "seed_joints",
-    "virtual_joint_stiffness",
 ]

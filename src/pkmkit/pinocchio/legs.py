@@ -40,11 +40,11 @@ from ..result import StiffnessResult
 from ..urdf.legs import leg_urdf
 from ..urdf.names import PASSIVE_LEG_FILE, leg_file
 from ..validate import check_stiffness
+from ..vjm import constrained_compliance, free_wrench, rank_one_stiffness
 from .models import LegModel, leg_model, read_model_file
-from .passive import PinocchioPassiveLeg, constrained_compliance
+from .passive import PinocchioPassiveLeg
 from .second_parser import compare_parsers
 from .seeds import leg_frames, seed_joints
-from .vjm import free_wrench, rank_one_stiffness
 
 __all__ = ["CLOSURE_TOLERANCE", "LegSolution", "PinocchioMachine", "pinocchio_stiffness"]
 

@@ -6,9 +6,21 @@ compliances C_θ, passive joints q), the Cartesian stiffness is the top-left blo
     [[J_θ C_θ J_θᵀ, J_q],
      [J_qᵀ,         0 ]]⁻¹
 
-(Pashkevich, Chablat and Wenger, *Mech. Mach. Theory* 44 (2009)). The function below
-is generic: it knows nothing about legs, and works for any twist ordering as long as
-the wrench uses the dual one (``[m; f]`` with ``[ω; v]``, or ``[f; m]`` with ``[v; ω]``).
+(Pashkevich, Chablat and Wenger, *Mech. Mach. Theory* 44 (2009)). The functions here
+are generic: they know nothing about a particular leg, and work for any twist ordering
+as long as the wrench uses the dual one (``[m; f]`` with ``[ω; v]``, or ``[f; m]`` with
+``[v; ω]``). Every route shares them.
+
+Legs in parallel add their stiffnesses, K_L = Σ K_i. A constraining leg whose passive
+(real) joints J_r leave the platform only n < 6 motions restricts the machine to them:
+with rigid links C = J_r (J_rᵀ K_L J_r)⁻¹ J_rᵀ (rank n). With its virtual joints J_v as
+springs (C_v), in the leg's joint coordinates the Schur complement of the real block of
+J'ᵀ K_L J' vanishes (K_L has rank n), which leaves
+
+    C = J_r K_rr⁻¹ J_rᵀ + N C_v Nᵀ,  K_rr = J_rᵀ K_L J_r,  N = J_v − J_r K_rr⁻¹ J_rᵀ K_L J_v,
+
+exact and free of the cancellation that inverting K would bring for stiff links
+(:func:`constrained_compliance`).
 """
 
 from __future__ import annotations
@@ -17,11 +29,19 @@ from typing import Literal
 
 import numpy as np
 
-from ..errors import InvalidParameter, SingularConfiguration
-from ..linalg import condition_2norm, left_null_vector, passive_condition, symmetric
-from ..validate import check_option
+from .errors import InvalidParameter, SingularConfiguration
+from .linalg import condition_2norm, left_null_vector, passive_condition, symmetric
+from .validate import check_option
 
-__all__ = ["VJMMethod", "free_wrench", "rank_one_stiffness", "virtual_joint_stiffness"]
+__all__ = [
+    "VJMMethod",
+    "constrained_compliance",
+    "free_wrench",
+    "leg_stiffness",
+    "rank_one_stiffness",
+    "reciprocal_basis",
+    "virtual_joint_stiffness",
+]
 
 VJMMethod = Literal["auto", "block"]
 
@@ -106,3 +126,60 @@ def virtual_joint_stiffness(
         raise SingularConfiguration("VJM block matrix", cond, limit)
     rhs = np.vstack([np.eye(6), np.zeros((p, 6))])
     return symmetric(np.linalg.solve(M, rhs)[:6])
+
+
+def reciprocal_basis(passive: np.ndarray) -> np.ndarray:
+    """An orthonormal basis N (6×(6−p)) of the wrenches that do no work on the p
+    independent passive columns (wᵀ P = 0): what a leg transmits to the platform."""
+    if passive.shape[1] == 0:
+        return np.eye(6)
+    _, singular, vt = np.linalg.svd(passive.T)
+    rank = int(np.sum(singular > singular[0] * 1e-12))
+    return vt[rank:].T
+
+
+def leg_stiffness(
+    spring_jacobian: np.ndarray,
+    spring_compliances: np.ndarray,
+    passive_jacobian: np.ndarray,
+    limit: float = 1e12,
+) -> np.ndarray:
+    """The virtual-joint stiffness of a leg with exact elimination of its passive joints:
+    K = N (Nᵀ S N)⁻¹ Nᵀ with N = :func:`reciprocal_basis` and S = J_θ C_θ J_θᵀ; the same
+    matrix as :func:`virtual_joint_stiffness`, without the block system.
+
+    Raises:
+        SingularConfiguration: if the springs do not take up every transmitted wrench.
+    """
+    N = reciprocal_basis(passive_jacobian)
+    if N.shape[1] == 0:
+        return np.zeros((6, 6))
+    S = (spring_jacobian * spring_compliances) @ spring_jacobian.T
+    transmitted = N.T @ S @ N
+    condition = condition_2norm(transmitted)
+    if not condition <= limit:
+        raise SingularConfiguration("springs on the transmitted wrenches", condition, limit)
+    return symmetric(N @ np.linalg.solve(transmitted, N.T))
+
+
+def constrained_compliance(
+    K_legs: np.ndarray,
+    J_real: np.ndarray,
+    J_virtual: np.ndarray | None = None,
+    virtual_compliances: np.ndarray | None = None,
+    limit: float = 1e12,
+) -> np.ndarray:
+    """Compliance of legs K_legs constrained by a passive leg (module docstring).
+
+    Without ``J_virtual`` the passive leg is rigid and the result has rank n.
+    """
+    K_rr = J_real.T @ K_legs @ J_real
+    cond = condition_2norm(K_rr)
+    if not cond <= limit:
+        raise SingularConfiguration("J_rᵀ K_L J_r (legs on the passive leg's motions)", cond, limit)
+    G = np.linalg.solve(K_rr, J_real.T).T  # J_r K_rr⁻¹
+    C = G @ J_real.T
+    if J_virtual is not None:
+        N = J_virtual - G @ (J_real.T @ K_legs @ J_virtual)
+        C = C + (N * virtual_compliances) @ N.T
+    return symmetric(C)
