@@ -18,6 +18,8 @@ def main() -> None:
     args = parser.parse_args()
     for name in pkmkit.available_designs():
         design = pkmkit.load_design(name)
+        if not isinstance(design, pkmkit.MachineDesign):
+            continue  # chain designs have no URDF writer yet
         for path in write_models(design, Path(args.out) / design.name, force=True):
             print(path)
 

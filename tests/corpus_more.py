@@ -19,12 +19,14 @@ from pkmkit import (
     OutputError,
     SingularConfiguration,
     UnknownMechanism,
+    UnreachablePose,
     load_design,
 )
 from pkmkit.design import models_dir
 from pkmkit.design.schema import SCHEMA
 from pkmkit.outputs.report import write_report
 from pkmkit.pinocchio import load_model_folder
+from pkmkit.routes import stiffness as pkmkit_stiffness
 from pkmkit.urdf import write_models
 
 __all__ = ["MORE_CASES"]
@@ -302,6 +304,139 @@ DESIGN_FILE_CASES = [
     ),
     design_case("slide-long", "rus3p", "length = 0.68", "length = 1e9", "length"),
 ]
+
+
+_U1 = 'name = "u1"\ntype = "revolute"\naxis = [-0.616396948321556, -0.7874355860004507, 0.0]'
+
+
+def _all_passive(tmp: Path) -> Path:
+    """The Stewart platform with no actuated joint at all."""
+    text = (models_dir() / "stewart.toml").read_text(encoding="utf-8")
+    return _written(tmp / "no_motor.toml", text.replace('role = "actuated"', 'role = "passive"'))
+
+
+CHAIN_CASES = [
+    design_case(
+        "chain-does-not-follow",
+        "stewart",
+        'name = "u2"\ntype = "revolute"',
+        'name = "u2"\ntype = "revolute"\nrole_ = 1',
+        "did you mean 'role'",
+    ),
+    design_case(
+        "chain-five-joints",
+        "stewart",
+        _U1 + '\nlocation = [0.4401664203302126, -0.09356026086799171, 0.0]\nrole = "passive"',
+        _U1 + '\nlocation = [0.4401664203302126, -0.09356026086799171, 0.0]\nrole = "virtual"',
+        "every leg must reach the platform",
+    ),
+    design_case(
+        "chain-zero-axis",
+        "stewart",
+        "axis = [-0.616396948321556, -0.7874355860004507, 0.0]",
+        "axis = [0.0, 0.0, 0.0]",
+        "axis must not be zero",
+    ),
+    design_case(
+        "chain-non-unit-axis",
+        "stewart",
+        "axis = [-0.616396948321556, -0.7874355860004507, 0.0]",
+        "axis = [-0.6, -0.8, 0.1]",
+        "must be a unit vector",
+    ),
+    design_case(
+        "chain-nan-axis",
+        "stewart",
+        "axis = [-0.616396948321556, -0.7874355860004507, 0.0]",
+        "axis = [nan, -0.7874355860004507, 0.0]",
+        "axis",
+    ),
+    design_case(
+        "chain-unknown-role",
+        "stewart",
+        'role = "actuated"',
+        'role = "motor"',
+        "must be one of actuated, passive, virtual",
+    ),
+    design_case(
+        "chain-rus-table",
+        "stewart",
+        "[reference_pose]",
+        "[geometry]\nbase_radius = 0.4\n\n[reference_pose]",
+        "not both",
+    ),
+    design_case(
+        "chain-joint-misspelt",
+        "stewart",
+        "location = [0.4401664203302126",
+        "locaton = [0.4401664203302126",
+        "did you mean 'location'",
+    ),
+    design_case("chain-leg-twice", "stewart", 'name = "leg2"', 'name = "leg1"', "unique names"),
+    design_case(
+        "chain-yaw-of-three",
+        "tricept",
+        'task_coordinates = ["x", "y", "z"]',
+        'task_coordinates = ["x", "y", "yaw"]',
+        "task_coordinates",
+    ),
+    design_case(
+        "chain-constraining-actuated",
+        "tricept",
+        'name = "slide"\ntype = "prismatic"\naxis = [0.0, 0.0, 1.0]\nlocation = [0.0, 0.0, 0.0]\nrole = "passive"',
+        'name = "slide"\ntype = "prismatic"\naxis = [0.0, 0.0, 1.0]\nlocation = [0.0, 0.0, 0.0]\nrole = "actuated"',
+        "a constraining leg has no actuated joint",
+    ),
+    design_case(
+        "chain-stiffness-passive",
+        "stewart",
+        _U1 + '\nlocation = [0.4401664203302126, -0.09356026086799171, 0.0]\nrole = "passive"',
+        _U1
+        + '\nlocation = [0.4401664203302126, -0.09356026086799171, 0.0]\nrole = "passive"\nstiffness = 5.0',
+        "a passive joint is free",
+    ),
+    file_case("chain-no-actuated", _all_passive, "no joint of the machine is actuated"),
+    Case(
+        "chain-urdf",
+        InvalidParameter,
+        "chain designs have no URDF models yet",
+        lambda t: _cli_api(["urdf", "stewart", "--out", str(t / "u")]),
+        lambda t: ["urdf", "stewart", "--out", str(t / "u")],
+    ),
+    Case(
+        "chain-method-analytic",
+        InvalidParameter,
+        "chain designs run on the screw route",
+        lambda t: pkmkit_stiffness(load_design("stewart"), None, None, "analytic"),
+        lambda t: [
+            "stiffness",
+            "stewart",
+            "--pose",
+            "0",
+            "0",
+            "0.7",
+            "0",
+            "0",
+            "0",
+            "--method",
+            "analytic",
+        ],
+    ),
+    Case(
+        "chain-unreachable",
+        UnreachablePose,
+        "pose unreachable by leg leg1",
+        lambda t: pkmkit_stiffness(load_design("hexaglide"), [0, 0, 3.0, 0, 0, 0]),
+        lambda t: ["stiffness", "hexaglide", "--pose", "0", "0", "3", "0", "0", "0"],
+    ),
+]
+
+
+def _cli_api(argv):
+    from pkmkit.cli.parser import build_parser
+
+    args = build_parser().parse_args(argv)
+    return args.run(args)
 
 
 def _user_file(folder: Path, name: str) -> Path:
@@ -623,6 +758,7 @@ FILE_MODEL_CASES = [
 MORE_CASES = (
     _schema_cases()
     + DESIGN_FILE_CASES
+    + CHAIN_CASES
     + OUTPUT_CASES
     + OPTION_CASES
     + NUMBER_CASES

@@ -72,10 +72,10 @@ def test_one_newton_solver_for_one_and_many_poses(design_n):
         pose, _, q = platform_pose(design_n, tasks[row])
         np.testing.assert_allclose(q, batch.q[row], atol=1e-14)
         np.testing.assert_allclose(task_values(pose, names), tasks[row], atol=1e-12)
-    error = batch.error(5, design_n)
+    error = batch.error(5)
     assert isinstance(error, UnreachablePose) and error.quantity == "z" and error.value == -0.2
-    error = batch.error(6, design_n)
+    error = batch.error(6)
     assert error.leg is None and error.quantity == "task residual"
-    assert batch.error(0, design_n) is None
+    assert batch.error(0) is None
     with pytest.raises(UnreachablePose, match=r"the passive leg: z = -0\.2"):
         platform_pose(design_n, below)

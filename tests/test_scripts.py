@@ -15,6 +15,7 @@ ARGUMENTS = {
     "generate_models.py": ["--out", "{tmp}"],
     "benchmark.py": ["--poses", "200", "--map-poses", "2000", "--quick"],
     "design_format.py": ["--out", "{tmp}/design-format.md"],
+    "chain_models.py": ["--out", "{tmp}"],
 }
 
 

@@ -71,12 +71,15 @@ class UnreachablePose(PkmError):
     """A platform pose cannot be reached by some leg.
 
     Attributes:
-        leg: 1-based index of the leg that fails (``None`` for the passive leg).
+        leg: 1-based index (or name) of the leg that fails (``None`` for the passive
+            leg).
         quantity: Name of the quantity that shows it (for example ``"H"`` of (6.35)).
         value: Its value.
     """
 
-    def __init__(self, leg: int | None, quantity: str, value: float, detail: str = "") -> None:
+    def __init__(
+        self, leg: int | str | None, quantity: str, value: float, detail: str = ""
+    ) -> None:
         self.leg = leg
         self.quantity = quantity
         self.value = value

@@ -29,6 +29,7 @@ __all__ = [
     "reorder",
     "rodrigues",
     "rotation_about",
+    "rotation_log",
     "rotation_rpy",
     "rpy_from_rotation",
     "skew",
@@ -76,6 +77,31 @@ def rodrigues(axis: np.ndarray, angle) -> np.ndarray:
 def rotation_about(axis: int, angle) -> np.ndarray:
     """Rotations about the coordinate axis ``axis`` (0: x, 1: y, 2: z), (..., 3, 3)."""
     return rodrigues(np.eye(3)[axis], angle)
+
+
+def rotation_log(R: np.ndarray) -> np.ndarray:
+    """The rotation vector (axis × angle, rad) of rotation matrices (..., 3, 3): the
+    inverse of :func:`rodrigues`, through the unit quaternion (robust at every angle)."""
+    R = np.asarray(R, dtype=float)
+    trace = R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2]
+    vee = np.stack(
+        [R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]],
+        axis=-1,
+    )
+    # Near angle π the skew part vanishes: take the axis from R + Rᵀ − (tr R − 1) I,
+    # which is 2 (1 − cos θ) a aᵀ, oriented by the skew part.
+    outer = R + np.swapaxes(R, -1, -2) - (trace - 1.0)[..., None, None] * np.eye(3)
+    column = np.argmax(np.stack([outer[..., k, k] for k in range(3)], axis=-1), axis=-1)
+    from_outer = np.take_along_axis(outer, column[..., None, None], -1)[..., 0]
+    sign = np.where(np.einsum("...i,...i->...", from_outer, vee) < 0, -1.0, 1.0)
+    axis = np.where((trace < -0.9)[..., None], from_outer * sign[..., None], vee)
+    norm = np.linalg.norm(axis, axis=-1, keepdims=True)
+    sine = 0.5 * np.linalg.norm(vee, axis=-1)
+    angle = np.arctan2(sine, 0.5 * (trace - 1.0))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        unit = np.where(norm > 0, axis / norm, 0.0)
+    small = angle < 1e-6  # first order: the skew part itself
+    return np.where(small[..., None], 0.5 * vee, unit * angle[..., None])
 
 
 def rpy_from_rotation(R: np.ndarray) -> np.ndarray:

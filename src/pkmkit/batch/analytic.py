@@ -33,6 +33,7 @@ from ..analytic import (
     stiffness_from_legs,
     virtual_residual,
 )
+from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter
 from ..kinematics.legs import solve_legs
@@ -116,7 +117,7 @@ def iter_batches(
     ``engine`` is ``"numpy"``, ``"kernel"`` (compiled; six legs without a passive leg)
     or ``"auto"`` (the kernel where it applies and numba is installed).
     """
-    require_design(design)
+    require_design(design, chains=True)
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     check_option("engine", engine, ENGINES)
     try:
@@ -128,7 +129,11 @@ def iter_batches(
     if tasks.ndim != 2 or tasks.shape[1] != design.dof:
         raise InvalidParameter("tasks", tasks.shape, f"need shape (N, {design.dof})")
     evaluate = _evaluate
-    if engine != "numpy":
+    if isinstance(design, ChainDesign):
+        from .screw import screw_evaluate
+
+        evaluate = screw_evaluate
+    elif engine != "numpy":
         from .kernel import kernel_applies, kernel_evaluate
 
         if engine == "kernel" or kernel_applies(design):
@@ -165,7 +170,7 @@ def batch_stiffness(
     parts = list(iter_batches(design, tasks, k_link, limit, chunk_size, False, engine))
     if not parts:
         empty = np.zeros((0, 6, 6))
-        stiffness = None if design.passive_leg is not None and k_link is None else empty
+        stiffness = None if design.constrained and k_link is None else empty
         return BatchResult(
             design.name,
             k_link,

@@ -61,10 +61,19 @@ def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray
     )
 
 
-def design_from_args(args: argparse.Namespace) -> MachineDesign:
+def design_from_args(args: argparse.Namespace, chains: bool = True) -> MachineDesign:
+    """The design named on the command line, with ``--k-act`` applied; ``chains``
+    False refuses chain designs (for the commands that need URDF leg models)."""
     from ..design.loader import load_design
 
     design = load_design(args.mechanism)
+    if not chains and not isinstance(design, MachineDesign):
+        raise InvalidParameter(
+            args.mechanism,
+            design.name,
+            f"'{args.command}' needs an R-U-S design: chain "
+            "designs have no URDF models yet (use table, stiffness, report)",
+        )
     if args.k_act is not None:
         design = design.with_actuator_stiffness(check_stiffness("--k-act", args.k_act))
     return design
@@ -82,22 +91,19 @@ def cmd_table(args: argparse.Namespace) -> None:
 
 
 def cmd_stiffness(args: argparse.Namespace) -> None:
-    from ..analytic import analytic_stiffness
+    from ..routes import stiffness
 
     design = design_from_args(args)
     task = task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
-    if args.method == "pinocchio":
-        from ..pinocchio import PinocchioMachine, load_model_folder
+    if args.models is not None and args.method != "pinocchio":
+        raise InvalidParameter("--models", args.models, "goes with --method pinocchio")
+    if args.method == "pinocchio" and args.models is not None:
+        from ..pinocchio import load_model_folder
 
-        machine = (
-            PinocchioMachine(design)
-            if args.models is None
-            else load_model_folder(design, args.models)[0]
-        )
-        result = machine.stiffness(task, k_link)
+        result = load_model_folder(design, args.models)[0].stiffness(task, k_link)
     else:
-        result = analytic_stiffness(design, task, k_link)
+        result = stiffness(design, task, k_link, args.method)
     K, C = result.stiffness_in(CARTESIAN_AXES), result.compliance_in(CARTESIAN_AXES)
     if args.json:
         document = {
@@ -121,7 +127,7 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
         f"platform pose: x={x:.6g} y={y:.6g} z={z:.6g} m, "
         f"roll={roll:.6g} pitch={pitch:.6g} yaw={yaw:.6g} rad"
     )
-    which = "A" if design.passive_leg is None else "A·J_{n+1}"
+    which = "A·J_{n+1}" if design.constrained else "A"
     print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
     if result.near_singular(args.flag_limit):
         print(f"warning: near a singularity (a condition number exceeds {args.flag_limit:g})")
@@ -138,7 +144,7 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
 def cmd_urdf(args: argparse.Namespace) -> None:
     from ..urdf import write_models
 
-    design = design_from_args(args)
+    design = design_from_args(args, chains=False)
     for path in write_models(design, args.out, force=args.force):
         print(path)
 
@@ -157,7 +163,7 @@ def cmd_show(args: argparse.Namespace) -> None:
     _bounded("--fps", args.fps, MAX_FPS)
     if args.html is not None and not args.html.strip():
         raise InvalidParameter("--html", args.html, "needs a file name")
-    design = design_from_args(args)
+    design = design_from_args(args, chains=False)
     task = None if args.pose is None else task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
     with MachineViewer(design, host=args.host) as viewer:
@@ -210,7 +216,7 @@ def cmd_check(args: argparse.Namespace) -> None:
     from ..analytic import analytic_stiffness
     from ..pinocchio import GEOMETRY_TOLERANCE, load_model_folder
 
-    design = design_from_args(args)
+    design = design_from_args(args, chains=False)
     legs, closures = load_model_folder(design, args.models)
     book = analytic_stiffness(design, None, 1e5)
     ours = legs.stiffness(None, 1e5)

@@ -75,9 +75,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     stiff.add_argument(
         "--method",
-        choices=["analytic", "pinocchio"],
-        default="analytic",
-        help="the book's closed forms, or the URDF leg models in Pinocchio (default: %(default)s)",
+        choices=["auto", "analytic", "pinocchio", "screw"],
+        default="auto",
+        help="the book's closed forms (analytic), the URDF leg models in Pinocchio, or the "
+        "joint screws of a chain design (screw); auto: analytic, or screw for a chain "
+        "design (default)",
     )
     stiff.add_argument(
         "--models",

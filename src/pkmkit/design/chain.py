@@ -216,11 +216,61 @@ class ChainDesign:
                 + ("" if m == 6 else f", but exactly one, with {m} (the constraining leg)"),
                 self.source,
             )
+        for leg, _ in constraining:
+            if leg.indices("actuated") or (leg.indices("virtual") and len(leg.joints) != 6):
+                raise InvalidDesign(
+                    f"leg[{leg.name}].joints",
+                    [j.role for j in leg.joints],
+                    "a constraining leg has no actuated joint, and its free and virtual "
+                    "joints together are six (or it has no virtual joint)",
+                    self.source,
+                )
+
+    @cached_property
+    def length_scale(self) -> float:
+        """A characteristic length (m) that makes moments comparable with forces: the
+        largest distance from the platform centre (reference pose) to the location of
+        a leg's last joint (R_p for R-U-S legs), at least 1 mm."""
+        centre = self.reference_pose.position
+        distances = [
+            np.linalg.norm(centre - np.array(leg.joints[-1].location)) for leg in self.legs
+        ]
+        return max([1e-3, *map(float, distances)])
 
     @property
     def dof(self) -> int:
         """Mobility of the platform."""
         return len(self.task_coordinates)
+
+    @property
+    def table_note(self) -> str:
+        """Chain designs carry no notes on the chapter's numbers."""
+        return ""
+
+    @property
+    def actuator_stiffnesses(self) -> np.ndarray:
+        """Stiffness of every actuated joint (N/m or N·m/rad), legs in design order."""
+        return np.array(
+            [
+                self.k_act if j.stiffness is None else j.stiffness
+                for leg in self.legs
+                for j in leg.joints
+                if j.role == "actuated"
+            ]
+        )
+
+    @property
+    def actuator_unit(self) -> str:
+        """Unit of the actuators' stiffness: N/m (slides), N·m/rad (revolutes)."""
+        kinds = {j.type for leg in self.legs for j in leg.joints if j.role == "actuated"}
+        return ({"prismatic"}.issuperset(kinds) and "N/m") or (
+            "N·m/rad" if kinds == {"revolute"} else "N/m or N·m/rad"
+        )
+
+    @property
+    def constrained(self) -> bool:
+        """True when a constraining leg sets the mobility."""
+        return self.constraining_leg is not None
 
     @property
     def n_legs(self) -> int:

@@ -9,7 +9,6 @@ Every key is checked against :mod:`pkmkit.design.schema`; every defect is report
 
 from __future__ import annotations
 
-import difflib
 import math
 import os
 import stat
@@ -20,10 +19,12 @@ from typing import Any
 
 from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
 from ..pose import Pose
-from ..validate import NAME_PATTERN, in_range, is_real_number
+from .chain import ChainDesign
+from .chain_loader import chain_design_from_dict
+from .checker import Checker, unknown_key
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
-from .schema import SCHEMA, Key, Table
+from .schema import RUS_ONLY_TABLES, SCHEMA
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -56,102 +57,9 @@ def available_designs() -> list[str]:
     return sorted(path.stem for path in models_dir().glob("*.toml"))
 
 
-def _join(path: str, key: str) -> str:
-    return f"{path}.{key}" if path else key
-
-
-def _unknown(path: str, key: str, known: list[str]) -> str:
-    guess = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
-    hint = f"did you mean '{guess[0]}'?" if guess else f"known here: {', '.join(sorted(known))}"
-    return f"unknown key '{path}' ({hint})"
-
-
-class _Checker:
-    """Checks a parsed document against the schema, raising InvalidDesign with key paths."""
-
-    def __init__(self, source: str | None, bundled: bool) -> None:
-        self.source, self.bundled = source, bundled
-
-    def fail(self, key: str, value: Any, reason: str) -> InvalidDesign:
-        return InvalidDesign(key, value, reason, self.source)
-
-    def table(self, data: dict, table: Table, path: str) -> dict[str, Any]:
-        """The keys of ``table`` in ``data`` (defaults filled in), unknown keys refused."""
-        if not isinstance(data, dict):
-            raise self.fail(path, data, "must be a table")
-        known = [k.name for k in table.keys]
-        known += [
-            t.name.split(".")[-1]
-            for t in SCHEMA
-            if table.name and t.name.startswith(f"{table.name}.")
-        ]
-        for key in data:
-            if key not in known:
-                raise self.fail(_join(path, key), data[key], _unknown(_join(path, key), key, known))
-        out = {}
-        for key in table.keys:
-            where = _join(path, key.name)
-            if key.name not in data:
-                if key.required:
-                    raise self.fail(where, None, "missing key")
-                if not table.open_keys:
-                    out[key.name] = key.default
-                continue
-            out[key.name] = self.value(data[key.name], key, where)
-        return out
-
-    def number(self, value: Any, key: Key, where: str, whole: Any) -> float:
-        if not is_real_number(value):
-            raise self.fail(where, whole, f"must be a number, not {type(value).__name__}")
-        if not in_range(float(value), key.range):
-            span = "finite" if key.range is None else f"in {key.range[0]:g} … {key.range[1]:g}"
-            raise self.fail(where, whole, f"must be {span} {key.unit}".rstrip())
-        return float(value)
-
-    def value(self, value: Any, key: Key, where: str) -> Any:
-        kind = key.kind
-        if kind in ("string", "name"):
-            if not isinstance(value, str):
-                raise self.fail(where, value, "must be a string")
-            if kind == "name" and not NAME_PATTERN.fullmatch(value):
-                raise self.fail(where, value, f"must match {NAME_PATTERN.pattern}")
-            if key.choices and value not in key.choices:
-                raise self.fail(where, value, f"must be one of {', '.join(key.choices)}")
-            return value
-        scalar = not isinstance(value, list)
-        if kind == "integer" or (kind == "per-leg integer" and scalar):
-            if isinstance(value, bool) or not isinstance(value, int):
-                raise self.fail(where, value, "must be an integer")
-            return value if kind == "integer" else [value]
-        if kind == "number" or (kind in ("per-leg number", "range or value") and scalar):
-            number = self.number(value, key, where, value)
-            return number if kind != "per-leg number" else [number]
-        if not isinstance(value, list) or not value:
-            raise self.fail(where, value, "must be a non-empty array")
-        if kind == "strings":
-            if not all(isinstance(v, str) for v in value):
-                raise self.fail(where, value, "must be an array of strings")
-            if len(set(value)) != len(value) or not set(value) <= set(key.choices or value):
-                raise self.fail(
-                    where, value, f"must be distinct names from {', '.join(key.choices)}"
-                )
-            return list(value)
-        if kind in ("integers", "per-leg integer"):
-            if not all(isinstance(v, int) and not isinstance(v, bool) for v in value):
-                raise self.fail(where, value, "must be an array of integers")
-            return list(value)
-        numbers = [self.number(v, key, where, value) for v in value]
-        size = {"vector": 3, "range or value": 2}.get(kind)
-        if size is not None and len(numbers) != size:
-            raise self.fail(where, value, f"must have {size} entries, has {len(numbers)}")
-        if kind == "range or value" and not numbers[0] < numbers[1]:
-            raise self.fail(where, value, "need low < high")
-        return numbers
-
-
 def design_from_dict(
     data: dict[str, Any], source: str | None = None, bundled: bool = False
-) -> MachineDesign:
+) -> MachineDesign | ChainDesign:
     """Build a validated design from a parsed TOML document.
 
     ``bundled`` keeps the ``[notes]`` of the bundled designs, which comment on the
@@ -159,14 +67,24 @@ def design_from_dict(
     would be false of a changed copy (say where its numbers come from in
     ``description``).
     """
-    check = _Checker(source, bundled)
+    check = Checker(source, bundled)
     if not isinstance(data, dict):
         raise check.fail("<document>", type(data).__name__, "a design is a table of keys")
+    if "leg" in data:
+        both = sorted(set(data) & set(RUS_ONLY_TABLES))
+        if both:
+            raise check.fail(
+                "leg",
+                both,
+                "a design gives its legs either as [[leg]] chains or as the R-U-S tables "
+                "(geometry, layout, legs, passive_leg), not both",
+            )
+        return chain_design_from_dict(data, source)
     tops = [t.name for t in SCHEMA if t.name and "." not in t.name]
     known = tops + [k.name for k in _TABLES[""].keys]
     for key in data:
         if key not in known:
-            raise check.fail(key, data[key], _unknown(key, key, known))
+            raise check.fail(key, data[key], unknown_key(key, key, known))
     top = check.table({k: v for k, v in data.items() if k not in tops}, _TABLES[""], "")
     tables = {}
     for name in tops:
@@ -186,7 +104,7 @@ def design_from_dict(
         raise
 
 
-def _leg_columns(check: _Checker, tables: dict[str, dict]) -> dict[str, list]:
+def _leg_columns(check: Checker, tables: dict[str, dict]) -> dict[str, list]:
     """Expand [layout] and [legs] into one list per leg key, checking lengths."""
     legs, layout = tables["legs"], tables.get("layout")
     columns = {
@@ -214,7 +132,7 @@ def _leg_columns(check: _Checker, tables: dict[str, dict]) -> dict[str, list]:
     return expanded
 
 
-def _design(check: _Checker, top: dict, tables: dict[str, dict], passive: Any) -> MachineDesign:
+def _design(check: Checker, top: dict, tables: dict[str, dict], passive: Any) -> MachineDesign:
     columns = _leg_columns(check, tables)
     numbers = columns["number"]
     select = (tables.get("layout") or {}).get("legs")
@@ -255,7 +173,7 @@ def _design(check: _Checker, top: dict, tables: dict[str, dict], passive: Any) -
     )
 
 
-def _passive_leg(check: _Checker, tables: dict[str, dict], raw: Any) -> PassiveLeg | None:
+def _passive_leg(check: Checker, tables: dict[str, dict], raw: Any) -> PassiveLeg | None:
     if "passive_leg" not in tables:
         return None
     rows = raw.get("joints")
@@ -292,7 +210,7 @@ def _read(path: Path) -> str:
         raise InvalidDesign("<file>", str(path), f"cannot read: {err.strerror}", str(path)) from err
 
 
-def load_design(mechanism: str | os.PathLike) -> MachineDesign:
+def load_design(mechanism: str | os.PathLike) -> MachineDesign | ChainDesign:
     """Load a design by bundled name (``"rus6"``) or by the path of a TOML file."""
     if not isinstance(mechanism, (str, os.PathLike)):
         raise InvalidParameter("mechanism", mechanism, "must be a design name or a file path")

@@ -224,6 +224,14 @@ class MachineDesign:
         """Mobility of the platform."""
         return len(self.task_coordinates)
 
+    actuator_unit = "N·m/rad"
+    """Unit of the actuators' stiffness (revolute actuators)."""
+
+    @property
+    def constrained(self) -> bool:
+        """True when a constraining (passive) leg sets the mobility."""
+        return self.passive_leg is not None
+
     @property
     def n_legs(self) -> int:
         """Number of actuated legs."""
@@ -288,10 +296,17 @@ class MachineDesign:
         raise InvalidDesign("legs.number", number, f"no such leg in design '{self.name}'")
 
 
-def require_design(design: object) -> MachineDesign:
-    """``design`` itself if it is a :class:`MachineDesign`, else InvalidParameter (the
-    entry points of every route call this first)."""
-    if not isinstance(design, MachineDesign):
+def require_design(design: object, chains: bool = False) -> MachineDesign:
+    """``design`` itself if it is a :class:`MachineDesign` (or, with ``chains``, any
+    design), else InvalidParameter (the entry points of every route call this first)."""
+    from .chain import ChainDesign
+
+    kinds = (MachineDesign, ChainDesign) if chains else MachineDesign
+    if isinstance(design, ChainDesign) and not chains:
+        raise InvalidParameter(
+            "design", design.name, "a chain design: use the screw route (pkmkit.screw)"
+        )
+    if not isinstance(design, kinds):
         raise InvalidParameter(
             "design", type(design).__name__, "must be a MachineDesign (see pkmkit.load_design)"
         )

@@ -13,7 +13,7 @@ from typing import Any, Literal
 
 from ..validate import ANGLE_LIMIT_DEG, LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE
 
-__all__ = ["SCHEMA", "TASK_NAMES", "Key", "Table"]
+__all__ = ["CHAIN_SCHEMA", "RUS_ONLY_TABLES", "SCHEMA", "TASK_NAMES", "Key", "Table"]
 
 Kind = Literal[
     "string",
@@ -290,5 +290,84 @@ SCHEMA: tuple[Table, ...] = (
         (Key("table", "string", "", "Printed under the design's table.", False, ""),),
         required=False,
         bundled_only=True,
+    ),
+)
+
+
+_POSE_TABLE = next(t for t in SCHEMA if t.name == "reference_pose")
+_WORKSPACE_TABLE = next(t for t in SCHEMA if t.name == "workspace")
+
+RUS_ONLY_TABLES = ("geometry", "layout", "legs", "passive_leg", "notes")
+"""Tables of the R-U-S family, which a chain design does not have."""
+
+CHAIN_SCHEMA: tuple[Table, ...] = (
+    Table(
+        "",
+        "The top level of a chain design (legs as joint chains).",
+        (
+            Key("name", "name", "", f"Short name of the design ({NAME_PATTERN.pattern})."),
+            Key(
+                "description",
+                "string",
+                "",
+                "Free text: say where the numbers come from.",
+                False,
+                "",
+            ),
+            Key(
+                "task_coordinates",
+                "strings",
+                "",
+                "All six, or a subset of x y z roll pitch (roll and pitch then define the "
+                "tool axis) set by the constraining leg.",
+                False,
+                list(TASK_NAMES),
+                choices=TASK_NAMES,
+            ),
+        ),
+    ),
+    _POSE_TABLE,
+    Table(
+        "stiffness",
+        "Default joint stiffness (virtual joints without their own take k_link at run time).",
+        (
+            Key(
+                "k_act",
+                "number",
+                "N·m/rad or N/m",
+                "Stiffness of actuated joints without their own.",
+                range=STIFFNESS_RANGE,
+            ),
+        ),
+    ),
+    _WORKSPACE_TABLE,
+    Table(
+        "leg",
+        "A leg: a serial chain from the base to the platform; with every joint value at "
+        "0 its end frame is the platform frame at the reference pose.",
+        (Key("name", "name", "", "Leg name (unique)."),),
+        array=True,
+    ),
+    Table(
+        "leg.joints",
+        "Its joints, base to platform (world axes at the reference pose). Universal and "
+        "spherical joints are 2 or 3 revolutes at one location.",
+        (
+            Key("name", "string", "", "Joint name (an identifier, unique in the leg)."),
+            Key("type", "string", "", "Joint type.", choices=("revolute", "prismatic")),
+            Key("axis", "vector", "", "Unit axis.", range=_COORDINATE),
+            Key("location", "vector", "m", "A point of the axis.", range=_COORDINATE),
+            Key("role", "string", "", "Its role.", choices=("actuated", "passive", "virtual")),
+            Key(
+                "stiffness",
+                "number",
+                "N·m/rad or N/m",
+                "Its own stiffness (actuated default k_act, virtual default k_link).",
+                False,
+                None,
+                STIFFNESS_RANGE,
+            ),
+        ),
+        array=True,
     ),
 )

@@ -21,15 +21,17 @@ from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter, UnreachablePose
 from ..linalg import safe_inverse
 from ..pose import Pose
-from .screws import chain_forward_batch
+from .screws import ScrewChain, chain_forward_batch
 from .task_space import task_array, task_jacobian_batch, task_values, task_values_batch
 
 __all__ = [
+    "NEWTON_TOLERANCE",
     "ForwardBatch",
     "PassiveSolution",
     "PoseInput",
     "passive_jacobian",
     "platform_pose",
+    "solve_constraining_leg",
     "solve_passive_leg",
 ]
 
@@ -59,6 +61,8 @@ class PassiveSolution:
         reason: 0 where reached, else the code of the first failure, (N,).
         value: The value that shows the failure (z, the residual or a slide length).
         joint: Index of the offending slide where ``reason`` is a slide length.
+        joint_names: Names of the leg's joints, for messages.
+        leg: The leg's label in messages (None: "the passive leg").
     """
 
     q: np.ndarray
@@ -68,42 +72,66 @@ class PassiveSolution:
     reason: np.ndarray
     value: np.ndarray
     joint: np.ndarray
+    joint_names: tuple[str, ...] = ()
+    leg: str | None = None
 
     @property
     def reached(self) -> np.ndarray:
-        """Rows whose pose the passive leg reaches."""
+        """Rows whose pose the leg reaches."""
         return self.reason == _REACHED
 
-    def error(self, row: int, design: MachineDesign) -> UnreachablePose | None:
+    def error(self, row: int) -> UnreachablePose | None:
         """The :class:`UnreachablePose` of ``row``, or None where it was reached."""
-        code, value = int(self.reason[row]), float(self.value[row])
+        code, value, leg = int(self.reason[row]), float(self.value[row]), self.leg
         if code == _BELOW_BASE:
-            return UnreachablePose(None, "z", value, "the platform must be above the base")
+            return UnreachablePose(leg, "z", value, "the platform must be above the base")
         if code == _NO_CONVERGENCE:
-            return UnreachablePose(None, "task residual", value, "passive-leg IK did not converge")
+            return UnreachablePose(leg, "task residual", value, "its IK did not converge")
         if code == _SLIDE:
-            name = design.passive_leg.joints[int(self.joint[row])].name
-            return UnreachablePose(None, f"length of slide '{name}'", value)
+            name = self.joint_names[int(self.joint[row])]
+            return UnreachablePose(leg, f"length of slide '{name}'", value)
         return None
 
 
 def solve_passive_leg(
     design: MachineDesign, tasks: np.ndarray, forward: ForwardBatch | None = None
 ) -> PassiveSolution:
-    """Joint values of the passive leg that reach each row of ``tasks`` (N, n), SI.
+    """Joint values of the passive leg that reach each row of ``tasks`` (N, n), SI
+    (:func:`solve_constraining_leg` with the design's passive leg and slide lengths)."""
+    leg = design.passive_leg
+    lengths = [j.length if j.type == "prismatic" else np.inf for j in leg.joints]
+    return solve_constraining_leg(
+        leg, leg.real, design.task_coordinates, design.reference_pose, tasks, forward, lengths
+    )
 
-    Newton's method on the real joints from the reference (all joints 0), the virtual
-    joints held at 0; ``forward`` is the leg's kinematics (default: the screw model).
+
+def solve_constraining_leg(
+    leg: ScrewChain,
+    free: Sequence[int],
+    names: Sequence[str],
+    reference: Pose,
+    tasks: np.ndarray,
+    forward: ForwardBatch | None = None,
+    lengths: Sequence[float] | None = None,
+    label: str | None = None,
+) -> PassiveSolution:
+    """Joint values of a leg whose free joints ``free`` set the task coordinates
+    ``names`` of the platform, for each row of ``tasks`` (N, n), SI.
+
+    Newton's method on the free joints from the reference (all joints 0), the others
+    held at 0; ``forward`` is the leg's kinematics (default: the screw model), and
+    ``lengths`` the extent of each slide at 0 (it must stay positive).
     """
-    leg, names = design.passive_leg, design.task_coordinates
     if forward is None:
 
         def forward(q):
-            return chain_forward_batch(leg, q, design.reference_pose)
+            return chain_forward_batch(leg, q, reference)
 
+    names = tuple(names)
     tasks = np.asarray(tasks, dtype=float).reshape(-1, len(names))
-    N, real = len(tasks), np.array(leg.real)
-    q = np.zeros((N, 6))
+    n_joints = len(leg.screws)
+    N, real = len(tasks), np.array(free)
+    q = np.zeros((N, n_joints))
     reason, value, joint = np.zeros(N, np.int8), np.full(N, np.nan), np.zeros(N, int)
     if "z" in names:
         z = tasks[:, names.index("z")]
@@ -128,14 +156,17 @@ def solve_passive_leg(
         active[rows] &= np.all(np.isfinite(q[rows]), axis=1)
     failed = (reason == _REACHED) & ~(residual <= NEWTON_TOLERANCE)
     reason[failed], value[failed] = _NO_CONVERGENCE, residual[failed]
-    lengths = np.array([j.length if j.type == "prismatic" else np.inf for j in leg.joints])
+    lengths = np.full(n_joints, np.inf) if lengths is None else np.asarray(lengths, float)
     slides = lengths + q
     short = (reason == _REACHED) & np.any(slides <= 0, axis=1)
     joint[short] = np.argmax(slides[short] <= 0, axis=1)
     reason[short], value[short] = _SLIDE, slides[short, joint[short]]
     q[~np.isfinite(q)] = 0.0  # failed rows: keep the final forward free of NaN
     position, rotation, J = forward(q)
-    return PassiveSolution(q, position, rotation, J, reason, value, joint)
+    joint_names = tuple(
+        getattr(j, "name", str(k)) for k, j in enumerate(getattr(leg, "joints", ()))
+    )
+    return PassiveSolution(q, position, rotation, J, reason, value, joint, joint_names, label)
 
 
 def passive_jacobian(design: MachineDesign, q: np.ndarray) -> np.ndarray:
@@ -146,7 +177,9 @@ def passive_jacobian(design: MachineDesign, q: np.ndarray) -> np.ndarray:
 def platform_pose(
     design: MachineDesign, pose: PoseInput = None, forward: ForwardBatch | None = None
 ) -> tuple[Pose, np.ndarray, np.ndarray | None]:
-    """The platform pose, its task coordinates, and the passive leg's joint values.
+    """The platform pose, its task coordinates, and the passive leg's joint values (None
+    without a passive leg, and for chain designs: see
+    :func:`pkmkit.kinematics.chains.chain_pose`).
 
     ``pose`` is ``None`` (the reference pose), a :class:`Pose`, or the task coordinates
     (SI units; ``design.task_coordinates`` says which). For a machine with a passive
@@ -157,6 +190,13 @@ def platform_pose(
         InvalidParameter: for the wrong number of task coordinates, or non-finite ones.
         UnreachablePose: if the passive leg cannot reach the pose.
     """
+    from ..design.chain import ChainDesign
+
+    if isinstance(design, ChainDesign):
+        from .chains import chain_pose
+
+        solved, task, _ = chain_pose(design, pose)
+        return solved, task, None
     names = require_design(design).task_coordinates
     if pose is None:
         pose = design.reference_pose
@@ -168,7 +208,7 @@ def platform_pose(
         return pose, pose.xyz_rpy(), None
     target = task_values(pose, names) if isinstance(pose, Pose) else task_array(pose, names)
     solution = solve_passive_leg(design, target[None], forward)
-    error = solution.error(0, design)
+    error = solution.error(0)
     if error is not None:
         raise error
     solved = Pose(solution.positions[0], solution.rotations[0])

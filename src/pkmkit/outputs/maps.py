@@ -133,7 +133,7 @@ def map_values(
     Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), ``condition``,
     ``status`` and ``flagged`` (N,), and the ``quantity`` and ``axes`` used.
     """
-    quantity = reported_quantity(design.passive_leg is not None)
+    quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]
     N = len(tasks)
     out = {

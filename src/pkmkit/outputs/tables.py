@@ -11,11 +11,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..analytic import analytic_stiffness
 from ..batch.analytic import batch_stiffness
 from ..design.machine import MachineDesign
 from ..kinematics.platform import platform_pose
 from ..result import DISPLAY_AXES, QUANTITY_UNITS, diagonal_in, reported_quantity
+from ..routes import stiffness
 
 __all__ = [
     "TABLE_K_LINKS",
@@ -57,6 +57,7 @@ class StiffnessTable:
     k_links: tuple[float | None, ...]
     diagonals: np.ndarray
     note: str = ""
+    actuator_unit: str = "N·m/rad"
 
 
 def stiffness_table(
@@ -71,14 +72,14 @@ def stiffness_table(
     constrained directions, the compliance diagonal in the order of Tables 6.2–6.4
     (rx ry rz x y z).
     """
-    quantity = reported_quantity(design.passive_leg is not None)
+    quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]
     reference = platform_pose(design)[1][None, :]
     rows = []
     for k_link in k_links:
         batch = batch_stiffness(design, reference, k_link)
         if not batch.valid.all():  # the reference pose itself is bad: say why
-            analytic_stiffness(design, None, k_link)
+            stiffness(design, None, k_link)
         matrix = batch.stiffness if quantity == "stiffness" else batch.compliance
         rows.append(diagonal_in(matrix[0], axes))
     k_act = design.actuator_stiffnesses
@@ -87,6 +88,7 @@ def stiffness_table(
         quantity=quantity,
         axes=tuple(axes),
         k_act=float(k_act[0]) if np.all(k_act == k_act[0]) else float("nan"),
+        actuator_unit=design.actuator_unit,
         k_links=tuple(k_links),
         diagonals=np.array(rows),
         note=note,
@@ -125,7 +127,7 @@ def render_table(table: StiffnessTable) -> str:
     widths = [max(len(r[i]) for r in [header, *body]) for i in range(len(header))]
     lines = [
         f"{table.mechanism}: {table.quantity} at the reference pose "
-        "(K_actuator and K_link in N·m/rad)",
+        f"(K_actuator in {table.actuator_unit}, K_link in N·m/rad)",
         "  ".join(h.ljust(w) for h, w in zip(header, widths)),
         "  ".join("-" * w for w in widths),
     ]

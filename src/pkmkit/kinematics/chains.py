@@ -1,0 +1,247 @@
+"""Closing the legs of a chain design on platform poses, and closed-loop FK.
+
+Inverse kinematics: the platform pose comes from the task coordinates (all six, or the
+constraining leg's Newton on the others, :func:`~pkmkit.kinematics.platform.
+solve_constraining_leg`); then every other leg is closed on it by Newton's method on
+SE(3) over its non-virtual joints, the virtual joints held at 0 (the unloaded geometry).
+Poses are stacked; a single pose is a stack of one.
+
+Forward kinematics: actuated joint values → platform pose, by Newton on the closure
+equations of all legs at once (:func:`forward_kinematics`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..design.chain import Chain, ChainDesign
+from ..errors import InvalidParameter, UnreachablePose
+from ..linalg import safe_inverse
+from ..pose import Pose, rodrigues, rotation_log, rotation_rpy
+from .platform import PoseInput, solve_constraining_leg
+from .screws import chain_forward_batch
+from .task_space import task_array, task_values
+
+__all__ = [
+    "CLOSURE_TOLERANCE",
+    "ChainSolution",
+    "chain_pose",
+    "close_chains",
+    "close_leg",
+    "forward_kinematics",
+]
+
+CLOSURE_TOLERANCE = 1e-12
+"""Largest accepted closure error of a leg (m and rad)."""
+ITERATIONS = 40
+
+
+def _pose_error(position, rotation, target_position, target_rotation) -> np.ndarray:
+    """[δθ; δp] (..., 6), book order: what moves the chain's end onto the target."""
+    rotation_error = rotation_log(target_rotation @ np.swapaxes(rotation, -1, -2))
+    return np.concatenate([rotation_error, target_position - position], axis=-1)
+
+
+def close_leg(
+    leg: Chain,
+    reference: Pose,
+    positions: np.ndarray,
+    rotations: np.ndarray,
+    seed: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Joint values (N, n) closing ``leg`` on poses (N, 3), (N, 3, 3), the residuals (N,)
+    (m and rad; ``inf`` where Newton failed) and the leg's Jacobians (N, 6, n) there."""
+    closing = np.array(leg.closing)
+    N = len(positions)
+    q = np.zeros((N, len(leg.joints))) if seed is None else np.array(seed, dtype=float)
+    residual = np.full(N, np.inf)
+    active = np.ones(N, bool)
+    for _ in range(ITERATIONS):
+        rows = np.flatnonzero(active)
+        if rows.size == 0:
+            break
+        p, R, J = chain_forward_batch(leg, q[rows], reference)
+        error = _pose_error(p, R, positions[rows], rotations[rows])
+        residual[rows] = np.abs(error).max(axis=1)
+        done = ~(residual[rows] > 1e-15)
+        active[rows[done]] = False
+        rows, error, J = rows[~done], error[~done], J[~done]
+        inverse, solvable = safe_inverse(J[..., closing])
+        q[rows[solvable][:, None], closing[None, :]] += np.einsum(
+            "pij,pj->pi", inverse[solvable], error[solvable]
+        )
+        active[rows[~solvable]] = False
+        active[rows] &= np.all(np.isfinite(q[rows]), axis=1)
+    q[~np.isfinite(q)] = 0.0
+    residual[~(residual <= CLOSURE_TOLERANCE)] = np.inf
+    _, _, J = chain_forward_batch(leg, q, reference)
+    return q, residual, J
+
+
+@dataclass(frozen=True, eq=False)
+class ChainSolution:
+    """The legs of a chain design closed on N poses.
+
+    Attributes:
+        positions, rotations: Platform poses, (N, 3) and (N, 3, 3).
+        q: Joint values of each leg, (N, n_leg), design order.
+        jacobians: Each leg's Jacobian at the platform centre (N, 6, n_leg), book order.
+        failed_leg: Per row, the name of the first leg that cannot close ("" if none).
+        quantity, value: What shows the failure, per row.
+    """
+
+    positions: np.ndarray
+    rotations: np.ndarray
+    q: tuple[np.ndarray, ...]
+    jacobians: tuple[np.ndarray, ...]
+    failed_leg: np.ndarray
+    quantity: np.ndarray
+    value: np.ndarray
+
+    @property
+    def reached(self) -> np.ndarray:
+        """Rows where every leg closes."""
+        return self.failed_leg == ""
+
+    def error(self, row: int) -> UnreachablePose | None:
+        """The :class:`UnreachablePose` of ``row``, or None where every leg closes."""
+        if self.reached[row]:
+            return None
+        leg = str(self.failed_leg[row])
+        return UnreachablePose(
+            leg, str(self.quantity[row]), float(self.value[row]), "the chain cannot close"
+        )
+
+
+def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
+    """Close every leg of ``design`` for each row of task coordinates ``tasks`` (N, m)."""
+    tasks = np.asarray(tasks, dtype=float).reshape(-1, design.dof)
+    N = len(tasks)
+    failed = np.full(N, "", dtype=object)
+    quantity = np.full(N, "", dtype=object)
+    value = np.full(N, np.nan)
+    constraining = design.constraining_leg
+    solved: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    if constraining is None:
+        positions = tasks[:, :3]
+        rotations = rotation_rpy(tasks[:, 3], tasks[:, 4], tasks[:, 5])
+    else:
+        names = design.task_coordinates
+        solution = solve_constraining_leg(
+            constraining,
+            constraining.closing,
+            names,
+            design.reference_pose,
+            tasks,
+            label=constraining.name,
+        )
+        positions, rotations = solution.positions, solution.rotations
+        for row in np.flatnonzero(~solution.reached):
+            error = solution.error(row)
+            failed[row], quantity[row], value[row] = constraining.name, error.quantity, error.value
+        solved[constraining.name] = (solution.q, solution.jacobian)
+    for leg in design.legs:
+        if leg.name in solved:
+            continue
+        q, residual, J = close_leg(leg, design.reference_pose, positions, rotations)
+        bad = (failed == "") & ~np.isfinite(residual)
+        failed[bad], quantity[bad], value[bad] = leg.name, "closure residual", np.inf
+        solved[leg.name] = (q, J)
+    return ChainSolution(
+        positions,
+        rotations,
+        tuple(solved[leg.name][0] for leg in design.legs),
+        tuple(solved[leg.name][1] for leg in design.legs),
+        failed,
+        quantity,
+        value,
+    )
+
+
+def chain_pose(
+    design: ChainDesign, pose: PoseInput = None
+) -> tuple[Pose, np.ndarray, ChainSolution]:
+    """The platform pose, its task coordinates and the closed legs (a stack of one).
+
+    Raises:
+        InvalidParameter: for wrong task coordinates.
+        UnreachablePose: naming the leg that cannot close, and the pose.
+    """
+    names = design.task_coordinates
+    if pose is None:
+        pose = design.reference_pose
+    if isinstance(pose, Pose):
+        task = pose.xyz_rpy() if design.dof == 6 else task_values(pose, names)
+    else:
+        task = task_array(pose, names)
+    solution = close_chains(design, task[None])
+    error = solution.error(0)
+    if error is not None:
+        raise error
+    solved = Pose(solution.positions[0], solution.rotations[0])
+    if isinstance(pose, Pose):
+        gap = max(
+            np.abs(solved.position - pose.position).max(),
+            np.abs(solved.rotation - pose.rotation).max(),
+        )
+        if gap > 1e-9:
+            leg = design.constraining_leg
+            raise UnreachablePose(leg and leg.name, "distance to the allowed pose", float(gap))
+    return solved, task, solution
+
+
+def forward_kinematics(
+    design: ChainDesign, actuated: np.ndarray, iterations: int = 50
+) -> tuple[Pose, float]:
+    """The platform pose for actuated joint values (one per actuated joint, legs in
+    design order), by Newton on the closure of all legs at once from the reference.
+
+    Returns:
+        The pose and the final residual (m and rad).
+
+    Raises:
+        InvalidParameter: for the wrong number of values.
+        UnreachablePose: if Newton does not converge (naming the residual).
+    """
+    actuated = np.asarray(actuated, dtype=float).ravel()
+    slots = [(i, k) for i, leg in enumerate(design.legs) for k in leg.indices("actuated")]
+    if actuated.size != len(slots) or not np.all(np.isfinite(actuated)):
+        raise InvalidParameter("joints", actuated.tolist(), f"need {len(slots)} finite values")
+    q = [np.zeros(len(leg.joints)) for leg in design.legs]
+    for (i, k), v in zip(slots, actuated):
+        q[i][k] = v
+    free = [[k for k in leg.indices("passive")] for leg in design.legs]
+    position, rotation = design.reference_pose.position.copy(), design.reference_pose.rotation
+    residual = np.inf
+    for _ in range(iterations):
+        rows, errors = [], []
+        for leg, values, unknown in zip(design.legs, q, free):
+            p, R, J = chain_forward_batch(leg, values, design.reference_pose)
+            errors.append(_pose_error(p, R, position, rotation))  # leg end → platform
+            rows.append((J, unknown))
+        e = np.concatenate(errors)
+        residual = float(np.abs(e).max())
+        if residual <= 1e-14:
+            break
+        # Unknowns: the platform twist (6) and every leg's passive joints.
+        sizes = [len(u) for u in free]
+        M = np.zeros((6 * len(design.legs), 6 + sum(sizes)))
+        column = 6
+        for block, ((J, unknown), size) in enumerate(zip(rows, sizes)):
+            M[6 * block : 6 * block + 6, :6] = np.eye(6)
+            M[6 * block : 6 * block + 6, column : column + size] = -J[:, unknown]
+            column += size
+        step, *_ = np.linalg.lstsq(M, -e, rcond=None)
+        position = position + step[3:6]
+        angle = np.linalg.norm(step[:3])
+        if angle > 0:
+            rotation = rodrigues(step[:3] / angle, angle) @ rotation
+        column = 6
+        for values, unknown, size in zip(q, free, sizes):
+            values[unknown] += step[column : column + size]
+            column += size
+    if not residual <= CLOSURE_TOLERANCE:
+        raise UnreachablePose(None, "closure residual", residual, "forward kinematics diverged")
+    return Pose(position, rotation), residual

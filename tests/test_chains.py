@@ -1,0 +1,172 @@
+"""Chain designs: the chapter's machines as joint chains, a Gough–Stewart platform
+against its closed form, closed-loop forward kinematics, and the bundled files."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import pkmkit
+from conftest import random_reachable_tasks
+from pkmkit import Pose, load_design
+from pkmkit.design.chain import ChainDesign
+from pkmkit.kinematics.chains import chain_pose, close_chains, forward_kinematics
+from pkmkit.pose import rodrigues, rotation_log
+from pkmkit.screw import screw_stiffness
+
+ROOT = Path(__file__).resolve().parents[1]
+CHAPTER = ["rus6", "rus5p", "rus4p", "rus3p"]
+OTHERS = ["stewart", "hexaglide", "tricept"]
+
+
+def _rel(a, b):
+    return np.linalg.norm(a - b) / np.linalg.norm(b)
+
+
+@pytest.mark.parametrize("name", CHAPTER)
+@pytest.mark.parametrize("k_link", [None, 1e3, 1e5, 1e9])
+def test_chapter_machines_as_chains_equal_the_analytic_route(name, k_link):
+    """The same machines written as chains give the analytic K and C to 1e-12 relative,
+    at the reference and at random poses, rigid and flexible."""
+    design, chains = load_design(name), load_design(f"{name}_chain")
+    assert isinstance(chains, ChainDesign) and chains.task_coordinates == design.task_coordinates
+    tasks = [pkmkit.platform_pose(design)[1], *random_reachable_tasks(design, 4, seed=11)]
+    for task in tasks:
+        book = pkmkit.analytic_stiffness(design, task, k_link)
+        ours = screw_stiffness(chains, task, k_link)
+        assert _rel(ours.compliance, book.compliance) < 1e-12
+        if book.stiffness is None:
+            assert ours.stiffness is None
+        else:
+            assert _rel(ours.stiffness, book.stiffness) < 1e-12
+        np.testing.assert_allclose(ours.pose.position, book.pose.position, atol=1e-12)
+        assert ours.condition_A == pytest.approx(book.condition_A, rel=1e-9)
+
+
+def _stewart_reference_K(design, pose: Pose) -> np.ndarray:
+    """K = Jᵀ diag(k) J, rows of J the unit leg vectors u_i and their moments
+    (p_i − P) × u_i about the platform centre (book order [m; f])."""
+    reference = design.reference_pose
+    rows = []
+    for leg in design.legs:
+        base = np.array(leg.joints[0].location)  # the universal joint
+        tip = np.array(leg.joints[-1].location)  # the spherical joint, reference pose
+        local = reference.rotation.T @ (tip - reference.position)
+        point = pose.position + pose.rotation @ local
+        u = (point - base) / np.linalg.norm(point - base)
+        rows.append(np.concatenate([np.cross(point - pose.position, u), u]))
+    J = np.array(rows)
+    return J.T @ (design.k_act * J)
+
+
+@pytest.mark.parametrize(
+    "offset",
+    [(0, 0, 0, 0, 0, 0), (0.03, -0.02, 0.05, 4, -3, 6), (-0.04, 0.01, -0.06, -5, 2, -8)],
+    ids=["reference", "displaced", "tilted"],
+)
+def test_gough_stewart_equals_its_closed_form(offset):
+    design = load_design("stewart")
+    x, y, z, roll, pitch, yaw = offset
+    pose = Pose.from_xyz_rpy(
+        x, y, design.reference_pose.position[2] + z, *np.radians([roll, pitch, yaw])
+    )
+    result = screw_stiffness(design, pose)
+    expected = _stewart_reference_K(design, pose)
+    assert _rel(result.stiffness, expected) < 1e-12
+    np.testing.assert_allclose(result.compliance @ result.stiffness, np.eye(6), atol=1e-9)
+
+
+@pytest.mark.parametrize("name", OTHERS)
+def test_closed_loop_forward_kinematics_inverts_the_inverse(name):
+    """IK then FK returns the pose, with a residual under 1e-12 (m, rad)."""
+    design = load_design(name)
+    rng = np.random.default_rng(5)
+    reference = pkmkit.platform_pose(design)[1]
+    for _ in range(3):
+        task = reference + rng.uniform(-0.02, 0.02, reference.size)
+        pose, _, solution = chain_pose(design, task)
+        actuated = np.concatenate(
+            [q[0, leg.indices("actuated")] for leg, q in zip(design.legs, solution.q)]
+        )
+        found, residual = forward_kinematics(design, actuated)
+        assert residual <= 1e-12
+        np.testing.assert_allclose(found.position, pose.position, atol=1e-10)
+        np.testing.assert_allclose(found.rotation, pose.rotation, atol=1e-10)
+
+
+def _closed_loop_jacobian_fd(design, actuated, h=1e-6):
+    """d(platform twist)/d(actuated joints), by central differences of the FK."""
+    columns = []
+    for k in range(actuated.size):
+        step = np.zeros_like(actuated)
+        step[k] = h
+        ahead, _ = forward_kinematics(design, actuated + step)
+        behind, _ = forward_kinematics(design, actuated - step)
+        rotation = rotation_log(ahead.rotation @ behind.rotation.T) / (2 * h)
+        columns.append(np.concatenate([rotation, (ahead.position - behind.position) / (2 * h)]))
+    return np.array(columns).T
+
+
+@pytest.mark.parametrize("name", ["stewart", "hexaglide"])
+def test_compliance_equals_finite_differences_of_the_forward_kinematics(name):
+    """With rigid links each actuator's compliance 1/k maps through the closed-loop
+    Jacobian: C = J_c diag(1/k) J_cᵀ, J_c from central differences of the FK."""
+    design = load_design(name)
+    task = pkmkit.platform_pose(design)[1] + np.array([0.01, -0.01, 0.02, 0.03, -0.02, 0.04])
+    pose, _, solution = chain_pose(design, task)
+    actuated = np.concatenate(
+        [q[0, leg.indices("actuated")] for leg, q in zip(design.legs, solution.q)]
+    )
+    J_c = _closed_loop_jacobian_fd(design, actuated)
+    expected = J_c @ np.diag(1.0 / design.actuator_stiffnesses) @ J_c.T
+    assert _rel(screw_stiffness(design, pose).compliance, expected) < 1e-6
+
+
+def test_tricept_is_rigid_in_its_constrained_directions():
+    """Three task coordinates: with rigid links the compliance has rank 3 and no finite
+    stiffness; flexible links make it full rank."""
+    design = load_design("tricept")
+    rigid = screw_stiffness(design)
+    assert rigid.stiffness is None
+    singular = np.linalg.svd(rigid.compliance, compute_uv=False)
+    assert np.sum(singular > 1e-12 * singular[0]) == 3
+    flexible = screw_stiffness(design, None, 1e6)
+    np.testing.assert_allclose(flexible.compliance @ flexible.stiffness, np.eye(6), atol=1e-8)
+
+
+def test_batched_screw_route_equals_single_poses():
+    design = load_design("hexaglide")
+    tasks = pkmkit.platform_pose(design)[1] + np.random.default_rng(2).uniform(-0.02, 0.02, (6, 6))
+    tasks[3, 2] = 5.0  # out of reach
+    batch = pkmkit.batch_stiffness(design, tasks)
+    assert batch.status.tolist() == [0, 0, 0, 1, 0, 0]
+    for row in (0, 5):
+        single = screw_stiffness(design, tasks[row])
+        assert _rel(batch.stiffness[row], single.stiffness) < 1e-12
+    assert close_chains(design, tasks).reached.tolist() == [True] * 3 + [False] + [True] * 2
+
+
+def test_rotation_log_inverts_rodrigues():
+    rng = np.random.default_rng(0)
+    for angle in (0.0, 1e-9, 0.3, 2.0, 3.0, np.pi - 1e-9, np.pi):
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        vector = rotation_log(rodrigues(axis, angle))
+        norm = np.linalg.norm(vector)
+        back = np.eye(3) if norm == 0 else rodrigues(vector / norm, norm)
+        np.testing.assert_allclose(back, rodrigues(axis, angle), atol=1e-14)
+
+
+def test_committed_chain_designs_are_the_generator_output(tmp_path):
+    """models/*_chain.toml, stewart, hexaglide and tricept are scripts/chain_models.py's."""
+    subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "chain_models.py"), "--out", str(tmp_path)],
+        check=True,
+        capture_output=True,
+    )
+    for path in sorted(tmp_path.glob("*.toml")):
+        assert path.read_text() == (ROOT / "models" / path.name).read_text(), path.name
