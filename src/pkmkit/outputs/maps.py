@@ -91,7 +91,7 @@ MAX_RESOLUTION = 1001
 
 
 def _grid(design: MachineDesign, resolution: int):
-    require_design(design)
+    require_design(design, chains=True)
     if isinstance(resolution, bool) or not isinstance(resolution, numbers.Integral):
         raise InvalidParameter("resolution", resolution, "must be an integer")
     if not 2 <= resolution <= MAX_RESOLUTION:

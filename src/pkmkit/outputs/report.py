@@ -13,12 +13,13 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analytic import analytic_stiffness
+from ..design.chain import ChainDesign
 from ..design.loader import load_design
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from ..files import output_folder
 from ..pose import CARTESIAN_AXES
+from ..routes import stiffness
 from .maps import compute_map, save_map
 from .tables import render_markdown, stiffness_table, table_json
 
@@ -33,11 +34,11 @@ def k_link_sweep(
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """Stiffness diagonal (x y z rx ry rz) for each k_link, and the rigid one (or None)."""
     diagonals = np.array(
-        [np.diag(analytic_stiffness(design, None, k).stiffness_in(CARTESIAN_AXES)) for k in k_links]
+        [np.diag(stiffness(design, None, k).stiffness_in(CARTESIAN_AXES)) for k in k_links]
     )
     rigid = None
-    if design.passive_leg is None:
-        rigid = np.diag(analytic_stiffness(design).stiffness_in(CARTESIAN_AXES))
+    if not design.constrained:
+        rigid = np.diag(stiffness(design).stiffness_in(CARTESIAN_AXES))
     return diagonals, rigid
 
 
@@ -116,7 +117,9 @@ def _write_into(
             figure.savefig(folder / "k_link_sweep.png", dpi=110)
             plt.close(figure)
             written.append(folder / "k_link_sweep.png")
-        if html:
+        if html and isinstance(design, ChainDesign):
+            bar.update()  # chain designs have no URDF models for a page yet
+        elif html:
             with step(name, "meshcat page"):
                 from .viewer import MachineViewer
 
