@@ -40,7 +40,10 @@ def _spherical(prefix: str, centre, first) -> list[str]:
     a = _unit(first)
     b = _unit(np.cross(a, [0.0, 0.0, 1.0]) if abs(a[2]) < 0.9 else np.cross(a, [1.0, 0, 0]))
     c = np.cross(a, b)
-    return [_joint(f"{prefix}{k + 1}", "revolute", axis, centre, "passive") for k, axis in enumerate((a, b, c))]
+    return [
+        _joint(f"{prefix}{k + 1}", "revolute", axis, centre, "passive")
+        for k, axis in enumerate((a, b, c))
+    ]
 
 
 def _header(name, description, tasks, pose, k_act, workspace) -> str:
@@ -73,7 +76,10 @@ def rus_as_chains(design) -> str:
     kin = inverse_kinematics(design, reference)
     tasks = design.task_coordinates
     task_values = pkmkit.platform_pose(design)[1]
-    workspace = {**{k: tuple(v) for k, v in design.workspace.ranges.items()}, **design.workspace.fixed}
+    workspace = {
+        **{k: tuple(v) for k, v in design.workspace.ranges.items()},
+        **design.workspace.fixed,
+    }
     rpy = np.degrees(reference.rpy())
     text = _header(
         f"{design.name}_chain",
@@ -140,7 +146,14 @@ def stewart() -> str:
         ("x", "y", "z", "roll", "pitch", "yaw"),
         ((0.0, 0.0, height), (0.0, 0.0, 0.0)),
         2.0e7,
-        {"x": (-0.05, 0.05), "y": (-0.05, 0.05), "z": height, "roll": 0.0, "pitch": 0.0, "yaw": 0.0},
+        {
+            "x": (-0.05, 0.05),
+            "y": (-0.05, 0.05),
+            "z": height,
+            "roll": 0.0,
+            "pitch": 0.0,
+            "yaw": 0.0,
+        },
     )
     for i, j in enumerate(order):
         text += _ups_leg(f"leg{i + 1}", base[i], platform[j])
@@ -162,7 +175,14 @@ def hexaglide() -> str:
         ("x", "y", "z", "roll", "pitch", "yaw"),
         ((0.0, 0.0, height), (0.0, 0.0, 0.0)),
         2.0e7,
-        {"x": (-0.05, 0.05), "y": (-0.05, 0.05), "z": height, "roll": 0.0, "pitch": 0.0, "yaw": 0.0},
+        {
+            "x": (-0.05, 0.05),
+            "y": (-0.05, 0.05),
+            "z": height,
+            "roll": 0.0,
+            "pitch": 0.0,
+            "yaw": 0.0,
+        },
     )
     for i, ((y, z), x) in enumerate(zip(rails, starts)):
         slider = np.array([x, y, z])
@@ -215,8 +235,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "models")
     args = parser.parse_args()
-    files = {f"{name}_chain.toml": rus_as_chains(pkmkit.load_design(name)) for name in ("rus6", "rus5p", "rus4p", "rus3p")}
-    files.update({"stewart.toml": stewart(), "hexaglide.toml": hexaglide(), "tricept.toml": tricept()})
+    files = {
+        f"{name}_chain.toml": rus_as_chains(pkmkit.load_design(name))
+        for name in ("rus6", "rus5p", "rus4p", "rus3p")
+    }
+    files.update(
+        {"stewart.toml": stewart(), "hexaglide.toml": hexaglide(), "tricept.toml": tricept()}
+    )
     for name, text in files.items():
         path = args.out / name
         path.write_text(text, encoding="utf-8")

@@ -1,32 +1,21 @@
-"""The generic virtual-joint method, checked on a serial arm (UR5, example-robot-data)."""
+"""The generic virtual-joint method, checked on a serial arm (UR5 of example-robot-data,
+loaded as pkmkit loads arms)."""
 
 from __future__ import annotations
 
-import importlib.metadata as metadata
-from pathlib import Path
-
 import numpy as np
-import pinocchio as pin
 import pytest
 
-from pkmkit import InvalidParameter
+from pkmkit import InvalidParameter, load_design
+from pkmkit.pinocchio import SerialArm
 from pkmkit.vjm import virtual_joint_stiffness
-
-
-def _ur5() -> pin.Model:
-    share = Path(metadata.distribution("example-robot-data").locate_file("cmeel.prefix/share"))
-    urdf = share / "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf"
-    return pin.buildModelFromUrdf(str(urdf))
 
 
 @pytest.fixture(scope="module")
 def ur5_jacobian():
-    model = _ur5()
-    data = model.createData()
-    q = np.array([0.3, -1.1, 1.4, -0.9, 1.2, 0.4])
-    assert model.nq == 6
-    J = pin.computeFrameJacobian(model, data, q, model.getFrameId("tool0"), pin.LOCAL_WORLD_ALIGNED)
-    return J
+    arm = SerialArm(load_design("ur5"))
+    assert arm.model.nq == 6
+    return arm.jacobian(np.array([0.3, -1.1, 1.4, -0.9, 1.2, 0.4]))
 
 
 COMPLIANCES = np.array([1e-6, 2e-6, 1.5e-6, 5e-6, 4e-6, 8e-6])  # rad/(N·m)

@@ -4,30 +4,34 @@ asked for.
 * ``"analytic"``: the book's closed forms (R-U-S designs);
 * ``"pinocchio"``: the URDF leg models in Pinocchio (R-U-S designs);
 * ``"screw"``: the product of exponentials and the virtual-joint method (chain designs);
-* ``"auto"``: analytic for R-U-S designs, screw for chain designs.
+* ``"auto"``: analytic for R-U-S designs, screw for chain designs, Pinocchio for the
+  serial arms of example-robot-data.
 """
 
 from __future__ import annotations
 
 from typing import Literal
 
+import numpy as np
+
 from .analytic import analytic_stiffness
+from .design.arm import ArmDesign
 from .design.chain import ChainDesign
 from .design.machine import MachineDesign, require_design
 from .errors import InvalidParameter
-from .kinematics.platform import PoseInput
+from .kinematics.platform import PoseInput, platform_pose
 from .result import StiffnessResult
 from .screw import screw_stiffness
 from .validate import check_option
 
-__all__ = ["METHODS", "Method", "stiffness"]
+__all__ = ["METHODS", "Method", "reference_task", "stiffness"]
 
 Method = Literal["auto", "analytic", "pinocchio", "screw"]
 METHODS = ("auto", "analytic", "pinocchio", "screw")
 
 
 def stiffness(
-    design: MachineDesign | ChainDesign,
+    design: MachineDesign | ChainDesign | ArmDesign,
     pose: PoseInput = None,
     k_link: float | None = None,
     method: Method = "auto",
@@ -38,6 +42,12 @@ def stiffness(
         InvalidParameter: for a route that does not handle the design, and as the routes.
     """
     check_option("method", method, METHODS)
+    if isinstance(design, ArmDesign):
+        if method not in ("auto", "pinocchio"):
+            raise InvalidParameter("method", method, "serial arms run on the pinocchio route")
+        from .pinocchio import SerialArm
+
+        return SerialArm(design).stiffness(pose, k_link)
     require_design(design, chains=True)
     chain = isinstance(design, ChainDesign)
     if method == "auto":
@@ -56,3 +66,13 @@ def stiffness(
 
         return PinocchioMachine(design).stiffness(pose, k_link)
     return analytic_stiffness(design, pose, k_link)
+
+
+def reference_task(design: MachineDesign | ChainDesign | ArmDesign) -> np.ndarray:
+    """The task coordinates of the design's reference pose (SI): for a serial arm, the
+    end-effector pose at its neutral configuration."""
+    if isinstance(design, ArmDesign):
+        from .pinocchio import SerialArm
+
+        return SerialArm(design).reference_pose.xyz_rpy()
+    return platform_pose(design)[1]

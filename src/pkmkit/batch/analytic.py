@@ -33,6 +33,7 @@ from ..analytic import (
     stiffness_from_legs,
     virtual_residual,
 )
+from ..design.arm import ArmDesign
 from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter
@@ -117,7 +118,8 @@ def iter_batches(
     ``engine`` is ``"numpy"``, ``"kernel"`` (compiled; six legs without a passive leg)
     or ``"auto"`` (the kernel where it applies and numba is installed).
     """
-    require_design(design, chains=True)
+    if not isinstance(design, ArmDesign):
+        require_design(design, chains=True)
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     check_option("engine", engine, ENGINES)
     try:
@@ -129,7 +131,11 @@ def iter_batches(
     if tasks.ndim != 2 or tasks.shape[1] != design.dof:
         raise InvalidParameter("tasks", tasks.shape, f"need shape (N, {design.dof})")
     evaluate = _evaluate
-    if isinstance(design, ChainDesign):
+    if isinstance(design, ArmDesign):
+        from .serial import arm_evaluate
+
+        evaluate = arm_evaluate
+    elif isinstance(design, ChainDesign):
         from .screw import screw_evaluate
 
         evaluate = screw_evaluate

@@ -29,6 +29,7 @@ __all__ = [
     "MAX_SCALE",
     "MAX_SECONDS",
     "cmd_check",
+    "cmd_fk",
     "cmd_report",
     "cmd_show",
     "cmd_stiffness",
@@ -91,11 +92,21 @@ def cmd_table(args: argparse.Namespace) -> None:
 
 
 def cmd_stiffness(args: argparse.Namespace) -> None:
+    from ..design.arm import ArmDesign
     from ..routes import stiffness
 
     design = design_from_args(args)
-    task = task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    if args.joints is not None:
+        if not isinstance(design, ArmDesign):
+            raise InvalidParameter("--joints", args.joints, "joint values are for serial arms")
+        from ..pinocchio import SerialArm
+
+        _print_stiffness(
+            args, design, SerialArm(design).stiffness(None, k_link, np.radians(args.joints))
+        )
+        return
+    task = task_from_args(design, args.pose)
     if args.models is not None and args.method != "pinocchio":
         raise InvalidParameter("--models", args.models, "goes with --method pinocchio")
     if args.method == "pinocchio" and args.models is not None:
@@ -104,12 +115,17 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
         result = load_model_folder(design, args.models)[0].stiffness(task, k_link)
     else:
         result = stiffness(design, task, k_link, args.method)
+    _print_stiffness(args, design, result)
+
+
+def _print_stiffness(args: argparse.Namespace, design, result) -> None:
+    k_link = result.k_link
     K, C = result.stiffness_in(CARTESIAN_AXES), result.compliance_in(CARTESIAN_AXES)
     if args.json:
         document = {
             "mechanism": result.mechanism,
             "method": result.method,
-            "pose": [float(v) for v in result.task],
+            "pose": [float(v) + 0.0 for v in result.task],
             "axes": list(CARTESIAN_AXES),
             "stiffness": None if K is None else K.tolist(),
             "compliance": None if C is None else C.tolist(),
@@ -240,3 +256,47 @@ def cmd_check(args: argparse.Namespace) -> None:
             str(args.models),
             f"models disagree with the design (relative gap {gap:.2e})",
         )
+
+
+def cmd_fk(args: argparse.Namespace) -> None:
+    """Closed-loop forward kinematics of a chain design (or a serial arm)."""
+    from ..design.arm import ArmDesign
+    from ..design.chain import ChainDesign
+
+    design = design_from_args(args)
+    if isinstance(design, ArmDesign):
+        from ..pinocchio import SerialArm
+
+        pose, residual = SerialArm(design).forward(np.radians(args.joints)), 0.0
+    elif isinstance(design, ChainDesign):
+        from ..kinematics.chains import forward_kinematics
+
+        kinds = [j.type for leg in design.legs for j in leg.joints if j.role == "actuated"]
+        if len(args.joints) != len(kinds):
+            raise InvalidParameter(
+                "--joints", args.joints, f"need {len(kinds)} values, one per actuated joint"
+            )
+        values = [
+            v if kind == "prismatic" else math.radians(v) for v, kind in zip(args.joints, kinds)
+        ]
+        pose, residual = forward_kinematics(design, np.array(values))
+    else:
+        raise InvalidParameter(
+            args.mechanism,
+            design.name,
+            "fk is for chain designs and serial arms (try its _chain design)",
+        )
+    x, y, z, roll, pitch, yaw = pose.xyz_rpy() + 0.0
+    if args.json:
+        document = {
+            "mechanism": design.name,
+            "joints": list(args.joints),
+            "pose": [x, y, z, roll, pitch, yaw],
+            "residual": residual,
+        }
+        print(json.dumps(document, allow_nan=False))
+        return
+    print(
+        f"{design.name}: platform pose x={x:.6g} y={y:.6g} z={z:.6g} m, roll={math.degrees(roll):.6g} pitch={math.degrees(pitch):.6g} yaw={math.degrees(yaw):.6g} deg"
+    )
+    print(f"closure residual {residual:.3g} (m and rad)")

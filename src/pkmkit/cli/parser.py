@@ -58,18 +58,23 @@ def build_parser() -> argparse.ArgumentParser:
     table.add_argument("--json", action="store_true", help="print JSON instead of text")
     table.set_defaults(run=commands.cmd_table)
 
-    def add_pose(p: argparse.ArgumentParser, required: bool, help: str) -> None:
+    def add_pose(p, required: bool, help: str) -> None:
         p.add_argument("--pose", type=float, nargs="+", required=required, metavar="V", help=help)
+
+    def add_joints(p, help: str, required: bool = False) -> None:
+        p.add_argument("--joints", type=float, nargs="+", metavar="Q", required=required, help=help)
 
     stiff = sub.add_parser("stiffness", help="stiffness and compliance at one pose")
     add_mechanism(stiff)
+    where = stiff.add_mutually_exclusive_group(required=True)
     add_pose(
-        stiff,
-        True,
+        where,
+        False,
         "the machine's task coordinates, lengths in m and angles in degrees: "
         "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
         "rus4p, x y z for rus3p (echoed back in SI)",
     )
+    add_joints(where, "a serial arm's joint values (degrees) instead of --pose")
     stiff.add_argument(
         "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"
     )
@@ -150,6 +155,16 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_force(report, "files")
     report.set_defaults(run=commands.cmd_report, k_act=None)
+
+    fk = sub.add_parser("fk", help="closed-loop forward kinematics: actuated joints → pose")
+    add_mechanism(fk)
+    add_joints(
+        fk,
+        "actuated joint values, legs in design order: m for slides, degrees for revolutes",
+        required=True,
+    )
+    fk.add_argument("--json", action="store_true", help="print JSON instead of text")
+    fk.set_defaults(run=commands.cmd_fk)
 
     check = sub.add_parser("check", help="load a folder of model files and cross-check routes")
     add_mechanism(check)

@@ -19,6 +19,7 @@ from typing import Any
 
 from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
 from ..pose import Pose
+from .arm import ARMS, ArmDesign, arm_design
 from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict
 from .checker import Checker, unknown_key
@@ -210,8 +211,10 @@ def _read(path: Path) -> str:
         raise InvalidDesign("<file>", str(path), f"cannot read: {err.strerror}", str(path)) from err
 
 
-def load_design(mechanism: str | os.PathLike) -> MachineDesign | ChainDesign:
-    """Load a design by bundled name (``"rus6"``) or by the path of a TOML file."""
+def load_design(mechanism: str | os.PathLike) -> MachineDesign | ChainDesign | ArmDesign:
+    """Load a design by bundled name (``"rus6"``), by the name of a serial arm of
+    example-robot-data (``"ur5"``, ``"panda"``: :data:`pkmkit.design.arm.ARMS`), or by the
+    path of a TOML file."""
     if not isinstance(mechanism, (str, os.PathLike)):
         raise InvalidParameter("mechanism", mechanism, "must be a design name or a file path")
     name = os.fspath(mechanism)
@@ -224,13 +227,15 @@ def load_design(mechanism: str | os.PathLike) -> MachineDesign | ChainDesign:
         or name.endswith(".toml")
     )
     bundled = not is_path and name in available_designs()
+    if not is_path and not bundled and name in ARMS:
+        return arm_design(name)
     path = models_dir() / f"{name}.toml" if bundled else Path(name)
     try:
         found = bundled or (is_path and path.exists())
     except OSError:  # a name too long for the file system, for one
         found = False
     if not found:
-        raise UnknownMechanism(name[:200], available_designs())
+        raise UnknownMechanism(name[:200], available_designs() + sorted(ARMS))
     try:
         data = tomllib.loads(_read(path))
     except (tomllib.TOMLDecodeError, RecursionError) as err:

@@ -190,8 +190,15 @@ def platform_pose(
         InvalidParameter: for the wrong number of task coordinates, or non-finite ones.
         UnreachablePose: if the passive leg cannot reach the pose.
     """
+    from ..design.arm import ArmDesign
     from ..design.chain import ChainDesign
 
+    if isinstance(design, ArmDesign):
+        raise InvalidParameter(
+            "design",
+            design.name,
+            "a serial arm: its poses are the Pinocchio route's (pkmkit.pinocchio.SerialArm)",
+        )
     if isinstance(design, ChainDesign):
         from .chains import chain_pose
 

@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 
 from ..batch.analytic import iter_batches
+from ..design.arm import ArmDesign
 from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidDesign, InvalidParameter
-from ..kinematics.platform import platform_pose
 from ..kinematics.task_space import TASK_UNITS
 from ..result import (
     DEFAULT_FLAG_LIMIT,
@@ -32,6 +32,7 @@ from ..result import (
     diagonal_in,
     reported_quantity,
 )
+from ..routes import reference_task
 
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
@@ -91,7 +92,8 @@ MAX_RESOLUTION = 1001
 
 
 def _grid(design: MachineDesign, resolution: int):
-    require_design(design, chains=True)
+    if not isinstance(design, ArmDesign):
+        require_design(design, chains=True)
     if isinstance(resolution, bool) or not isinstance(resolution, numbers.Integral):
         raise InvalidParameter("resolution", resolution, "must be an integer")
     if not 2 <= resolution <= MAX_RESOLUTION:
@@ -100,7 +102,7 @@ def _grid(design: MachineDesign, resolution: int):
     ranges = design.workspace.ranges
     if len(ranges) != 2:
         raise InvalidDesign("workspace", sorted(ranges), "a map needs exactly two ranges")
-    reference = dict(zip(design.task_coordinates, platform_pose(design)[1]))
+    reference = dict(zip(design.task_coordinates, reference_task(design)))
     unknown = set(ranges) | set(design.workspace.fixed)
     unknown -= set(design.task_coordinates)
     if unknown:

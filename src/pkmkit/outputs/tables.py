@@ -13,9 +13,8 @@ import numpy as np
 
 from ..batch.analytic import batch_stiffness
 from ..design.machine import MachineDesign
-from ..kinematics.platform import platform_pose
 from ..result import DISPLAY_AXES, QUANTITY_UNITS, diagonal_in, reported_quantity
-from ..routes import stiffness
+from ..routes import reference_task, stiffness
 
 __all__ = [
     "TABLE_K_LINKS",
@@ -74,7 +73,7 @@ def stiffness_table(
     """
     quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]
-    reference = platform_pose(design)[1][None, :]
+    reference = reference_task(design)[None, :]
     rows = []
     for k_link in k_links:
         batch = batch_stiffness(design, reference, k_link)

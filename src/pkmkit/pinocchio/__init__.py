@@ -9,6 +9,7 @@ from .models import LegModel, build_model, leg_model, read_model_file
 from .passive import PinocchioPassiveLeg
 from .second_parser import compare_parsers
 from .seeds import leg_frames, seed_joints
+from .serial import SerialArm
 from .sidecar import Sidecar, load_sidecar, parse_sidecar
 from .verify import GEOMETRY_TOLERANCE, load_model_folder
 
@@ -20,6 +21,7 @@ __all__ = [
     "LegSolution",
     "PinocchioMachine",
     "PinocchioPassiveLeg",
+    "SerialArm",
     "Sidecar",
     "build_model",
     "compare_parsers",
