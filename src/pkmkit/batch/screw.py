@@ -2,7 +2,7 @@
 
 The legs are closed for all poses at once (:func:`~pkmkit.kinematics.chains.
 close_chains`, stacked Newton); the stiffness of each pose is then the screw route's
-(:func:`~pkmkit.screw.machine_stiffness`). Unreachable and singular poses are masked
+(:func:`~pkmkit.kinetostatics.machine_stiffness`). Unreachable and singular poses are masked
 with the status codes of :mod:`pkmkit.result`.
 """
 
@@ -13,8 +13,8 @@ import numpy as np
 from ..design.chain import ChainDesign
 from ..errors import SingularConfiguration
 from ..kinematics.chains import close_chains
+from ..kinetostatics import leg_terms, machine_stiffness
 from ..result import SINGULAR, UNREACHABLE
-from ..screw import leg_terms, machine_stiffness
 
 __all__ = ["screw_evaluate"]
 
@@ -31,7 +31,7 @@ def screw_evaluate(design: ChainDesign, tasks: np.ndarray, k_link: float | None,
     for row in np.flatnonzero(solution.reached):
         try:
             K_row, C[row], condition[row], cond_B[row] = machine_stiffness(
-                design, leg_terms(design, solution, row, k_link), limit
+                design, leg_terms(design, [J[row] for J in solution.jacobians], k_link), limit
             )
         except SingularConfiguration as err:
             status[row], condition[row] = SINGULAR, err.condition_number

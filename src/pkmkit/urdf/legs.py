@@ -132,47 +132,56 @@ def leg_urdf(design: MachineDesign, number: int) -> str:
     return b.text()
 
 
-def add_passive_leg(b: UrdfBuilder, design: MachineDesign) -> None:
-    """Append the passive leg below ``base``; its last frame is ``constraining_platform``.
+def add_joint_chain(
+    b: UrdfBuilder,
+    joints: list[tuple[str, str, tuple, tuple, float]],
+    prefix: str,
+    platform_frame: str,
+    reference,
+    colour: str,
+) -> None:
+    """Append a chain of joints below ``base``; its last frame is ``platform_frame``, at
+    the platform frame of the reference pose.
 
+    ``joints`` holds (URDF name, type, axis, location, slide length) in chain order.
     Every joint frame is parallel to the world frame at the reference pose, at the
-    joint's location, so that the design's axes can be written as they are.
+    joint's location, so that the axes can be written as they are.
     """
-    joints = design.passive_leg.joints
     parent, previous = "base", np.zeros(3)
-    for index, joint in enumerate(joints):
-        location = np.array(joint.location)
-        child = f"constraining_body{index + 1}"
-        if joint.type == "prismatic":  # the moving rod: the upper half of the slide
-            half = np.array(joint.axis) * joint.length / 2
-            visuals = [cylinder_along(joint.axis, half, joint.length / 2, 0.007, "constraint")]
+    for index, (name, kind, axis, location, length) in enumerate(joints):
+        location = np.array(location)
+        child = f"{prefix}{index + 1}"
+        if kind == "prismatic":  # the moving rod: the upper half of the slide
+            half = np.array(axis) * length / 2
+            visuals = [cylinder_along(axis, half, length / 2, 0.007, colour)]
         else:
-            visuals = [sphere(0.018, "constraint")]
+            visuals = [sphere(0.018, colour)]
         following = joints[index + 1] if index + 1 < len(joints) else None
-        if following is not None and following.type == "prismatic":  # its housing
-            start = np.array(following.location) - location
-            visuals.append(
-                cylinder_along(following.axis, start, following.length / 2, 0.014, "constraint")
-            )
+        if following is not None and following[1] == "prismatic":  # its housing
+            start = np.array(following[3]) - location
+            visuals.append(cylinder_along(following[2], start, following[4] / 2, 0.014, colour))
         b.link(child, tuple(visuals))
-        b.joint(
-            passive_joint_name(joint),
-            joint.type,
-            parent,
-            child,
-            location - previous,
-            axis=joint.axis,
-        )
+        b.joint(name, kind, parent, child, location - previous, axis=axis)
         parent, previous = child, location
-    reference = design.reference_pose
-    b.link(PASSIVE_PLATFORM_FRAME)
+    b.link(platform_frame)
     b.joint(
-        f"{PASSIVE_PLATFORM_FRAME}_frame",
+        f"{platform_frame}_frame",
         "fixed",
         parent,
-        PASSIVE_PLATFORM_FRAME,
+        platform_frame,
         reference.position - previous,
         reference.rotation,
+    )
+
+
+def add_passive_leg(b: UrdfBuilder, design: MachineDesign) -> None:
+    """Append the passive leg below ``base``; its last frame is ``constraining_platform``."""
+    joints = [
+        (passive_joint_name(j), j.type, j.axis, j.location, j.length)
+        for j in design.passive_leg.joints
+    ]
+    add_joint_chain(
+        b, joints, "constraining_body", PASSIVE_PLATFORM_FRAME, design.reference_pose, "constraint"
     )
 
 
