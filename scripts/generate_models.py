@@ -1,5 +1,9 @@
 """Regenerate the committed URDF models and sidecars of every bundled design.
 
+The R-U-S models were checked outside the project (Gepetto's closed-loop Jacobian on
+these files); regenerating them may change last digits (1e-16), which the drift test
+tolerates.
+
 Usage: python scripts/generate_models.py [--out models]
 """
 
@@ -18,8 +22,8 @@ def main() -> None:
     args = parser.parse_args()
     for name in pkmkit.available_designs():
         design = pkmkit.load_design(name)
-        if not isinstance(design, pkmkit.MachineDesign):
-            continue  # chain designs have no URDF writer yet
+        if isinstance(design, pkmkit.design.ArmDesign):
+            continue  # example-robot-data's own files
         for path in write_models(design, Path(args.out) / design.name, force=True):
             print(path)
 

@@ -170,3 +170,50 @@ def test_committed_chain_designs_are_the_generator_output(tmp_path):
     )
     for path in sorted(tmp_path.glob("*.toml")):
         assert path.read_text() == (ROOT / "models" / path.name).read_text(), path.name
+
+
+CHAIN_DESIGNS = OTHERS + [f"{name}_chain" for name in CHAPTER]
+
+
+@pytest.mark.parametrize("name", CHAIN_DESIGNS)
+def test_pinocchio_route_on_chains_equals_the_screw_route(name):
+    """The legs' URDF models in Pinocchio give the screw route's K and C to 1e-12."""
+    from pkmkit.pinocchio import PinocchioChains
+
+    design = load_design(name)
+    machine = PinocchioChains(design)
+    reference = pkmkit.platform_pose(design)[1]
+    rng = np.random.default_rng(8)
+    for task in (reference, reference + rng.uniform(-0.01, 0.01, reference.size)):
+        for k_link in (None, 1e5):
+            ours, screw = machine.stiffness(task, k_link), screw_stiffness(design, task, k_link)
+            assert _rel(ours.compliance, screw.compliance) < 1e-12
+            if screw.stiffness is not None:
+                assert _rel(ours.stiffness, screw.stiffness) < 1e-12
+
+
+@pytest.mark.parametrize("name", OTHERS)
+def test_constraint_route_equals_finite_differences_of_the_fk(name):
+    """Pinocchio's loop-closure constraints on the assembled tree give the closed-loop
+    Jacobian t = J_c q̇_a, equal to central differences of the closed-loop FK."""
+    from pkmkit.pinocchio import ConstraintMachine
+
+    design = load_design(name)
+    task = pkmkit.platform_pose(design)[1] + 0.01
+    _, _, solution = chain_pose(design, task)
+    actuated = np.concatenate(
+        [q[0, leg.indices("actuated")] for leg, q in zip(design.legs, solution.q)]
+    )
+    J_c = ConstraintMachine(design).closed_loop_jacobian(task)
+    assert _rel(J_c, _closed_loop_jacobian_fd(design, actuated)) < 1e-6
+
+
+@pytest.mark.parametrize("name", CHAIN_DESIGNS)
+def test_committed_chain_models_are_the_writer_output_and_check(name, capsys):
+    from pkmkit.cli import main
+    from pkmkit.urdf import model_files
+
+    for file, text in model_files(load_design(name)).items():
+        assert (ROOT / "models" / name / file).read_text() == text, file
+    assert main(["check", name, "--models", str(ROOT / "models" / name)]) == 0
+    assert "Pinocchio vs screw compliance" in capsys.readouterr().out

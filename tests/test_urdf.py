@@ -13,6 +13,7 @@ import yourdfpy
 
 from pkmkit import ModelFileError
 from pkmkit.cli import main
+from pkmkit.files import MANIFEST
 from pkmkit.pinocchio import compare_parsers, load_sidecar
 from pkmkit.urdf import assembled_urdf, leg_joint_names, leg_urdf, model_files
 
@@ -35,7 +36,8 @@ def assert_same_model_text(committed: str, generated: str) -> None:
 def test_committed_models_equal_generator(design):
     folder = REPO_MODELS / design.name
     files = model_files(design)
-    assert sorted(p.name for p in folder.iterdir()) == sorted(files)
+    written = sorted(p.name for p in folder.iterdir() if p.name != MANIFEST)  # MANIFEST: untracked
+    assert written == sorted(files)
     for name, text in files.items():
         assert_same_model_text((folder / name).read_text(encoding="utf-8"), text)
 

@@ -103,7 +103,7 @@ class SingularConfiguration(PkmError):
         matrix: str,
         condition_number: float,
         threshold: float,
-        leg: int | None = None,
+        leg: int | str | None = None,
     ) -> None:
         self.matrix = matrix
         self.condition_number = condition_number

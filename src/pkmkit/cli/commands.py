@@ -160,7 +160,7 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
 def cmd_urdf(args: argparse.Namespace) -> None:
     from ..urdf import write_models
 
-    design = design_from_args(args, chains=False)
+    design = design_from_args(args)
     for path in write_models(design, args.out, force=args.force):
         print(path)
 
@@ -229,18 +229,18 @@ def cmd_report(args: argparse.Namespace) -> None:
 
 def cmd_check(args: argparse.Namespace) -> None:
     """Load a folder of model files and check the three routes against each other."""
-    from ..analytic import analytic_stiffness
     from ..pinocchio import GEOMETRY_TOLERANCE, load_model_folder
+    from ..routes import stiffness
 
-    design = design_from_args(args, chains=False)
+    design = design_from_args(args)
     legs, closures = load_model_folder(design, args.models)
-    book = analytic_stiffness(design, None, 1e5)
+    book = stiffness(design, None, 1e5)  # the analytic (or, for chains, the screw) route
     ours = legs.stiffness(None, 1e5)
     gap = np.linalg.norm(ours.compliance - book.compliance) / np.linalg.norm(book.compliance)
     J_c = closures.closed_loop_jacobian(None, legs)
     print(
         f"{args.models}: {len(legs.legs)} leg models"
-        f"{' and the passive leg' if legs.passive else ''}, "
+        f"{' (one constraining)' if design.constrained else ''}, "
         f"{len(closures.constraints)} loop closures, {J_c.shape[1]} actuated joints"
     )
     print("every URDF read alike by Pinocchio and yourdfpy (link placements within 1e-12 m)")
@@ -249,7 +249,10 @@ def cmd_check(args: argparse.Namespace) -> None:
         f"within {GEOMETRY_TOLERANCE:g} m); sidecar names the actuated, virtual and closure "
         "frames of the design"
     )
-    print(f"reference pose, k_link = 1e5 N·m/rad: Pinocchio vs analytic compliance {gap:.2e}")
+    print(
+        f"reference pose, k_link = 1e5 N·m/rad: Pinocchio vs {book.method} compliance {gap:.2e} "
+        "(relative Frobenius norm; tolerance 1e-9)"
+    )
     if not gap < 1e-9:
         raise InvalidParameter(
             "model folder",

@@ -3,11 +3,17 @@
 Nothing here computes kinematics; every other layer reads these objects.
 """
 
+from .arm import ArmDesign
+from .chain import Chain, ChainDesign, ChainJoint
 from .loader import available_designs, design_from_dict, load_design, models_dir
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
 
 __all__ = [
+    "ArmDesign",
+    "Chain",
+    "ChainDesign",
+    "ChainJoint",
     "LegDesign",
     "MachineDesign",
     "PassiveJoint",

@@ -3,6 +3,7 @@ by joint role and the virtual-joint method (:mod:`~pkmkit.pinocchio.legs`), and 
 assembled tree with Pinocchio's loop-closure constraints
 (:mod:`~pkmkit.pinocchio.constraints`). No formula of the book is used here."""
 
+from .chains import PinocchioChains
 from .constraints import ConstraintMachine
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine, pinocchio_stiffness
 from .models import LegModel, build_model, leg_model, read_model_file
@@ -19,6 +20,7 @@ __all__ = [
     "ConstraintMachine",
     "LegModel",
     "LegSolution",
+    "PinocchioChains",
     "PinocchioMachine",
     "PinocchioPassiveLeg",
     "SerialArm",

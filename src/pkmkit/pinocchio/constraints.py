@@ -15,13 +15,16 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import ModelFileError
 from ..kinematics.platform import PoseInput
 from ..linalg import DEFAULT_CONDITION_LIMIT, check_condition, closure_null_space, condition_2norm
 from ..pose import BOOK_FROM_PINOCCHIO
 from ..urdf.assembly import assembled_urdf, loop_closure_sidecar
-from ..urdf.names import PLATFORM_FRAME, assembled_files
+from ..urdf.chains import chain_assembled_urdf, chain_sidecar
+from ..urdf.names import PLATFORM_FRAME, assembled_files, chain_joint_name
+from .chains import PinocchioChains
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
 from .models import build_model, read_model_file
 from .second_parser import compare_parsers
@@ -48,9 +51,12 @@ class ConstraintMachine:
         self.design = design
         self.limit = limit
         self.source = source
-        self.model = build_model(urdf or assembled_urdf(design), source)
+        chain = isinstance(design, ChainDesign)
+        text = urdf or (chain_assembled_urdf(design) if chain else assembled_urdf(design))
+        self.model = build_model(text, source)
         self.data = self.model.createData()
-        self.sidecar = sidecar or parse_sidecar(loop_closure_sidecar(design), sidecar_name)
+        written = chain_sidecar(design) if chain else loop_closure_sidecar(design)
+        self.sidecar = sidecar or parse_sidecar(written, sidecar_name)
         check_sidecar(self.model, self.sidecar, source)
         self.constraints = []
         for (first, second), kind in zip(self.sidecar.closed_loop, self.sidecar.types):
@@ -142,6 +148,14 @@ class ConstraintMachine:
         twists = frame_J[BOOK_FROM_PINOCCHIO][:, columns] @ null
         return np.linalg.solve(actuated_part.T, twists.T).T
 
+    def named_configuration(self, values: dict[str, float]) -> np.ndarray:
+        """Assembled joint values from values by joint name (the others 0)."""
+        q = np.zeros(self.model.nq)
+        for name, value in values.items():
+            if self.model.existJointName(name):
+                q[self.model.joints[self.model.getJointId(name)].idx_q] = value
+        return q
+
     def closed_loop_jacobian(
         self, pose: PoseInput = None, legs: PinocchioMachine | None = None
     ) -> np.ndarray:
@@ -150,6 +164,21 @@ class ConstraintMachine:
         ``pose`` is as in :func:`pkmkit.kinematics.platform.platform_pose`; each chain is
         closed on its own by the Pinocchio route, then the assembled closures are checked.
         """
+        if isinstance(self.design, ChainDesign):
+            chains = legs or PinocchioChains(self.design, limit=self.limit)
+            platform, _, constraining_q = chains.platform(pose)
+            values = {
+                chain_joint_name(model.leg.name, joint): value
+                for model, (q, _) in zip(chains.legs, chains.close(platform, constraining_q))
+                for joint, value in zip(model.leg.joints, q)
+            }
+            q = self.named_configuration(values)
+            residual = self.residual(q)
+            if residual > CLOSURE_TOLERANCE:
+                raise ModelFileError(
+                    self.source, f"the assembled tree does not close (residual {residual:.3g})"
+                )
+            return self.platform_jacobian(q)
         legs = legs or PinocchioMachine(self.design, limit=self.limit)
         platform, _, passive_q = legs.platform(pose)
         solutions = dict(zip((g.number for g in legs.legs), legs.solve(platform)))

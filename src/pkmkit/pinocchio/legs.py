@@ -46,7 +46,13 @@ from .passive import PinocchioPassiveLeg
 from .second_parser import compare_parsers
 from .seeds import leg_frames, seed_joints
 
-__all__ = ["CLOSURE_TOLERANCE", "LegSolution", "PinocchioMachine", "pinocchio_stiffness"]
+__all__ = [
+    "CLOSURE_TOLERANCE",
+    "LegSolution",
+    "PinocchioMachine",
+    "close_chain",
+    "pinocchio_stiffness",
+]
 
 CLOSURE_TOLERANCE = 1e-12
 """Largest accepted closure residual of a leg (m and rad)."""
@@ -70,6 +76,47 @@ class LegSolution:
     wrench: np.ndarray
     b1: float
     b2: float
+
+
+def close_chain(
+    model: pin.Model,
+    data: pin.Data,
+    frame_id: int,
+    target: pin.SE3,
+    seed: np.ndarray,
+    unknowns: list[int],
+    leg: int | str,
+    limit: float = DEFAULT_CONDITION_LIMIT,
+) -> tuple[np.ndarray, float, np.ndarray]:
+    """Newton on SE(3) over the joints ``unknowns`` (velocity indices) of a serial model,
+    from ``seed``, until the frame ``frame_id`` is at ``target``; the other joints keep
+    their seed values. Returns the joint values, the residual and the frame Jacobian there
+    (LOCAL_WORLD_ALIGNED, Pinocchio's [v; ω] rows).
+
+    Raises:
+        UnreachablePose: if the residual does not fall to :data:`CLOSURE_TOLERANCE`.
+        SingularConfiguration: if the unknowns' columns are singular.
+    """
+    q = np.array(seed, dtype=float)
+    residual = np.inf
+    for _ in range(30):
+        J = pin.computeFrameJacobian(model, data, q, frame_id, pin.LOCAL_WORLD_ALIGNED)
+        current = pin.updateFramePlacement(model, data, frame_id)
+        error = pin.log6(current.actInv(target)).vector
+        residual = float(np.linalg.norm(error))
+        if residual <= 1e-15 or not np.isfinite(residual):
+            break
+        local = np.zeros((6, 6))  # LOCAL = diag(Rᵀ, Rᵀ) LOCAL_WORLD_ALIGNED
+        local[:3, :3] = local[3:, 3:] = current.rotation.T
+        try:
+            q[unknowns] += np.linalg.solve(local @ J[:, unknowns], error)
+        except np.linalg.LinAlgError as err:
+            raise SingularConfiguration("closure Jacobian", np.inf, limit, leg=leg) from err
+    if not residual <= CLOSURE_TOLERANCE:
+        raise UnreachablePose(
+            leg, "closure residual", residual, "the leg's chain cannot close on the pose"
+        )
+    return q, residual, J
 
 
 class PinocchioMachine:
@@ -130,30 +177,16 @@ class PinocchioMachine:
         Raises:
             UnreachablePose: if the residual does not fall to :data:`CLOSURE_TOLERANCE`.
         """
-        model, data = leg.model, leg.data
-        q = np.array(seed, dtype=float)
-        unknowns = leg.actuated + leg.passive
-        residual = np.inf
-        for _ in range(30):
-            J = pin.computeFrameJacobian(model, data, q, leg.frame_id, pin.LOCAL_WORLD_ALIGNED)
-            current = pin.updateFramePlacement(model, data, leg.frame_id)
-            error = pin.log6(current.actInv(target)).vector
-            residual = float(np.linalg.norm(error))
-            if residual <= 1e-15 or not np.isfinite(residual):
-                break
-            local = np.zeros((6, 6))  # LOCAL = diag(Rᵀ, Rᵀ) LOCAL_WORLD_ALIGNED
-            local[:3, :3] = local[3:, 3:] = current.rotation.T
-            try:
-                q[unknowns] += np.linalg.solve(local @ J[:, unknowns], error)
-            except np.linalg.LinAlgError as err:
-                raise SingularConfiguration(
-                    "closure Jacobian", np.inf, self.limit, leg=leg.number
-                ) from err
-        if not residual <= CLOSURE_TOLERANCE:
-            raise UnreachablePose(
-                leg.number, "closure residual", residual, "the leg's chain cannot close on the pose"
-            )
-        return q, residual, J
+        return close_chain(
+            leg.model,
+            leg.data,
+            leg.frame_id,
+            target,
+            seed,
+            leg.actuated + leg.passive,
+            leg.number,
+            self.limit,
+        )
 
     def seed(self, leg: LegModel, theta1: float, sphere: np.ndarray, pose: Pose) -> np.ndarray:
         """Joint values that put ``leg`` on the analytic IK (θ_i1, sphere centre): see

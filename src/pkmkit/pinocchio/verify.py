@@ -24,17 +24,22 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import ModelFileError, PkmError
 from ..kinematics.legs import inverse_kinematics
+from ..kinematics.screws import chain_forward_batch
 from ..urdf.assembly import loop_closure_sidecar
+from ..urdf.chains import chain_sidecar
 from ..urdf.names import (
     PLATFORM_FRAME,
     anchor_frame,
     assembled_files,
+    chain_platform_frame,
     leg_joint_names,
     sphere_centre_frame,
 )
+from .chains import PinocchioChains
 from .constraints import ConstraintMachine
 from .legs import PinocchioMachine
 from .sidecar import parse_sidecar
@@ -120,7 +125,10 @@ def verify_legs(machine: PinocchioMachine) -> None:
 def verify_sidecar(closures: ConstraintMachine, source: str) -> None:
     """Check the sidecar's meaning, and the assembled tree's geometry (module doc)."""
     design = closures.design
-    expected = parse_sidecar(loop_closure_sidecar(design), "<design>")
+    written = (
+        chain_sidecar(design) if isinstance(design, ChainDesign) else loop_closure_sidecar(design)
+    )
+    expected = parse_sidecar(written, "<design>")
     found = closures.sidecar
     for what, theirs, ours in (
         ("name_mot (the actuated joints)", found.motors, expected.motors),
@@ -135,10 +143,9 @@ def verify_sidecar(closures: ConstraintMachine, source: str) -> None:
             extra = sorted(set(map(str, theirs)) - set(map(str, ours)))
             missing = sorted(set(map(str, ours)) - set(map(str, theirs)))
             raise ModelFileError(source, f"{what}: unexpected {extra[:3]}, missing {missing[:3]}")
-    if set(found.types) != {"3d"}:
-        raise ModelFileError(
-            source, f"type: the legs close at points ('3d'), not {list(found.types)}"
-        )
+    if list(found.types) != list(expected.types):
+        kind = "points ('3d')" if set(expected.types) == {"3d"} else "frames ('6d')"
+        raise ModelFileError(source, f"type: the legs close at {kind}, not {list(found.types)}")
 
 
 def _verify_assembly(closures: ConstraintMachine, legs: PinocchioMachine, source: str) -> None:
@@ -181,10 +188,58 @@ def load_model_folder(
     folder = Path(folder)
     if not folder.is_dir():
         raise ModelFileError(str(folder), "not a folder of model files")
+    if isinstance(design, ChainDesign):
+        return _load_chain_folder(design, folder)
     legs = PinocchioMachine.from_folder(design, folder)
     verify_legs(legs)
     closures = ConstraintMachine.from_folder(design, folder)
     urdf, sidecar = assembled_files(design)
     verify_sidecar(closures, str(folder / sidecar))
     _verify_assembly(closures, legs, str(folder / urdf))
+    return legs, closures
+
+
+def verify_chains(machine: PinocchioChains) -> None:
+    """Each leg model of a chain design, at every joint value 0: its platform frame at the
+    reference pose and its joint screws the design's."""
+    design = machine.design
+    pose = design.reference_pose
+    for model in machine.legs:
+        position, rotation, J = model.forward_batch(np.zeros(len(model.leg.joints)))
+        _compare(
+            model.source,
+            f"frame '{chain_platform_frame(model.leg.name)}'",
+            position[0],
+            pose.position,
+        )
+        _compare(model.source, "the platform frame's rotation", rotation[0], pose.rotation, "")
+        expected = chain_forward_batch(model.leg, np.zeros(len(model.leg.joints)), pose)[2]
+        for k, joint in enumerate(model.leg.joints):
+            _compare(
+                model.source, f"the screw of joint '{joint.name}'", J[0][:, k], expected[:, k], ""
+            )
+
+
+def _load_chain_folder(
+    design: ChainDesign, folder: Path
+) -> tuple[PinocchioChains, ConstraintMachine]:
+    legs = PinocchioChains.from_folder(design, folder)
+    verify_chains(legs)
+    closures = ConstraintMachine.from_folder(design, folder)
+    urdf, sidecar = assembled_files(design)
+    verify_sidecar(closures, str(folder / sidecar))
+    zero = closures.named_configuration({})
+    if closures.residual(zero) > GEOMETRY_TOLERANCE:
+        raise ModelFileError(
+            str(folder / urdf), "its legs do not meet the platform at the reference pose"
+        )
+    model, data = closures.model, closures.data
+    pin.framesForwardKinematics(model, data, zero)
+    platform = data.oMf[model.getFrameId(PLATFORM_FRAME)]
+    _compare(
+        str(folder / urdf),
+        f"frame '{PLATFORM_FRAME}'",
+        platform.translation,
+        design.reference_pose.position,
+    )
     return legs, closures

@@ -15,8 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..files import output_folder
+from .chains import chain_model_files
 from .legs import add_leg, add_passive_leg, leg_urdf, passive_leg_urdf
 from .names import (
     PASSIVE_LEG_FILE,
@@ -94,8 +96,10 @@ def loop_closure_sidecar(design: MachineDesign) -> str:
     )
 
 
-def model_files(design: MachineDesign) -> dict[str, str]:
+def model_files(design: MachineDesign | ChainDesign) -> dict[str, str]:
     """File name → text of every generated model file of ``design``."""
+    if isinstance(design, ChainDesign):
+        return chain_model_files(design)
     files = {leg_file(g.number): leg_urdf(design, g.number) for g in design.legs}
     if design.passive_leg is not None:
         files[PASSIVE_LEG_FILE] = passive_leg_urdf(design)

@@ -17,6 +17,8 @@ __all__ = [
     "PLATFORM_FRAME",
     "anchor_frame",
     "assembled_files",
+    "chain_joint_name",
+    "chain_platform_frame",
     "leg_file",
     "leg_joint_names",
     "leg_platform_frame",
@@ -79,3 +81,13 @@ def passive_joint_names(design: MachineDesign) -> dict[str, list[str]]:
     for joint in design.passive_leg.joints:
         names["passive" if joint.role == "real" else "virtual"].append(passive_joint_name(joint))
     return names
+
+
+def chain_joint_name(leg: str, joint) -> str:
+    """URDF name of a joint of a chain design's leg: leg, role, name."""
+    return f"{leg}_{joint.role}_{joint.name}"
+
+
+def chain_platform_frame(leg: str) -> str:
+    """Frame at the platform centre at the end of a chain design's leg."""
+    return f"{leg}_platform"

@@ -1,0 +1,127 @@
+<?xml version="1.0"?>
+<robot name="hexaglide_leg1">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg1_body1">
+    <visual>
+      <origin xyz="0.037500000000000006 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.025" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_actuated_slide" type="prismatic">
+    <origin xyz="-0.45 -0.35 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg1_body1" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_u1" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body1" />
+    <child link="leg1_body2" />
+    <axis xyz="0.0 -0.9049586611061539 0.4254994966964798" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body2" />
+    <child link="leg1_body3" />
+    <axis xyz="0.7110165782252933 -0.2992007129301067 -0.6363445284363743" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_s1" type="revolute">
+    <origin xyz="0.546418141452981 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body3" />
+    <child link="leg1_body4" />
+    <axis xyz="0.7031752452189963 0.30253719617771546 0.6434406106550401" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body4" />
+    <child link="leg1_body5" />
+    <axis xyz="0.39521719525316246 -0.9185877032576822 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body5" />
+    <child link="leg1_body6" />
+    <axis xyz="0.5910566327243338 0.25429879345506706 -0.7654960356264878" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_platform" />
+  <joint name="leg1_platform_frame" type="fixed">
+    <origin xyz="-0.09641814145298089 0.11490666646784671 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body6" />
+    <child link="leg1_platform" />
+  </joint>
+</robot>

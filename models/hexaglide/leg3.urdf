@@ -1,0 +1,127 @@
+<?xml version="1.0"?>
+<robot name="hexaglide_leg3">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg3_body1">
+    <visual>
+      <origin xyz="0.037500000000000006 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.025" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_actuated_slide" type="prismatic">
+    <origin xyz="-0.45 0.0 0.1" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg3_body1" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_u1" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body1" />
+    <child link="leg3_body2" />
+    <axis xyz="0.0 -0.9431549285191623 0.33235339747024406" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body2" />
+    <child link="leg3_body3" />
+    <axis xyz="0.6458792248196733 -0.2537317457153681 -0.7200418238981469" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_s1" type="revolute">
+    <origin xyz="0.5013030214988503 0.14095389311788625 0.4" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body3" />
+    <child link="leg3_body4" />
+    <axis xyz="0.7634396026840224 0.21466015472426597 0.6091641741168108" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body4" />
+    <child link="leg3_body5" />
+    <axis xyz="0.27067869709786496 -0.9626697475964446 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body5" />
+    <child link="leg3_body6" />
+    <axis xyz="0.5864239217418269 0.1648877649686353 -0.7930441406205483" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_platform" />
+  <joint name="leg3_platform_frame" type="fixed">
+    <origin xyz="-0.05130302149885032 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body6" />
+    <child link="leg3_platform" />
+  </joint>
+</robot>

@@ -1,0 +1,127 @@
+<?xml version="1.0"?>
+<robot name="hexaglide_leg4">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg4_body1">
+    <visual>
+      <origin xyz="0.037500000000000006 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.025" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_actuated_slide" type="prismatic">
+    <origin xyz="0.45 0.0 0.1" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg4_body1" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_u1" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body1" />
+    <child link="leg4_body2" />
+    <axis xyz="0.0 -0.9978865377142608 -0.06498044204716649" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body2" />
+    <child link="leg4_body3" />
+    <axis xyz="0.7984259715448095 -0.0391242686089263 0.6008204886391141" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_s1" type="revolute">
+    <origin xyz="-0.3022788370481688 -0.026047226650039557 0.4" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body3" />
+    <child link="leg4_body4" />
+    <axis xyz="-0.602092989464856 -0.0518820725729201 0.7967385283659949" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body4" />
+    <child link="leg4_body5" />
+    <axis xyz="-0.08585139248942557 0.9963079536005053 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body5" />
+    <child link="leg4_body6" />
+    <axis xyz="-0.7937969327510025 -0.06840111211019635 -0.6043241823865639" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_platform" />
+  <joint name="leg4_platform_frame" type="fixed">
+    <origin xyz="-0.1477211629518312 0.026047226650039557 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body6" />
+    <child link="leg4_platform" />
+  </joint>
+</robot>

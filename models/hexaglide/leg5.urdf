@@ -1,0 +1,127 @@
+<?xml version="1.0"?>
+<robot name="hexaglide_leg5">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg5_body1">
+    <visual>
+      <origin xyz="0.037500000000000006 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.025" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_actuated_slide" type="prismatic">
+    <origin xyz="-0.45 0.35 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg5_body1" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_u1" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body1" />
+    <child link="leg5_body2" />
+    <axis xyz="0.0 -0.7991958211253215 -0.6010707441689565" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body2" />
+    <child link="leg5_body3" />
+    <axis xyz="0.900410104894066 0.2614910886237329 -0.34768384140628705" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_s1" type="revolute">
+    <origin xyz="0.3022788370481688 -0.37604722665003953 0.5" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body3" />
+    <child link="leg5_body4" />
+    <axis xyz="0.4350421163573213 -0.5412101718059245 0.71960399313035" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body4" />
+    <child link="leg5_body5" />
+    <axis xyz="-0.779409716547031 -0.6265145598883374 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body5" />
+    <child link="leg5_body6" />
+    <axis xyz="0.4508423790499512 -0.5608663443118376 -0.6943846866621234" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_platform" />
+  <joint name="leg5_platform_frame" type="fixed">
+    <origin xyz="0.1477211629518312 0.02604722665003957 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body6" />
+    <child link="leg5_platform" />
+  </joint>
+</robot>

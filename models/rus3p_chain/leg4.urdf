@@ -1,0 +1,159 @@
+<?xml version="1.0"?>
+<robot name="rus3p_chain_leg4">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg4_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_actuated_actuated" type="revolute">
+    <origin xyz="-0.14335585938112647 0.04414858526723923 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg4_body1" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body1" />
+    <child link="leg4_body2" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body2" />
+    <child link="leg4_body3" />
+    <axis xyz="-0.25597326687685557 -0.8311765242216277 0.49358208256301617" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke1" type="revolute">
+    <origin xyz="0.06682558201913881 0.2169908431042384 0.40006163974657105" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body3" />
+    <child link="leg4_body4" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body4" />
+    <child link="leg4_body5" />
+    <axis xyz="0.23705923969779344 0.7697603632234978 0.5926819552541925" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph1" type="revolute">
+    <origin xyz="0.029031261370242263 -0.22448095759300796 0.279938360253429" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body5" />
+    <child link="leg4_body6" />
+    <axis xyz="0.08064239269511747 -0.6235582155361338 0.7776065562595258" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body6" />
+    <child link="leg4_body7" />
+    <axis xyz="-0.9917408308593383 -0.12825803836964503 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body7" />
+    <child link="leg4_body8" />
+    <axis xyz="0.0997342915292218 -0.7711841721864909 -0.628751177861482" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_platform" />
+  <joint name="leg4_platform_frame" type="fixed">
+    <origin xyz="0.04749901599174539 -0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body8" />
+    <child link="leg4_platform" />
+  </joint>
+</robot>

@@ -1,0 +1,550 @@
+<?xml version="1.0"?>
+<robot name="rus3p_chain">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg2_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated_actuated" type="revolute">
+    <origin xyz="0.10991172607313579 0.10207552337178566 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg2_body1" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body1" />
+    <child link="leg2_body2" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body2" />
+    <child link="leg2_body3" />
+    <axis xyz="-0.5918333515667538 0.6372676139158645 0.4935820825630161" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke1" type="revolute">
+    <origin xyz="0.15450679150730443 -0.166368073203374 0.400061639746571" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body3" />
+    <child link="leg2_body4" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body4" />
+    <child link="leg2_body5" />
+    <axis xyz="0.5481024095289893 -0.5901795053918625 0.5926819552541925" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph1" type="revolute">
+    <origin xyz="-0.20892184262652327 0.08709866894596831 0.27993836025342905" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body5" />
+    <child link="leg2_body6" />
+    <axis xyz="-0.580338451740343 0.24194074707213442 0.7776065562595259" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body6" />
+    <child link="leg2_body7" />
+    <axis xyz="0.3847956959619972 0.9230017726792957 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body7" />
+    <child link="leg2_body8" />
+    <axis xyz="-0.7177322298745848 0.29921965600049616 -0.6287511778614819" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_platform" />
+  <joint name="leg2_platform_frame" type="fixed">
+    <origin xyz="-0.05549667495391694 -0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body8" />
+    <child link="leg2_platform" />
+  </joint>
+  <link name="leg4_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_actuated_actuated" type="revolute">
+    <origin xyz="-0.14335585938112647 0.04414858526723923 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg4_body1" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body1" />
+    <child link="leg4_body2" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body2" />
+    <child link="leg4_body3" />
+    <axis xyz="-0.25597326687685557 -0.8311765242216277 0.49358208256301617" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke1" type="revolute">
+    <origin xyz="0.06682558201913881 0.2169908431042384 0.40006163974657105" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body3" />
+    <child link="leg4_body4" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body4" />
+    <child link="leg4_body5" />
+    <axis xyz="0.23705923969779344 0.7697603632234978 0.5926819552541925" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph1" type="revolute">
+    <origin xyz="0.029031261370242263 -0.22448095759300796 0.279938360253429" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body5" />
+    <child link="leg4_body6" />
+    <axis xyz="0.08064239269511747 -0.6235582155361338 0.7776065562595258" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body6" />
+    <child link="leg4_body7" />
+    <axis xyz="-0.9917408308593383 -0.12825803836964503 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body7" />
+    <child link="leg4_body8" />
+    <axis xyz="0.0997342915292218 -0.7711841721864909 -0.628751177861482" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_platform" />
+  <joint name="leg4_platform_frame" type="fixed">
+    <origin xyz="0.04749901599174539 -0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body8" />
+    <child link="leg4_platform" />
+  </joint>
+  <link name="leg6_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_actuated_actuated" type="revolute">
+    <origin xyz="0.03344413330799057 -0.1462241086390249 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg6_body1" />
+    <axis xyz="0.22296088871993713 -0.9748273909268327 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body1" />
+    <child link="leg6_body2" />
+    <axis xyz="0.22296088871993713 -0.9748273909268327 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body2" />
+    <child link="leg6_body3" />
+    <axis xyz="0.8478066184436093 0.1939089103057626 0.49358208256301617" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_passive_hooke1" type="revolute">
+    <origin xyz="-0.22133237352644328 -0.05062276990086423 0.40006163974657105" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body3" />
+    <child link="leg6_body4" />
+    <axis xyz="0.22296088871993713 -0.9748273909268327 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body4" />
+    <child link="leg6_body5" />
+    <axis xyz="-0.7851616492267828 -0.1795808578316348 0.5926819552541926" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_passive_sph1" type="revolute">
+    <origin xyz="0.17989058125628113 0.1373822886470395 0.279938360253429" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body5" />
+    <child link="leg6_body6" />
+    <axis xyz="0.49969605904522585 0.381617468463999 0.7776065562595258" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body6" />
+    <child link="leg6_body7" />
+    <axis xyz="0.6069451348973406 -0.7947437343096511 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg6_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body7" />
+    <child link="leg6_body8" />
+    <axis xyz="0.6179979383453632 0.4719645161859942 -0.6287511778614822" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg6_platform" />
+  <joint name="leg6_platform_frame" type="fixed">
+    <origin xyz="0.007997658962171588 0.05946458989284965 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg6_body8" />
+    <child link="leg6_platform" />
+  </joint>
+  <link name="constraining_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_base_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="constraining_body1" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+    <visual>
+      <origin xyz="0.0 0.0 0.17" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.014" length="0.34" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_base_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body1" />
+    <child link="constraining_body2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.51" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.34" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body2" />
+    <child link="constraining_body3" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_bend_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.68" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body3" />
+    <child link="constraining_body4" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_bend_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body4" />
+    <child link="constraining_body5" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_torsion" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body5" />
+    <child link="constraining_body6" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_platform" />
+  <joint name="constraining_platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body6" />
+    <child link="constraining_platform" />
+  </joint>
+  <link name="platform">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+      <material name="platform" />
+    </visual>
+  </link>
+  <joint name="platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_platform" />
+    <child link="platform" />
+  </joint>
+</robot>

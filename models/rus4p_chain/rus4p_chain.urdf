@@ -1,0 +1,684 @@
+<?xml version="1.0"?>
+<robot name="rus4p_chain">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg1_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_actuated_actuated" type="revolute">
+    <origin xyz="0.10991172607313579 -0.10207552337178566 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg1_body1" />
+    <axis xyz="0.732744840487572 -0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body1" />
+    <child link="leg1_body2" />
+    <axis xyz="0.732744840487572 -0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body2" />
+    <child link="leg1_body3" />
+    <axis xyz="0.6114795018769823 0.6584219731585265 0.4388317719198444" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_hooke1" type="revolute">
+    <origin xyz="-0.13736821389205098 -0.14791378968949107 0.4133418496012722" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body3" />
+    <child link="leg1_body4" />
+    <axis xyz="0.732744840487572 -0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body4" />
+    <child link="leg1_body5" />
+    <axis xyz="-0.5221005603582548 -0.5621815287070944 0.6413758131190721" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_sph1" type="revolute">
+    <origin xyz="0.08295316277283213 0.22718319394689673 0.26665815039872787" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body5" />
+    <child link="leg1_body6" />
+    <axis xyz="0.23042545214675605 0.6310644276302692 0.7407170844409112" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body6" />
+    <child link="leg1_body7" />
+    <axis xyz="0.9393396478614955 -0.3429883758313709 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body7" />
+    <child link="leg1_body8" />
+    <axis xyz="0.25405734974293653 0.6957849252637192 -0.6718170888101583" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_platform" />
+  <joint name="leg1_platform_frame" type="fixed">
+    <origin xyz="-0.05549667495391694 0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body8" />
+    <child link="leg1_platform" />
+  </joint>
+  <link name="leg2_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated_actuated" type="revolute">
+    <origin xyz="0.10991172607313579 0.10207552337178566 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg2_body1" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body1" />
+    <child link="leg2_body2" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body2" />
+    <child link="leg2_body3" />
+    <axis xyz="-0.5918333515667538 0.6372676139158645 0.4935820825630161" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke1" type="revolute">
+    <origin xyz="0.15450679150730443 -0.166368073203374 0.400061639746571" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body3" />
+    <child link="leg2_body4" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body4" />
+    <child link="leg2_body5" />
+    <axis xyz="0.5481024095289893 -0.5901795053918625 0.5926819552541925" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph1" type="revolute">
+    <origin xyz="-0.20892184262652327 0.08709866894596831 0.27993836025342905" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body5" />
+    <child link="leg2_body6" />
+    <axis xyz="-0.580338451740343 0.24194074707213442 0.7776065562595259" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body6" />
+    <child link="leg2_body7" />
+    <axis xyz="0.3847956959619972 0.9230017726792957 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body7" />
+    <child link="leg2_body8" />
+    <axis xyz="-0.7177322298745848 0.29921965600049616 -0.6287511778614819" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_platform" />
+  <joint name="leg2_platform_frame" type="fixed">
+    <origin xyz="-0.05549667495391694 -0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body8" />
+    <child link="leg2_platform" />
+  </joint>
+  <link name="leg4_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_actuated_actuated" type="revolute">
+    <origin xyz="-0.14335585938112647 0.04414858526723923 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg4_body1" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body1" />
+    <child link="leg4_body2" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body2" />
+    <child link="leg4_body3" />
+    <axis xyz="-0.25597326687685557 -0.8311765242216277 0.49358208256301617" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke1" type="revolute">
+    <origin xyz="0.06682558201913881 0.2169908431042384 0.40006163974657105" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body3" />
+    <child link="leg4_body4" />
+    <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body4" />
+    <child link="leg4_body5" />
+    <axis xyz="0.23705923969779344 0.7697603632234978 0.5926819552541925" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph1" type="revolute">
+    <origin xyz="0.029031261370242263 -0.22448095759300796 0.279938360253429" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body5" />
+    <child link="leg4_body6" />
+    <axis xyz="0.08064239269511747 -0.6235582155361338 0.7776065562595258" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body6" />
+    <child link="leg4_body7" />
+    <axis xyz="-0.9917408308593383 -0.12825803836964503 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg4_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body7" />
+    <child link="leg4_body8" />
+    <axis xyz="0.0997342915292218 -0.7711841721864909 -0.628751177861482" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg4_platform" />
+  <joint name="leg4_platform_frame" type="fixed">
+    <origin xyz="0.04749901599174539 -0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg4_body8" />
+    <child link="leg4_platform" />
+  </joint>
+  <link name="leg5_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_actuated_actuated" type="revolute">
+    <origin xyz="-0.1433558593811265 -0.04414858526723919 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg5_body1" />
+    <axis xyz="-0.95570572920751 -0.2943239017815946 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body1" />
+    <child link="leg5_body2" />
+    <axis xyz="-0.95570572920751 -0.2943239017815946 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body2" />
+    <child link="leg5_body3" />
+    <axis xyz="0.26447040422666845 -0.8587677690981843 0.43883177191984435" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_hooke1" type="revolute">
+    <origin xyz="-0.05941299249510251 0.19292125774775612 0.41334184960127224" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body3" />
+    <child link="leg5_body4" />
+    <axis xyz="-0.95570572920751 -0.2943239017815946 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body4" />
+    <child link="leg5_body5" />
+    <axis xyz="-0.2258132052195869 0.7332431129538864 0.6413758131190721" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_sph1" type="revolute">
+    <origin xyz="0.1552698358844836 -0.1854311432589866 0.2666581503987278" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body5" />
+    <child link="leg5_body6" />
+    <axis xyz="0.4313050996791214 -0.5150865090527409 0.7407170844409111" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body6" />
+    <child link="leg5_body7" />
+    <axis xyz="-0.7667064706034796 -0.6419978099142984 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg5_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body7" />
+    <child link="leg5_body8" />
+    <axis xyz="0.4755387459771694 -0.5679125815273905 -0.6718170888101583" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg5_platform" />
+  <joint name="leg5_platform_frame" type="fixed">
+    <origin xyz="0.04749901599174541 0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg5_body8" />
+    <child link="leg5_platform" />
+  </joint>
+  <link name="constraining_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_base_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="constraining_body1" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+    <visual>
+      <origin xyz="0.0 0.0 0.17" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.014" length="0.34" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_bend_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body1" />
+    <child link="constraining_body2" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.51" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.34" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body2" />
+    <child link="constraining_body3" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_virtual_torsion" type="revolute">
+    <origin xyz="0.0 0.0 0.68" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body3" />
+    <child link="constraining_body4" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_top_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body4" />
+    <child link="constraining_body5" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="constraining_passive_top_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body5" />
+    <child link="constraining_body6" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="constraining_platform" />
+  <joint name="constraining_platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_body6" />
+    <child link="constraining_platform" />
+  </joint>
+  <link name="platform">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+      <material name="platform" />
+    </visual>
+  </link>
+  <joint name="platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="constraining_platform" />
+    <child link="platform" />
+  </joint>
+</robot>

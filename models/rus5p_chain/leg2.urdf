@@ -1,0 +1,159 @@
+<?xml version="1.0"?>
+<robot name="rus5p_chain_leg2">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg2_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated_actuated" type="revolute">
+    <origin xyz="0.10991172607313579 0.10207552337178566 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg2_body1" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_virtual_inplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body1" />
+    <child link="leg2_body2" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_virtual_outofplane" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body2" />
+    <child link="leg2_body3" />
+    <axis xyz="-0.5918333515667538 0.6372676139158645 0.4935820825630161" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke1" type="revolute">
+    <origin xyz="0.15450679150730443 -0.166368073203374 0.400061639746571" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body3" />
+    <child link="leg2_body4" />
+    <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_hooke2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body4" />
+    <child link="leg2_body5" />
+    <axis xyz="0.5481024095289893 -0.5901795053918625 0.5926819552541925" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph1" type="revolute">
+    <origin xyz="-0.20892184262652327 0.08709866894596831 0.27993836025342905" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body5" />
+    <child link="leg2_body6" />
+    <axis xyz="-0.580338451740343 0.24194074707213442 0.7776065562595259" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body7">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body6" />
+    <child link="leg2_body7" />
+    <axis xyz="0.3847956959619972 0.9230017726792957 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body8">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_sph3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body7" />
+    <child link="leg2_body8" />
+    <axis xyz="-0.7177322298745848 0.29921965600049616 -0.6287511778614819" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_platform" />
+  <joint name="leg2_platform_frame" type="fixed">
+    <origin xyz="-0.05549667495391694 -0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body8" />
+    <child link="leg2_platform" />
+  </joint>
+</robot>

@@ -1,0 +1,134 @@
+<?xml version="1.0"?>
+<robot name="tricept_leg2">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg2_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_u1" type="revolute">
+    <origin xyz="-0.3031088913245535 -0.17500000000000002 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg2_body1" />
+    <axis xyz="-0.5000000000000001 0.8660254037844387 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="0.04979646071760521 0.02875 0.2" rpy="0.0 0.2799498225237909 0.5235987755982989" />
+      <geometry>
+        <cylinder radius="0.014" length="0.4162030754331352" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body1" />
+    <child link="leg2_body2" />
+    <axis xyz="-0.8323104320007068 -0.48053465196494183 0.2763074248798415" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body3">
+    <visual>
+      <origin xyz="0.14938938215281564 0.08625000000000001 0.6000000000000001" rpy="0.0 0.2799498225237909 0.5235987755982989" />
+      <geometry>
+        <cylinder radius="0.007" length="0.4162030754331352" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body2" />
+    <child link="leg2_body3" />
+    <axis xyz="0.23928924920020314 0.13815371243992075 0.9610693039298835" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s1" type="revolute">
+    <origin xyz="0.19918584287042085 0.115 0.8" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body3" />
+    <child link="leg2_body4" />
+    <axis xyz="0.23928924920020314 0.13815371243992075 0.9610693039298835" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body4" />
+    <child link="leg2_body5" />
+    <axis xyz="0.0 0.9898253866177398 -0.14228739932630008" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body5" />
+    <child link="leg2_body6" />
+    <axis xyz="-0.9709483277791889 0.03404784495543984 0.23685457360305975" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_platform" />
+  <joint name="leg2_platform_frame" type="fixed">
+    <origin xyz="0.10392304845413262 0.06000000000000001 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body6" />
+    <child link="leg2_platform" />
+  </joint>
+</robot>

@@ -1,0 +1,475 @@
+<?xml version="1.0"?>
+<robot name="tricept">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base" />
+  <link name="leg1_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_u1" type="revolute">
+    <origin xyz="2.143131898507868e-17 0.35 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg1_body1" />
+    <axis xyz="1.0 -6.123233995736766e-17 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-3.52085954754864e-18 -0.0575 0.2" rpy="0.0 0.2799498225237909 -1.5707963267948968" />
+      <geometry>
+        <cylinder radius="0.014" length="0.4162030754331352" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body1" />
+    <child link="leg1_body2" />
+    <axis xyz="5.884852234082533e-17 0.9610693039298835 0.2763074248798415" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body3">
+    <visual>
+      <origin xyz="-1.0562578642645921e-17 -0.17250000000000001 0.6000000000000001" rpy="0.0 0.2799498225237909 -1.5707963267948968" />
+      <geometry>
+        <cylinder radius="0.007" length="0.4162030754331352" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_actuated_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body2" />
+    <child link="leg1_body3" />
+    <axis xyz="-1.691895017298728e-17 -0.2763074248798415 0.9610693039298835" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_s1" type="revolute">
+    <origin xyz="-1.408343819019456e-17 -0.22999999999999998 0.8" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body3" />
+    <child link="leg1_body4" />
+    <axis xyz="-1.691895017298728e-17 -0.2763074248798415 0.9610693039298835" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body4" />
+    <child link="leg1_body5" />
+    <axis xyz="0.0 0.9610693039298835 0.2763074248798415" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg1_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body5" />
+    <child link="leg1_body6" />
+    <axis xyz="-1.0 4.6748315539684636e-18 -1.6260283665977266e-17" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg1_platform" />
+  <joint name="leg1_platform_frame" type="fixed">
+    <origin xyz="-7.347880794884118e-18 -0.12 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg1_body6" />
+    <child link="leg1_platform" />
+  </joint>
+  <link name="leg2_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_u1" type="revolute">
+    <origin xyz="-0.3031088913245535 -0.17500000000000002 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg2_body1" />
+    <axis xyz="-0.5000000000000001 0.8660254037844387 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="0.04979646071760521 0.02875 0.2" rpy="0.0 0.2799498225237909 0.5235987755982989" />
+      <geometry>
+        <cylinder radius="0.014" length="0.4162030754331352" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body1" />
+    <child link="leg2_body2" />
+    <axis xyz="-0.8323104320007068 -0.48053465196494183 0.2763074248798415" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body3">
+    <visual>
+      <origin xyz="0.14938938215281564 0.08625000000000001 0.6000000000000001" rpy="0.0 0.2799498225237909 0.5235987755982989" />
+      <geometry>
+        <cylinder radius="0.007" length="0.4162030754331352" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body2" />
+    <child link="leg2_body3" />
+    <axis xyz="0.23928924920020314 0.13815371243992075 0.9610693039298835" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s1" type="revolute">
+    <origin xyz="0.19918584287042085 0.115 0.8" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body3" />
+    <child link="leg2_body4" />
+    <axis xyz="0.23928924920020314 0.13815371243992075 0.9610693039298835" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body4" />
+    <child link="leg2_body5" />
+    <axis xyz="0.0 0.9898253866177398 -0.14228739932630008" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body5" />
+    <child link="leg2_body6" />
+    <axis xyz="-0.9709483277791889 0.03404784495543984 0.23685457360305975" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_platform" />
+  <joint name="leg2_platform_frame" type="fixed">
+    <origin xyz="0.10392304845413262 0.06000000000000001 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body6" />
+    <child link="leg2_platform" />
+  </joint>
+  <link name="leg3_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_u1" type="revolute">
+    <origin xyz="0.30310889132455343 -0.17500000000000016 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg3_body1" />
+    <axis xyz="-0.5000000000000004 -0.8660254037844385 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.04979646071760522 0.02875000000000003 0.20000000000000004" rpy="0.0 0.2799498225237909 2.617993877991494" />
+      <geometry>
+        <cylinder radius="0.014" length="0.41620307543313523" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_u2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body1" />
+    <child link="leg3_body2" />
+    <axis xyz="0.8323104320007065 -0.48053465196494216 0.2763074248798415" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body3">
+    <visual>
+      <origin xyz="-0.14938938215281566 0.08625000000000009 0.6000000000000001" rpy="0.0 0.2799498225237909 2.617993877991494" />
+      <geometry>
+        <cylinder radius="0.007" length="0.41620307543313523" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_actuated_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body2" />
+    <child link="leg3_body3" />
+    <axis xyz="-0.23928924920020314 0.13815371243992086 0.9610693039298835" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_s1" type="revolute">
+    <origin xyz="-0.19918584287042085 0.1150000000000001 0.8" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body3" />
+    <child link="leg3_body4" />
+    <axis xyz="-0.23928924920020314 0.13815371243992086 0.9610693039298835" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body4" />
+    <child link="leg3_body5" />
+    <axis xyz="0.0 0.9898253866177398 -0.1422873993263002" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg3_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body5" />
+    <child link="leg3_body6" />
+    <axis xyz="-0.9709483277791889 -0.03404784495543986 -0.23685457360305975" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg3_platform" />
+  <joint name="leg3_platform_frame" type="fixed">
+    <origin xyz="-0.1039230484541326 0.06000000000000005 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg3_body6" />
+    <child link="leg3_platform" />
+  </joint>
+  <link name="strut_body1">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="strut_passive_base_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="strut_body1" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="strut_body2">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+    <visual>
+      <origin xyz="0.0 0.0 0.2" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.014" length="0.4" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="strut_passive_base_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="strut_body1" />
+    <child link="strut_body2" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="strut_body3">
+    <visual>
+      <origin xyz="0.0 0.0 0.6000000000000001" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.4" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="strut_passive_slide" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="strut_body2" />
+    <child link="strut_body3" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="strut_body4">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="strut_virtual_bend_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.8" rpy="0.0 0.0 0.0" />
+    <parent link="strut_body3" />
+    <child link="strut_body4" />
+    <axis xyz="1.0 0.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="strut_body5">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="strut_virtual_bend_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="strut_body4" />
+    <child link="strut_body5" />
+    <axis xyz="0.0 1.0 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="strut_body6">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="constraint" />
+    </visual>
+  </link>
+  <joint name="strut_virtual_torsion" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="strut_body5" />
+    <child link="strut_body6" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="strut_platform" />
+  <joint name="strut_platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="strut_body6" />
+    <child link="strut_platform" />
+  </joint>
+  <link name="platform">
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+      <material name="platform" />
+    </visual>
+  </link>
+  <joint name="platform_frame" type="fixed">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="strut_platform" />
+    <child link="platform" />
+  </joint>
+</robot>
