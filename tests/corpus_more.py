@@ -397,11 +397,11 @@ CHAIN_CASES = [
     ),
     file_case("chain-no-actuated", _all_passive, "no joint of the machine is actuated"),
     Case(
-        "chain-urdf",
+        "chain-show",
         InvalidParameter,
-        "chain designs have no URDF models yet",
-        lambda t: _cli_api(["urdf", "stewart", "--out", str(t / "u")]),
-        lambda t: ["urdf", "stewart", "--out", str(t / "u")],
+        "the 3-D page of chain designs",
+        lambda t: _cli_api(["show", "stewart", "--html", str(t / "p.html")]),
+        lambda t: ["show", "stewart", "--html", str(t / "p.html")],
     ),
     Case(
         "chain-method-analytic",

@@ -64,7 +64,7 @@ def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray
 
 def design_from_args(args: argparse.Namespace, chains: bool = True) -> MachineDesign:
     """The design named on the command line, with ``--k-act`` applied; ``chains``
-    False refuses chain designs (for the commands that need URDF leg models)."""
+    False refuses chain designs and arms (for the 3-D viewer)."""
     from ..design.loader import load_design
 
     design = load_design(args.mechanism)
@@ -72,8 +72,8 @@ def design_from_args(args: argparse.Namespace, chains: bool = True) -> MachineDe
         raise InvalidParameter(
             args.mechanism,
             design.name,
-            f"'{args.command}' needs an R-U-S design: chain "
-            "designs have no URDF models yet (use table, stiffness, report)",
+            f"'{args.command}' needs an R-U-S design: the 3-D page of chain designs and "
+            "serial arms is not written yet (table, stiffness, fk, urdf, check, report work)",
         )
     if args.k_act is not None:
         design = design.with_actuator_stiffness(check_stiffness("--k-act", args.k_act))
