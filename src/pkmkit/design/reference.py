@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .schema import SCHEMA, Key
+from .schema import CHAIN_SCHEMA, SCHEMA, Key, Table
 
 __all__ = ["format_reference"]
 
@@ -24,6 +24,23 @@ def _range(key: Key) -> str:
     return f"{low:g} … {high:g}"
 
 
+def _tables(schema: tuple[Table, ...], level: str) -> list[str]:
+    lines = []
+    for table in schema:
+        if not table.name:
+            title = "Top level"
+        else:
+            title = f"[[{table.name}]]" if table.array else f"[{table.name}]"
+        needed = "Required." if table.required else "Optional."
+        lines += [f"{level} {title}", "", f"{table.description} {needed}", ""]
+        lines += ["| key | type | unit | range | default | meaning |", "|---|---|---|---|---|---|"]
+        for key in table.keys:
+            cells = (f"`{key.name}`", key.kind, key.unit or "—", _range(key), _default(key))
+            lines.append("| " + " | ".join((*cells, key.description)) + " |")
+        lines.append("")
+    return lines
+
+
 def format_reference() -> str:
     """The design-format reference in Markdown (``docs/design-format.md``)."""
     lines = [
@@ -31,24 +48,22 @@ def format_reference() -> str:
         "",
         "<!-- Generated from pkmkit.design.schema by scripts/design_format.py; do not edit. -->",
         "",
-        "A design is a TOML file. Every table and key is listed here; any other key or table",
-        "is an error (with a suggestion when it looks like a misspelling). Lengths are in m,",
-        "angles in degrees (except the workspace, in SI), stiffness in N·m/rad.",
+        "A design is a TOML file, in one of two forms: the R-U-S family of the chapter",
+        "(`[geometry]`, `[layout]`, `[legs]`, an optional `[passive_leg]`), or legs as joint",
+        "chains (`[[leg]]`). Every table and key is listed here; any other key or table is an",
+        "error (with a suggestion when it looks like a misspelling). Lengths are in m, angles",
+        "in degrees (except the workspace, in SI), stiffness in N·m/rad (N/m for slides).",
         "",
+        "## R-U-S designs",
+        "",
+        *_tables(SCHEMA, "###"),
+        "## Chain designs",
+        "",
+        "Each `[[leg]]` is a serial chain from the base to the platform: with every joint",
+        "value at 0 its end frame is the platform frame at the reference pose. Every leg has",
+        "six independent non-virtual joints, except at most one constraining leg with as many",
+        "as the task coordinates (its free and virtual joints together six, no actuator).",
+        "",
+        *_tables(CHAIN_SCHEMA, "###"),
     ]
-    for table in SCHEMA:
-        title = (
-            "Top level"
-            if not table.name
-            else f"[[{table.name}]]"
-            if table.array
-            else f"[{table.name}]"
-        )
-        needed = "Required." if table.required else "Optional."
-        lines += [f"## {title}", "", f"{table.description} {needed}", ""]
-        lines += ["| key | type | unit | range | default | meaning |", "|---|---|---|---|---|---|"]
-        for key in table.keys:
-            cells = (f"`{key.name}`", key.kind, key.unit or "—", _range(key), _default(key))
-            lines.append("| " + " | ".join((*cells, key.description)) + " |")
-        lines.append("")
     return "\n".join(lines)
