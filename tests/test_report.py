@@ -12,13 +12,13 @@ def test_report_writes_tables_maps_figures(tmp_path, capsys):
     status = main(["report", "--out", str(out), "--no-html", "--resolution", "4"])
     printed = capsys.readouterr().out
     assert status == 0 and f"report written to {out}" in printed
-    for name in ("rus6", "rus5p", "rus4p", "rus3p"):
+    for name in ("rus6", "rus5p", "rus4p", "rus3p", "stewart", "hexaglide", "tricept"):
         folder = out / name
         table = json.loads((folder / "table.json").read_text())
         assert table["mechanism"] == name and len(table["rows"]) == 9
         markdown = (folder / "table.md").read_text()
         assert markdown.count("\n|") >= 10
-        quantity = "stiffness" if name == "rus6" else "compliance"
+        quantity = "compliance" if name in ("rus5p", "rus4p", "rus3p", "tricept") else "stiffness"
         for suffix in (".npz", ".csv", "_diagonal.png", "_eigenvalues.png"):
             assert (folder / f"map_{quantity}{suffix}").stat().st_size > 0
         assert (folder / "k_link_sweep.png").stat().st_size > 10_000

@@ -25,7 +25,7 @@ from .tables import render_markdown, stiffness_table, table_json
 
 __all__ = ["REPORT_MACHINES", "k_link_sweep", "write_report"]
 
-REPORT_MACHINES = ("rus6", "rus5p", "rus4p", "rus3p")
+REPORT_MACHINES = ("rus6", "rus5p", "rus4p", "rus3p", "stewart", "hexaglide", "tricept")
 SWEEP_K_LINKS = np.logspace(3, 10, 57)
 
 
