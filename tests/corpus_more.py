@@ -764,3 +764,59 @@ MORE_CASES = (
     + NUMBER_CASES
     + FILE_MODEL_CASES
 )
+
+
+def _imported(tmp: Path, sidecar: str | None, options: str | None = None) -> Path:
+    """pkmkit's own rus3p assembled model as an Extended-URDF model, with ``sidecar``."""
+    folder = tmp / "imported"
+    folder.mkdir(exist_ok=True)
+    urdf = folder / "machine.urdf"
+    urdf.write_text((REPO_MODELS / "rus3p" / "rus3p.urdf").read_text(encoding="utf-8"), "utf-8")
+    if sidecar is not None:
+        (folder / "machine.yaml").write_text(sidecar, encoding="utf-8")
+    if options is not None:
+        (folder / "machine.pkmkit.toml").write_text(options, encoding="utf-8")
+    return urdf
+
+
+_SIDECAR = (REPO_MODELS / "rus3p" / "rus3p.yaml").read_text(encoding="utf-8")
+
+
+def imported_case(id_, error, needle, sidecar, options=None, argv=("fk",)):
+    def api(tmp):
+        from pkmkit.pinocchio import ImportedMachine
+
+        return ImportedMachine(load_design(_imported(tmp, sidecar, options))).stiffness()
+
+    def cli(tmp):
+        return [argv[0], str(_imported(tmp, sidecar, options)), "--joints", "0", "0", "0"]
+
+    return Case(id_, error, needle, api, cli)
+
+
+IMPORTED_CASES = [
+    imported_case("imported-no-sidecar", InvalidDesign, "needs its YAML sidecar", None),
+    imported_case("imported-no-platform", InvalidDesign, "not a frame of the model", _SIDECAR),
+    imported_case(
+        "imported-bad-frame", InvalidDesign, "'nowhere'", _SIDECAR, 'platform_frame = "nowhere"\n'
+    ),
+    imported_case(
+        "imported-options-key", InvalidDesign, "unknown key", _SIDECAR, 'platfrom = "platform"\n'
+    ),
+    imported_case(
+        "imported-motor-missing",
+        ModelFileError,
+        "'leg9_actuated'",
+        _SIDECAR.replace("leg2_actuated", "leg9_actuated"),
+        'platform_frame = "platform"\n',
+    ),
+    imported_case(
+        "imported-does-not-close",
+        UnreachablePose,
+        "the loops do not close",
+        _SIDECAR,
+        'platform_frame = "platform"\n',
+        argv=("stiffness",),
+    ),
+]
+MORE_CASES += IMPORTED_CASES

@@ -17,6 +17,7 @@ import numpy as np
 from .analytic import analytic_stiffness
 from .design.arm import ArmDesign
 from .design.chain import ChainDesign
+from .design.imported import ImportedDesign
 from .design.machine import MachineDesign, require_design
 from .errors import InvalidParameter
 from .kinematics.platform import PoseInput, platform_pose
@@ -42,6 +43,12 @@ def stiffness(
         InvalidParameter: for a route that does not handle the design, and as the routes.
     """
     check_option("method", method, METHODS)
+    if isinstance(design, ImportedDesign):
+        if method not in ("auto", "pinocchio"):
+            raise InvalidParameter("method", method, "imported models run on the pinocchio route")
+        from .pinocchio import ImportedMachine
+
+        return ImportedMachine(design).stiffness(pose, k_link)
     if isinstance(design, ArmDesign):
         if method not in ("auto", "pinocchio"):
             raise InvalidParameter("method", method, "serial arms run on the pinocchio route")

@@ -68,6 +68,14 @@ def design_from_args(args: argparse.Namespace, chains: bool = True) -> MachineDe
     from ..design.loader import load_design
 
     design = load_design(args.mechanism)
+    if getattr(args, "platform", None) is not None:
+        from ..design.imported import ImportedDesign
+
+        if not isinstance(design, ImportedDesign):
+            raise InvalidParameter(
+                "--platform", args.platform, "is for imported Extended-URDF models"
+            )
+        design = design.with_platform(args.platform)
     if not chains and not isinstance(design, MachineDesign):
         raise InvalidParameter(
             args.mechanism,
@@ -93,10 +101,20 @@ def cmd_table(args: argparse.Namespace) -> None:
 
 def cmd_stiffness(args: argparse.Namespace) -> None:
     from ..design.arm import ArmDesign
+    from ..design.imported import ImportedDesign
     from ..routes import stiffness
 
     design = design_from_args(args)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    if isinstance(design, ImportedDesign):
+        from ..pinocchio import ImportedMachine
+
+        if args.pose is not None:
+            raise InvalidParameter("--pose", args.pose, "an imported model takes --joints")
+        machine = ImportedMachine(design)
+        values = _joint_units(machine, args.joints)
+        _print_stiffness(args, design, machine.stiffness(None, k_link, values))
+        return
     if args.joints is not None:
         if not isinstance(design, ArmDesign):
             raise InvalidParameter("--joints", args.joints, "joint values are for serial arms")
@@ -107,9 +125,9 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
         )
         return
     task = task_from_args(design, args.pose)
-    if args.models is not None and args.method != "pinocchio":
+    if args.models is not None and args.method not in ("pinocchio", "auto"):
         raise InvalidParameter("--models", args.models, "goes with --method pinocchio")
-    if args.method == "pinocchio" and args.models is not None:
+    if args.models is not None:
         from ..pinocchio import load_model_folder
 
         result = load_model_folder(design, args.models)[0].stiffness(task, k_link)
@@ -261,13 +279,32 @@ def cmd_check(args: argparse.Namespace) -> None:
         )
 
 
+def _joint_units(machine, values) -> np.ndarray:
+    """CLI joint values (m for slides, degrees for revolutes) to the model's (m, rad)."""
+    from ..pinocchio.models import PRISMATIC_JOINTS
+
+    model, out = machine.model, []
+    for index, value in zip(machine.actuated, values):
+        joint = next(j for j in model.joints[1:] if j.idx_v == index)
+        out.append(value if joint.shortname() in PRISMATIC_JOINTS else math.radians(value))
+    if len(values) != len(machine.actuated):
+        raise InvalidParameter("--joints", list(values), f"need {len(machine.actuated)} values")
+    return np.array(out)
+
+
 def cmd_fk(args: argparse.Namespace) -> None:
-    """Closed-loop forward kinematics of a chain design (or a serial arm)."""
+    """Closed-loop forward kinematics of a chain design, an imported model or an arm."""
     from ..design.arm import ArmDesign
     from ..design.chain import ChainDesign
+    from ..design.imported import ImportedDesign
 
     design = design_from_args(args)
-    if isinstance(design, ArmDesign):
+    if isinstance(design, ImportedDesign):
+        from ..pinocchio import ImportedMachine
+
+        machine = ImportedMachine(design)
+        pose, residual = machine.forward(_joint_units(machine, args.joints))
+    elif isinstance(design, ArmDesign):
         from ..pinocchio import SerialArm
 
         pose, residual = SerialArm(design).forward(np.radians(args.joints)), 0.0

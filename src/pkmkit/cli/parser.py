@@ -50,8 +50,13 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     def add_mechanism(p: argparse.ArgumentParser) -> None:
-        p.add_argument("mechanism", help="bundled design name (e.g. rus6) or a design TOML file")
-        p.add_argument("--k-act", type=float, help="actuator stiffness for every leg (N·m/rad)")
+        p.add_argument(
+            "mechanism",
+            help="bundled design name (e.g. rus6), serial arm (ur5, panda), design TOML file, "
+            "or Extended-URDF model (.urdf with its .yaml sidecar)",
+        )
+        p.add_argument("--k-act", type=float, help="actuator stiffness (N·m/rad; N/m for slides)")
+        p.add_argument("--platform", metavar="FRAME", help="platform frame of an imported model")
 
     table = sub.add_parser("table", help="the analog of Table 6.1 at the reference pose")
     add_mechanism(table)

@@ -5,6 +5,7 @@ Nothing here computes kinematics; every other layer reads these objects.
 
 from .arm import ArmDesign
 from .chain import Chain, ChainDesign, ChainJoint
+from .imported import ImportedDesign
 from .loader import available_designs, design_from_dict, load_design, models_dir
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
@@ -14,6 +15,7 @@ __all__ = [
     "Chain",
     "ChainDesign",
     "ChainJoint",
+    "ImportedDesign",
     "LegDesign",
     "MachineDesign",
     "PassiveJoint",

@@ -23,6 +23,7 @@ from .arm import ARMS, ArmDesign, arm_design
 from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict
 from .checker import Checker, unknown_key
+from .imported import ImportedDesign, imported_design
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
 from .schema import RUS_ONLY_TABLES, SCHEMA
@@ -211,10 +212,13 @@ def _read(path: Path) -> str:
         raise InvalidDesign("<file>", str(path), f"cannot read: {err.strerror}", str(path)) from err
 
 
-def load_design(mechanism: str | os.PathLike) -> MachineDesign | ChainDesign | ArmDesign:
+def load_design(
+    mechanism: str | os.PathLike,
+) -> MachineDesign | ChainDesign | ArmDesign | ImportedDesign:
     """Load a design by bundled name (``"rus6"``), by the name of a serial arm of
-    example-robot-data (``"ur5"``, ``"panda"``: :data:`pkmkit.design.arm.ARMS`), or by the
-    path of a TOML file."""
+    example-robot-data (``"ur5"``, ``"panda"``: :data:`pkmkit.design.arm.ARMS`), by the
+    path of a TOML file, or by the path of an Extended-URDF model (``.urdf`` with its
+    ``.yaml`` sidecar beside it: :mod:`pkmkit.design.imported`)."""
     if not isinstance(mechanism, (str, os.PathLike)):
         raise InvalidParameter("mechanism", mechanism, "must be a design name or a file path")
     name = os.fspath(mechanism)
@@ -230,6 +234,8 @@ def load_design(mechanism: str | os.PathLike) -> MachineDesign | ChainDesign | A
     if not is_path and not bundled and name in ARMS:
         return arm_design(name)
     path = models_dir() / f"{name}.toml" if bundled else Path(name)
+    if is_path and path.suffix == ".urdf" and path.is_file():
+        return imported_design(path)
     try:
         found = bundled or (is_path and path.exists())
     except OSError:  # a name too long for the file system, for one

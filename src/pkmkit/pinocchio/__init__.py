@@ -5,6 +5,7 @@ assembled tree with Pinocchio's loop-closure constraints
 
 from .chains import PinocchioChains
 from .constraints import ConstraintMachine
+from .imported import ImportedMachine
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine, pinocchio_stiffness
 from .models import LegModel, build_model, leg_model, read_model_file
 from .passive import PinocchioPassiveLeg
@@ -18,6 +19,7 @@ __all__ = [
     "CLOSURE_TOLERANCE",
     "GEOMETRY_TOLERANCE",
     "ConstraintMachine",
+    "ImportedMachine",
     "LegModel",
     "LegSolution",
     "PinocchioChains",

@@ -1,0 +1,213 @@
+"""Imported Extended-URDF machines on Pinocchio: closing the loops, closed-loop FK and
+Jacobian, and the stiffness by the virtual-joint method on the closed tree.
+
+The closures of the sidecar are residuals of the tree's configuration: for a 3-D
+closure the gap between the two frames' origins, for a 6-D one also the rotation vector
+between them (world axes). Newton's method on the passive joints (actuated joints held,
+virtual joints at 0) closes them, from the neutral configuration. With the loops
+closed, the joint velocities that keep them closed form the null space of the closure
+Jacobian; in the coordinates of the spring joints (actuated, and virtual with flexible
+links) the platform twist is t = J_s θ̇_s, and the virtual-joint method gives
+C = J_s diag(1/k) J_sᵀ: the springs carry the wrench through the closed mechanism, the
+passive joints carry none. K = C⁻¹ where C has full rank.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import yaml
+
+from ..design.imported import ImportedDesign
+from ..errors import InvalidDesign, InvalidParameter, ModelFileError, UnreachablePose
+from ..linalg import (
+    DEFAULT_CONDITION_LIMIT,
+    check_condition,
+    closure_null_space,
+    condition_2norm,
+    symmetric,
+)
+from ..pose import BOOK_FROM_PINOCCHIO, Pose, rotation_log
+from ..result import StiffnessResult
+from ..validate import check_stiffness
+from .models import PRISMATIC_JOINTS, REVOLUTE_JOINTS, build_model, read_model_file
+from .sidecar import parse_sidecar
+
+__all__ = ["CLOSURE_RESIDUAL", "ImportedMachine"]
+
+CLOSURE_RESIDUAL = 1e-12
+"""Largest accepted closure error (m and rad)."""
+
+
+def _closure_pairs(model: pin.Model, text: str, source: str):
+    """(frame A, frame B, kind) of every closure: the sidecar's ``closed_loop``, or the
+    URDF's ``closedloop<N>_A`` / ``closedloop<N>_B`` frames."""
+    data = yaml.safe_load(text) if text.strip() else {}
+    if isinstance(data, dict) and "closed_loop" in data:
+        sidecar = parse_sidecar(text, source)
+        return list(zip(*zip(*sidecar.closed_loop), sidecar.types)), sidecar
+    names = [f.name for f in model.frames]
+    pairs = []
+    for name in sorted(n for n in names if n.startswith("closedloop") and n.endswith("_A")):
+        other = name[:-2] + "_B"
+        if other not in names:
+            raise ModelFileError(source, f"frame '{name}' has no '{other}'")
+        pairs.append((name, other))
+    kinds = [str(t).lower() for t in (data or {}).get("type", [])]
+    if len(kinds) != len(pairs) or set(kinds) - {"3d", "6d"}:
+        raise ModelFileError(source, f"'type' must give 3d or 6d for each of {len(pairs)} closures")
+    filled = dict(data or {}, closed_loop=[list(p) for p in pairs], type=kinds)
+    sidecar = parse_sidecar(yaml.safe_dump(filled), source)
+    return [(a, b, k) for (a, b), k in zip(pairs, kinds)], sidecar
+
+
+class ImportedMachine:
+    """An Extended-URDF model with its closures, closed from the neutral configuration."""
+
+    def __init__(self, design: ImportedDesign, limit: float = DEFAULT_CONDITION_LIMIT) -> None:
+        self.design, self.limit = design, limit
+        self.model = build_model(read_model_file(design.urdf), design.urdf)
+        self.data = self.model.createData()
+        model = self.model
+        for j in range(1, model.njoints):
+            kind = model.joints[j].shortname()
+            if kind not in REVOLUTE_JOINTS | PRISMATIC_JOINTS:
+                raise ModelFileError(
+                    design.urdf, f"joint '{model.names[j]}' is {kind}: 1-dof joints only"
+                )
+        pairs, sidecar = _closure_pairs(
+            model, read_model_file(design.sidecar, 1_000_000), design.sidecar
+        )
+        for a, b, _ in pairs:
+            for frame in (a, b):
+                if not model.existFrame(frame):
+                    raise ModelFileError(
+                        design.sidecar, f"closure frame '{frame}' is not in the model"
+                    )
+        self.closures = [(model.getFrameId(a), model.getFrameId(b), kind) for a, b, kind in pairs]
+        index = {model.names[j]: model.joints[j].idx_v for j in range(1, model.njoints)}
+        for name in (*sidecar.motors, *sidecar.virtual):
+            if name not in index:
+                raise ModelFileError(design.sidecar, f"joint '{name}' is not in the model")
+        self.actuated = [index[n] for n in sidecar.motors]
+        self.virtual = [index[n] for n in sidecar.virtual]
+        self.passive = [i for i in range(model.nv) if i not in self.actuated + self.virtual]
+        if not design.platform_frame or not model.existFrame(design.platform_frame):
+            raise InvalidDesign(
+                "platform_frame",
+                design.platform_frame,
+                "not a frame of the model (give --platform or <model>.pkmkit.toml)",
+                design.urdf,
+            )
+        self.platform = model.getFrameId(design.platform_frame)
+        self.neutral = pin.neutral(model)
+
+    def residual(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The stacked closure errors and their Jacobian (rows × nv) at ``q``."""
+        model, data = self.model, self.data
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        errors, rows = [], []
+        for a, b, kind in self.closures:
+            Ja = pin.getFrameJacobian(model, data, a, pin.LOCAL_WORLD_ALIGNED)
+            Jb = pin.getFrameJacobian(model, data, b, pin.LOCAL_WORLD_ALIGNED)
+            errors.append(data.oMf[b].translation - data.oMf[a].translation)
+            rows.append(Jb[:3] - Ja[:3])
+            if kind == "6d":
+                errors.append(rotation_log(data.oMf[b].rotation @ data.oMf[a].rotation.T))
+                rows.append(Jb[3:] - Ja[3:])
+        return np.concatenate(errors), np.vstack(rows)
+
+    def close(self, q: np.ndarray) -> np.ndarray:
+        """Close the loops from ``q`` by Newton on the passive joints.
+
+        Raises:
+            UnreachablePose: if the closure error does not fall to 1e-12.
+        """
+        q = np.array(q, dtype=float)
+        residual = np.inf
+        for _ in range(50):
+            error, G = self.residual(q)
+            residual = float(np.abs(error).max()) if error.size else 0.0
+            if residual <= CLOSURE_RESIDUAL:
+                return q
+            step, *_ = np.linalg.lstsq(G[:, self.passive], -error, rcond=None)
+            q[self.passive] += step
+        raise UnreachablePose(
+            self.design.name, "closure residual", residual, "the loops do not close"
+        )
+
+    def configuration(self, actuated: np.ndarray) -> np.ndarray:
+        """The closed configuration with the actuated joints at ``actuated`` (the model's
+        units), the passive joints found by Newton from the neutral configuration."""
+        actuated = np.asarray(actuated, dtype=float).ravel()
+        if actuated.size != len(self.actuated) or not np.all(np.isfinite(actuated)):
+            raise InvalidParameter(
+                "joints", actuated.tolist(), f"need {len(self.actuated)} finite values"
+            )
+        q = self.neutral.copy()
+        q[self.actuated] = actuated
+        return self.close(q)
+
+    def forward(self, actuated: np.ndarray) -> tuple[Pose, float]:
+        """Closed-loop FK: the platform pose for actuated joint values (the model's units),
+        and the closure residual."""
+        q = self.configuration(actuated)
+        error, _ = self.residual(q)
+        placement = self.data.oMf[self.platform]
+        return Pose(placement.translation.copy(), placement.rotation.copy()), float(
+            np.abs(error).max()
+        )
+
+    def input_jacobian(self, inputs: list[int], q: np.ndarray | None = None) -> np.ndarray:
+        """The platform twist (book order, world axes) per rate of the joints ``inputs``,
+        the loops kept closed and the joints that are neither inputs nor passive locked."""
+        q = self.close(self.neutral) if q is None else q
+        _, G = self.residual(q)
+        columns = np.array(inputs + self.passive)
+        null = closure_null_space(G[:, columns], len(inputs), self.limit)
+        part = null[: len(inputs)]
+        check_condition("inputs of the closed loops", condition_2norm(part), self.limit)
+        pin.computeJointJacobians(self.model, self.data, q)
+        pin.updateFramePlacements(self.model, self.data)
+        frame = pin.getFrameJacobian(self.model, self.data, self.platform, pin.LOCAL_WORLD_ALIGNED)
+        twists = frame[BOOK_FROM_PINOCCHIO][:, columns] @ null
+        return np.linalg.solve(part.T, twists.T).T
+
+    def stiffness(
+        self, pose=None, k_link: float | None = None, joints: np.ndarray | None = None
+    ) -> StiffnessResult:
+        """Stiffness where the loops close from the neutral configuration, or with the
+        actuated joints at ``joints`` (the model's units). ``pose`` must be None: an
+        imported model is driven by its joints."""
+        if pose is not None:
+            raise InvalidParameter(
+                "pose",
+                pose,
+                "an imported model is evaluated at its closed neutral configuration or at "
+                "given actuated joint values (--joints)",
+            )
+        k_link = check_stiffness("k_link", k_link, allow_none=True)
+        q = self.close(self.neutral) if joints is None else self.configuration(joints)
+        springs = self.actuated + (self.virtual if k_link is not None else [])
+        J_s = self.input_jacobian(springs, q)
+        compliances = np.array(
+            [1.0 / self.design.k_act] * len(self.actuated)
+            + ([1.0 / k_link] * len(self.virtual) if k_link is not None else [])
+        )
+        C = symmetric((J_s * compliances) @ J_s.T)
+        singular = np.linalg.svd(C, compute_uv=False)
+        full = singular[-1] > singular[0] * 1e-12
+        placement = self.data.oMf[self.platform]
+        pose = Pose(placement.translation.copy(), placement.rotation.copy())
+        return StiffnessResult(
+            mechanism=self.design.name,
+            method="pinocchio",
+            pose=pose,
+            task=pose.xyz_rpy(),
+            k_link=k_link,
+            stiffness=symmetric(np.linalg.inv(C)) if full else None,
+            compliance=C,
+            condition_A=condition_2norm(J_s) if J_s.shape[1] == 6 else float("nan"),
+            condition_B=1.0,
+        )
