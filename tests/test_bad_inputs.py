@@ -7,6 +7,7 @@ and exit with status 2. No case may return a number (NaN or otherwise).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -263,6 +264,12 @@ POSE_CASES.append(
 # --- model files ------------------------------------------------------------------------
 
 
+def _move_frame(text: str, joint: str) -> str:
+    """The URDF with the origin of fixed joint ``joint`` moved 1 cm along x."""
+    pattern = rf'(name="{joint}" type="fixed">\s*<origin xyz=")([-0-9.e]+)'
+    return re.sub(pattern, lambda m: m.group(1) + repr(float(m.group(2)) + 0.01), text, count=1)
+
+
 def _leg2_as_leg1(text: str) -> str:
     """leg2's chain (another leg's geometry) under leg1's names."""
     return (REPO_MODELS / "rus6" / "leg2.urdf").read_text(encoding="utf-8").replace("leg2", "leg1")
@@ -281,9 +288,7 @@ MODEL_CASES = [
         "urdf-moved-platform-frame",
         "rus6",
         "leg1.urdf",
-        lambda t: t.replace(
-            '<origin xyz="0.0016042840864860797', '<origin xyz="0.0116042840864860797'
-        ),
+        lambda t: _move_frame(t, "leg1_platform_frame"),
         "leg1.urdf: joint 'leg1_passive_hooke1' (B'_i) is [",
         command="stiffness",
     ),

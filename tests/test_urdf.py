@@ -149,3 +149,53 @@ def test_passive_leg_model(design_n):
     pin.framesForwardKinematics(model, data, np.zeros(model.nq))
     placement = data.oMf[model.getFrameId("constraining_platform")]
     np.testing.assert_allclose(placement.translation, design_n.reference_pose.position, atol=1e-15)
+
+
+def test_every_link_has_a_physical_mass_and_inertia():
+    """Links carry positive masses and positive definite inertias (solid aluminium shapes,
+    or a 10 g bead), so that no tool merges massless concurrent joints."""
+    import xml.etree.ElementTree as ET
+
+    for path in sorted(REPO_MODELS.glob("*/*.urdf")):
+        for link in ET.parse(path).getroot().iter("link"):
+            inertial = link.find("inertial")
+            assert inertial is not None, (path.name, link.get("name"))
+            assert float(inertial.find("mass").get("value")) > 0
+            i = {k: float(v) for k, v in inertial.find("inertia").attrib.items()}
+            tensor = np.array(
+                [
+                    [i["ixx"], i["ixy"], i["ixz"]],
+                    [i["ixy"], i["iyy"], i["iyz"]],
+                    [i["ixz"], i["iyz"], i["izz"]],
+                ]
+            )
+            assert np.all(np.linalg.eigvalsh(tensor) > 0), (path.name, link.get("name"))
+
+
+def test_inertia_of_a_cylinder_and_a_pair():
+    from pkmkit.urdf.xml import DENSITY, inertia_of
+
+    r, h = 0.01, 0.3
+    mass, centre, inertia = inertia_of(
+        (("cylinder", (r, h), (0, 0, 0), (0, np.pi / 2, 0), "link1"),)
+    )
+    assert mass == pytest.approx(DENSITY * np.pi * r**2 * h)
+    np.testing.assert_allclose(centre, 0)
+    # Turned onto x: its own axis is x now.
+    np.testing.assert_allclose(
+        np.diag(inertia), [mass * r**2 / 2, *[mass * (3 * r**2 + h**2) / 12] * 2], rtol=1e-12
+    )
+    two, c2, I2 = inertia_of(
+        (
+            ("sphere", (r,), (0.1, 0, 0), (0, 0, 0), "j"),
+            ("sphere", (r,), (-0.1, 0, 0), (0, 0, 0), "j"),
+        )
+    )
+    one = DENSITY * 4 / 3 * np.pi * r**3
+    assert two == pytest.approx(2 * one)
+    np.testing.assert_allclose(c2, 0, atol=1e-15)
+    np.testing.assert_allclose(
+        np.diag(I2),
+        [0.8 * one * r**2, 0.8 * one * r**2 + 2 * one * 0.01, 0.8 * one * r**2 + 2 * one * 0.01],
+        rtol=1e-12,
+    )

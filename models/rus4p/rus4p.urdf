@@ -22,6 +22,11 @@
     <color rgba="0.55 0.35 0.7 1.0" />
   </material>
   <link name="base">
+    <inertial>
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <mass value="1.9085175370557994" />
+      <inertia ixx="0.010751315458747671" ixy="0.0" ixz="0.0" iyy="0.010751315458747671" iyz="0.0" izz="0.02147082229187774" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -31,6 +36,11 @@
     </visual>
   </link>
   <link name="leg1_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -46,7 +56,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg1_bend_b" />
+  <link name="leg1_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg1_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_bend_a" />
@@ -55,6 +71,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -71,6 +92,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -87,6 +113,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -96,13 +127,18 @@
     </visual>
   </link>
   <joint name="leg1_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671556" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671554" />
     <parent link="leg1_cross" />
     <child link="leg1_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -117,6 +153,11 @@
     <child link="leg1_sph_centre" />
   </joint>
   <link name="leg2_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -132,7 +173,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg2_bend_b" />
+  <link name="leg2_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg2_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_bend_a" />
@@ -141,6 +188,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -157,6 +209,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -173,6 +230,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -182,13 +244,18 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648373 -1.1505883150671552" />
     <parent link="leg2_cross" />
     <child link="leg2_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -203,6 +270,11 @@
     <child link="leg2_sph_centre" />
   </joint>
   <link name="leg4_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -218,7 +290,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg4_bend_b" />
+  <link name="leg4_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg4_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_bend_a" />
@@ -227,6 +305,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -243,6 +326,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -259,6 +347,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -268,13 +361,18 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671552" />
     <parent link="leg4_cross" />
     <child link="leg4_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -289,6 +387,11 @@
     <child link="leg4_sph_centre" />
   </joint>
   <link name="leg5_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -304,7 +407,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg5_bend_b" />
+  <link name="leg5_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg5_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_bend_a" />
@@ -313,6 +422,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -329,6 +443,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -345,6 +464,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -361,6 +485,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -375,6 +504,11 @@
     <child link="leg5_sph_centre" />
   </joint>
   <link name="constraining_body1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -391,6 +525,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="constraining_body2">
+    <inertial>
+      <origin xyz="0.0 0.0 0.15223607826273922" rpy="0.0 0.0 0.0" />
+      <mass value="0.6312188490557529" />
+      <inertia ixx="0.0071885999272951265" ixy="0.0" ixz="0.0" iyy="0.0071885999272951265" iyz="0.0" izz="6.394373157561227e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -414,6 +553,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="constraining_body3">
+    <inertial>
+      <origin xyz="0.0 0.0 0.51" rpy="0.0 0.0 0.0" />
+      <mass value="0.1413151207437761" />
+      <inertia ixx="0.0013630667733941547" ixy="0.0" ixz="0.0" iyy="0.0013630667733941547" iyz="0.0" izz="3.462220458222515e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.51" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -430,6 +574,11 @@
     <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
   </joint>
   <link name="constraining_body4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -446,6 +595,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="constraining_body5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -462,6 +616,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="constraining_body6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -477,13 +636,24 @@
     <axis xyz="1.0 0.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="constraining_platform" />
+  <link name="constraining_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="constraining_platform_frame" type="fixed">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="constraining_body6" />
     <child link="constraining_platform" />
   </joint>
   <link name="platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.005" rpy="0.0 0.0 0.0" />
+      <mass value="0.3053628059289279" />
+      <inertia ixx="0.0002773712153854428" ixy="0.0" ixz="0.0" iyy="0.0002773712153854428" iyz="0.0" izz="0.0005496530506720702" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.005" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -497,25 +667,49 @@
     <parent link="constraining_platform" />
     <child link="platform" />
   </joint>
-  <link name="platform_anchor_1" />
+  <link name="platform_anchor_1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_1_frame" type="fixed">
     <origin xyz="0.05549667495391694 -0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_1" />
   </joint>
-  <link name="platform_anchor_2" />
+  <link name="platform_anchor_2">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_2_frame" type="fixed">
     <origin xyz="0.05549667495391694 0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_2" />
   </joint>
-  <link name="platform_anchor_4" />
+  <link name="platform_anchor_4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_4_frame" type="fixed">
     <origin xyz="-0.04749901599174539 0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_4" />
   </joint>
-  <link name="platform_anchor_5" />
+  <link name="platform_anchor_5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_5_frame" type="fixed">
     <origin xyz="-0.04749901599174541 -0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />

@@ -21,8 +21,19 @@
   <material name="constraint">
     <color rgba="0.55 0.35 0.7 1.0" />
   </material>
-  <link name="base" />
+  <link name="base">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <link name="leg4_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -38,7 +49,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg4_bend_b" />
+  <link name="leg4_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg4_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_bend_a" />
@@ -47,6 +64,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -63,6 +85,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -79,6 +106,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -88,13 +120,19 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671552" />
     <parent link="leg4_cross" />
     <child link="leg4_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg4_sph_a" />
+  <link name="leg4_sph_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg4_passive_sph1" type="revolute">
     <origin xyz="0.36 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_link2" />
@@ -102,7 +140,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg4_sph_b" />
+  <link name="leg4_sph_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg4_passive_sph2" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_sph_a" />
@@ -111,6 +155,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_sph_body">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -126,9 +175,15 @@
     <axis xyz="1.0 0.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg4_platform" />
+  <link name="leg4_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg4_platform_frame" type="fixed">
-    <origin xyz="0.026689124923144042 -0.01695815716425629 -0.050991288632757585" rpy="0.5767482939997268 1.3177026867153891 1.242898066640116" />
+    <origin xyz="0.026689124923144045 -0.016958157164256298 -0.05099128863275759" rpy="0.5767482939997267 1.3177026867153891 1.2428980666401155" />
     <parent link="leg4_sph_body" />
     <child link="leg4_platform" />
   </joint>

@@ -22,6 +22,11 @@
     <color rgba="0.55 0.35 0.7 1.0" />
   </material>
   <link name="base">
+    <inertial>
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <mass value="1.9085175370557994" />
+      <inertia ixx="0.010751315458747671" ixy="0.0" ixz="0.0" iyy="0.010751315458747671" iyz="0.0" izz="0.02147082229187774" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -31,6 +36,11 @@
     </visual>
   </link>
   <link name="leg1_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -46,7 +56,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg1_bend_b" />
+  <link name="leg1_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg1_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_bend_a" />
@@ -55,6 +71,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -71,6 +92,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -87,6 +113,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -96,13 +127,19 @@
     </visual>
   </link>
   <joint name="leg1_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671556" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671554" />
     <parent link="leg1_cross" />
     <child link="leg1_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg1_sph_a" />
+  <link name="leg1_sph_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg1_passive_sph1" type="revolute">
     <origin xyz="0.36 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_link2" />
@@ -110,7 +147,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg1_sph_b" />
+  <link name="leg1_sph_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg1_passive_sph2" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_sph_a" />
@@ -119,6 +162,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_sph_body">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -134,13 +182,24 @@
     <axis xyz="1.0 0.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg1_platform" />
+  <link name="leg1_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg1_platform_frame" type="fixed">
-    <origin xyz="0.0016042840864860797 0.01615366618386173 -0.05776231765944133" rpy="-1.2128560740312853 -0.9634527863738143 -1.1551648025549657" />
+    <origin xyz="0.0016042840864860762 0.016153666183861735 -0.05776231765944133" rpy="-1.2128560740312855 -0.963452786373814 -1.1551648025549657" />
     <parent link="leg1_sph_body" />
     <child link="leg1_platform" />
   </joint>
   <link name="leg2_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -156,7 +215,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg2_bend_b" />
+  <link name="leg2_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg2_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_bend_a" />
@@ -165,6 +230,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -181,6 +251,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -197,6 +272,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -206,13 +286,18 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648373 -1.1505883150671552" />
     <parent link="leg2_cross" />
     <child link="leg2_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -227,6 +312,11 @@
     <child link="leg2_sph_centre" />
   </joint>
   <link name="leg3_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -242,7 +332,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg3_bend_b" />
+  <link name="leg3_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg3_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_bend_a" />
@@ -251,6 +347,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -267,6 +368,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -283,6 +389,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -292,13 +403,18 @@
     </visual>
   </link>
   <joint name="leg3_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671556" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671556" />
     <parent link="leg3_cross" />
     <child link="leg3_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -313,6 +429,11 @@
     <child link="leg3_sph_centre" />
   </joint>
   <link name="leg4_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -328,7 +449,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg4_bend_b" />
+  <link name="leg4_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg4_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_bend_a" />
@@ -337,6 +464,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -353,6 +485,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -369,6 +506,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -378,13 +520,18 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671552" />
     <parent link="leg4_cross" />
     <child link="leg4_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -399,6 +546,11 @@
     <child link="leg4_sph_centre" />
   </joint>
   <link name="leg5_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -414,7 +566,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg5_bend_b" />
+  <link name="leg5_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg5_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_bend_a" />
@@ -423,6 +581,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -439,6 +602,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -455,6 +623,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -471,6 +644,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -485,6 +663,11 @@
     <child link="leg5_sph_centre" />
   </joint>
   <link name="leg6_bend_a">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.16964600329384885" />
+      <inertia ixx="5.230751768227007e-05" ixy="0.0" ixz="0.0" iyy="5.230751768227007e-05" iyz="0.0" izz="3.392920065876977e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -500,7 +683,13 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg6_bend_b" />
+  <link name="leg6_bend_b">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg6_virtual_inplane" type="revolute">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_bend_a" />
@@ -509,6 +698,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_link1">
+    <inertial>
+      <origin xyz="0.23000000000000004 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.39018580757585236" />
+      <inertia ixx="1.9509290378792618e-05" ixy="0.0" ixz="-4.2069812419883375e-19" iyy="0.006890031052110259" iyz="0.0" izz="0.006890031052110259" />
+    </inertial>
     <visual>
       <origin xyz="0.23 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -525,6 +719,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_cross">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.04632466863277365" />
+      <inertia ixx="4.743646067996022e-06" ixy="0.0" ixz="0.0" iyy="4.743646067996022e-06" iyz="0.0" izz="4.743646067996022e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -541,6 +740,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_link2">
+    <inertial>
+      <origin xyz="0.18 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.14962777490517468" />
+      <inertia ixx="3.6658804851767798e-06" ixy="0.0" ixz="-9.883799960457221e-20" iyy="0.0016178129092184748" iyz="0.0" izz="0.0016178129092184748" />
+    </inertial>
     <visual>
       <origin xyz="0.18 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
@@ -550,13 +754,18 @@
     </visual>
   </link>
   <joint name="leg6_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.150588315067156" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364838 -1.1505883150671552" />
     <parent link="leg6_cross" />
     <child link="leg6_link2" />
     <axis xyz="0.0 1.0 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_sph_centre">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.019543219579451383" />
+      <inertia ixx="1.1256894477763997e-06" ixy="0.0" ixz="0.0" iyy="1.1256894477763997e-06" iyz="0.0" izz="1.1256894477763997e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -571,6 +780,11 @@
     <child link="leg6_sph_centre" />
   </joint>
   <link name="platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.005" rpy="0.0 0.0 0.0" />
+      <mass value="0.3053628059289279" />
+      <inertia ixx="0.0002773712153854428" ixy="0.0" ixz="0.0" iyy="0.0002773712153854428" iyz="0.0" izz="0.0005496530506720702" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.005" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -584,37 +798,73 @@
     <parent link="leg1_platform" />
     <child link="platform" />
   </joint>
-  <link name="platform_anchor_1" />
+  <link name="platform_anchor_1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_1_frame" type="fixed">
     <origin xyz="0.05549667495391694 -0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_1" />
   </joint>
-  <link name="platform_anchor_2" />
+  <link name="platform_anchor_2">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_2_frame" type="fixed">
     <origin xyz="0.05549667495391694 0.022806119114379977 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_2" />
   </joint>
-  <link name="platform_anchor_3" />
+  <link name="platform_anchor_3">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_3_frame" type="fixed">
     <origin xyz="-0.007997658962171536 0.059464589892849654 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_3" />
   </joint>
-  <link name="platform_anchor_4" />
+  <link name="platform_anchor_4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_4_frame" type="fixed">
     <origin xyz="-0.04749901599174539 0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_4" />
   </joint>
-  <link name="platform_anchor_5" />
+  <link name="platform_anchor_5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_5_frame" type="fixed">
     <origin xyz="-0.04749901599174541 -0.03665847077846967 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />
     <child link="platform_anchor_5" />
   </joint>
-  <link name="platform_anchor_6" />
+  <link name="platform_anchor_6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="platform_anchor_6_frame" type="fixed">
     <origin xyz="-0.007997658962171588 -0.05946458989284965 0.0" rpy="0.0 0.0 0.0" />
     <parent link="platform" />

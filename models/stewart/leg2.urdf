@@ -21,8 +21,19 @@
   <material name="constraint">
     <color rgba="0.55 0.35 0.7 1.0" />
   </material>
-  <link name="base" />
+  <link name="base">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <link name="leg2_body1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -39,6 +50,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body2">
+    <inertial>
+      <origin xyz="-0.149897717370611 -0.005903709652057477 0.1615777445969102" rpy="0.0 0.0 0.0" />
+      <mass value="0.8599682927696576" />
+      <inertia ixx="0.010049312705749647" ixy="-0.0003372605469913983" ixz="0.009230433360725784" iyy="0.018599219505407542" iyz="0.0003635398822629066" izz="0.008662833936245843" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -62,6 +78,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body3">
+    <inertial>
+      <origin xyz="-0.48704914043635983 -0.01918239157912745 0.525" rpy="0.0 0.0 0.0" />
+      <mass value="0.1985024816722523" />
+      <inertia ixx="0.0020326403721010575" ixy="-6.864323277106176e-05" ixz="0.001878686349204769" iyy="0.003772817952477125" iyz="7.399191213543737e-05" izz="0.0017504479076809244" />
+    </inertial>
     <visual>
       <origin xyz="-0.48704914043635983 -0.01918239157912745 0.525" rpy="0.0 0.7483031123085786 -3.102228078617095" />
       <geometry>
@@ -78,6 +99,11 @@
     <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -94,6 +120,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -110,6 +141,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -125,7 +161,13 @@
     <axis xyz="-0.7322767558115082 -0.02884066166646868 -0.6803961854190639" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg2_platform" />
+  <link name="leg2_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg2_platform_frame" type="fixed">
     <origin xyz="0.2092324335849338 -0.06798373876248845 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body6" />

@@ -21,8 +21,19 @@
   <material name="constraint">
     <color rgba="0.55 0.35 0.7 1.0" />
   </material>
-  <link name="base" />
+  <link name="base">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <link name="leg1_body1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -39,6 +50,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body2">
+    <inertial>
+      <origin xyz="-3.214450465824252e-18 -0.05249595994636621 0.18259464329170855" rpy="0.0 0.0 0.0" />
+      <mass value="0.7579088114778773" />
+      <inertia ixx="0.012638872128657188" ixy="-1.344082253397678e-19" ixz="4.675068707470184e-19" iyy="0.01167977712778776" iyz="0.0033359826117197473" izz="0.001035454348762407" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -62,6 +78,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body3">
+    <inertial>
+      <origin xyz="-1.0562578642645921e-17 -0.17250000000000001 0.6000000000000001" rpy="0.0 0.0 0.0" />
+      <mass value="0.1729876113493072" />
+      <inertia ixx="0.0024992673462376747" ixy="-3.063232093229272e-20" ixz="1.065472032427573e-19" iyy="0.0023087823671320558" iyz="0.0006625564490630237" izz="0.00019472317558367718" />
+    </inertial>
     <visual>
       <origin xyz="-1.0562578642645921e-17 -0.17250000000000001 0.6000000000000001" rpy="0.0 0.2799498225237909 -1.5707963267948968" />
       <geometry>
@@ -78,6 +99,11 @@
     <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -94,6 +120,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -110,6 +141,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -125,13 +161,24 @@
     <axis xyz="-1.0 4.6748315539684636e-18 -1.6260283665977266e-17" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg1_platform" />
+  <link name="leg1_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg1_platform_frame" type="fixed">
     <origin xyz="-7.347880794884118e-18 -0.12 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body6" />
     <child link="leg1_platform" />
   </joint>
   <link name="leg2_body1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -148,6 +195,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body2">
+    <inertial>
+      <origin xyz="0.0454628349096035 0.026247979973183105 0.18259464329170855" rpy="0.0 0.0 0.0" />
+      <mass value="0.7579088114778773" />
+      <inertia ixx="0.011919550878005118" ixy="-0.0004153003176977909" ixz="-0.00288904568833246" iyy="0.01239909837843983" iyz="-0.0016679913058598736" izz="0.001035454348762407" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -171,6 +223,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body3">
+    <inertial>
+      <origin xyz="0.14938938215281564 0.08625000000000001 0.6000000000000001" rpy="0.0 0.0 0.0" />
+      <mass value="0.1729876113493072" />
+      <inertia ixx="0.0023564036119084605" ixy="-8.248241547240695e-05" ixz="-0.0005737907163297889" iyy="0.0024516461014612695" iyz="-0.00033127822453151183" izz="0.00019472317558367718" />
+    </inertial>
     <visual>
       <origin xyz="0.14938938215281564 0.08625000000000001 0.6000000000000001" rpy="0.0 0.2799498225237909 0.5235987755982989" />
       <geometry>
@@ -187,6 +244,11 @@
     <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -203,6 +265,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -219,6 +286,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -234,13 +306,24 @@
     <axis xyz="-0.9709483277791889 0.03404784495543984 0.23685457360305975" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg2_platform" />
+  <link name="leg2_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg2_platform_frame" type="fixed">
     <origin xyz="0.10392304845413262 0.06000000000000001 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body6" />
     <child link="leg2_platform" />
   </joint>
   <link name="leg3_body1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -257,6 +340,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body2">
+    <inertial>
+      <origin xyz="-0.04546283490960351 0.026247979973183126 0.18259464329170857" rpy="0.0 0.0 0.0" />
+      <mass value="0.7579088114778773" />
+      <inertia ixx="0.011919550878005121" ixy="0.000415300317697791" ixz="0.00288904568833246" iyy="0.012399098378439832" iyz="-0.001667991305859875" izz="0.001035454348762407" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -280,6 +368,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body3">
+    <inertial>
+      <origin xyz="-0.14938938215281566 0.08625000000000009 0.6000000000000001" rpy="0.0 0.0 0.0" />
+      <mass value="0.1729876113493072" />
+      <inertia ixx="0.0023564036119084605" ixy="8.248241547240708e-05" ixz="0.0005737907163297888" iyy="0.00245164610146127" iyz="-0.00033127822453151204" izz="0.00019472317558367718" />
+    </inertial>
     <visual>
       <origin xyz="-0.14938938215281566 0.08625000000000009 0.6000000000000001" rpy="0.0 0.2799498225237909 2.617993877991494" />
       <geometry>
@@ -296,6 +389,11 @@
     <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -312,6 +410,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -328,6 +431,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -343,13 +451,24 @@
     <axis xyz="-0.9709483277791889 -0.03404784495543986 -0.23685457360305975" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="leg3_platform" />
+  <link name="leg3_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="leg3_platform_frame" type="fixed">
     <origin xyz="-0.1039230484541326 0.06000000000000005 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body6" />
     <child link="leg3_platform" />
   </joint>
   <link name="strut_body1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -366,6 +485,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="strut_body2">
+    <inertial>
+      <origin xyz="0.0 0.0 0.181953212031192" rpy="0.0 0.0 0.0" />
+      <mass value="0.730970698992536" />
+      <inertia ixx="0.011308232227789212" ixy="0.0" ixz="0.0" iyy="0.011308232227789212" iyz="0.0" izz="7.371941286941703e-05" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -389,6 +513,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="strut_body3">
+    <inertial>
+      <origin xyz="0.0 0.0 0.6000000000000001" rpy="0.0 0.0 0.0" />
+      <mass value="0.1662530832279719" />
+      <inertia ixx="0.002218744376642502" ixy="0.0" ixz="0.0" iyy="0.002218744376642502" iyz="0.0" izz="4.073200539085312e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.6000000000000001" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -405,6 +534,11 @@
     <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
   </joint>
   <link name="strut_body4">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -421,6 +555,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="strut_body5">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -437,6 +576,11 @@
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="strut_body6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
@@ -452,13 +596,24 @@
     <axis xyz="0.0 0.0 1.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
-  <link name="strut_platform" />
+  <link name="strut_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
   <joint name="strut_platform_frame" type="fixed">
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="strut_body6" />
     <child link="strut_platform" />
   </joint>
   <link name="platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.30536280592892784" />
+      <inertia ixx="0.00010993061013441402" ixy="0.0" ixz="0.0" iyy="0.00010993061013441402" iyz="0.0" izz="0.00010993061013441402" />
+    </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>

@@ -75,8 +75,17 @@ def rodrigues(axis: np.ndarray, angle) -> np.ndarray:
 
 
 def rotation_about(axis: int, angle) -> np.ndarray:
-    """Rotations about the coordinate axis ``axis`` (0: x, 1: y, 2: z), (..., 3, 3)."""
-    return rodrigues(np.eye(3)[axis], angle)
+    """Rotations about the coordinate axis ``axis`` (0: x, 1: y, 2: z), (..., 3, 3),
+    written out (cos and sin exactly in place, no rounding of 1 − (1 − cos θ))."""
+    angle = np.asarray(angle, dtype=float)
+    c, s = np.cos(angle), np.sin(angle)
+    one, zero = np.ones_like(angle), np.zeros_like(angle)
+    rows = {
+        0: [[one, zero, zero], [zero, c, -s], [zero, s, c]],
+        1: [[c, zero, s], [zero, one, zero], [-s, zero, c]],
+        2: [[c, -s, zero], [s, c, zero], [zero, zero, one]],
+    }[axis]
+    return np.moveaxis(np.array(rows), (0, 1), (-2, -1))
 
 
 def rotation_log(R: np.ndarray) -> np.ndarray:

@@ -1,7 +1,10 @@
 """A small writer of URDF text: links with primitive visuals, joints, materials.
 
 Numbers are written in their shortest round-trip decimal form, so that a model file
-reads back to the same floats that wrote it.
+reads back to the same floats that wrote it. Every link gets a small but physical mass
+and inertia: its visual shapes as solid aluminium (:data:`DENSITY`), or a 10 g bead
+where it has none. Kinematics do not depend on them; tools that merge massless
+concurrent revolute joints into spherical ones would otherwise change the machine.
 """
 
 from __future__ import annotations
@@ -11,9 +14,13 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..pose import rpy_from_rotation
+from ..pose import rotation_rpy, rpy_from_rotation
 
-__all__ = ["UrdfBuilder", "cylinder_along", "sphere"]
+__all__ = ["DENSITY", "UrdfBuilder", "cylinder_along", "inertia_of", "sphere"]
+
+DENSITY = 2700.0
+"""kg/m³ (aluminium) of the solid visual shapes, for the links' masses."""
+_BEAD = (0.01, 0.005)  # kg and m: a link without visuals
 
 _COLOURS = {
     "base": (0.55, 0.57, 0.60, 1.0),
@@ -44,6 +51,25 @@ class UrdfBuilder:
 
     def link(self, name: str, visuals: tuple = ()) -> None:
         link = ET.SubElement(self.robot, "link", name=name)
+        mass, centre, inertia = inertia_of(visuals)
+        inertial = ET.SubElement(link, "inertial")
+        ET.SubElement(inertial, "origin", xyz=_fmt(centre), rpy="0.0 0.0 0.0")
+        ET.SubElement(inertial, "mass", value=_fmt([mass]))
+        ET.SubElement(
+            inertial,
+            "inertia",
+            **{
+                f"i{a}{b}": _fmt([inertia[i, j]])
+                for (a, i), (b, j) in (
+                    (("x", 0), ("x", 0)),
+                    (("x", 0), ("y", 1)),
+                    (("x", 0), ("z", 2)),
+                    (("y", 1), ("y", 1)),
+                    (("y", 1), ("z", 2)),
+                    (("z", 2), ("z", 2)),
+                )
+            },
+        )
         for shape, size, xyz, rpy, colour in visuals:
             visual = ET.SubElement(link, "visual")
             ET.SubElement(visual, "origin", xyz=_fmt(xyz), rpy=_fmt(rpy))
@@ -84,3 +110,30 @@ def cylinder_along(axis, start, length: float, radius: float, colour: str) -> tu
 def sphere(radius: float, colour: str, xyz=(0, 0, 0)) -> tuple:
     """A sphere at ``xyz`` (frame coordinates)."""
     return ("sphere", (radius,), xyz, (0, 0, 0), colour)
+
+
+def inertia_of(visuals: tuple) -> tuple[float, np.ndarray, np.ndarray]:
+    """Mass (kg), centre of mass (m) and inertia about it (kg·m², link axes) of the solid
+    visual shapes at :data:`DENSITY`; a 10 g bead at the origin without shapes."""
+    parts = []
+    for shape, size, xyz, rpy, _ in visuals:
+        if shape == "cylinder":
+            radius, length = size
+            mass = DENSITY * math.pi * radius**2 * length
+            local = np.diag([mass * (3 * radius**2 + length**2) / 12] * 2 + [mass * radius**2 / 2])
+        else:
+            radius = size[0]
+            mass = DENSITY * 4 / 3 * math.pi * radius**3
+            local = np.eye(3) * 0.4 * mass * radius**2
+        R = rotation_rpy(*rpy)
+        parts.append((mass, np.asarray(xyz, dtype=float), R @ local @ R.T))
+    if not parts:
+        mass, radius = _BEAD
+        return mass, np.zeros(3), np.eye(3) * 0.4 * mass * radius**2
+    total = sum(m for m, _, _ in parts)
+    centre = sum(m * c for m, c, _ in parts) / total
+    inertia = np.zeros((3, 3))
+    for m, c, own in parts:  # parallel-axis theorem
+        d = c - centre
+        inertia += own + m * (d @ d * np.eye(3) - np.outer(d, d))
+    return total, centre, 0.5 * (inertia + inertia.T)
