@@ -179,3 +179,16 @@ def test_live_viewer_is_local_and_stops_with_its_command(stop):
         if process.poll() is None:
             process.kill()
             process.wait()
+
+
+CHAIN_POSES = {"stewart": ["0.01", "0", "0.7", "0", "0", "0"], "tricept": ["0.01", "0", "0.8"]}
+
+
+@pytest.mark.parametrize("name", ["stewart", "hexaglide", "tricept"])
+def test_chain_design_pages_show_their_legs(name, tmp_path, chromium):
+    """`show` on chain designs: the assembled tree posed by Pinocchio's closures, drawn."""
+    page = tmp_path / f"{name}.html"
+    pose = ["--pose", *CHAIN_POSES[name]] if name in CHAIN_POSES else []
+    assert main(["show", name, "--ellipsoid", *pose, "--html", str(page)]) == 0
+    pixels = screenshot(chromium, page, tmp_path / f"{name}.png")
+    assert _colour_counts(pixels)["link1 blue"] > 200

@@ -10,6 +10,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from ..kinematics.task_space import TASK_UNITS
@@ -76,12 +77,12 @@ def design_from_args(args: argparse.Namespace, chains: bool = True) -> MachineDe
                 "--platform", args.platform, "is for imported Extended-URDF models"
             )
         design = design.with_platform(args.platform)
-    if not chains and not isinstance(design, MachineDesign):
+    if not chains and not isinstance(design, (MachineDesign, ChainDesign)):
         raise InvalidParameter(
             args.mechanism,
             design.name,
-            f"'{args.command}' needs an R-U-S design: the 3-D page of chain designs and "
-            "serial arms is not written yet (table, stiffness, fk, urdf, check, report work)",
+            f"'{args.command}' needs a design with pkmkit's own URDF models: the 3-D page of "
+            "serial arms and imported models is not written yet (table, stiffness, fk, report)",
         )
     if args.k_act is not None:
         design = design.with_actuator_stiffness(check_stiffness("--k-act", args.k_act))
@@ -197,7 +198,7 @@ def cmd_show(args: argparse.Namespace) -> None:
     _bounded("--fps", args.fps, MAX_FPS)
     if args.html is not None and not args.html.strip():
         raise InvalidParameter("--html", args.html, "needs a file name")
-    design = design_from_args(args, chains=False)
+    design = design_from_args(args, chains=False)  # R-U-S and chain designs
     task = None if args.pose is None else task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
     with MachineViewer(design, host=args.host) as viewer:

@@ -117,8 +117,8 @@ def _write_into(
             figure.savefig(folder / "k_link_sweep.png", dpi=110)
             plt.close(figure)
             written.append(folder / "k_link_sweep.png")
-        if html and isinstance(design, ChainDesign):
-            bar.update()  # chain designs have no URDF models for a page yet
+        if html and not isinstance(design, (MachineDesign, ChainDesign)):
+            bar.update()  # serial arms and imported models have no page yet
         elif html:
             with step(name, "meshcat page"):
                 from .viewer import MachineViewer

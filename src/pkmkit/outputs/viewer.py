@@ -26,14 +26,17 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..analytic import analytic_stiffness
+from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter, PkmError
 from ..files import write_text
 from ..kinematics.platform import PoseInput, platform_pose
-from ..pinocchio import ConstraintMachine, PinocchioMachine
+from ..pinocchio import ConstraintMachine, PinocchioChains, PinocchioMachine
 from ..pose import BOOK_AXES, CARTESIAN_AXES, reorder
+from ..routes import stiffness
 from ..urdf import assembled_urdf
+from ..urdf.chains import chain_assembled_urdf
+from ..urdf.names import chain_joint_name
 
 __all__ = ["MachineViewer", "animation_path"]
 
@@ -114,12 +117,13 @@ class MachineViewer:
     machine only, by default), which :meth:`close` stops (also at exit). Use it as a
     context manager to stop the server on any error."""
 
-    def __init__(self, design: MachineDesign, host: str = "127.0.0.1") -> None:
+    def __init__(self, design: MachineDesign | ChainDesign, host: str = "127.0.0.1") -> None:
         meshcat, _, transformations, MeshcatVisualizer = _meshcat()
         self.design = design
-        xml = assembled_urdf(design)
+        chain = isinstance(design, ChainDesign)
+        xml = chain_assembled_urdf(design) if chain else assembled_urdf(design)
         self.closures = ConstraintMachine(design, xml)
-        self.legs = PinocchioMachine(design)
+        self.legs = PinocchioChains(design) if chain else PinocchioMachine(design)
         model = self.closures.model
         visual = pin.buildGeomFromUrdfString(model, xml, pin.GeometryType.VISUAL)
         self.visualizer = MeshcatVisualizer(model, visual, visual)
@@ -167,6 +171,15 @@ class MachineViewer:
     def configuration(self, pose: PoseInput = None) -> np.ndarray:
         """Joint values of the assembled model with every loop closed on ``pose``."""
         platform, _, passive_q = self.legs.platform(pose)
+        if isinstance(self.design, ChainDesign):
+            closed = self.legs.close(platform, passive_q)
+            return self.closures.named_configuration(
+                {
+                    chain_joint_name(model.leg.name, joint): value
+                    for model, (q, _) in zip(self.legs.legs, closed)
+                    for joint, value in zip(model.leg.joints, q)
+                }
+            )
         solutions = dict(zip((g.number for g in self.legs.legs), self.legs.solve(platform)))
         q = self.closures.configuration(solutions, self.legs, passive_q)
         return q
@@ -197,7 +210,7 @@ class MachineViewer:
         before scaling, in m/√N.
         """
         _, geometry, _, _ = _meshcat()
-        result = analytic_stiffness(self.design, pose, k_link)
+        result = stiffness(self.design, pose, k_link)
         block = result.compliance[3:, 3:]
         values, vectors = np.linalg.eigh(block)
         radii = np.sqrt(np.clip(values, 0.0, None))
@@ -230,7 +243,7 @@ class MachineViewer:
         wrench = np.asarray(wrench, dtype=float)
         if wrench.shape != (6,) or not np.all(np.isfinite(wrench)):
             raise InvalidParameter("wrench", wrench.tolist(), "need 6 finite values")
-        result = analytic_stiffness(self.design, pose, k_link)
+        result = stiffness(self.design, pose, k_link)
         displacement = result.compliance @ reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
         start = result.pose.position
         end = start + scale * displacement[3:]
