@@ -24,6 +24,7 @@ from pkmkit.batch import batch_stiffness
 from pkmkit.batch.pinocchio import PinocchioBatch
 from pkmkit.kinematics import platform_pose
 from pkmkit.outputs.maps import map_values
+from pkmkit.screw import screw_stiffness
 
 K_LINK = 1e5
 
@@ -121,6 +122,29 @@ def main() -> None:
         f"  map of {args.map_poses:,} poses (diagonal and eigenvalues of K): "
         f"{map_seconds:.2f} s, peak {peak_mb:.0f} MB allocated "
         f"(process peak RSS {rss_mb:.0f} MB), {int(np.sum(values['status'] != 0))} gaps"
+    )
+    stewart = pkmkit.load_design("stewart")
+    stewart_tasks = pkmkit.platform_pose(stewart)[1] + np.random.default_rng(3).uniform(
+        -0.02, 0.02, (n, 6)
+    )
+    batch_stiffness(stewart, stewart_tasks[:64], engine="kernel")  # compile
+    chain_time, by_kernel = timed(lambda: batch_stiffness(stewart, stewart_tasks), repeat)
+    screw_time, _ = timed(lambda: batch_stiffness(stewart, stewart_tasks[:500], engine="numpy"))
+    gaps["chain kernel"] = worst_gap(
+        by_kernel.stiffness[:20],
+        [screw_stiffness(stewart, t).stiffness for t in stewart_tasks[:20]],
+    )
+    figures["chains"] = {
+        "stewart": {
+            "kernel_poses_per_s": n / chain_time,
+            "numpy_poses_per_s": 500 / screw_time,
+        }
+    }
+    print(
+        f"  stewart (chain design), rigid links: compiled kernel "
+        f"{figures['chains']['stewart']['kernel_poses_per_s']:,.0f} poses/s, NumPy screw route "
+        f"{figures['chains']['stewart']['numpy_poses_per_s']:,.0f} poses/s "
+        f"(worst gap to the single-pose screw route: {gaps['chain kernel']:.1e})"
     )
     if max(gaps.values()) > 1e-12:
         raise SystemExit(f"routes disagree: {gaps}")

@@ -217,3 +217,34 @@ def test_committed_chain_models_are_the_writer_output_and_check(name, capsys):
         assert (ROOT / "models" / name / file).read_text() == text, file
     assert main(["check", name, "--models", str(ROOT / "models" / name)]) == 0
     assert "Pinocchio vs screw compliance" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("name", ["stewart", "hexaglide", "rus6_chain"])
+def test_compiled_chain_kernel_equals_the_screw_route(name):
+    """The compiled kernel: the single-pose screw route's K and C to 1e-12, and the NumPy
+    route's status codes and condition numbers, unreachable and singular poses included."""
+    from pkmkit.batch.kernel import kernel_available
+
+    if not kernel_available():
+        pytest.skip("numba is not installed")
+    design = load_design(name)
+    rng = np.random.default_rng(9)
+    tasks = pkmkit.platform_pose(design)[1] + rng.uniform(-0.02, 0.02, (40, 6))
+    tasks[3, 2] += 3.0  # beyond reach (or a singular stretch)
+    for k_link in (None, 1e5):
+        fast = pkmkit.batch_stiffness(design, tasks, k_link, engine="kernel")
+        slow = pkmkit.batch_stiffness(design, tasks, k_link, engine="numpy")
+        assert fast.status.tolist() == slow.status.tolist()
+        assert fast.status[3] != 0 or name == "stewart"  # its slides reach anywhere
+        np.testing.assert_allclose(fast.condition, slow.condition, rtol=1e-9)
+        for row in np.flatnonzero(fast.valid)[:10]:
+            single = screw_stiffness(design, tasks[row], k_link)
+            assert _rel(fast.stiffness[row], single.stiffness) < 1e-12
+            assert _rel(fast.compliance[row], single.compliance) < 1e-12
+
+
+def test_chain_kernel_refuses_what_it_does_not_handle():
+    from pkmkit import InvalidParameter
+
+    with pytest.raises(InvalidParameter, match="chain kernel"):
+        pkmkit.batch_stiffness(load_design("tricept"), np.array([[0.0, 0.0, 0.8]]), engine="kernel")

@@ -66,12 +66,12 @@ def _check_legs(design: ChainDesign, legs: list[LegTerms], limit: float) -> floa
     transmission condition (the chain designs' condition of B)."""
     L, worst = design.length_scale, 1.0
     for terms in legs:
-        closing = _dimensionless(terms.J[:, terms.leg.closing], L, wrench=False)
-        check_condition(
-            f"closing joints of leg '{terms.leg.name}'",
-            condition_2norm(equilibrate(closing.T, columns=False)),
-            limit,
+        closing = _dimensionless(terms.J[:, terms.leg.closing], L, wrench=False).T
+        square = closing.shape[0] == 6  # Frobenius where the compiled kernel can follow
+        value = (
+            condition_A(closing, 1.0) if square else condition_2norm(equilibrate(closing, False))
         )
+        check_condition(f"closing joints of leg '{terms.leg.name}'", value, limit)
         if terms.actuated.shape[1] and terms.wrenches.shape[1]:
             wrench = equilibrate(_dimensionless(terms.wrenches, L, True).T, columns=False)
             motion = equilibrate(_dimensionless(terms.actuated, L, False).T, columns=False)

@@ -136,9 +136,11 @@ def iter_batches(
 
         evaluate = arm_evaluate
     elif isinstance(design, ChainDesign):
+        from .chain_kernel import chain_kernel_applies, chain_kernel_evaluate
         from .screw import screw_evaluate
 
-        evaluate = screw_evaluate
+        fast = engine != "numpy" and chain_kernel_applies(design)
+        evaluate = chain_kernel_evaluate if engine == "kernel" or fast else screw_evaluate
     elif engine != "numpy":
         from .kernel import kernel_applies, kernel_evaluate
 
