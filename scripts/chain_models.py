@@ -131,6 +131,18 @@ def _ups_leg(name, base, platform_point, k_act=None) -> str:
     return f'[[leg]]\nname = "{name}"\n\n' + "\n".join(joints) + "\n"
 
 
+def _six_dof_workspace(height: float) -> dict:
+    """±5 cm in x and y at ``height``, no rotation."""
+    return {
+        "x": (-0.05, 0.05),
+        "y": (-0.05, 0.05),
+        "z": height,
+        "roll": 0.0,
+        "pitch": 0.0,
+        "yaw": 0.0,
+    }
+
+
 def stewart() -> str:
     """A 6-6 Gough–Stewart platform with paired attachments, of machine-tool size."""
     height = 0.7
@@ -146,14 +158,7 @@ def stewart() -> str:
         ("x", "y", "z", "roll", "pitch", "yaw"),
         ((0.0, 0.0, height), (0.0, 0.0, 0.0)),
         2.0e7,
-        {
-            "x": (-0.05, 0.05),
-            "y": (-0.05, 0.05),
-            "z": height,
-            "roll": 0.0,
-            "pitch": 0.0,
-            "yaw": 0.0,
-        },
+        _six_dof_workspace(height),
     )
     for i, j in enumerate(order):
         text += _ups_leg(f"leg{i + 1}", base[i], platform[j])
@@ -175,14 +180,7 @@ def hexaglide() -> str:
         ("x", "y", "z", "roll", "pitch", "yaw"),
         ((0.0, 0.0, height), (0.0, 0.0, 0.0)),
         2.0e7,
-        {
-            "x": (-0.05, 0.05),
-            "y": (-0.05, 0.05),
-            "z": height,
-            "roll": 0.0,
-            "pitch": 0.0,
-            "yaw": 0.0,
-        },
+        _six_dof_workspace(height),
     )
     for i, ((y, z), x) in enumerate(zip(rails, starts)):
         slider = np.array([x, y, z])

@@ -43,8 +43,10 @@ def chain_kernel_applies(design: ChainDesign) -> bool:
 
 
 def _lu_factor(A, piv):  # pragma: no cover - compiled by numba
-    """LU with partial pivoting of A in place (row swaps in ``piv``); False if singular."""
+    """LU with partial pivoting of A in place (row order in ``piv``): the number of row
+    swaps, or -1 if A is singular."""
     n = A.shape[0]
+    swaps = 0
     for k in range(n):
         piv[k] = k
     for k in range(n):
@@ -53,16 +55,17 @@ def _lu_factor(A, piv):  # pragma: no cover - compiled by numba
             if abs(A[r, k]) > best:
                 pivot, best = r, abs(A[r, k])
         if best == 0.0:
-            return False
+            return -1
         if pivot != k:
             for c in range(n):
                 A[k, c], A[pivot, c] = A[pivot, c], A[k, c]
             piv[k], piv[pivot] = piv[pivot], piv[k]
+            swaps += 1
         for r in range(k + 1, n):
             A[r, k] /= A[k, k]
             for c in range(k + 1, n):
                 A[r, c] -= A[r, k] * A[k, c]
-    return True
+    return swaps
 
 
 def _lu_apply(A, piv, b, x):  # pragma: no cover - compiled by numba
@@ -85,7 +88,7 @@ def _frobenius_inverse(M, A, piv, unit, column, out):  # pragma: no cover
     for r in range(n):
         for c in range(n):
             A[r, c] = M[r, c]
-    if not _lu_factor(A, piv):
+    if _lu_factor(A, piv) < 0:
         return np.inf
     a, b = 0.0, 0.0
     for c in range(n):
@@ -102,26 +105,14 @@ def _frobenius_inverse(M, A, piv, unit, column, out):  # pragma: no cover
     return value if value == value else np.inf
 
 
-def _det(P):  # pragma: no cover - compiled by numba
-    """det P by Gaussian elimination with partial pivoting, P overwritten."""
-    n = P.shape[0]
-    det = 1.0
-    for k in range(n):
-        pivot, best = k, abs(P[k, k])
-        for r in range(k + 1, n):
-            if abs(P[r, k]) > best:
-                pivot, best = r, abs(P[r, k])
-        if best == 0.0:
-            return 0.0
-        if pivot != k:
-            for c in range(n):
-                P[k, c], P[pivot, c] = P[pivot, c], P[k, c]
-            det = -det
+def _det(P, piv):  # pragma: no cover - compiled by numba
+    """det P, factoring P in place."""
+    swaps = _lu_factor(P, piv)
+    if swaps < 0:
+        return 0.0
+    det = -1.0 if swaps % 2 else 1.0
+    for k in range(P.shape[0]):
         det *= P[k, k]
-        for r in range(k + 1, n):
-            f = P[r, k] / P[k, k]
-            for c in range(k + 1, n):
-                P[r, c] -= f * P[k, c]
     return det
 
 
@@ -257,7 +248,7 @@ def _kernel(
             np.empty(6),
             np.empty(6),
         )
-        piv6, pos3 = np.empty(6, dtype=np.int64), np.empty(3)
+        piv6, piv5, pos3 = np.empty(6, np.int64), np.empty(5, np.int64), np.empty(3)
         R3, Rk3, tmp3, p3 = np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
         width = screws.shape[1]
         Wsc, Vsc, Jsc = np.empty((3, width)), np.empty((3, width)), np.empty((6, width))
@@ -281,7 +272,7 @@ def _kernel(
                 for r in range(6):
                     for c in range(6):
                         M[r, c] = J[r, closing[leg, c]]
-                if not _lu_factor(M, piv6):
+                if _lu_factor(M, piv6) < 0:
                     break
                 _lu_apply(M, piv6, e, step)
                 for c in range(6):
@@ -311,7 +302,7 @@ def _kernel(
                         for c in range(5):
                             P[row, c] = J[r, passive[leg, c]]
                         row += 1
-                w[j] = (1.0 if j % 2 == 0 else -1.0) * _det(P)
+                w[j] = (1.0 if j % 2 == 0 else -1.0) * _det(P, piv5)
             wn, an, dot = 0.0, 0.0, 0.0
             for r in range(6):  # transmission: [m/L; f] against the actuator's [ω; v/L]
                 wr = w[r] / scale if r < 3 else w[r]

@@ -8,7 +8,7 @@ from typing import Any
 
 from ..pose import Pose
 from .chain import Chain, ChainDesign, ChainJoint
-from .checker import Checker, unknown_key
+from .checker import Checker
 from .machine import Workspace
 from .schema import CHAIN_SCHEMA, RUS_ONLY_TABLES
 
@@ -31,12 +31,7 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
             raise check.fail(
                 key, "…", "belongs to the R-U-S family; a chain design gives its legs as [[leg]]"
             )
-    tables = [t.name for t in CHAIN_SCHEMA if t.name and "." not in t.name]
-    known = tables + [k.name for k in _TABLES[""].keys]
-    for key in data:
-        if key not in known:
-            raise check.fail(key, data[key], unknown_key(key, key, known))
-    top = check.table({k: v for k, v in data.items() if k not in tables}, _TABLES[""], "")
+    _, top = check.top_level(data)
     pose = check.table(
         data.get("reference_pose") or _missing(check, "reference_pose"),
         _TABLES["reference_pose"],

@@ -33,6 +33,17 @@ class Checker:
     def fail(self, key: str, value: Any, reason: str) -> InvalidDesign:
         return InvalidDesign(key, value, reason, self.source)
 
+    def top_level(self, data: dict) -> tuple[list[str], dict[str, Any]]:
+        """The schema's table names, and the checked top-level keys of ``data``; an
+        unknown key or table is refused."""
+        tables = [t.name for t in self.schema if t.name and "." not in t.name]
+        top = next(t for t in self.schema if not t.name)
+        known = tables + [k.name for k in top.keys]
+        for key in data:
+            if key not in known:
+                raise self.fail(key, data[key], unknown_key(key, key, known))
+        return tables, self.table({k: v for k, v in data.items() if k not in tables}, top, "")
+
     def table(self, data: dict, table: Table, path: str) -> dict[str, Any]:
         """The keys of ``table`` in ``data`` (defaults filled in), unknown keys refused."""
         if not isinstance(data, dict):

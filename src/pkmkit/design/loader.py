@@ -22,7 +22,7 @@ from ..pose import Pose
 from .arm import ARMS, ArmDesign, arm_design
 from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict
-from .checker import Checker, unknown_key
+from .checker import Checker
 from .imported import ImportedDesign, imported_design
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
@@ -82,12 +82,7 @@ def design_from_dict(
                 "(geometry, layout, legs, passive_leg), not both",
             )
         return chain_design_from_dict(data, source)
-    tops = [t.name for t in SCHEMA if t.name and "." not in t.name]
-    known = tops + [k.name for k in _TABLES[""].keys]
-    for key in data:
-        if key not in known:
-            raise check.fail(key, data[key], unknown_key(key, key, known))
-    top = check.table({k: v for k, v in data.items() if k not in tops}, _TABLES[""], "")
+    tops, top = check.top_level(data)
     tables = {}
     for name in tops:
         schema = _TABLES[name]

@@ -20,7 +20,7 @@ from ..design.chain import Chain, ChainDesign
 from ..errors import InvalidParameter, UnreachablePose
 from ..linalg import safe_inverse
 from ..pose import Pose, rodrigues, rotation_log, rotation_rpy
-from .platform import PoseInput, solve_constraining_leg
+from .platform import PoseInput, check_allowed, solve_constraining_leg
 from .screws import chain_forward_batch
 from .task_space import task_array, task_values
 
@@ -28,6 +28,7 @@ __all__ = [
     "CLOSURE_TOLERANCE",
     "ChainSolution",
     "chain_pose",
+    "chain_task",
     "close_chains",
     "close_leg",
     "forward_kinematics",
@@ -160,6 +161,17 @@ def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
     )
 
 
+def chain_task(design: ChainDesign, pose: PoseInput = None) -> tuple[Pose | None, np.ndarray]:
+    """The asked pose (the reference for None; None for task coordinates) and its task
+    coordinates (SI)."""
+    names = design.task_coordinates
+    if pose is None:
+        pose = design.reference_pose
+    if isinstance(pose, Pose):
+        return pose, pose.xyz_rpy() if design.dof == 6 else task_values(pose, names)
+    return None, task_array(pose, names)
+
+
 def chain_pose(
     design: ChainDesign, pose: PoseInput = None
 ) -> tuple[Pose, np.ndarray, ChainSolution]:
@@ -169,26 +181,15 @@ def chain_pose(
         InvalidParameter: for wrong task coordinates.
         UnreachablePose: naming the leg that cannot close, and the pose.
     """
-    names = design.task_coordinates
-    if pose is None:
-        pose = design.reference_pose
-    if isinstance(pose, Pose):
-        task = pose.xyz_rpy() if design.dof == 6 else task_values(pose, names)
-    else:
-        task = task_array(pose, names)
+    pose, task = chain_task(design, pose)
     solution = close_chains(design, task[None])
     error = solution.error(0)
     if error is not None:
         raise error
     solved = Pose(solution.positions[0], solution.rotations[0])
     if isinstance(pose, Pose):
-        gap = max(
-            np.abs(solved.position - pose.position).max(),
-            np.abs(solved.rotation - pose.rotation).max(),
-        )
-        if gap > 1e-9:
-            leg = design.constraining_leg
-            raise UnreachablePose(leg and leg.name, "distance to the allowed pose", float(gap))
+        leg = design.constraining_leg
+        check_allowed(solved, pose, leg and leg.name)
     return solved, task, solution
 
 

@@ -29,6 +29,7 @@ __all__ = [
     "ForwardBatch",
     "PassiveSolution",
     "PoseInput",
+    "check_allowed",
     "passive_jacobian",
     "platform_pose",
     "solve_constraining_leg",
@@ -220,10 +221,17 @@ def platform_pose(
         raise error
     solved = Pose(solution.positions[0], solution.rotations[0])
     if isinstance(pose, Pose):
-        gap = max(
-            np.abs(solved.position - pose.position).max(),
-            np.abs(solved.rotation - pose.rotation).max(),
-        )
-        if gap > 1e-9:
-            raise UnreachablePose(None, "distance to the allowed pose", float(gap))
+        check_allowed(solved, pose, None)
     return solved, target, solution.q[0]
+
+
+def check_allowed(solved: Pose, asked: Pose, leg: str | None) -> None:
+    """Refuse a pose asked of a machine of lower mobility that its constraining leg
+    (``leg``; None: the passive leg) does not allow: ``solved`` is the pose the leg
+    reaches for the asked pose's task coordinates."""
+    gap = max(
+        np.abs(solved.position - asked.position).max(),
+        np.abs(solved.rotation - asked.rotation).max(),
+    )
+    if gap > 1e-9:
+        raise UnreachablePose(leg, "distance to the allowed pose", float(gap))

@@ -18,9 +18,8 @@ import pinocchio as pin
 
 from ..design.chain import Chain, ChainDesign
 from ..errors import ModelFileError
-from ..kinematics.chains import close_leg
-from ..kinematics.platform import PoseInput, solve_constraining_leg
-from ..kinematics.task_space import task_array, task_values
+from ..kinematics.chains import chain_task, close_leg
+from ..kinematics.platform import PoseInput, check_allowed, solve_constraining_leg
 from ..kinetostatics import leg_terms, machine_stiffness
 from ..linalg import DEFAULT_CONDITION_LIMIT
 from ..pose import BOOK_FROM_PINOCCHIO, Pose, rotation_rpy
@@ -135,12 +134,7 @@ class PinocchioChains:
         values (None without one), that leg solved on its own Pinocchio model."""
         design = self.design
         names = design.task_coordinates
-        if pose is None:
-            pose = design.reference_pose
-        if isinstance(pose, Pose):
-            task = pose.xyz_rpy() if design.dof == 6 else task_values(pose, names)
-        else:
-            task = task_array(pose, names)
+        asked, task = chain_task(design, pose)
         leg = design.constraining_leg
         if leg is None:
             return Pose(task[:3], rotation_rpy(*task[3:])), task, None
@@ -157,7 +151,10 @@ class PinocchioChains:
         error = solution.error(0)
         if error is not None:
             raise error
-        return Pose(solution.positions[0], solution.rotations[0]), task, solution.q[0]
+        solved = Pose(solution.positions[0], solution.rotations[0])
+        if asked is not None:
+            check_allowed(solved, asked, leg.name)
+        return solved, task, solution.q[0]
 
     def close(
         self, pose: Pose, constraining_q: np.ndarray | None = None
