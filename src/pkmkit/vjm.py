@@ -40,6 +40,7 @@ __all__ = [
     "leg_stiffness",
     "rank_one_stiffness",
     "reciprocal_basis",
+    "spring_compliance",
     "virtual_joint_stiffness",
 ]
 
@@ -126,6 +127,18 @@ def virtual_joint_stiffness(
         raise SingularConfiguration("VJM block matrix", cond, limit)
     rhs = np.vstack([np.eye(6), np.zeros((p, 6))])
     return symmetric(np.linalg.solve(M, rhs)[:6])
+
+
+def spring_compliance(
+    spring_jacobian: np.ndarray, spring_compliances: np.ndarray
+) -> tuple[np.ndarray | None, np.ndarray]:
+    """C = J_θ C_θ J_θᵀ and K = C⁻¹ (None where C has not full rank) of a mechanism whose
+    spring joints θ alone move its end (no passive joint left: a serial arm, or a closed
+    mechanism in the coordinates of its spring joints)."""
+    C = symmetric((spring_jacobian * spring_compliances) @ spring_jacobian.T)
+    singular = np.linalg.svd(C, compute_uv=False)
+    full = singular.size == 6 and singular[-1] > singular[0] * 1e-12
+    return (symmetric(np.linalg.inv(C)) if full else None), C
 
 
 def reciprocal_basis(passive: np.ndarray) -> np.ndarray:

@@ -194,14 +194,14 @@ class PinocchioChains:
         closed = self.close(pose, constraining_q)
         legs = leg_terms(self.design, [J for _, J in closed], k_link)
         K, C, cond_A, cond_B = machine_stiffness(self.design, legs, self.limit)
-        return StiffnessResult(
-            mechanism=self.design.name,
-            method="pinocchio",
-            pose=pose,
-            task=task,
-            k_link=k_link,
-            stiffness=K,
-            compliance=C,
-            condition_A=cond_A,
-            condition_B=cond_B,
+        return StiffnessResult(  # mechanism, method, pose, task, k_link, K, C, conditions
+            self.design.name,
+            "pinocchio",
+            pose,
+            task,
+            k_link,
+            K,
+            C,
+            cond_A,
+            cond_B,
         )

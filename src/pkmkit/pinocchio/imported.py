@@ -25,11 +25,11 @@ from ..linalg import (
     check_condition,
     closure_null_space,
     condition_2norm,
-    symmetric,
 )
 from ..pose import BOOK_FROM_PINOCCHIO, Pose, rotation_log
 from ..result import StiffnessResult
 from ..validate import check_stiffness
+from ..vjm import spring_compliance
 from .models import PRISMATIC_JOINTS, REVOLUTE_JOINTS, build_model, read_model_file
 from .sidecar import parse_sidecar
 
@@ -195,19 +195,9 @@ class ImportedMachine:
             [1.0 / self.design.k_act] * len(self.actuated)
             + ([1.0 / k_link] * len(self.virtual) if k_link is not None else [])
         )
-        C = symmetric((J_s * compliances) @ J_s.T)
-        singular = np.linalg.svd(C, compute_uv=False)
-        full = singular[-1] > singular[0] * 1e-12
+        K, C = spring_compliance(J_s, compliances)
         placement = self.data.oMf[self.platform]
         pose = Pose(placement.translation.copy(), placement.rotation.copy())
-        return StiffnessResult(
-            mechanism=self.design.name,
-            method="pinocchio",
-            pose=pose,
-            task=pose.xyz_rpy(),
-            k_link=k_link,
-            stiffness=symmetric(np.linalg.inv(C)) if full else None,
-            compliance=C,
-            condition_A=condition_2norm(J_s) if J_s.shape[1] == 6 else float("nan"),
-            condition_B=1.0,
-        )
+        condition = condition_2norm(J_s) if J_s.shape[1] == 6 else float("nan")
+        name, task = self.design.name, pose.xyz_rpy()
+        return StiffnessResult(name, "pinocchio", pose, task, k_link, K, C, condition, 1.0)

@@ -20,10 +20,10 @@ from ..linalg import (
     check_condition,
     condition_2norm,
     equilibrate,
-    symmetric,
 )
 from ..pose import BOOK_FROM_PINOCCHIO, Pose
 from ..result import StiffnessResult
+from ..vjm import spring_compliance
 from .models import build_model, read_model_file
 
 __all__ = ["SerialArm"]
@@ -140,15 +140,6 @@ class SerialArm:
             condition_2norm(equilibrate(scaled.T, columns=False)),
             self.limit,
         )
-        C = symmetric((J / self.design.k_act) @ J.T)
-        return StiffnessResult(
-            mechanism=self.design.name,
-            method="pinocchio",
-            pose=pose,
-            task=pose.xyz_rpy(),
-            k_link=k_link,
-            stiffness=symmetric(np.linalg.inv(C)),
-            compliance=C,
-            condition_A=condition,
-            condition_B=1.0,
-        )
+        K, C = spring_compliance(J, np.full(J.shape[1], 1.0 / self.design.k_act))
+        name, task = self.design.name, pose.xyz_rpy()
+        return StiffnessResult(name, "pinocchio", pose, task, k_link, K, C, condition, 1.0)

@@ -26,30 +26,21 @@ def screw_stiffness(
     k_link: float | None = None,
     limit: float = DEFAULT_CONDITION_LIMIT,
 ) -> StiffnessResult:
-    """Stiffness and compliance of a chain design at ``pose`` (see the module doc).
-
-    Args:
-        design: The machine.
-        pose: ``None`` (reference), a :class:`~pkmkit.pose.Pose` or task coordinates.
-        k_link: Stiffness of virtual joints without their own (N·m/rad or N/m);
-            ``None`` for rigid links.
-        limit: Largest accepted condition number.
-
-    Raises:
-        InvalidParameter, UnreachablePose, SingularConfiguration.
-    """
+    """Stiffness and compliance of a chain design at ``pose`` (see the module doc), with
+    the arguments and errors of :func:`pkmkit.analytic_stiffness`; ``k_link`` is the
+    stiffness of virtual joints without their own (N·m/rad, or N/m for slides)."""
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     pose, task, solution = chain_pose(design, pose)
     legs = leg_terms(design, [J[0] for J in solution.jacobians], k_link)
     K, C, cond_A, cond_B = machine_stiffness(design, legs, limit)
-    return StiffnessResult(
-        mechanism=design.name,
-        method="screw",
-        pose=pose,
-        task=task,
-        k_link=k_link,
-        stiffness=K,
-        compliance=C,
-        condition_A=cond_A,
-        condition_B=cond_B,
+    return StiffnessResult(  # mechanism, method, pose, task, k_link, K, C, conditions
+        design.name,
+        "screw",
+        pose,
+        task,
+        k_link,
+        K,
+        C,
+        cond_A,
+        cond_B,
     )
