@@ -260,10 +260,12 @@ def _kernel(
             q[:] = 0.0
             J = Jsc
             residual = np.inf
+            fresh = False  # whether J is at the current q
             for _ in range(40):
                 _forward(
                     screws[leg], n, q, ref_p, ref_R, J, Rt, pt, e, R3, Rk3, tmp3, p3, Wsc, Vsc, pos3
                 )
+                fresh = True
                 residual = 0.0
                 for k in range(6):
                     residual = max(residual, abs(e[k]))
@@ -277,12 +279,14 @@ def _kernel(
                 _lu_apply(M, piv6, e, step)
                 for c in range(6):
                     q[closing[leg, c]] += step[c]
+                fresh = False
             if not residual <= 1e-12:
                 state = 1
                 break
-            _forward(
-                screws[leg], n, q, ref_p, ref_R, J, Rt, pt, e, R3, Rk3, tmp3, p3, Wsc, Vsc, pos3
-            )
+            if not fresh:
+                _forward(
+                    screws[leg], n, q, ref_p, ref_R, J, Rt, pt, e, R3, Rk3, tmp3, p3, Wsc, Vsc, pos3
+                )
             for c in range(6):  # closing joints as rows [ω; v/L] of unit length
                 norm = 0.0
                 for r in range(6):
