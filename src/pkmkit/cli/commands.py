@@ -7,6 +7,7 @@ import contextlib
 import json
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -17,6 +18,10 @@ from ..kinematics.task_space import TASK_UNITS
 from ..outputs.maps import MAX_RESOLUTION
 from ..pose import CARTESIAN_AXES
 from ..validate import check_stiffness
+
+if TYPE_CHECKING:
+    from ..design.arm import ArmDesign
+    from ..design.imported import ImportedDesign
 
 MAX_SECONDS = 86400.0
 """Longest serving time of ``pkmkit show`` (s)."""
@@ -63,9 +68,12 @@ def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray
     )
 
 
-def design_from_args(args: argparse.Namespace, chains: bool = True) -> MachineDesign:
-    """The design named on the command line, with ``--k-act`` applied; ``chains``
-    False refuses chain designs and arms (for the 3-D viewer)."""
+def design_from_args(
+    args: argparse.Namespace, own_models_only: bool = False
+) -> MachineDesign | ChainDesign | ArmDesign | ImportedDesign:
+    """The design named on the command line (R-U-S, chain, arm or imported), with
+    ``--platform`` and ``--k-act`` applied; ``own_models_only`` refuses serial arms and
+    imported models, which have no pkmkit URDF models (for the 3-D viewer)."""
     from ..design.loader import load_design
 
     design = load_design(args.mechanism)
@@ -77,7 +85,7 @@ def design_from_args(args: argparse.Namespace, chains: bool = True) -> MachineDe
                 "--platform", args.platform, "is for imported Extended-URDF models"
             )
         design = design.with_platform(args.platform)
-    if not chains and not isinstance(design, (MachineDesign, ChainDesign)):
+    if own_models_only and not isinstance(design, (MachineDesign, ChainDesign)):
         raise InvalidParameter(
             args.mechanism,
             design.name,
@@ -198,7 +206,7 @@ def cmd_show(args: argparse.Namespace) -> None:
     _bounded("--fps", args.fps, MAX_FPS)
     if args.html is not None and not args.html.strip():
         raise InvalidParameter("--html", args.html, "needs a file name")
-    design = design_from_args(args, chains=False)  # R-U-S and chain designs
+    design = design_from_args(args, own_models_only=True)
     task = None if args.pose is None else task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
     with MachineViewer(design, host=args.host) as viewer:
@@ -284,12 +292,12 @@ def _joint_units(machine, values) -> np.ndarray:
     """CLI joint values (m for slides, degrees for revolutes) to the model's (m, rad)."""
     from ..pinocchio.models import PRISMATIC_JOINTS
 
+    if len(values) != len(machine.actuated):
+        raise InvalidParameter("--joints", list(values), f"need {len(machine.actuated)} values")
     model, out = machine.model, []
     for index, value in zip(machine.actuated, values):
         joint = next(j for j in model.joints[1:] if j.idx_v == index)
         out.append(value if joint.shortname() in PRISMATIC_JOINTS else math.radians(value))
-    if len(values) != len(machine.actuated):
-        raise InvalidParameter("--joints", list(values), f"need {len(machine.actuated)} values")
     return np.array(out)
 
 
