@@ -91,7 +91,9 @@ def machine_stiffness(
     cond_B = _check_legs(design, legs, limit)
     constraining = design.constraining_leg
     acting = [t for t in legs if t.leg is not constraining]
-    K_legs = sum(leg_stiffness(t.springs, t.compliances, t.passive, limit**2) for t in acting)
+    K_legs = sum(
+        leg_stiffness(t.springs, t.compliances, t.passive, limit**2, t.wrenches) for t in acting
+    )
     wrenches = np.concatenate([t.wrenches for t in acting], axis=1)
     W = _dimensionless(wrenches, design.length_scale, True).T
     if constraining is None:

@@ -156,15 +156,17 @@ def leg_stiffness(
     spring_compliances: np.ndarray,
     passive_jacobian: np.ndarray,
     limit: float = 1e12,
+    wrenches: np.ndarray | None = None,
 ) -> np.ndarray:
     """The virtual-joint stiffness of a leg with exact elimination of its passive joints:
     K = N (Nᵀ S N)⁻¹ Nᵀ with N = :func:`reciprocal_basis` and S = J_θ C_θ J_θᵀ; the same
-    matrix as :func:`virtual_joint_stiffness`, without the block system.
+    matrix as :func:`virtual_joint_stiffness`, without the block system. ``wrenches`` is
+    N when the caller already has it (it is not recomputed from ``passive_jacobian``).
 
     Raises:
         SingularConfiguration: if the springs do not take up every transmitted wrench.
     """
-    N = reciprocal_basis(passive_jacobian)
+    N = reciprocal_basis(passive_jacobian) if wrenches is None else wrenches
     if N.shape[1] == 0:
         return np.zeros((6, 6))
     S = (spring_jacobian * spring_compliances) @ spring_jacobian.T
