@@ -79,3 +79,15 @@ def test_one_newton_solver_for_one_and_many_poses(design_n):
     assert batch.error(0) is None
     with pytest.raises(UnreachablePose, match=r"the passive leg: z = -0\.2"):
         platform_pose(design_n, below)
+
+
+@pytest.mark.parametrize("axis", [["a", 1, 2], [1, 2], [0.0, float("nan"), 1.0], "xyz"])
+@pytest.mark.parametrize("joint_class", ["PassiveJoint", "ChainJoint"])
+def test_joint_vectors_must_be_three_finite_numbers(joint_class, axis):
+    from pkmkit import InvalidDesign, design
+
+    role = "real" if joint_class == "PassiveJoint" else "passive"
+    with pytest.raises(InvalidDesign, match=r"axis.*must be 3 finite numbers"):
+        getattr(design, joint_class)(
+            name="j", type="revolute", axis=axis, location=[0, 0, 0], role=role
+        )

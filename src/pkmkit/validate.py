@@ -13,6 +13,8 @@ import re
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
+
 from .errors import InvalidParameter
 
 __all__ = [
@@ -22,6 +24,7 @@ __all__ = [
     "STIFFNESS_RANGE",
     "check_option",
     "check_stiffness",
+    "finite_vector3",
     "in_range",
     "is_real_number",
 ]
@@ -50,6 +53,15 @@ def in_range(value: float, bounds: tuple[float, float] | None) -> bool:
 def is_real_number(value: Any) -> bool:
     """True for int, float and NumPy real scalars; False for bool and anything else."""
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def finite_vector3(value: Any) -> np.ndarray | None:
+    """``value`` as a float array of shape (3,) if it is 3 finite numbers, else None."""
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    return array if array.shape == (3,) and np.all(np.isfinite(array)) else None
 
 
 def check_stiffness(

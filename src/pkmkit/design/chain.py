@@ -20,7 +20,7 @@ import numpy as np
 
 from ..errors import InvalidDesign
 from ..pose import Pose
-from ..validate import NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
+from ..validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
 from .machine import Workspace
 
 __all__ = ["CHAIN_ROLES", "Chain", "ChainDesign", "ChainJoint", "joint_screw"]
@@ -40,11 +40,8 @@ def joint_screw(kind: str, axis, location) -> np.ndarray:
 
 
 def _vector(key: str, value, unit_length: bool) -> tuple[float, float, float]:
-    try:
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as err:
-        raise InvalidDesign(key, value, "must be 3 finite numbers") from err
-    if array.shape != (3,) or not np.all(np.isfinite(array)):
+    array = finite_vector3(value)
+    if array is None:
         raise InvalidDesign(key, value, "must be 3 finite numbers")
     if unit_length and not abs(float(np.linalg.norm(array)) - 1.0) <= 1e-9:
         reason = "must not be zero" if not array.any() else "must be a unit vector"

@@ -17,6 +17,7 @@ from functools import cached_property
 import numpy as np
 
 from ..errors import InvalidDesign
+from ..validate import finite_vector3
 
 __all__ = ["JOINT_TYPES", "PASSIVE_TASK_COORDINATES", "ROLES", "PassiveJoint", "PassiveLeg"]
 
@@ -26,8 +27,8 @@ PASSIVE_TASK_COORDINATES = ("x", "y", "z", "roll", "pitch")
 
 
 def _vector(key: str, value, normalise: bool) -> tuple[float, float, float]:
-    array = np.asarray(value, dtype=float) if isinstance(value, (list, tuple)) else None
-    if array is None or array.shape != (3,) or not np.all(np.isfinite(array)):
+    array = finite_vector3(value) if isinstance(value, (list, tuple)) else None
+    if array is None:
         raise InvalidDesign(key, value, "must be 3 finite numbers")
     if normalise:
         norm = np.linalg.norm(array)
