@@ -32,7 +32,7 @@ METHODS = ("auto", "analytic", "pinocchio", "screw")
 
 
 def stiffness(
-    design: MachineDesign | ChainDesign | ArmDesign,
+    design: MachineDesign | ChainDesign | ArmDesign | ImportedDesign,
     pose: PoseInput = None,
     k_link: float | None = None,
     method: Method = "auto",
