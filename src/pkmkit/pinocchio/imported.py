@@ -163,13 +163,11 @@ class ImportedMachine:
         """The platform twist (book order, world axes) per rate of the joints ``inputs``,
         the loops kept closed and the joints that are neither inputs nor passive locked."""
         q = self.close(self.neutral) if q is None else q
-        _, G = self.residual(q)
+        _, G = self.residual(q)  # also leaves the joint Jacobians and placements at q
         columns = np.array(inputs + self.passive)
         null = closure_null_space(G[:, columns], len(inputs), self.limit)
         part = null[: len(inputs)]
         check_condition("inputs of the closed loops", condition_2norm(part), self.limit)
-        pin.computeJointJacobians(self.model, self.data, q)
-        pin.updateFramePlacements(self.model, self.data)
         frame = pin.getFrameJacobian(self.model, self.data, self.platform, pin.LOCAL_WORLD_ALIGNED)
         twists = frame[BOOK_FROM_PINOCCHIO][:, columns] @ null
         return np.linalg.solve(part.T, twists.T).T
