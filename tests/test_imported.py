@@ -186,3 +186,7 @@ def test_imported_through_the_cli(tmp_path, capsys):
     assert document["stiffness"] is None and document["method"] == "pinocchio"
     assert main(["stiffness", str(path), "--joints", "0", "0", "--platform", "nowhere"]) == 2
     assert "nowhere" in capsys.readouterr().err
+    assert main(["stiffness", str(path), "--joints", "0", "0", "--method", "screw"]) == 2
+    assert "imported models run on the pinocchio route" in capsys.readouterr().err
+    assert main(["stiffness", str(path), "--joints", "0", "0", "--models", str(tmp_path)]) == 2
+    assert "--models" in capsys.readouterr().err

@@ -86,6 +86,12 @@ def test_arms_report_and_refusals(tmp_path, capsys):
     assert "ur5" in capsys.readouterr().err
     assert main(["stiffness", "rus6", "--joints", "0", "0"]) == 2
     assert "joint values are for serial arms" in capsys.readouterr().err
+    # A route other than Pinocchio's, or a models folder, is refused with --joints too.
+    joints = ["--joints", "10", "-80", "70", "-80", "-90", "20"]
+    assert main(["stiffness", "ur5", *joints, "--method", "analytic"]) == 2
+    assert "serial arms run on the pinocchio route" in capsys.readouterr().err
+    assert main(["stiffness", "ur5", *joints, "--models", str(tmp_path)]) == 2
+    assert "--models" in capsys.readouterr().err
 
 
 def test_fk_cli_on_chains(capsys):

@@ -25,10 +25,39 @@ from .result import StiffnessResult
 from .screw import screw_stiffness
 from .validate import check_option
 
-__all__ = ["METHODS", "Method", "reference_task", "stiffness"]
+__all__ = ["METHODS", "Method", "reference_task", "route_for", "stiffness"]
 
 Method = Literal["auto", "analytic", "pinocchio", "screw"]
 METHODS = ("auto", "analytic", "pinocchio", "screw")
+
+
+def route_for(
+    design: MachineDesign | ChainDesign | ArmDesign | ImportedDesign, method: Method = "auto"
+) -> Literal["analytic", "pinocchio", "screw"]:
+    """The route that evaluates ``design`` when ``method`` is asked for (``"auto"``
+    resolved).
+
+    Raises:
+        InvalidParameter: for an unknown method, or a route that does not handle the design.
+    """
+    check_option("method", method, METHODS)
+    if isinstance(design, (ImportedDesign, ArmDesign)):
+        if method not in ("auto", "pinocchio"):
+            family = "imported models" if isinstance(design, ImportedDesign) else "serial arms"
+            raise InvalidParameter("method", method, f"{family} run on the pinocchio route")
+        return "pinocchio"
+    require_design(design, chains=True)
+    chain = isinstance(design, ChainDesign)
+    if method == "auto":
+        return "screw" if chain else "analytic"
+    if chain != (method == "screw"):
+        family = "chain designs" if chain else "R-U-S designs"
+        raise InvalidParameter(
+            "method",
+            method,
+            f"{family} run on the {'screw' if chain else 'analytic or pinocchio'} route",
+        )
+    return method
 
 
 def stiffness(
@@ -40,32 +69,18 @@ def stiffness(
     """Stiffness and compliance of ``design`` at ``pose`` by the route ``method``.
 
     Raises:
-        InvalidParameter: for a route that does not handle the design, and as the routes.
+        InvalidParameter: for a route that does not handle the design (:func:`route_for`),
+            and as the routes.
     """
-    check_option("method", method, METHODS)
+    method = route_for(design, method)
     if isinstance(design, ImportedDesign):
-        if method not in ("auto", "pinocchio"):
-            raise InvalidParameter("method", method, "imported models run on the pinocchio route")
         from .pinocchio import ImportedMachine
 
         return ImportedMachine(design).stiffness(pose, k_link)
     if isinstance(design, ArmDesign):
-        if method not in ("auto", "pinocchio"):
-            raise InvalidParameter("method", method, "serial arms run on the pinocchio route")
         from .pinocchio import SerialArm
 
         return SerialArm(design).stiffness(pose, k_link)
-    require_design(design, chains=True)
-    chain = isinstance(design, ChainDesign)
-    if method == "auto":
-        method = "screw" if chain else "analytic"
-    if chain != (method == "screw"):
-        family = "chain designs" if chain else "R-U-S designs"
-        raise InvalidParameter(
-            "method",
-            method,
-            f"{family} run on the {'screw' if chain else 'analytic or pinocchio'} route",
-        )
     if method == "screw":
         return screw_stiffness(design, pose, k_link)
     if method == "pinocchio":

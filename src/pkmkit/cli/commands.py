@@ -111,10 +111,15 @@ def cmd_table(args: argparse.Namespace) -> None:
 def cmd_stiffness(args: argparse.Namespace) -> None:
     from ..design.arm import ArmDesign
     from ..design.imported import ImportedDesign
-    from ..routes import stiffness
+    from ..routes import route_for, stiffness
 
     design = design_from_args(args)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    route_for(design, args.method)  # the method the routes accept for this design
+    if args.models is not None and isinstance(design, (ArmDesign, ImportedDesign)):
+        raise InvalidParameter(
+            "--models", args.models, "is for pkmkit's designs: this model is its own URDF"
+        )
     if isinstance(design, ImportedDesign):
         from ..pinocchio import ImportedMachine
 
