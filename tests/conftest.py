@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 
 import numpy as np
 import pytest
@@ -125,3 +126,14 @@ def cli_pose_args(design, task) -> list[str]:
         f"{np.degrees(v) if n in ('roll', 'pitch', 'yaw') else v:.12g}"
         for n, v in zip(design.task_coordinates, task)
     ]
+
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
+
+
+def assert_same_text_but_rounding(made: str, committed: str, where: str) -> None:
+    """The same text, its numbers equal to a few ulp: a committed generated file against
+    the generator's output, which another numpy build may round differently."""
+    assert _NUMBER.split(made) == _NUMBER.split(committed), where
+    for a, b in zip(_NUMBER.findall(made), _NUMBER.findall(committed), strict=True):
+        assert float(a) == pytest.approx(float(b), rel=1e-15, abs=1e-300), f"{where}: {a} != {b}"

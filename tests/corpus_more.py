@@ -397,11 +397,11 @@ CHAIN_CASES = [
     ),
     file_case("chain-no-actuated", _all_passive, "no joint of the machine is actuated"),
     Case(
-        "arm-show",
+        "arm-show-joints",
         InvalidParameter,
-        "the 3-D page of serial arms",
-        lambda t: _cli_api(["show", "ur5", "--html", str(t / "p.html")]),
-        lambda t: ["show", "ur5", "--html", str(t / "p.html")],
+        "need 6 finite values",
+        lambda t: _cli_api(["show", "ur5", "--joints", "1", "2", "--html", str(t / "p.html")]),
+        lambda t: ["show", "ur5", "--joints", "1", "2", "--html", str(t / "p.html")],
     ),
     Case(
         "chain-method-analytic",

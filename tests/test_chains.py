@@ -9,9 +9,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import tomllib
 
 import pkmkit
-from conftest import random_reachable_tasks
+from conftest import assert_same_text_but_rounding, random_reachable_tasks
 from pkmkit import Pose, load_design
 from pkmkit.design.chain import ChainDesign
 from pkmkit.kinematics.chains import chain_pose, close_chains, forward_kinematics
@@ -169,7 +170,29 @@ def test_committed_chain_designs_are_the_generator_output(tmp_path):
         capture_output=True,
     )
     for path in sorted(tmp_path.glob("*.toml")):
-        assert path.read_text() == (ROOT / "models" / path.name).read_text(), path.name
+        committed = (ROOT / "models" / path.name).read_text()
+        _assert_same_document(tomllib.loads(path.read_text()), tomllib.loads(committed), path.name)
+    assert {p.name for p in tmp_path.glob("*.toml")} <= {
+        p.name for p in (ROOT / "models").iterdir()
+    }
+
+
+def _assert_same_document(made, committed, where: str) -> None:
+    """The same keys, strings and structure; floats equal to a few ulp (the generator's
+    norms and cross products may round differently with another numpy build)."""
+    assert type(made) is type(committed), where
+    if isinstance(made, dict):
+        assert made.keys() == committed.keys(), where
+        for key in made:
+            _assert_same_document(made[key], committed[key], f"{where}.{key}")
+    elif isinstance(made, list):
+        assert len(made) == len(committed), where
+        for i, (a, b) in enumerate(zip(made, committed)):
+            _assert_same_document(a, b, f"{where}[{i}]")
+    elif isinstance(made, float):
+        assert made == pytest.approx(committed, rel=4e-16, abs=1e-300), where
+    else:
+        assert made == committed, where
 
 
 CHAIN_DESIGNS = OTHERS + [f"{name}_chain" for name in CHAPTER]
@@ -214,7 +237,7 @@ def test_committed_chain_models_are_the_writer_output_and_check(name, capsys):
     from pkmkit.urdf import model_files
 
     for file, text in model_files(load_design(name)).items():
-        assert (ROOT / "models" / name / file).read_text() == text, file
+        assert_same_text_but_rounding(text, (ROOT / "models" / name / file).read_text(), file)
     assert main(["check", name, "--models", str(ROOT / "models" / name)]) == 0
     assert "Pinocchio vs screw compliance" in capsys.readouterr().out
 

@@ -102,3 +102,22 @@ def test_fk_cli_on_chains(capsys):
     pose = Pose.from_xyz_rpy(*document["pose"])
     result = stiffness(design, pose)  # the FK pose closes every leg again
     assert result.stiffness is not None
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda"])
+def test_arm_maps_are_around_the_ready_pose(name):
+    """An arm's workspace ranges are offsets from its ready end-effector pose: the map's
+    grid is centred there, and every pose of it is reached with a finite stiffness."""
+    from pkmkit.outputs.maps import compute_map
+    from pkmkit.routes import reference_task, workspace_ranges
+
+    design = load_design(name)
+    reference = dict(zip(design.task_coordinates, reference_task(design)))
+    for coordinate, (low, high) in workspace_ranges(design).items():
+        offsets = design.workspace.ranges[coordinate]
+        assert low == pytest.approx(reference[coordinate] + offsets[0], abs=1e-15)
+        assert high == pytest.approx(reference[coordinate] + offsets[1], abs=1e-15)
+    result = compute_map(design, resolution=3, show_progress=False)
+    assert result.valid.all() and not result.flagged.any()
+    assert result.u[1] == pytest.approx(reference[result.grid_names[0]], abs=1e-12)
+    assert result.v[1] == pytest.approx(reference[result.grid_names[1]], abs=1e-12)

@@ -192,3 +192,89 @@ def test_chain_design_pages_show_their_legs(name, tmp_path, chromium):
     assert main(["show", name, "--ellipsoid", *pose, "--html", str(page)]) == 0
     pixels = screenshot(chromium, page, tmp_path / f"{name}.png")
     assert _colour_counts(pixels)["link1 blue"] > 200
+
+
+def _colour_fractions(pixels: np.ndarray) -> dict[str, int]:
+    """Pixels of the stick figure's colours: links blue, actuated joints orange, end green,
+    loop closures red."""
+    r, g, b = pixels[..., 0], pixels[..., 1], pixels[..., 2]
+    return {
+        "links": int(np.sum((b > 0.45) & (b > r + 0.25) & (b > g + 0.1))),
+        "actuated joints": int(np.sum((r > 0.7) & (g > 0.3) & (g < 0.65) & (b < 0.25))),
+        "end": int(np.sum((g > r + 0.15) & (g > b + 0.1))),
+        "closures": int(np.sum((r > 0.6) & (g < 0.22) & (b > 0.08) & (b < 0.25))),
+    }
+
+
+def _centre_of_drawing(pixels: np.ndarray) -> np.ndarray:
+    """Centroid (row, column fractions) of the pixels that are not background."""
+    r, g, b = pixels[..., 0], pixels[..., 1], pixels[..., 2]
+    drawn = (np.abs(r - g) > 0.12) | (np.abs(g - b) > 0.12) | (np.abs(r - b) > 0.12)
+    rows, columns = np.nonzero(drawn)
+    return np.array([rows.mean() / pixels.shape[0], columns.mean() / pixels.shape[1]])
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda"])
+def test_arm_pages_show_the_stick_figure(name, tmp_path, chromium):
+    """A serial arm of example-robot-data: its own model, posed by IK at a pose beside
+    the ready one, drawn as a stick figure in the middle of the view, with its
+    compliance ellipsoid."""
+    from pkmkit import load_design
+    from pkmkit.outputs.viewer import MachineViewer
+    from pkmkit.routes import reference_task
+
+    design = load_design(name)
+    task = reference_task(design) + np.array([0.03, -0.02, 0.02, 0.0, 0.0, 0.0])
+    with MachineViewer(design) as viewer:
+        q = viewer.display(task)
+        np.testing.assert_allclose(viewer.scene.arm.forward(q).xyz_rpy(), task, atol=1e-9)
+        viewer.show_ellipsoid(task)
+        page = viewer.save_html(tmp_path / f"{name}.html")
+    pixels = screenshot(chromium, page, tmp_path / f"{name}.png")
+    counts = _colour_fractions(pixels)
+    assert counts["links"] > 1000 and counts["actuated joints"] > 300, counts
+    assert counts["end"] > 200 and counts["closures"] == 0, counts
+    assert np.all(np.abs(_centre_of_drawing(pixels) - 0.5) < 0.15)
+
+
+def test_imported_page_marks_its_closures(tmp_path, chromium, capsys):
+    """An imported five-bar through `pkmkit show FILE --joints`: the stick figure with its
+    motors and its closure, posed by closing the loop at those joint values."""
+    from imported_models import five_bar
+
+    path = five_bar(tmp_path, "3d")
+    (tmp_path / "five_bar_3d.pkmkit.toml").write_text('platform_frame = "tip_a"\n')
+    page = tmp_path / "five_bar.html"
+    command = ["show", str(path), "--joints", "5", "-5", "--html", str(page)]
+    assert main(command) == 0, capsys.readouterr().err
+    pixels = screenshot(chromium, page, tmp_path / "five_bar.png")
+    counts = _colour_fractions(pixels)
+    assert counts["links"] > 500 and counts["actuated joints"] > 100, counts
+    assert counts["closures"] > 30 and counts["end"] > 30, counts
+    assert np.all(np.abs(_centre_of_drawing(pixels) - 0.5) < 0.15)
+
+
+def test_show_on_arms_and_imports_cli(tmp_path, capsys):
+    """`show` takes --joints for an arm (degrees) and an imported model, and refuses what
+    does not apply, in one line each."""
+    from imported_models import five_bar
+
+    page = tmp_path / "ur5.html"
+    joints = ["--joints", "10", "-80", "70", "-80", "-90", "20"]
+    arguments = ["--ellipsoid", "--wrench", "0", "0", "-50", "0", "0", "0", "--animate"]
+    assert main(["show", "ur5", *joints, *arguments, "--html", str(page)]) == 0
+    out = capsys.readouterr().out
+    assert "deflection" in out and "animation: 60 frames" in out and page.exists()
+    path = five_bar(tmp_path, "3d")
+    (tmp_path / "five_bar_3d.pkmkit.toml").write_text('platform_frame = "tip_a"\n')
+    refused = {
+        ("show", "rus6", *joints, "--html", "x.html"): "--joints",
+        ("show", str(path), "--pose", "0", "0", "0", "--html", "x.html"): "--joints",
+        ("show", str(path), "--animate", "--html", "x.html"): "driven by its joints",
+        ("show", str(path), "--joints", "1", "--html", "x.html"): "need 2",
+    }
+    for command, message in refused.items():
+        assert main(list(command)) == 2, command
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and message in err, (command, err)
+    assert not (tmp_path / "x.html").exists()

@@ -17,4 +17,4 @@ def progress(items: Iterable[T], description: str, enabled: bool = True) -> Iter
         return
     from tqdm import tqdm
 
-    yield from tqdm(items, desc=description, unit="pose", leave=False, mininterval=0.5)
+    yield from tqdm(items, desc=description, unit="batch", leave=False, mininterval=0.5)

@@ -25,7 +25,7 @@ from .result import StiffnessResult
 from .screw import screw_stiffness
 from .validate import check_option
 
-__all__ = ["METHODS", "Method", "reference_task", "route_for", "stiffness"]
+__all__ = ["METHODS", "Method", "reference_task", "route_for", "stiffness", "workspace_ranges"]
 
 Method = Literal["auto", "analytic", "pinocchio", "screw"]
 METHODS = ("auto", "analytic", "pinocchio", "screw")
@@ -98,3 +98,14 @@ def reference_task(design: MachineDesign | ChainDesign | ArmDesign) -> np.ndarra
 
         return SerialArm(design).reference_pose.xyz_rpy()
     return platform_pose(design)[1]
+
+
+def workspace_ranges(design: MachineDesign | ChainDesign | ArmDesign) -> dict[str, tuple]:
+    """The workspace's ranges per task coordinate (m, rad): as given for a parallel
+    machine; for a serial arm, whose design cannot know where its end effector is before
+    its model is loaded, offsets from the end-effector pose at the ready configuration."""
+    ranges = dict(design.workspace.ranges)
+    if isinstance(design, ArmDesign):
+        reference = dict(zip(design.task_coordinates, reference_task(design)))
+        ranges = {n: (reference[n] + low, reference[n] + high) for n, (low, high) in ranges.items()}
+    return ranges

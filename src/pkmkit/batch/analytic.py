@@ -109,14 +109,16 @@ def iter_batches(
     tasks: np.ndarray,
     k_link: float | None = None,
     limit: float = DEFAULT_CONDITION_LIMIT,
-    chunk_size: int = 16384,
+    chunk_size: int | None = None,
     show_progress: bool = False,
     engine: Engine = "auto",
 ) -> Iterator[BatchResult]:
     """Evaluate ``tasks`` (N, m) chunk by chunk, yielding one BatchResult per chunk.
 
     ``engine`` is ``"numpy"``, ``"kernel"`` (compiled; six legs without a passive leg)
-    or ``"auto"`` (the kernel where it applies and numba is installed).
+    or ``"auto"`` (the kernel where it applies and numba is installed). ``chunk_size``
+    (poses) defaults to all of them on a compiled kernel, whose memory is its results,
+    and to 16384 on the NumPy routes, whose temporaries grow with the chunk.
     """
     if not isinstance(design, ArmDesign):
         require_design(design, chains=True)
@@ -146,6 +148,11 @@ def iter_batches(
 
         if engine == "kernel" or kernel_applies(design):
             evaluate = kernel_evaluate
+    compiled = evaluate.__name__ in ("kernel_evaluate", "chain_kernel_evaluate")
+    if chunk_size is None:
+        chunk_size = max(len(tasks), 1) if compiled else 16384
+    if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
+        raise InvalidParameter("chunk_size", chunk_size, "must be a positive whole number")
     starts = range(0, len(tasks), chunk_size)
     for start in progress(starts, f"{design.name} batches", show_progress):
         chunk = tasks[start : start + chunk_size]
@@ -172,7 +179,7 @@ def batch_stiffness(
     *,
     engine: Engine = "auto",
     limit: float = DEFAULT_CONDITION_LIMIT,
-    chunk_size: int = 16384,
+    chunk_size: int | None = None,
 ) -> BatchResult:
     """All of :func:`iter_batches` in one BatchResult (N 6×6 matrices in memory)."""
     parts = list(iter_batches(design, tasks, k_link, limit, chunk_size, False, engine))
@@ -189,6 +196,9 @@ def batch_stiffness(
             np.zeros(0),
             np.zeros(0),
         )
+
+    if len(parts) == 1:
+        return parts[0]
 
     def joined(field: str) -> np.ndarray | None:
         arrays = [getattr(part, field) for part in parts]

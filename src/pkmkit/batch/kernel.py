@@ -5,7 +5,7 @@ It does, pose by pose and in parallel, what :mod:`pkmkit.batch.analytic` does wi
 NumPy stacks: the inverse kinematics (6.29)–(6.37), the rows of A (6.6), b_i1 and b_i2
 (6.11), the checks of :mod:`pkmkit.linalg` (transmission of B, Frobenius condition of
 the dimensionless A), K = Aᵀ diag(1/c) A and C = A⁻¹ diag(c) A⁻ᵀ (6.22)–(6.23), with A
-inverted by LU with partial pivoting. It is the one deliberate second copy of those
+inverted by LU with partial pivoting (:mod:`pkmkit.batch.compiled`). It is the one deliberate second copy of those
 formulas; the tests hold it to the NumPy route and to the single-pose route to 1e-12.
 
 numba is optional: without it :func:`kernel_applies` is False and the NumPy code runs.
@@ -19,18 +19,10 @@ import numpy as np
 
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
+from .compiled import inverse6, numba
+from .compiled import numba_available as kernel_available
 
 __all__ = ["kernel_applies", "kernel_available", "kernel_evaluate"]
-
-try:
-    import numba
-except ImportError:  # pragma: no cover - exercised only without numba
-    numba = None
-
-
-def kernel_available() -> bool:
-    """True when numba is installed."""
-    return numba is not None
 
 
 def kernel_applies(design: MachineDesign) -> bool:
@@ -62,7 +54,7 @@ def _kernel(
     for p in numba.prange(tasks.shape[0]):
         work = scratch[numba.get_thread_id()]
         R, A, LU, X = work[0, :3, :3], work[1], work[2], work[3]
-        legs, v, o = work[4, 0], work[4, 1], work[4, 2, :3]
+        legs, o = work[4, 0], work[4, 2, :3]
         x, y, z = tasks[p, 0], tasks[p, 1], tasks[p, 2]
         roll, pitch, yaw = tasks[p, 3], tasks[p, 4], tasks[p, 5]
         cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
@@ -110,45 +102,12 @@ def _kernel(
             K[p, :, :] = np.nan
             C[p, :, :] = np.nan
             continue
-        # LU with partial pivoting of A; X = A⁻¹.
-        LU[:, :] = A
-        perm = work[4, 3]
-        for k in range(6):
-            perm[k] = k
-        singular = False
-        for k in range(6):
-            pivot, best = k, abs(LU[k, k])
-            for r in range(k + 1, 6):
-                if abs(LU[r, k]) > best:
-                    pivot, best = r, abs(LU[r, k])
-            if best == 0.0:
-                singular = True
-                break
-            if pivot != k:
-                for c in range(6):
-                    LU[k, c], LU[pivot, c] = LU[pivot, c], LU[k, c]
-                perm[k], perm[pivot] = perm[pivot], perm[k]
-            for r in range(k + 1, 6):
-                LU[r, k] /= LU[k, k]
-                for c in range(k + 1, 6):
-                    LU[r, c] -= LU[r, k] * LU[k, c]
+        singular = not inverse6(A, LU, work[4, 3], X)  # X = A⁻¹, by LU
         if state == 2 or singular:
             status[p], condition[p] = 2, np.inf
             K[p, :, :] = np.nan
             C[p, :, :] = np.nan
             continue
-        for col in range(6):
-            for r in range(6):
-                v[r] = 1.0 if perm[r] == col else 0.0
-            for r in range(6):
-                for c in range(r):
-                    v[r] -= LU[r, c] * v[c]
-            for r in range(5, -1, -1):
-                for c in range(r + 1, 6):
-                    v[r] -= LU[r, c] * v[c]
-                v[r] /= LU[r, r]
-            for r in range(6):
-                X[r, col] = v[r]
         # Frobenius condition of the dimensionless A: angular columns / R_p, rows unit.
         total = 0.0
         for k in range(6):

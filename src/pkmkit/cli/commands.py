@@ -69,11 +69,10 @@ def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray
 
 
 def design_from_args(
-    args: argparse.Namespace, own_models_only: bool = False
+    args: argparse.Namespace,
 ) -> MachineDesign | ChainDesign | ArmDesign | ImportedDesign:
     """The design named on the command line (R-U-S, chain, arm or imported), with
-    ``--platform`` and ``--k-act`` applied; ``own_models_only`` refuses serial arms and
-    imported models, which have no pkmkit URDF models (for the 3-D viewer)."""
+    ``--platform`` and ``--k-act`` applied."""
     from ..design.loader import load_design
 
     design = load_design(args.mechanism)
@@ -85,13 +84,6 @@ def design_from_args(
                 "--platform", args.platform, "is for imported Extended-URDF models"
             )
         design = design.with_platform(args.platform)
-    if own_models_only and not isinstance(design, (MachineDesign, ChainDesign)):
-        raise InvalidParameter(
-            args.mechanism,
-            design.name,
-            f"'{args.command}' needs a design with pkmkit's own URDF models: the 3-D page of "
-            "serial arms and imported models is not written yet (table, stiffness, fk, report)",
-        )
     if args.k_act is not None:
         design = design.with_actuator_stiffness(check_stiffness("--k-act", args.k_act))
     return design
@@ -126,7 +118,7 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
         if args.pose is not None:
             raise InvalidParameter("--pose", args.pose, "an imported model takes --joints")
         machine = ImportedMachine(design)
-        values = _joint_units(machine, args.joints)
+        values = machine.actuated_in_model_units(args.joints)
         _print_stiffness(args, design, machine.stiffness(None, k_link, values))
         return
     if args.joints is not None:
@@ -204,6 +196,7 @@ def _bounded(name: str, value: float | None, high: float) -> None:
 
 
 def cmd_show(args: argparse.Namespace) -> None:
+    from ..design.imported import ImportedDesign
     from ..outputs.viewer import MachineViewer
 
     _bounded("--seconds", args.seconds, MAX_SECONDS)
@@ -211,28 +204,33 @@ def cmd_show(args: argparse.Namespace) -> None:
     _bounded("--fps", args.fps, MAX_FPS)
     if args.html is not None and not args.html.strip():
         raise InvalidParameter("--html", args.html, "needs a file name")
-    design = design_from_args(args, own_models_only=True)
+    design = design_from_args(args)
+    if args.joints is not None and isinstance(design, (MachineDesign, ChainDesign)):
+        raise InvalidParameter(
+            "--joints", args.joints, "is for serial arms and imported models: use --pose"
+        )
+    if args.pose is not None and isinstance(design, ImportedDesign):
+        raise InvalidParameter("--pose", args.pose, "an imported model takes --joints")
     task = None if args.pose is None else task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    if args.wrench is not None and len(args.wrench) != 6:
+        raise InvalidParameter("--wrench", args.wrench, "need fx fy fz mx my mz")
     with MachineViewer(design, host=args.host) as viewer:
-        _show(viewer, design, task, k_link, args)
+        _show(viewer, task, k_link, args)
 
 
-def _show(viewer, design: MachineDesign, task, k_link: float | None, args) -> None:
+def _show(viewer, task, k_link: float | None, args) -> None:
     import time
 
-    from ..outputs.viewer import animation_path
-
-    viewer.display(task)
+    joints = args.joints
+    viewer.display(task, joints)
     if args.ellipsoid:
-        viewer.show_ellipsoid(task, k_link)
+        viewer.show_ellipsoid(task, k_link, joints=joints)
     if args.wrench is not None:
-        if len(args.wrench) != 6:
-            raise InvalidParameter("--wrench", args.wrench, "need fx fy fz mx my mz")
-        moved = viewer.show_deflection(args.wrench, task, k_link, args.scale)
+        moved = viewer.show_deflection(args.wrench, task, k_link, args.scale, joints=joints)
         print("deflection dx dy dz (m), dθx dθy dθz (rad): " + " ".join(f"{v:.4g}" for v in moved))
     if args.animate:
-        frames = viewer.animate(animation_path(design), fps=args.fps)
+        frames = viewer.animate(viewer.scene.path(), fps=args.fps)
         print(f"animation: {frames} frames along the workspace")
     if args.html is not None:
         print(viewer.save_html(args.html, force=args.force))
@@ -293,19 +291,6 @@ def cmd_check(args: argparse.Namespace) -> None:
         )
 
 
-def _joint_units(machine, values) -> np.ndarray:
-    """CLI joint values (m for slides, degrees for revolutes) to the model's (m, rad)."""
-    from ..pinocchio.models import PRISMATIC_JOINTS
-
-    if len(values) != len(machine.actuated):
-        raise InvalidParameter("--joints", list(values), f"need {len(machine.actuated)} values")
-    model, out = machine.model, []
-    for index, value in zip(machine.actuated, values):
-        joint = next(j for j in model.joints[1:] if j.idx_v == index)
-        out.append(value if joint.shortname() in PRISMATIC_JOINTS else math.radians(value))
-    return np.array(out)
-
-
 def cmd_fk(args: argparse.Namespace) -> None:
     """Closed-loop forward kinematics of a chain design, an imported model or an arm."""
     from ..design.arm import ArmDesign
@@ -317,7 +302,7 @@ def cmd_fk(args: argparse.Namespace) -> None:
         from ..pinocchio import ImportedMachine
 
         machine = ImportedMachine(design)
-        pose, residual = machine.forward(_joint_units(machine, args.joints))
+        pose, residual = machine.forward(machine.actuated_in_model_units(args.joints))
     elif isinstance(design, ArmDesign):
         from ..pinocchio import SerialArm
 

@@ -106,7 +106,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
     add_mechanism(show)
-    add_pose(show, False, "task coordinates as for 'stiffness' (default: reference pose)")
+    posed = show.add_mutually_exclusive_group()
+    add_pose(posed, False, "task coordinates as for 'stiffness' (default: reference pose)")
+    add_joints(
+        posed,
+        "actuated joint values (degrees; m for slides) of a serial arm or an imported model "
+        "(default: the arm's ready configuration, the imported model's closed neutral one)",
+    )
     show.add_argument("--k-link", type=float, help="link stiffness for the ellipsoid (N·m/rad)")
     show.add_argument(
         "--ellipsoid", action="store_true", help="draw the translational compliance ellipsoid"

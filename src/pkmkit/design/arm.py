@@ -65,7 +65,8 @@ class ArmDesign:
         locked: Joints held at their neutral value (a gripper's fingers).
         ready: The reference configuration (rad), where tables are taken.
         k_act: Stiffness of every joint (N·m/rad).
-        workspace: Region of maps around the reference (neutral) end-effector pose.
+        workspace: Region of maps: its ranges are offsets (m, rad) from the end-effector
+            pose at the ready configuration.
     """
 
     name: str

@@ -32,7 +32,7 @@ from ..result import (
     diagonal_in,
     reported_quantity,
 )
-from ..routes import reference_task
+from ..routes import reference_task, workspace_ranges
 
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
@@ -99,7 +99,7 @@ def _grid(design: MachineDesign, resolution: int):
     if not 2 <= resolution <= MAX_RESOLUTION:
         raise InvalidParameter("resolution", resolution, f"need 2 … {MAX_RESOLUTION} points a side")
     resolution = int(resolution)
-    ranges = design.workspace.ranges
+    ranges = workspace_ranges(design)
     if len(ranges) != 2:
         raise InvalidDesign("workspace", sorted(ranges), "a map needs exactly two ranges")
     reference = dict(zip(design.task_coordinates, reference_task(design)))

@@ -1,10 +1,10 @@
-"""Meshcat inspection of a machine: the assembled URDF posed by the closed-loop solve.
+"""Meshcat inspection of any machine pkmkit loads, posed by its closed-loop solve.
 
-The scene is the generated assembled URDF (primitive visuals), posed by closing every
-chain on the platform pose (:class:`~pkmkit.constraint_route.ConstraintMachine`). Loop
-closures are marked with red spheres. Optionally the translational compliance ellipsoid
-and the deflection under a wrench are drawn at the platform centre. A scene can be
-served live or written as a self-contained HTML page.
+The scene (:mod:`pkmkit.outputs.scenes`) is the model with its visuals: pkmkit's own
+assembled URDF, or a stick figure of a serial arm or an imported model. Loop closures are
+marked with red spheres. Optionally the translational compliance ellipsoid and the
+deflection under a wrench are drawn at the platform centre (the end effector of an arm).
+A scene can be served live or written as a self-contained HTML page.
 
 meshcat is imported lazily, with a message that says how to install it.
 """
@@ -26,17 +26,11 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..design.chain import ChainDesign
-from ..design.machine import MachineDesign
 from ..errors import InvalidParameter, PkmError
 from ..files import write_text
-from ..kinematics.platform import PoseInput, platform_pose
-from ..pinocchio import ConstraintMachine, PinocchioChains, PinocchioMachine
+from ..kinematics.platform import PoseInput
 from ..pose import BOOK_AXES, CARTESIAN_AXES, reorder
-from ..routes import stiffness
-from ..urdf import assembled_urdf
-from ..urdf.chains import chain_assembled_urdf
-from ..urdf.names import chain_joint_name
+from .scenes import Design, Scene, animation_path, scene_for
 
 __all__ = ["MachineViewer", "animation_path"]
 
@@ -54,21 +48,6 @@ def _meshcat():
     except ImportError as err:  # pragma: no cover - meshcat is a dependency
         raise ImportError("pkmkit's viewer needs meshcat: pip install meshcat") from err
     return meshcat, geometry, transformations, MeshcatVisualizer
-
-
-def animation_path(design: MachineDesign, frames: int = 60) -> list[np.ndarray]:
-    """Task coordinates on an ellipse through the workspace ranges (a closed path)."""
-    reference = dict(zip(design.task_coordinates, platform_pose(design)[1]))
-    ranges = design.workspace.ranges
-    names = [n for n in design.task_coordinates if n in ranges][:2]
-    path = []
-    for t in np.linspace(0, 2 * np.pi, frames, endpoint=False):
-        values = dict(reference)
-        for name, phase in zip(names, (np.cos(t), np.sin(t))):
-            low, high = ranges[name]
-            values[name] = 0.5 * (low + high) + 0.4 * (high - low) * phase
-        path.append(np.array([values[n] for n in design.task_coordinates]))
-    return path
 
 
 SERVER_START_SECONDS = 60.0
@@ -117,15 +96,11 @@ class MachineViewer:
     machine only, by default), which :meth:`close` stops (also at exit). Use it as a
     context manager to stop the server on any error."""
 
-    def __init__(self, design: MachineDesign | ChainDesign, host: str = "127.0.0.1") -> None:
-        meshcat, _, transformations, MeshcatVisualizer = _meshcat()
-        self.design = design
-        chain = isinstance(design, ChainDesign)
-        xml = chain_assembled_urdf(design) if chain else assembled_urdf(design)
-        self.closures = ConstraintMachine(design, xml)
-        self.legs = PinocchioChains(design) if chain else PinocchioMachine(design)
-        model = self.closures.model
-        visual = pin.buildGeomFromUrdfString(model, xml, pin.GeometryType.VISUAL)
+    def __init__(self, design: Design | Scene, host: str = "127.0.0.1") -> None:
+        meshcat, _, _, MeshcatVisualizer = _meshcat()
+        self.scene = design if isinstance(design, Scene) else scene_for(design)
+        self.design = self.scene.design
+        model, visual = self.scene.model, self.scene.visual
         self.visualizer = MeshcatVisualizer(model, visual, visual)
         self._server, zmq_url = _start_server(host)
         try:
@@ -134,18 +109,24 @@ class MachineViewer:
         except Exception:
             self.close()
             raise
-        self.visualizer.loadViewerModel(rootNodeName=design.name)
+        self.visualizer.loadViewerModel(rootNodeName=self.design.name)
         viewer = self.viewer
         viewer["/Grid"].set_property("visible", False)
         viewer["/Axes"].set_property("visible", False)
         viewer["/Background"].set_property("top_color", [1.0, 1.0, 1.0])
         viewer["/Background"].set_property("bottom_color", [0.86, 0.88, 0.92])
-        height = float(design.reference_pose.position[2])
-        viewer["/Cameras/default"].set_transform(
-            transformations.translation_matrix([0, 0, 0.45 * height])
-        )
-        viewer["/Cameras/default/rotated/<object>"].set_property(
-            "position", [1.3 * height, 0.55 * height, 1.1 * height]
+
+    def _aim(self, q: np.ndarray) -> None:
+        """Centre the scene posed at ``q`` and look at it from the front right, 40° above.
+
+        Meshcat's camera always orbits the origin, so the whole scene (every node under
+        the root) is moved to put the scene's centre there."""
+        _, _, transformations, _ = _meshcat()
+        target, size = self.scene.camera(q)
+        self.viewer.set_transform(transformations.translation_matrix(-np.asarray(target)))
+        # In the camera's frame y is up: 1.55 scene sizes away, elevation 40°.
+        self.viewer["/Cameras/default/rotated/<object>"].set_property(
+            "position", [0.9 * size, 1.0 * size, 0.75 * size]
         )
 
     def close(self) -> None:
@@ -168,40 +149,38 @@ class MachineViewer:
         """Address of the live viewer."""
         return self.viewer.url()
 
-    def configuration(self, pose: PoseInput = None) -> np.ndarray:
-        """Joint values of the assembled model with every loop closed on ``pose``."""
-        platform, _, passive_q = self.legs.platform(pose)
-        if isinstance(self.design, ChainDesign):
-            closed = self.legs.close(platform, passive_q)
-            return self.closures.named_configuration(
-                {
-                    chain_joint_name(model.leg.name, joint): value
-                    for model, (q, _) in zip(self.legs.legs, closed)
-                    for joint, value in zip(model.leg.joints, q)
-                }
-            )
-        solutions = dict(zip((g.number for g in self.legs.legs), self.legs.solve(platform)))
-        q = self.closures.configuration(solutions, self.legs, passive_q)
-        return q
+    def configuration(
+        self, pose: PoseInput = None, joints: Sequence[float] | None = None
+    ) -> np.ndarray:
+        """Joint values of the scene's model with every loop closed on ``pose`` (or at
+        the actuated ``joints`` of an arm or an imported model: degrees, m for slides)."""
+        return self.scene.configuration(pose, joints)
 
-    def display(self, pose: PoseInput = None) -> np.ndarray:
-        """Pose the machine and mark its loop closures; return the joint values."""
+    def display(self, pose: PoseInput = None, joints: Sequence[float] | None = None) -> np.ndarray:
+        """Pose the machine, aim the camera and mark its loop closures; return the joint
+        values."""
         _, geometry, transformations, _ = _meshcat()
-        q = self.configuration(pose)
+        q = self.configuration(pose, joints)
         self.visualizer.display(q)
-        model, data = self.closures.model, self.closures.data
+        self._aim(q)
+        model, data = self.scene.model, self.scene.data
         pin.framesForwardKinematics(model, data, q)
-        for index, (first, _) in enumerate(self.closures.sidecar.closed_loop):
+        radius = self.scene.marker_radius or 0.035 * self.scene.camera(q)[1]
+        for index, frame in enumerate(self.scene.closure_frames):
             node = self.viewer[f"closures/{index}"]
             node.set_object(
-                geometry.Sphere(0.017), geometry.MeshLambertMaterial(color=_CLOSURE_COLOUR)
+                geometry.Sphere(radius), geometry.MeshLambertMaterial(color=_CLOSURE_COLOUR)
             )
-            position = data.oMf[model.getFrameId(first)].translation
+            position = data.oMf[model.getFrameId(frame)].translation
             node.set_transform(transformations.translation_matrix(position))
         return q
 
     def show_ellipsoid(
-        self, pose: PoseInput = None, k_link: float | None = None, size: float = 0.05
+        self,
+        pose: PoseInput = None,
+        k_link: float | None = None,
+        size: float = 0.05,
+        joints: Sequence[float] | None = None,
     ) -> np.ndarray:
         """Draw the translational compliance ellipsoid at the platform centre.
 
@@ -210,7 +189,7 @@ class MachineViewer:
         before scaling, in m/√N.
         """
         _, geometry, _, _ = _meshcat()
-        result = stiffness(self.design, pose, k_link)
+        result = self.scene.stiffness(pose, k_link, joints)
         block = result.compliance[3:, 3:]
         values, vectors = np.linalg.eigh(block)
         radii = np.sqrt(np.clip(values, 0.0, None))
@@ -232,6 +211,7 @@ class MachineViewer:
         pose: PoseInput = None,
         k_link: float | None = None,
         scale: float = 1.0,
+        joints: Sequence[float] | None = None,
     ) -> np.ndarray:
         """Draw the platform centre's displacement under ``wrench`` (N, N·m).
 
@@ -243,7 +223,7 @@ class MachineViewer:
         wrench = np.asarray(wrench, dtype=float)
         if wrench.shape != (6,) or not np.all(np.isfinite(wrench)):
             raise InvalidParameter("wrench", wrench.tolist(), "need 6 finite values")
-        result = stiffness(self.design, pose, k_link)
+        result = self.scene.stiffness(pose, k_link, joints)
         displacement = result.compliance @ reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
         start = result.pose.position
         end = start + scale * displacement[3:]
@@ -271,7 +251,7 @@ class MachineViewer:
         import meshcat.animation
 
         animation = meshcat.animation.Animation(default_framerate=fps)
-        model, data = self.closures.model, self.closures.data
+        model, data = self.scene.model, self.scene.data
         visual_model = self.visualizer.visual_model
         visual_data = visual_model.createData()
         kept = 0

@@ -149,6 +149,29 @@ class ImportedMachine:
         q[self.actuated] = actuated
         return self.close(q)
 
+    def actuated_in_model_units(self, values) -> np.ndarray:
+        """Actuated joint values as users give them (m for slides, degrees for revolutes)
+        in the model's units (m, rad).
+
+        Raises:
+            InvalidParameter: for a wrong count or a value that is not finite.
+        """
+        try:
+            values = np.asarray(values, dtype=float).ravel()
+        except (TypeError, ValueError) as err:
+            raise InvalidParameter("joints", values, "must be numbers") from err
+        if values.size != len(self.actuated) or not np.all(np.isfinite(values)):
+            raise InvalidParameter(
+                "joints", values.tolist(), f"need {len(self.actuated)} finite values"
+            )
+        kinds = {j.idx_v: j.shortname() for j in self.model.joints[1:]}
+        return np.array(
+            [
+                v if kinds[i] in PRISMATIC_JOINTS else np.radians(v)
+                for i, v in zip(self.actuated, values)
+            ]
+        )
+
     def forward(self, actuated: np.ndarray) -> tuple[Pose, float]:
         """Closed-loop FK: the platform pose for actuated joint values (the model's units),
         and the closure residual."""

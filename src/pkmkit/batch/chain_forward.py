@@ -1,0 +1,122 @@
+"""One serial chain's forward pass for the compiled chain kernel (numba): the end frame's
+error to a target and the chain's Jacobian at the platform centre, by the product of
+exponentials of :mod:`pkmkit.kinematics.screws`, with scalars in registers; the
+rotation log of :func:`pkmkit.pose.rotation_log`; and a joint step that keeps the
+joint's sine and cosine without calling them again.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .compiled import jit
+
+__all__ = ["chain_forward", "rotation_error", "sincos_step"]
+
+
+@jit
+def sincos_step(q, sine, cosine, k, step):  # pragma: no cover - compiled by numba
+    """q[k] += step, with its sine and cosine kept by the angle-sum formulas: a short
+    Taylor series for a small step (truncation below 1e-21 for |step| ≤ 1e-2), the
+    functions themselves otherwise."""
+    q[k] += step
+    if abs(step) <= 1e-2:
+        h = step * step
+        s = step * (1.0 - h / 6.0 * (1.0 - h / 20.0 * (1.0 - h / 42.0)))
+        c = 1.0 - h / 2.0 * (1.0 - h / 12.0 * (1.0 - h / 30.0 * (1.0 - h / 56.0)))
+        sine[k], cosine[k] = sine[k] * c + cosine[k] * s, cosine[k] * c - sine[k] * s
+    else:
+        sine[k], cosine[k] = math.sin(q[k]), math.cos(q[k])
+
+
+@jit
+def chain_forward(
+    screws, n, q, sine, cosine, ref_p, ref_R, J, Rt, pt, e, end, D
+):  # pragma: no cover
+    """Fill J (6×n, book order, at the platform centre) and the error e = [δθ; δp] that
+    moves the chain's end at ``q`` (revolutes' sines and cosines given) onto the target
+    (Rt, pt). Each joint's world twist (w, v) at the current configuration moves the
+    frames after it by exp([w, v] q). ``end`` and D (3×3) are scratch space."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    px, py, pz = 0.0, 0.0, 0.0
+    for k in range(n):
+        a0, a1, a2 = screws[k, 0], screws[k, 1], screws[k, 2]
+        b0, b1, b2 = screws[k, 3], screws[k, 4], screws[k, 5]
+        wx = r00 * a0 + r01 * a1 + r02 * a2
+        wy = r10 * a0 + r11 * a1 + r12 * a2
+        wz = r20 * a0 + r21 * a1 + r22 * a2
+        vx = r00 * b0 + r01 * b1 + r02 * b2 + py * wz - pz * wy
+        vy = r10 * b0 + r11 * b1 + r12 * b2 + pz * wx - px * wz
+        vz = r20 * b0 + r21 * b1 + r22 * b2 + px * wy - py * wx
+        J[0, k], J[1, k], J[2, k], J[3, k], J[4, k], J[5, k] = wx, wy, wz, vx, vy, vz
+        angle = q[k]
+        if a0 != 0.0 or a1 != 0.0 or a2 != 0.0:  # a revolute: Rodrigues about w
+            s, c = sine[k], cosine[k]
+            t = 1.0 - c
+            e00, e01, e02 = c + t * wx * wx, t * wx * wy - s * wz, t * wx * wz + s * wy
+            e10, e11, e12 = t * wx * wy + s * wz, c + t * wy * wy, t * wy * wz - s * wx
+            e20, e21, e22 = t * wx * wz - s * wy, t * wy * wz + s * wx, c + t * wz * wz
+            cx, cy, cz = wy * vz - wz * vy, wz * vx - wx * vz, wx * vy - wy * vx
+            along = (wx * vx + wy * vy + wz * vz) * angle
+            px, py, pz = (
+                e00 * (px - cx) + e01 * (py - cy) + e02 * (pz - cz) + cx + wx * along,
+                e10 * (px - cx) + e11 * (py - cy) + e12 * (pz - cz) + cy + wy * along,
+                e20 * (px - cx) + e21 * (py - cy) + e22 * (pz - cz) + cz + wz * along,
+            )
+            r00, r01, r02, r10, r11, r12, r20, r21, r22 = (
+                e00 * r00 + e01 * r10 + e02 * r20,
+                e00 * r01 + e01 * r11 + e02 * r21,
+                e00 * r02 + e01 * r12 + e02 * r22,
+                e10 * r00 + e11 * r10 + e12 * r20,
+                e10 * r01 + e11 * r11 + e12 * r21,
+                e10 * r02 + e11 * r12 + e12 * r22,
+                e20 * r00 + e21 * r10 + e22 * r20,
+                e20 * r01 + e21 * r11 + e22 * r21,
+                e20 * r02 + e21 * r12 + e22 * r22,
+            )
+        else:  # a slide
+            px, py, pz = px + vx * angle, py + vy * angle, pz + vz * angle
+    ox = r00 * ref_p[0] + r01 * ref_p[1] + r02 * ref_p[2] + px
+    oy = r10 * ref_p[0] + r11 * ref_p[1] + r12 * ref_p[2] + py
+    oz = r20 * ref_p[0] + r21 * ref_p[1] + r22 * ref_p[2] + pz
+    for j in range(3):  # the end's rotation R ref_R
+        end[0, j] = r00 * ref_R[0, j] + r01 * ref_R[1, j] + r02 * ref_R[2, j]
+        end[1, j] = r10 * ref_R[0, j] + r11 * ref_R[1, j] + r12 * ref_R[2, j]
+        end[2, j] = r20 * ref_R[0, j] + r21 * ref_R[1, j] + r22 * ref_R[2, j]
+    for k in range(n):  # twists about the world origin, then about the platform centre
+        wx, wy, wz = J[0, k], J[1, k], J[2, k]
+        J[3, k] += wy * oz - wz * oy
+        J[4, k] += wz * ox - wx * oz
+        J[5, k] += wx * oy - wy * ox
+    e[3], e[4], e[5] = pt[0] - ox, pt[1] - oy, pt[2] - oz
+    rotation_error(Rt, end, e, D)
+
+
+@jit
+def rotation_error(Rt, R, e, D):  # pragma: no cover - compiled by numba
+    """e[:3] = log(Rt Rᵀ), the rotation vector (world axes) that turns R onto Rt; D (3×3)
+    is scratch space."""
+    for i in range(3):
+        for j in range(3):
+            D[i, j] = Rt[i, 0] * R[j, 0] + Rt[i, 1] * R[j, 1] + Rt[i, 2] * R[j, 2]
+    # the rotation log, as pkmkit.pose.rotation_log
+    trace = D[0, 0] + D[1, 1] + D[2, 2]
+    vx, vy, vz = D[2, 1] - D[1, 2], D[0, 2] - D[2, 0], D[1, 0] - D[0, 1]
+    sine = 0.5 * math.sqrt(vx * vx + vy * vy + vz * vz)
+    angle = math.atan2(sine, 0.5 * (trace - 1.0))
+    if angle < 1e-6:
+        e[0], e[1], e[2] = 0.5 * vx, 0.5 * vy, 0.5 * vz
+    else:
+        ax, ay, az = vx, vy, vz
+        if trace < -0.9:
+            k = 0
+            for j in range(1, 3):
+                if 2 * D[j, j] - trace + 1.0 > 2 * D[k, k] - trace + 1.0:
+                    k = j
+            ax = D[0, k] + D[k, 0] - (trace - 1.0 if k == 0 else 0.0)
+            ay = D[1, k] + D[k, 1] - (trace - 1.0 if k == 1 else 0.0)
+            az = D[2, k] + D[k, 2] - (trace - 1.0 if k == 2 else 0.0)
+            if ax * vx + ay * vy + az * vz < 0:
+                ax, ay, az = -ax, -ay, -az
+        norm = math.sqrt(ax * ax + ay * ay + az * az)
+        e[0], e[1], e[2] = ax / norm * angle, ay / norm * angle, az / norm * angle

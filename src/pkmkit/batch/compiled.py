@@ -1,0 +1,123 @@
+"""Small dense linear algebra for the compiled kernels (numba): LU with partial pivoting
+of a 6×6 matrix, a solve, and the inverse with its Frobenius condition number.
+
+Each function is compiled lazily on its first call from a kernel (``cache=True``, NumPy's
+error model: a division by zero gives inf or nan, which the callers test, rather than a
+Python exception). Without numba they stay plain Python functions, and
+:func:`numba_available` is False so that no kernel is chosen.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+try:
+    import numba
+except ImportError:  # pragma: no cover - exercised only without numba
+    numba = None
+
+__all__ = [
+    "frobenius_inverse6",
+    "inverse6",
+    "jit",
+    "lu_factor6",
+    "lu_solve6",
+    "numba",
+    "numba_available",
+]
+
+
+def numba_available() -> bool:
+    """True when numba is installed."""
+    return numba is not None
+
+
+def jit(function):
+    """``function`` compiled by numba on first use (plain Python without numba)."""
+    if numba is None:  # pragma: no cover
+        return function
+    return numba.njit(cache=True, error_model="numpy")(function)
+
+
+@jit
+def lu_factor6(A, piv):  # pragma: no cover - compiled by numba
+    """LU with partial pivoting of a 6×6 A in place (row order in ``piv``); False if A
+    is singular."""
+    for k in range(6):
+        piv[k] = k
+    for k in range(6):
+        pivot, best = k, abs(A[k, k])
+        for r in range(k + 1, 6):
+            if abs(A[r, k]) > best:
+                pivot, best = r, abs(A[r, k])
+        if best == 0.0:
+            return False
+        if pivot != k:
+            for c in range(6):
+                A[k, c], A[pivot, c] = A[pivot, c], A[k, c]
+            piv[k], piv[pivot] = piv[pivot], piv[k]
+        inverse = 1.0 / A[k, k]
+        for r in range(k + 1, 6):
+            factor = A[r, k] * inverse
+            A[r, k] = factor
+            for c in range(k + 1, 6):
+                A[r, c] -= factor * A[k, c]
+    return True
+
+
+@jit
+def lu_solve6(A, piv, b, x):  # pragma: no cover - compiled by numba
+    """x with (the factored 6×6) A x = b."""
+    for r in range(6):
+        value = b[piv[r]]
+        for c in range(r):
+            value -= A[r, c] * x[c]
+        x[r] = value
+    for r in range(5, -1, -1):
+        value = x[r]
+        for c in range(r + 1, 6):
+            value -= A[r, c] * x[c]
+        x[r] = value / A[r, r]
+
+
+@jit
+def inverse6(M, A, piv, out):  # pragma: no cover - compiled by numba
+    """out = M⁻¹ of a 6×6 M, False if M is singular: M factored as P M = L U in A (M is
+    kept), then L U X = P solved for all six columns at once, row by row."""
+    for r in range(6):
+        for c in range(6):
+            A[r, c] = M[r, c]
+    if not lu_factor6(A, piv):
+        return False
+    for r in range(6):  # L Y = P
+        for c in range(6):
+            out[r, c] = 1.0 if piv[r] == c else 0.0
+        for k in range(r):
+            factor = A[r, k]
+            for c in range(6):
+                out[r, c] -= factor * out[k, c]
+    for r in range(5, -1, -1):  # U X = Y
+        for k in range(r + 1, 6):
+            factor = A[r, k]
+            for c in range(6):
+                out[r, c] -= factor * out[k, c]
+        inverse = 1.0 / A[r, r]
+        for c in range(6):
+            out[r, c] *= inverse
+    return True
+
+
+@jit
+def frobenius_inverse6(M, A, piv, out):  # pragma: no cover - compiled by numba
+    """‖M‖_F ‖M⁻¹‖_F of a 6×6 M (inf if singular), M⁻¹ left in ``out`` (A is scratch)."""
+    if not inverse6(M, A, piv, out):
+        return np.inf
+    a, b = 0.0, 0.0
+    for r in range(6):
+        for c in range(6):
+            a += M[r, c] * M[r, c]
+            b += out[r, c] * out[r, c]
+    value = math.sqrt(a * b)
+    return value if value == value else np.inf

@@ -1,0 +1,206 @@
+"""What the 3-D viewer draws for each kind of design, and how it poses it.
+
+A scene is a Pinocchio model with its visual geometry, the loop-closure frames to mark,
+and three functions: the joint values at a pose (or at given joint values), the
+stiffness there, and a path through the workspace for an animation.
+
+* pkmkit's own designs (R-U-S and chains): the generated assembled URDF with its
+  primitive visuals, posed by closing every leg on the platform pose and checked against
+  Pinocchio's closures (:class:`~pkmkit.pinocchio.ConstraintMachine`);
+* serial arms of example-robot-data: the arm's model, posed by its IK, drawn as a stick
+  figure (:mod:`pkmkit.outputs.stick_figure`);
+* imported Extended-URDF models: the model, its loops closed from the neutral
+  configuration or from given actuated joint values; its own visuals if they are all
+  primitives, a stick figure otherwise.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from ..design.arm import ArmDesign
+from ..design.chain import ChainDesign
+from ..design.imported import ImportedDesign
+from ..design.machine import MachineDesign
+from ..errors import InvalidParameter
+from ..kinematics.platform import PoseInput
+from ..pinocchio import (
+    ConstraintMachine,
+    ImportedMachine,
+    PinocchioChains,
+    PinocchioMachine,
+    SerialArm,
+)
+from ..pinocchio.models import read_model_file
+from ..result import StiffnessResult
+from ..routes import reference_task, stiffness, workspace_ranges
+from ..urdf import assembled_urdf
+from ..urdf.chains import chain_assembled_urdf
+from ..urdf.names import chain_joint_name
+from .stick_figure import stick_figure
+
+__all__ = ["Scene", "animation_path", "scene_for"]
+
+Design = MachineDesign | ChainDesign | ArmDesign | ImportedDesign
+
+
+def animation_path(design: MachineDesign | ChainDesign | ArmDesign, frames: int = 60):
+    """Task coordinates on an ellipse through the workspace ranges (a closed path)."""
+    reference = dict(zip(design.task_coordinates, reference_task(design)))
+    ranges = workspace_ranges(design)
+    names = [n for n in design.task_coordinates if n in ranges][:2]
+    path = []
+    for t in np.linspace(0, 2 * np.pi, frames, endpoint=False):
+        values = dict(reference)
+        for name, phase in zip(names, (np.cos(t), np.sin(t))):
+            low, high = ranges[name]
+            values[name] = 0.5 * (low + high) + 0.4 * (high - low) * phase
+        path.append(np.array([values[n] for n in design.task_coordinates]))
+    return path
+
+
+def _no_joints(design, joints) -> None:
+    if joints is not None:
+        raise InvalidParameter(
+            "joints", list(joints), f"'{design.name}' is posed by --pose (joints: arms, imports)"
+        )
+
+
+class Scene:
+    """A design's model, visuals and closures (see the module docstring)."""
+
+    def __init__(self, design: Design, model: pin.Model, visual: pin.GeometryModel) -> None:
+        self.design, self.name = design, design.name
+        self.model, self.data, self.visual = model, model.createData(), visual
+        self.closure_frames: list[str] = []
+        self.marker_radius = 0.0  # m: the loop closures' spheres (0: a share of the size)
+
+    def configuration(self, pose: PoseInput = None, joints: Sequence[float] | None = None):
+        """Joint values of :attr:`model` at ``pose`` or ``joints``."""
+        raise NotImplementedError
+
+    def stiffness(
+        self, pose: PoseInput = None, k_link: float | None = None, joints=None
+    ) -> StiffnessResult:
+        """The machine's stiffness at ``pose`` (or ``joints``)."""
+        _no_joints(self.design, joints)
+        return stiffness(self.design, pose, k_link)
+
+    def path(self, frames: int = 60) -> list[np.ndarray]:
+        """Task coordinates of an animation through the workspace."""
+        return animation_path(self.design, frames)
+
+    def camera(self, q: np.ndarray) -> tuple[np.ndarray, float]:
+        """Where the camera looks (world, m) and the scene's size (m) at ``q``: the box
+        around every joint and frame."""
+        pin.framesForwardKinematics(self.model, self.data, q)
+        points = np.array(
+            [m.translation for m in self.data.oMi[1:]] + [m.translation for m in self.data.oMf]
+        )
+        low, high = points.min(axis=0), points.max(axis=0)
+        return 0.5 * (low + high), max(float(np.max(high - low)), 0.05)
+
+
+class MachineScene(Scene):
+    """pkmkit's own designs: the assembled URDF, closed on the platform pose."""
+
+    def __init__(self, design: MachineDesign | ChainDesign) -> None:
+        chain = isinstance(design, ChainDesign)
+        xml = chain_assembled_urdf(design) if chain else assembled_urdf(design)
+        self.closures = ConstraintMachine(design, xml)
+        model = self.closures.model
+        super().__init__(
+            design, model, pin.buildGeomFromUrdfString(model, xml, pin.GeometryType.VISUAL)
+        )
+        self.legs = PinocchioChains(design) if chain else PinocchioMachine(design)
+        self.closure_frames = [first for first, _ in self.closures.sidecar.closed_loop]
+        self.marker_radius = 0.017
+
+    def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:
+        _no_joints(self.design, joints)
+        platform, _, passive_q = self.legs.platform(pose)
+        if isinstance(self.design, ChainDesign):
+            closed = self.legs.close(platform, passive_q)
+            return self.closures.named_configuration(
+                {
+                    chain_joint_name(model.leg.name, joint): value
+                    for model, (q, _) in zip(self.legs.legs, closed)
+                    for joint, value in zip(model.leg.joints, q)
+                }
+            )
+        solutions = dict(zip((g.number for g in self.legs.legs), self.legs.solve(platform)))
+        return self.closures.configuration(solutions, self.legs, passive_q)
+
+    def camera(self, q: np.ndarray) -> tuple[np.ndarray, float]:
+        height = float(self.design.reference_pose.position[2])
+        return np.array([0.0, 0.0, 0.45 * height]), height
+
+
+class ArmScene(Scene):
+    """A serial arm of example-robot-data, posed by its IK, as a stick figure."""
+
+    def __init__(self, design: ArmDesign) -> None:
+        self.arm = SerialArm(design)
+        model = self.arm.model
+        names = list(model.names)[1:]
+        super().__init__(design, model, stick_figure(model, design.frame, actuated=names))
+
+    def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:
+        return self.arm.configuration(pose, None if joints is None else np.radians(joints))[0]
+
+    def stiffness(self, pose: PoseInput = None, k_link=None, joints=None) -> StiffnessResult:
+        return self.arm.stiffness(pose, k_link, None if joints is None else np.radians(joints))
+
+
+class ImportedScene(Scene):
+    """An imported Extended-URDF model, its loops closed from the neutral configuration."""
+
+    def __init__(self, design: ImportedDesign) -> None:
+        self.machine = machine = ImportedMachine(design)
+        model = machine.model
+        visual = pin.buildGeomFromUrdfString(
+            model, read_model_file(design.urdf), pin.GeometryType.VISUAL
+        )
+        if visual.ngeoms == 0 or any(g.meshPath for g in visual.geometryObjects):
+            by_index = {model.joints[j].idx_v: model.names[j] for j in range(1, model.njoints)}
+            visual = stick_figure(
+                model,
+                design.platform_frame,
+                actuated=[by_index[i] for i in machine.actuated],
+                virtual=[by_index[i] for i in machine.virtual],
+                reached_frames=[
+                    model.frames[f].name for a, b, _ in machine.closures for f in (a, b)
+                ],
+            )
+        super().__init__(design, model, visual)
+        self.closure_frames = [model.frames[a].name for a, _, _ in machine.closures]
+
+    def _values(self, joints) -> np.ndarray | None:
+        return None if joints is None else self.machine.actuated_in_model_units(joints)
+
+    def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:
+        if pose is not None:
+            raise InvalidParameter("pose", pose, "an imported model is posed by its joints")
+        values = self._values(joints)
+        machine = self.machine
+        return machine.close(machine.neutral) if values is None else machine.configuration(values)
+
+    def stiffness(self, pose: PoseInput = None, k_link=None, joints=None) -> StiffnessResult:
+        return self.machine.stiffness(pose, k_link, self._values(joints))
+
+    def path(self, frames: int = 60) -> list[np.ndarray]:
+        raise InvalidParameter(
+            "animate", self.name, "an imported model is driven by its joints: it has no task path"
+        )
+
+
+def scene_for(design: Design) -> Scene:
+    """The scene of any design pkmkit loads."""
+    if isinstance(design, ArmDesign):
+        return ArmScene(design)
+    if isinstance(design, ImportedDesign):
+        return ImportedScene(design)
+    return MachineScene(design)
