@@ -13,6 +13,7 @@ import numpy as np
 
 from .errors import NumericalFailure
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
+from .reference_point import compliance_at, stiffness_at
 from .validate import check_option
 
 __all__ = [
@@ -150,6 +151,12 @@ class StiffnessResult:
     def compliance_in(self, axes: Sequence[str]) -> np.ndarray | None:
         """C with rows and columns in the order ``axes``."""
         return None if self.compliance is None else reorder(self.compliance, BOOK_AXES, axes)
+
+    def about(self, offset) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """K and C (book order) about the platform point ``offset`` (m, world axes, from
+        the platform centre), e.g. a tool centre point (:mod:`pkmkit.reference_point`)."""
+        compliance = None if self.compliance is None else compliance_at(self.compliance, offset)
+        return stiffness_at(self.stiffness, offset), compliance
 
 
 @dataclass(frozen=True, eq=False)

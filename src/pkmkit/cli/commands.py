@@ -6,6 +6,7 @@ import argparse
 import contextlib
 import json
 import math
+import sys
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
@@ -35,6 +36,7 @@ __all__ = [
     "MAX_SCALE",
     "MAX_SECONDS",
     "cmd_check",
+    "cmd_deflection",
     "cmd_fk",
     "cmd_report",
     "cmd_show",
@@ -101,11 +103,17 @@ def cmd_table(args: argparse.Namespace) -> None:
 
 
 def cmd_stiffness(args: argparse.Namespace) -> None:
+    design = design_from_args(args)
+    _print_stiffness(args, design, _stiffness_from_args(args, design))
+
+
+def _stiffness_from_args(args: argparse.Namespace, design):
+    """The stiffness result that ``--pose`` or ``--joints``, ``--k-link``, ``--method``
+    and ``--models`` ask for."""
     from ..design.arm import ArmDesign
     from ..design.imported import ImportedDesign
     from ..routes import route_for, stiffness
 
-    design = design_from_args(args)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
     route_for(design, args.method)  # the method the routes accept for this design
     if args.models is not None and isinstance(design, (ArmDesign, ImportedDesign)):
@@ -118,28 +126,75 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
         if args.pose is not None:
             raise InvalidParameter("--pose", args.pose, "an imported model takes --joints")
         machine = ImportedMachine(design)
-        values = machine.actuated_in_model_units(args.joints)
-        _print_stiffness(args, design, machine.stiffness(None, k_link, values))
-        return
+        return machine.stiffness(None, k_link, machine.actuated_in_model_units(args.joints))
     if args.joints is not None:
         if not isinstance(design, ArmDesign):
             raise InvalidParameter("--joints", args.joints, "joint values are for serial arms")
         from ..pinocchio import SerialArm
 
-        _print_stiffness(
-            args, design, SerialArm(design).stiffness(None, k_link, np.radians(args.joints))
-        )
-        return
+        return SerialArm(design).stiffness(None, k_link, np.radians(args.joints))
     task = task_from_args(design, args.pose)
     if args.models is not None and args.method not in ("pinocchio", "auto"):
         raise InvalidParameter("--models", args.models, "goes with --method pinocchio")
     if args.models is not None:
         from ..pinocchio import load_model_folder
 
-        result = load_model_folder(design, args.models)[0].stiffness(task, k_link)
-    else:
-        result = stiffness(design, task, k_link, args.method)
-    _print_stiffness(args, design, result)
+        return load_model_folder(design, args.models)[0].stiffness(task, k_link)
+    return stiffness(design, task, k_link, args.method)
+
+
+def cmd_deflection(args: argparse.Namespace) -> None:
+    from ..deflection import LINEAR_LIMIT, deflection_of, machine_size, tool_point
+
+    design = design_from_args(args)
+    result = _stiffness_from_args(args, design)
+    moved = deflection_of(
+        result, args.wrench, tool_point(design), machine_size(design, result), args.at
+    )
+    if not moved.linear:
+        print(
+            f"warning: rotation (rad) or translation per metre of machine {moved.nonlinearity:.3g}"
+            f" > {LINEAR_LIMIT:g}: the linear model is off by about that share; the loaded "
+            "equilibrium is not computed yet",
+            file=sys.stderr,
+        )
+    if args.json:
+        document = {
+            "mechanism": moved.mechanism,
+            "pose": [float(v) + 0.0 for v in moved.task],
+            "wrench": [float(v) + 0.0 for v in moved.wrench],
+            "at": moved.at,
+            "point": [float(v) + 0.0 for v in moved.point],
+            "translation": [float(v) + 0.0 for v in moved.translation],
+            "rotation": [float(v) + 0.0 for v in moved.rotation],
+            "linear": moved.linear,
+        }
+        print(json.dumps(document, allow_nan=False))
+        return
+    where = "tool centre point" if moved.at == "tool" else "platform centre"
+    point = " ".join(f"{v:.6g}" for v in moved.point)
+    print(f"{design.name}: deflection at the {where} ({point}) m, world axes")
+    print("  wrench fx fy fz (N), mx my mz (N·m): " + " ".join(f"{v:g}" for v in moved.wrench))
+    translation, rotation = moved.translation * 1e6, moved.rotation * 1e6
+    print(
+        "  translation dx dy dz (µm): "
+        + " ".join(f"{v:.4g}" for v in _clean(translation))
+        + f"   |d| = {np.linalg.norm(translation):.4g} µm"
+    )
+    print(
+        "  rotation θx θy θz (µrad):   "
+        + " ".join(f"{v:.4g}" for v in _clean(rotation))
+        + f"   |θ| = {np.linalg.norm(rotation):.4g} µrad"
+    )
+    holds = "holds" if moved.linear else f"NOT within {LINEAR_LIMIT:g}"
+    print(f"  linear model: {holds}")
+
+
+def _clean(values: np.ndarray) -> np.ndarray:
+    """``values`` with rounding noise (below 1e-12 of the largest) printed as 0."""
+    values = np.asarray(values, dtype=float)
+    scale = float(np.abs(values).max(initial=0.0))
+    return np.where(np.abs(values) <= 1e-12 * scale, 0.0, values) + 0.0
 
 
 def _print_stiffness(args: argparse.Namespace, design, result) -> None:
@@ -228,7 +283,8 @@ def _show(viewer, task, k_link: float | None, args) -> None:
         viewer.show_ellipsoid(task, k_link, joints=joints)
     if args.wrench is not None:
         moved = viewer.show_deflection(args.wrench, task, k_link, args.scale, joints=joints)
-        print("deflection dx dy dz (m), dθx dθy dθz (rad): " + " ".join(f"{v:.4g}" for v in moved))
+        text = " ".join(f"{v:.4g}" for v in np.concatenate([_clean(moved[:3]), _clean(moved[3:])]))
+        print("deflection dx dy dz (m), dθx dθy dθz (rad): " + text)
     if args.animate:
         frames = viewer.animate(viewer.scene.path(), fps=args.fps)
         print(f"animation: {frames} frames along the workspace")

@@ -69,33 +69,41 @@ def build_parser() -> argparse.ArgumentParser:
     def add_joints(p, help: str, required: bool = False) -> None:
         p.add_argument("--joints", type=float, nargs="+", metavar="Q", required=required, help=help)
 
+    def add_evaluation(p) -> None:
+        """Where and how a single-pose result is computed (stiffness, deflection)."""
+        add_mechanism(p)
+        where = p.add_mutually_exclusive_group(required=True)
+        add_pose(
+            where,
+            False,
+            "the machine's task coordinates, lengths in m and angles in degrees: "
+            "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
+            "rus4p, x y z for rus3p (echoed back in SI)",
+        )
+        add_joints(
+            where,
+            "a serial arm's joint values (degrees), or an imported model's actuated ones "
+            "(degrees, m for slides), instead of --pose",
+        )
+        p.add_argument(
+            "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"
+        )
+        p.add_argument(
+            "--method",
+            choices=["auto", "analytic", "pinocchio", "screw"],
+            default="auto",
+            help="the book's closed forms (analytic), the URDF leg models in Pinocchio, or the "
+            "joint screws of a chain design (screw); auto: analytic, or screw for a chain "
+            "design (default)",
+        )
+        p.add_argument(
+            "--models",
+            help="folder of leg URDFs for --method pinocchio (default: generated from the design)",
+        )
+        p.add_argument("--json", action="store_true", help="print JSON instead of text")
+
     stiff = sub.add_parser("stiffness", help="stiffness and compliance at one pose")
-    add_mechanism(stiff)
-    where = stiff.add_mutually_exclusive_group(required=True)
-    add_pose(
-        where,
-        False,
-        "the machine's task coordinates, lengths in m and angles in degrees: "
-        "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
-        "rus4p, x y z for rus3p (echoed back in SI)",
-    )
-    add_joints(where, "a serial arm's joint values (degrees) instead of --pose")
-    stiff.add_argument(
-        "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"
-    )
-    stiff.add_argument(
-        "--method",
-        choices=["auto", "analytic", "pinocchio", "screw"],
-        default="auto",
-        help="the book's closed forms (analytic), the URDF leg models in Pinocchio, or the "
-        "joint screws of a chain design (screw); auto: analytic, or screw for a chain "
-        "design (default)",
-    )
-    stiff.add_argument(
-        "--models",
-        help="folder of leg URDFs for --method pinocchio (default: generated from the design)",
-    )
-    stiff.add_argument("--json", action="store_true", help="print JSON instead of text")
+    add_evaluation(stiff)
     stiff.add_argument(
         "--flag-limit",
         type=float,
@@ -103,6 +111,27 @@ def build_parser() -> argparse.ArgumentParser:
         help="warn above this condition number (default: %(default)g)",
     )
     stiff.set_defaults(run=commands.cmd_stiffness)
+
+    bend = sub.add_parser(
+        "deflection", help="how far the tool moves under a wrench (linear model at one pose)"
+    )
+    add_evaluation(bend)
+    bend.add_argument(
+        "--wrench",
+        type=float,
+        nargs=6,
+        required=True,
+        metavar=("FX", "FY", "FZ", "MX", "MY", "MZ"),
+        help="the load (N, N·m), world axes, applied at the point --at",
+    )
+    bend.add_argument(
+        "--at",
+        choices=["tool", "platform"],
+        default="tool",
+        help="where the wrench acts and the motion is taken: the design's [tool] point "
+        "(default) or the platform centre",
+    )
+    bend.set_defaults(run=commands.cmd_deflection)
 
     show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
     add_mechanism(show)

@@ -22,6 +22,7 @@ from ..errors import InvalidDesign
 from ..pose import Pose
 from ..validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
 from .machine import Workspace
+from .tool import Tool
 
 __all__ = ["CHAIN_ROLES", "Chain", "ChainDesign", "ChainJoint", "joint_screw"]
 
@@ -145,6 +146,7 @@ class ChainDesign:
         legs: The chains; every one has six independent non-virtual joints, except at
             most one (the constraining leg) with as many as the task coordinates.
         workspace: Region used by maps.
+        tool: The tool centre point and axis (platform frame).
     """
 
     name: str
@@ -154,6 +156,7 @@ class ChainDesign:
     legs: tuple[Chain, ...]
     description: str = ""
     workspace: Workspace = field(default_factory=Workspace)
+    tool: Tool = field(default_factory=Tool)
     source: str | None = None
 
     def __post_init__(self) -> None:

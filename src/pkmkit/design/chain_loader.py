@@ -11,6 +11,7 @@ from .chain import Chain, ChainDesign, ChainJoint
 from .checker import Checker
 from .machine import Workspace
 from .schema import CHAIN_SCHEMA, RUS_ONLY_TABLES
+from .tool import Tool
 
 __all__ = ["chain_design_from_dict"]
 
@@ -41,6 +42,7 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
         data.get("stiffness") or _missing(check, "stiffness"), _TABLES["stiffness"], "stiffness"
     )
     workspace = check.table(data.get("workspace", {}), _TABLES["workspace"], "workspace")
+    tool = check.table(data["tool"], _TABLES["tool"], "tool") if "tool" in data else None
     legs = []
     for i, row in enumerate(_rows(check, data.get("leg"), "leg")):
         path = f"leg[{i}]"
@@ -63,6 +65,7 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
             ranges={k: tuple(v) for k, v in workspace.items() if isinstance(v, list)},
             fixed={k: v for k, v in workspace.items() if not isinstance(v, list)},
         ),
+        tool=Tool.from_table(tool),
         source=source,
     )
 

@@ -27,6 +27,7 @@ from .imported import ImportedDesign, imported_design
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
 from .schema import RUS_ONLY_TABLES, SCHEMA
+from .tool import Tool
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -164,6 +165,7 @@ def _design(check: Checker, top: dict, tables: dict[str, dict], passive: Any) ->
         description=top["description"],
         workspace=Workspace(ranges=ranges, fixed=fixed),
         platform_offset=tuple(geometry["platform_offset"]),
+        tool=Tool.from_table(tables.get("tool")),
         table_note=(tables.get("notes") or {}).get("table", ""),
         passive_leg=_passive_leg(check, tables, passive),
         source=check.source,

@@ -18,6 +18,7 @@ from ..errors import InvalidDesign, InvalidParameter
 from ..pose import Pose
 from ..validate import LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
 from .passive_leg import PassiveLeg
+from .tool import Tool
 
 __all__ = ["LegDesign", "MachineDesign", "Workspace", "require_design"]
 
@@ -126,6 +127,8 @@ class MachineDesign:
             tip 0.1 m below the attachment plane.
         table_note: Text printed under the design's comparison table.
         passive_leg: The passive constraining leg of an n-dof machine (§6.3), if any.
+        tool: The tool centre point and axis in the platform frame (after
+            ``platform_offset``); deflections are taken there.
         source: File the design was read from, if any.
     """
 
@@ -139,6 +142,7 @@ class MachineDesign:
     platform_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
     table_note: str = ""
     passive_leg: PassiveLeg | None = None
+    tool: Tool = field(default_factory=Tool)
     source: str | None = None
 
     def __post_init__(self) -> None:

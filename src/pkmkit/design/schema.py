@@ -83,6 +83,25 @@ class Table:
 _ANGLE = (-ANGLE_LIMIT_DEG, ANGLE_LIMIT_DEG)
 _COORDINATE = (-LENGTH_RANGE[1], LENGTH_RANGE[1])
 
+_TOOL = Table(
+    "tool",
+    "The tool centre point (TCP) and tool axis, fixed to the platform; deflections and "
+    "the stiffness at the tool are taken there.",
+    (
+        Key(
+            "point",
+            "vector",
+            "m",
+            "The tool centre point in the platform frame.",
+            False,
+            [0.0, 0.0, 0.0],
+            _COORDINATE,
+        ),
+        Key("axis", "vector", "", "The tool axis in platform axes (unit).", False, [0.0, 0.0, 1.0]),
+    ),
+    required=False,
+)
+
 SCHEMA: tuple[Table, ...] = (
     Table(
         "",
@@ -283,6 +302,7 @@ SCHEMA: tuple[Table, ...] = (
         required=False,
         array=True,
     ),
+    _TOOL,
     Table(
         "notes",
         "Notes of the bundled designs on the chapter's numbers; in any other file they "
@@ -341,6 +361,7 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
         ),
     ),
     _WORKSPACE_TABLE,
+    _TOOL,
     Table(
         "leg",
         "A leg: a serial chain from the base to the platform; with every joint value at "

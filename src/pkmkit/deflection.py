@@ -1,0 +1,148 @@
+"""How far the tool moves under a cutting wrench: the small displacement of the platform at
+the tool centre point (or at the platform centre) from the compliance there.
+
+A wrench ``fx fy fz mx my mz`` (N, N·m, world axes) applied at the point P (the tool
+point or the platform centre) moves the platform by the twist C_P w, with C_P the
+compliance about P (:mod:`pkmkit.reference_point`): a translation of P (m) and a small
+rotation (rad, a rotation vector).
+
+This is the linear model about the unloaded pose. It holds while the displacement is
+small against the machine: :data:`LINEAR_LIMIT` bounds the rotation (rad) and the
+translation over the machine's size (the distance of the platform centre from the base
+origin at the reference pose). Beyond it the result is flagged ``linear = False``; the
+loaded equilibrium, with the geometric stiffness of the joint loads, is what then holds
+(it is not computed yet).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from .errors import InvalidParameter
+from .kinematics.platform import PoseInput
+from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
+from .result import StiffnessResult
+from .routes import Method, stiffness
+from .validate import check_option
+
+__all__ = ["AT_POINTS", "LINEAR_LIMIT", "At", "Deflection", "deflection", "deflection_of"]
+
+At = Literal["tool", "platform"]
+AT_POINTS = ("tool", "platform")
+
+LINEAR_LIMIT = 1e-3
+"""Largest rotation (rad), and translation per metre of machine, for which the linear
+model is reported as holding (its relative error is of the order of these numbers)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Deflection:
+    """The small displacement of the platform under a wrench.
+
+    Attributes:
+        mechanism: Design name.
+        pose: The unloaded platform pose.
+        task: Its task coordinates (SI).
+        wrench: ``fx fy fz mx my mz`` (N, N·m), world axes, applied at ``point``.
+        at: ``"tool"`` or ``"platform"``: where the wrench acts and the motion is taken.
+        point: That point, world frame (m).
+        translation: Its displacement (m), world axes.
+        rotation: The platform's small rotation (rad), a rotation vector in world axes.
+        linear: Whether the displacement is within :data:`LINEAR_LIMIT`.
+        nonlinearity: max(|rotation|, |translation| / size), the measure compared.
+    """
+
+    mechanism: str
+    pose: Pose
+    task: np.ndarray
+    wrench: np.ndarray
+    at: str
+    point: np.ndarray
+    translation: np.ndarray
+    rotation: np.ndarray
+    linear: bool
+    nonlinearity: float
+
+
+def deflection_of(
+    result: StiffnessResult,
+    wrench,
+    tool_point,
+    size: float,
+    at: At = "tool",
+) -> Deflection:
+    """The deflection under ``wrench`` (N, N·m, ``fx fy fz mx my mz``, world axes, at the
+    point ``at``) from a stiffness result at the platform centre.
+
+    ``tool_point`` is the tool centre point in the platform frame (m); ``size`` the
+    machine's size (m) against which translations are judged.
+
+    Raises:
+        InvalidParameter: for a wrench that is not six finite numbers, an unknown ``at``,
+            or a result without a compliance.
+    """
+    check_option("at", at, AT_POINTS)
+    try:
+        wrench = np.asarray(wrench, dtype=float).ravel()
+    except (TypeError, ValueError) as err:
+        raise InvalidParameter("wrench", wrench, "must be 6 numbers") from err
+    if wrench.shape != (6,) or not np.all(np.isfinite(wrench)):
+        raise InvalidParameter("wrench", wrench.tolist(), "need fx fy fz mx my mz, finite")
+    if result.compliance is None:
+        raise InvalidParameter("wrench", wrench.tolist(), f"'{result.mechanism}' has no compliance")
+    pose = result.pose
+    offset = pose.rotation @ np.asarray(tool_point, dtype=float) if at == "tool" else np.zeros(3)
+    _, compliance = result.about(offset)
+    motion = compliance @ reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
+    rotation, translation = motion[:3], motion[3:]
+    nonlinearity = max(
+        float(np.linalg.norm(rotation)), float(np.linalg.norm(translation)) / max(size, 1e-3)
+    )
+    return Deflection(
+        result.mechanism,
+        pose,
+        result.task,
+        wrench,
+        at,
+        pose.position + offset,
+        translation,
+        rotation,
+        nonlinearity <= LINEAR_LIMIT,
+        nonlinearity,
+    )
+
+
+def deflection(
+    design,
+    pose: PoseInput = None,
+    wrench=(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    at: At = "tool",
+    k_link: float | None = None,
+    method: Method = "auto",
+) -> Deflection:
+    """The deflection of ``design`` at ``pose`` under ``wrench`` (see
+    :func:`deflection_of`), its stiffness by the route ``method``."""
+    check_option("at", at, AT_POINTS)
+    result = stiffness(design, pose, k_link, method)
+    return deflection_of(result, wrench, tool_point(design), machine_size(design, result), at)
+
+
+def tool_point(design) -> tuple[float, float, float]:
+    """The design's tool centre point in the platform frame (m): its ``[tool]`` point, or
+    the platform centre (end effector) of designs without one."""
+    tool = getattr(design, "tool", None)
+    return (0.0, 0.0, 0.0) if tool is None else tool.point
+
+
+def machine_size(design, result: StiffnessResult | None = None) -> float:
+    """The length (m) against which deflections are judged: the distance of the platform
+    centre from the base origin at the reference pose (or at the result's pose for
+    designs without a reference pose), at least 1 mm."""
+    reference = getattr(design, "reference_pose", None)
+    position = reference.position if reference is not None else None
+    if position is None and result is not None:
+        position = result.pose.position
+    return max(float(np.linalg.norm(position)) if position is not None else 0.0, 1e-3)

@@ -1,0 +1,129 @@
+"""Tool centre point and tool deflection: the exact change of reference point, checked
+by moving wrenches and twists by hand, and the `deflection` command."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+import pkmkit
+from pkmkit.cli import main
+from pkmkit.deflection import LINEAR_LIMIT, deflection
+from pkmkit.design.loader import models_dir
+from pkmkit.errors import InvalidDesign, InvalidParameter
+from pkmkit.reference_point import compliance_at, stiffness_at
+from pkmkit.routes import reference_task, stiffness
+
+MACHINES = ["rus6", "rus3p", "stewart", "tricept"]
+
+
+def _tool_design(name: str, tmp_path, point, axis=(0.0, 0.0, 1.0)):
+    """A copy of a bundled design file with a [tool] table."""
+    text = (models_dir() / f"{name}.toml").read_text()
+    text += f"\n[tool]\npoint = {list(point)}\naxis = {list(axis)}\n"
+    path = tmp_path / f"{name}_tool.toml"
+    path.write_text(text)
+    return pkmkit.load_design(path)
+
+
+@pytest.mark.parametrize("name", MACHINES)
+def test_change_of_reference_point_is_the_rigid_body_transfer(name):
+    """A wrench at the tool, moved to the centre by hand (m + r × f), deflects the centre
+    by C w; the tool then moves by v + ω × r. compliance_at gives the same, and
+    stiffness_at is its inverse, for K from every route family."""
+    design = pkmkit.load_design(name)
+    result = stiffness(design, None, 1e5)
+    rng = np.random.default_rng(4)
+    r = rng.uniform(-0.2, 0.2, 3)
+    C_tool = compliance_at(result.compliance, r)
+    for _ in range(5):
+        m, f = rng.normal(size=3), rng.normal(size=3) * 100
+        at_centre = np.concatenate([m + np.cross(r, f), f])
+        twist = result.compliance @ at_centre
+        by_hand = np.concatenate([twist[:3], twist[3:] + np.cross(twist[:3], r)])
+        by_transfer = C_tool @ np.concatenate([m, f])
+        np.testing.assert_allclose(
+            by_transfer, by_hand, rtol=1e-12, atol=1e-12 * abs(by_hand).max()
+        )
+    K_tool = stiffness_at(result.stiffness, r)
+    if K_tool is None:
+        assert design.constrained
+    else:
+        np.testing.assert_allclose(K_tool @ C_tool, np.eye(6), atol=1e-9)
+        scale = np.abs(result.stiffness).max()
+        np.testing.assert_allclose(stiffness_at(K_tool, -r), result.stiffness, atol=1e-12 * scale)
+    scale = np.abs(result.compliance).max()
+    np.testing.assert_allclose(compliance_at(C_tool, -r), result.compliance, atol=1e-12 * scale)
+
+
+@pytest.mark.parametrize("name", ["rus6", "stewart"])
+def test_tool_deflection_from_a_design_file(name, tmp_path):
+    """[tool] point in platform axes: at a tilted pose the tool's displacement is the
+    centre's plus ω × (R p_tool) under the same wrench moved to the centre."""
+    tool = (0.01, -0.02, -0.12)
+    design = _tool_design(name, tmp_path, tool)
+    task = reference_task(design) + np.array([0.01, -0.01, 0.0, 0.05, -0.03, 0.02])
+    wrench = np.array([30.0, -20.0, -500.0, 1.0, 2.0, -3.0])  # fx fy fz mx my mz at the tool
+    moved = deflection(design, task, wrench, "tool", 1e5)
+    centre = deflection(design, task, wrench, "platform", 1e5)
+    r = moved.pose.rotation @ np.array(tool)
+    np.testing.assert_allclose(moved.point, moved.pose.position + r, atol=1e-15)
+    result = stiffness(design, task, 1e5)
+    from pkmkit.pose import BOOK_AXES, CARTESIAN_AXES, reorder
+
+    book = reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
+    twist = result.compliance @ np.concatenate([book[:3] + np.cross(r, book[3:]), book[3:]])
+    np.testing.assert_allclose(moved.rotation, twist[:3], rtol=1e-12)
+    np.testing.assert_allclose(moved.translation, twist[3:] + np.cross(twist[:3], r), rtol=1e-11)
+    np.testing.assert_allclose(centre.translation, (result.compliance @ book)[3:], rtol=1e-12)
+    assert moved.linear == (moved.nonlinearity <= LINEAR_LIMIT)
+
+
+def test_deflection_cli_json_and_text(tmp_path, capsys):
+    pose = ["--pose", "0.01", "0", "0.7", "0", "0", "0"]
+    wrench = ["--wrench", "0", "0", "-50", "0", "0", "0"]
+    assert main(["deflection", "stewart", *pose, *wrench, "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert list(document) == [
+        "mechanism",
+        "pose",
+        "wrench",
+        "at",
+        "point",
+        "translation",
+        "rotation",
+        "linear",
+    ]
+    assert document["at"] == "tool" and document["linear"] is True
+    design = pkmkit.load_design("stewart")
+    expected = deflection(design, [0.01, 0, 0.7, 0, 0, 0], [0, 0, -50, 0, 0, 0])
+    np.testing.assert_allclose(document["translation"], expected.translation, rtol=1e-12)
+    assert main(["deflection", "stewart", *pose, *wrench, "--at", "platform"]) == 0
+    out = capsys.readouterr().out
+    assert "µm" in out and "µrad" in out and "platform centre" in out and "holds" in out
+    big = ["--wrench", "0", "0", "-1e7", "0", "0", "0"]
+    assert main(["deflection", "stewart", *pose, *big, "--json"]) == 0
+    captured = capsys.readouterr()
+    assert json.loads(captured.out)["linear"] is False and "warning" in captured.err
+
+
+def test_deflection_bad_inputs(tmp_path, capsys):
+    pose = ["--pose", "0.01", "0", "0.7", "0", "0", "0"]
+    for command, message in {
+        ("deflection", "stewart", *pose, "--wrench", "1", "2"): "--wrench",
+        ("deflection", "stewart", *pose, "--wrench", *["0"] * 6, "--at", "tip"): "--at",
+        ("deflection", "stewart", *pose, "--wrench", "nan", *["0"] * 5): "wrench",
+    }.items():
+        assert main(list(command)) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and message in err, err
+    with pytest.raises(InvalidParameter, match="at"):
+        deflection(pkmkit.load_design("rus6"), None, np.zeros(6), "tip")
+    with pytest.raises(InvalidDesign, match=r"tool\.axis"):
+        _tool_design("rus6", tmp_path, (0, 0, 0), axis=(0, 0, 2))
+    path = tmp_path / "typo.toml"
+    path.write_text((models_dir() / "stewart.toml").read_text() + "\n[tool]\npoynt = [0, 0, 0]\n")
+    with pytest.raises(InvalidDesign, match="poynt"):
+        pkmkit.load_design(path)
