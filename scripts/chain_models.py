@@ -1,6 +1,6 @@
 """Write the bundled chain designs into models/: the chapter's machines as joint chains
 (rus6_chain … rus3p_chain, for cross-validation) and three machines of other kinds
-(stewart, hexaglide, tricept).
+(stewart, stewart_beams, hexaglide, tricept).
 
 Usage: python scripts/chain_models.py [--out models]
 """
@@ -165,6 +165,56 @@ def stewart() -> str:
     return text
 
 
+STEEL = {"E": 210e9, "nu": 0.3, "density": 7850.0}
+"""Structural steel (Pa, kg/m³)."""
+
+
+def _beam(name, after, start, end, section: dict, material: dict = STEEL) -> str:
+    values = {"name": f'"{name}"', "after": f'"{after}"', "start": _fmt(start), "end": _fmt(end)}
+    values.update({k: repr(v) for k, v in material.items()})
+    values.update({k: f'"{v}"' if isinstance(v, str) else repr(v) for k, v in section.items()})
+    return "[[leg.beams]]\n" + "".join(f"{k} = {v}\n" for k, v in values.items())
+
+
+def stewart_beams() -> str:
+    """The Stewart platform with its struts as steel beams and a spindle nose below the
+    platform: each strut is a cylinder tube (after the universal joint) and a rod (after
+    the slide), meeting at 45 % of the strut."""
+    text = stewart().replace('name = "stewart"', 'name = "stewart_beams"', 1)
+    text = text.replace(
+        "k_act of a ball-screw strut",
+        "k_act of a ball-screw strut; struts as steel tubes (cylinder 60 × 5 mm, rod 40 × 6 "
+        "mm, Timoshenko), tool centre point 0.15 m below the platform",
+        1,
+    )
+    head, *legs = text.split("[[leg]]\n")
+    head += "[tool]\npoint = [0.0, 0.0, -0.15]\naxis = [0.0, 0.0, 1.0]\n\n"
+    out = []
+    for leg in legs:
+        locations = [
+            np.array([float(v) for v in line.split("=")[1].strip(" []").split(",")])
+            for line in leg.splitlines()
+            if line.startswith("location")
+        ]
+        base, tip = locations[0], locations[-1]
+        middle = base + 0.45 * (tip - base)
+        cylinder = {
+            "section": "tube",
+            "outer_diameter": 0.06,
+            "wall": 0.005,
+            "theory": "timoshenko",
+        }
+        rod = {"section": "tube", "outer_diameter": 0.04, "wall": 0.006, "theory": "timoshenko"}
+        out.append(
+            leg
+            + "\n"
+            + _beam("cylinder", "u2", base, middle, cylinder)
+            + "\n"
+            + _beam("rod", "slide", middle, tip, rod)
+        )
+    return head + "".join("[[leg]]\n" + leg + "\n" for leg in out).rstrip("\n") + "\n"
+
+
 def hexaglide() -> str:
     """A Hexaglide: six P-U-S legs whose slides run on parallel rails along x."""
     height = 0.5
@@ -238,7 +288,12 @@ def main() -> None:
         for name in ("rus6", "rus5p", "rus4p", "rus3p")
     }
     files.update(
-        {"stewart.toml": stewart(), "hexaglide.toml": hexaglide(), "tricept.toml": tricept()}
+        {
+            "stewart.toml": stewart(),
+            "stewart_beams.toml": stewart_beams(),
+            "hexaglide.toml": hexaglide(),
+            "tricept.toml": tricept(),
+        }
     )
     for name, text in files.items():
         path = args.out / name

@@ -104,7 +104,8 @@ def task_offsets(request) -> dict[str, float]:
 
 def random_reachable_tasks(design, count: int, seed: int) -> list[np.ndarray]:
     """Random task coordinates around the reference, kept if the machine reaches them."""
-    from pkmkit import PkmError, analytic_stiffness
+    from pkmkit import PkmError
+    from pkmkit.routes import stiffness
 
     rng = np.random.default_rng(seed)
     tasks = []
@@ -113,7 +114,7 @@ def random_reachable_tasks(design, count: int, seed: int) -> list[np.ndarray]:
         offsets.update({name: rng.uniform(-8.0, 8.0) for name in ("roll", "pitch", "yaw")})
         candidate = task_sample(design, offsets)
         try:
-            analytic_stiffness(design, candidate)
+            stiffness(design, candidate)
         except PkmError:
             continue
         tasks.append(candidate)

@@ -406,7 +406,7 @@ CHAIN_CASES = [
     Case(
         "chain-method-analytic",
         InvalidParameter,
-        "chain designs run on the screw route",
+        "chain designs run on the screw or msa route",
         lambda t: pkmkit_stiffness(load_design("stewart"), None, None, "analytic"),
         lambda t: [
             "stiffness",

@@ -21,7 +21,7 @@ from pkmkit.screw import screw_stiffness
 
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTER = ["rus6", "rus5p", "rus4p", "rus3p"]
-OTHERS = ["stewart", "hexaglide", "tricept"]
+OTHERS = ["stewart", "stewart_beams", "hexaglide", "tricept"]
 
 
 def _rel(a, b):
@@ -242,7 +242,7 @@ def test_committed_chain_models_are_the_writer_output_and_check(name, capsys):
     assert "Pinocchio vs screw compliance" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("name", ["stewart", "hexaglide", "rus6_chain"])
+@pytest.mark.parametrize("name", ["stewart", "stewart_beams", "hexaglide", "rus6_chain"])
 def test_compiled_chain_kernel_equals_the_screw_route(name):
     """The compiled kernel: the single-pose screw route's K and C to 1e-12, and the NumPy
     route's status codes and condition numbers, unreachable and singular poses included."""
@@ -258,7 +258,7 @@ def test_compiled_chain_kernel_equals_the_screw_route(name):
         fast = pkmkit.batch_stiffness(design, tasks, k_link, engine="kernel")
         slow = pkmkit.batch_stiffness(design, tasks, k_link, engine="numpy")
         assert fast.status.tolist() == slow.status.tolist()
-        assert fast.status[3] != 0 or name == "stewart"  # its slides reach anywhere
+        assert fast.status[3] != 0 or name.startswith("stewart")  # its slides reach anywhere
         np.testing.assert_allclose(fast.condition, slow.condition, rtol=1e-9)
         for row in np.flatnonzero(fast.valid)[:10]:
             single = screw_stiffness(design, tasks[row], k_link)

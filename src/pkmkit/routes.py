@@ -4,6 +4,7 @@ asked for.
 * ``"analytic"``: the book's closed forms (R-U-S designs);
 * ``"pinocchio"``: the URDF leg models in Pinocchio (R-U-S designs);
 * ``"screw"``: the product of exponentials and the virtual-joint method (chain designs);
+* ``"msa"``: matrix structural analysis, one global assembly (chain designs);
 * ``"auto"``: analytic for R-U-S designs, screw for chain designs, Pinocchio for the
   serial arms of example-robot-data.
 """
@@ -27,13 +28,13 @@ from .validate import check_option
 
 __all__ = ["METHODS", "Method", "reference_task", "route_for", "stiffness", "workspace_ranges"]
 
-Method = Literal["auto", "analytic", "pinocchio", "screw"]
-METHODS = ("auto", "analytic", "pinocchio", "screw")
+Method = Literal["auto", "analytic", "pinocchio", "screw", "msa"]
+METHODS = ("auto", "analytic", "pinocchio", "screw", "msa")
 
 
 def route_for(
     design: MachineDesign | ChainDesign | ArmDesign | ImportedDesign, method: Method = "auto"
-) -> Literal["analytic", "pinocchio", "screw"]:
+) -> Literal["analytic", "pinocchio", "screw", "msa"]:
     """The route that evaluates ``design`` when ``method`` is asked for (``"auto"``
     resolved).
 
@@ -50,12 +51,12 @@ def route_for(
     chain = isinstance(design, ChainDesign)
     if method == "auto":
         return "screw" if chain else "analytic"
-    if chain != (method == "screw"):
+    if chain != (method in ("screw", "msa")):
         family = "chain designs" if chain else "R-U-S designs"
         raise InvalidParameter(
             "method",
             method,
-            f"{family} run on the {'screw' if chain else 'analytic or pinocchio'} route",
+            f"{family} run on the {'screw or msa' if chain else 'analytic or pinocchio'} route",
         )
     return method
 
@@ -83,6 +84,10 @@ def stiffness(
         return SerialArm(design).stiffness(pose, k_link)
     if method == "screw":
         return screw_stiffness(design, pose, k_link)
+    if method == "msa":
+        from .msa import msa_stiffness
+
+        return msa_stiffness(design, pose, k_link)
     if method == "pinocchio":
         from .pinocchio import PinocchioMachine
 

@@ -90,11 +90,11 @@ def build_parser() -> argparse.ArgumentParser:
         )
         p.add_argument(
             "--method",
-            choices=["auto", "analytic", "pinocchio", "screw"],
+            choices=["auto", "analytic", "pinocchio", "screw", "msa"],
             default="auto",
-            help="the book's closed forms (analytic), the URDF leg models in Pinocchio, or the "
-            "joint screws of a chain design (screw); auto: analytic, or screw for a chain "
-            "design (default)",
+            help="the book's closed forms (analytic), the URDF leg models in Pinocchio, the "
+            "joint screws of a chain design (screw), or matrix structural analysis of a chain "
+            "design (msa); auto: analytic, or screw for a chain design (default)",
         )
         p.add_argument(
             "--models",

@@ -21,6 +21,7 @@ import numpy as np
 from ..errors import InvalidDesign
 from ..pose import Pose
 from ..validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
+from .beam import Beam
 from .machine import Workspace
 from .tool import Tool
 
@@ -102,10 +103,12 @@ class ChainJoint:
 
 @dataclass(frozen=True)
 class Chain:
-    """A leg: its joints from the base to the platform."""
+    """A leg: its joints from the base to the platform, and the beams among its links
+    (their springs are already among the joints, as virtual joints)."""
 
     name: str
     joints: tuple[ChainJoint, ...]
+    beams: tuple[Beam, ...] = ()
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not NAME_PATTERN.fullmatch(self.name):

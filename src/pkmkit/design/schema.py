@@ -81,6 +81,9 @@ class Table:
 
 
 _ANGLE = (-ANGLE_LIMIT_DEG, ANGLE_LIMIT_DEG)
+_MODULUS = (1e6, 1e13)  # Pa: from soft polymers to beyond diamond
+_SIZE = (1e-6, 10.0)  # m: section dimensions
+_INERTIA = (1e-24, 10.0)  # m⁴
 _COORDINATE = (-LENGTH_RANGE[1], LENGTH_RANGE[1])
 
 _TOOL = Table(
@@ -389,6 +392,64 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
                 STIFFNESS_RANGE,
             ),
         ),
+        array=True,
+    ),
+    Table(
+        "leg.beams",
+        "Links of the leg as beams: each becomes six virtual joints at its midpoint that "
+        "give its cantilever compliance exactly (Euler–Bernoulli, or Timoshenko).",
+        (
+            Key("name", "string", "", "Beam name (an identifier, unique in the leg)."),
+            Key("after", "string", "", "The joint after which the beam sits in the chain."),
+            Key(
+                "start",
+                "vector",
+                "m",
+                "One end, world frame at the reference pose.",
+                range=_COORDINATE,
+            ),
+            Key("end", "vector", "m", "The other end.", range=_COORDINATE),
+            Key("E", "number", "Pa", "Young's modulus.", range=_MODULUS),
+            Key("G", "number", "Pa", "Shear modulus (or give nu).", False, None, _MODULUS),
+            Key("nu", "number", "", "Poisson's ratio: G = E / 2(1 + ν).", False, None, (0.0, 0.5)),
+            Key("density", "number", "kg/m³", "Density.", False, 7850.0, (1.0, 1e5)),
+            Key(
+                "section",
+                "string",
+                "",
+                "Cross-section.",
+                choices=("tube", "solid", "rectangle", "properties"),
+            ),
+            Key("outer_diameter", "number", "m", "Tube: outer diameter.", False, None, _SIZE),
+            Key("wall", "number", "m", "Tube: wall thickness.", False, None, _SIZE),
+            Key("diameter", "number", "m", "Solid circle: diameter.", False, None, _SIZE),
+            Key("width", "number", "m", "Rectangle: side along y_axis.", False, None, _SIZE),
+            Key("height", "number", "m", "Rectangle: the other side.", False, None, _SIZE),
+            Key("A", "number", "m²", "Properties: area.", False, None, (1e-12, 10.0)),
+            Key("Iy", "number", "m⁴", "Properties: second moment about y.", False, None, _INERTIA),
+            Key("Iz", "number", "m⁴", "Properties: second moment about z.", False, None, _INERTIA),
+            Key("J", "number", "m⁴", "Properties: torsion constant.", False, None, _INERTIA),
+            Key(
+                "y_axis",
+                "vector",
+                "",
+                "A direction fixing the section's y axis (default: the world axis least "
+                "aligned with the beam).",
+                False,
+                None,
+                _COORDINATE,
+            ),
+            Key(
+                "theory",
+                "string",
+                "",
+                "Beam theory: Timoshenko adds shear deflection.",
+                False,
+                "euler-bernoulli",
+                choices=("euler-bernoulli", "timoshenko"),
+            ),
+        ),
+        required=False,
         array=True,
     ),
 )
