@@ -184,11 +184,22 @@ def stewart_beams() -> str:
     text = text.replace(
         "k_act of a ball-screw strut",
         "k_act of a ball-screw strut; struts as steel tubes (cylinder 60 × 5 mm, rod 40 × 6 "
-        "mm, Timoshenko), tool centre point 0.15 m below the platform",
+        "mm, Timoshenko), tool centre point 0.15 m below the platform, platform and spindle "
+        "of 60 kg",
         1,
     )
     head, *legs = text.split("[[leg]]\n")
     head += "[tool]\npoint = [0.0, 0.0, -0.15]\naxis = [0.0, 0.0, 1.0]\n\n"
+    # A 25 kg aluminium plate (r = 0.25 m) and a 35 kg spindle centred 0.1 m below it.
+    plate, spindle, drop = 25.0, 35.0, -0.1
+    m = plate + spindle
+    c = spindle * drop / m
+    ixx = plate * (0.25**2 / 4 + c**2) + spindle * (0.06**2 / 4 + 0.3**2 / 12 + (drop - c) ** 2)
+    izz = plate * 0.25**2 / 2 + spindle * 0.06**2 / 2
+    head += (
+        f"[platform_mass]\nmass = {m!r}\ncentre = [0.0, 0.0, {c!r}]\n"
+        f"inertia = [{ixx!r}, {ixx!r}, {izz!r}, 0.0, 0.0, 0.0]\n\n"
+    )
     out = []
     for leg in legs:
         locations = [

@@ -138,3 +138,7 @@ def assert_same_text_but_rounding(made: str, committed: str, where: str) -> None
     assert _NUMBER.split(made) == _NUMBER.split(committed), where
     for a, b in zip(_NUMBER.findall(made), _NUMBER.findall(committed), strict=True):
         assert float(a) == pytest.approx(float(b), rel=1e-15, abs=1e-300), f"{where}: {a} != {b}"
+
+
+STIFFNESS_JSON_KEYS = {"mechanism", "method", "pose", "axes", "stiffness", "compliance", "indices"}
+"""The keys of `pkmkit stiffness --json`, for every kind of design."""

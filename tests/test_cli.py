@@ -9,6 +9,7 @@ import sys
 import numpy as np
 import pytest
 
+from conftest import STIFFNESS_JSON_KEYS
 from pkmkit import analytic_stiffness, load_design
 from pkmkit.cli import main
 from pkmkit.design import models_dir
@@ -55,7 +56,14 @@ def test_stiffness_json_schema(capsys):
     )
     assert status == 0
     document = json.loads(out)
-    assert set(document) == {"mechanism", "method", "pose", "axes", "stiffness", "compliance"}
+    assert set(document) == STIFFNESS_JSON_KEYS
+    assert set(document["indices"]) == {
+        "at",
+        "translational_N_per_m",
+        "rotational_Nm_per_rad",
+        "translational_directions",
+        "rotational_directions",
+    }
     assert document["method"] == "analytic"
     assert document["pose"] == pytest.approx([0.01, -0.02, 0.7, *np.radians([3, -2, 5])])
     K, C = np.array(document["stiffness"]), np.array(document["compliance"])

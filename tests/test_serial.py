@@ -11,6 +11,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from conftest import STIFFNESS_JSON_KEYS
 from pkmkit import Pose, load_design
 from pkmkit.cli import main
 from pkmkit.design.arm import ARMS, ArmDesign
@@ -72,7 +73,7 @@ def test_stiffness_cli_on_ur5(capsys):
     pose = [*by_joints["pose"][:3], *np.degrees(by_joints["pose"][3:])]
     assert main(["stiffness", "ur5", "--pose", *map(str, pose), "--json"]) == 0
     by_pose = json.loads(capsys.readouterr().out)
-    assert set(by_pose) == {"mechanism", "method", "pose", "axes", "stiffness", "compliance"}
+    assert set(by_pose) == STIFFNESS_JSON_KEYS
     a, b = np.array(by_pose["stiffness"]), np.array(by_joints["stiffness"])
     assert np.linalg.norm(a - b) / np.linalg.norm(b) < 1e-9
     K = reorder(np.array(by_pose["stiffness"]), CARTESIAN_AXES, CARTESIAN_AXES)

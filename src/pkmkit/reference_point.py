@@ -18,18 +18,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from .pose import skew
+
 __all__ = ["compliance_at", "stiffness_at", "twist_transfer"]
-
-
-def _skew(r: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
 
 
 def twist_transfer(offset) -> np.ndarray:
     """X (6×6): the twist [ω; v] of the platform at the centre → at the point ``offset``
     (m, world axes, from the centre)."""
     X = np.eye(6)
-    X[3:, :3] = -_skew(np.asarray(offset, dtype=float))
+    X[3:, :3] = -skew(np.asarray(offset, dtype=float))
     return X
 
 

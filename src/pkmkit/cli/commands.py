@@ -15,6 +15,7 @@ import numpy as np
 from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
+from ..indices import stiffness_indices
 from ..kinematics.task_space import TASK_UNITS
 from ..outputs.maps import MAX_RESOLUTION
 from ..pose import CARTESIAN_AXES
@@ -38,6 +39,7 @@ __all__ = [
     "cmd_check",
     "cmd_deflection",
     "cmd_fk",
+    "cmd_modes",
     "cmd_report",
     "cmd_show",
     "cmd_stiffness",
@@ -190,6 +192,38 @@ def cmd_deflection(args: argparse.Namespace) -> None:
     print(f"  linear model: {holds}")
 
 
+def cmd_modes(args: argparse.Namespace) -> None:
+    from ..modes import natural_modes
+    from ..pose import BOOK_AXES
+
+    design = design_from_args(args)
+    found = natural_modes(design, result=_stiffness_from_args(args, design))
+    shapes = found.shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]  # rows
+    if args.json:
+        document = {
+            "mechanism": found.mechanism,
+            "pose": [float(v) + 0.0 for v in found.task],
+            "axes": list(CARTESIAN_AXES),
+            "frequencies_hz": [float(f) for f in found.frequencies],
+            "shapes": [[float(v) + 0.0 for v in shape] for shape in shapes.T],
+        }
+        print(json.dumps(document, allow_nan=False))
+        return
+    print(
+        f"{design.name}: natural modes of the rigid platform (mass "
+        f"{design.platform_mass.mass:g} kg) on the machine's stiffness; legs massless"
+    )
+    print("  mode  frequency (Hz)  shape x y z (m/√kg), rx ry rz (rad/√kg)")
+    for number, (frequency, shape) in enumerate(zip(found.frequencies, shapes.T), 1):
+        values = " ".join(f"{v:9.3g}" for v in _clean(shape))
+        print(f"  {number:4d}  {frequency:14.4g}  {values}")
+
+
+def _finite_or_none(value: float) -> float | None:
+    """JSON has no infinity: an infinite stiffness (a rigidly held direction) is null."""
+    return float(value) if math.isfinite(value) else None
+
+
 def _clean(values: np.ndarray) -> np.ndarray:
     """``values`` with rounding noise (below 1e-12 of the largest) printed as 0."""
     values = np.asarray(values, dtype=float)
@@ -209,6 +243,15 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
             "stiffness": None if K is None else K.tolist(),
             "compliance": None if C is None else C.tolist(),
         }
+        if result.compliance is not None:
+            found = stiffness_indices(result.compliance)
+            document["indices"] = {
+                "at": "platform",
+                "translational_N_per_m": [_finite_or_none(v) for v in found.translational],
+                "rotational_Nm_per_rad": [_finite_or_none(v) for v in found.rotational],
+                "translational_directions": found.translational_directions.T.tolist(),
+                "rotational_directions": found.rotational_directions.T.tolist(),
+            }
         print(json.dumps(document, allow_nan=False))
         return
     links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
@@ -234,6 +277,16 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
     if C is not None:
         print("compliance C (m/N, rad/N, rad/(N·m)):")
         print(_format_matrix(C, CARTESIAN_AXES))
+        found = stiffness_indices(result.compliance)
+        for name, unit, (weak, stiff), axes in (
+            ("translational", "N/m", found.translational, found.translational_directions),
+            ("rotational", "N·m/rad", found.rotational, found.rotational_directions),
+        ):
+            direction = " ".join(f"{v + 0.0:.3f}" for v in _clean(axes[:, 0]))
+            print(
+                f"{name} stiffness at the platform centre ({unit}): weakest {weak:.4g} "
+                f"along ({direction}), stiffest {stiff:.4g}"
+            )
 
 
 def cmd_urdf(args: argparse.Namespace) -> None:

@@ -133,6 +133,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bend.set_defaults(run=commands.cmd_deflection)
 
+    modes = sub.add_parser(
+        "modes", help="natural frequencies and mode shapes of the rigid platform at one pose"
+    )
+    add_evaluation(modes)
+    modes.set_defaults(run=commands.cmd_modes)
+
     show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
     add_mechanism(show)
     posed = show.add_mutually_exclusive_group()

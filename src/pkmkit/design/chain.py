@@ -22,6 +22,7 @@ from ..errors import InvalidDesign
 from ..pose import Pose
 from ..validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
 from .beam import Beam
+from .inertia import PlatformMass
 from .machine import Workspace
 from .tool import Tool
 
@@ -150,6 +151,7 @@ class ChainDesign:
             most one (the constraining leg) with as many as the task coordinates.
         workspace: Region used by maps.
         tool: The tool centre point and axis (platform frame).
+        platform_mass: The platform as a rigid body, for natural frequencies.
     """
 
     name: str
@@ -160,6 +162,7 @@ class ChainDesign:
     description: str = ""
     workspace: Workspace = field(default_factory=Workspace)
     tool: Tool = field(default_factory=Tool)
+    platform_mass: PlatformMass | None = None
     source: str | None = None
 
     def __post_init__(self) -> None:

@@ -11,6 +11,7 @@ from ..pose import Pose
 from .beam import Beam
 from .chain import Chain, ChainDesign, ChainJoint
 from .checker import Checker
+from .inertia import PlatformMass
 from .machine import Workspace
 from .schema import CHAIN_SCHEMA, RUS_ONLY_TABLES
 from .tool import Tool
@@ -45,6 +46,9 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
     )
     workspace = check.table(data.get("workspace", {}), _TABLES["workspace"], "workspace")
     tool = check.table(data["tool"], _TABLES["tool"], "tool") if "tool" in data else None
+    mass = None
+    if "platform_mass" in data:
+        mass = check.table(data["platform_mass"], _TABLES["platform_mass"], "platform_mass")
     legs = []
     for i, row in enumerate(_rows(check, data.get("leg"), "leg")):
         path = f"leg[{i}]"
@@ -71,6 +75,7 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
             fixed={k: v for k, v in workspace.items() if not isinstance(v, list)},
         ),
         tool=Tool.from_table(tool),
+        platform_mass=PlatformMass.from_table(mass),
         source=source,
     )
 

@@ -24,6 +24,7 @@ from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict
 from .checker import Checker
 from .imported import ImportedDesign, imported_design
+from .inertia import PlatformMass
 from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
 from .schema import RUS_ONLY_TABLES, SCHEMA
@@ -166,6 +167,7 @@ def _design(check: Checker, top: dict, tables: dict[str, dict], passive: Any) ->
         workspace=Workspace(ranges=ranges, fixed=fixed),
         platform_offset=tuple(geometry["platform_offset"]),
         tool=Tool.from_table(tables.get("tool")),
+        platform_mass=PlatformMass.from_table(tables.get("platform_mass")),
         table_note=(tables.get("notes") or {}).get("table", ""),
         passive_leg=_passive_leg(check, tables, passive),
         source=check.source,

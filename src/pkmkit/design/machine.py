@@ -17,6 +17,7 @@ import numpy as np
 from ..errors import InvalidDesign, InvalidParameter
 from ..pose import Pose
 from ..validate import LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
+from .inertia import PlatformMass
 from .passive_leg import PassiveLeg
 from .tool import Tool
 
@@ -129,6 +130,7 @@ class MachineDesign:
         passive_leg: The passive constraining leg of an n-dof machine (§6.3), if any.
         tool: The tool centre point and axis in the platform frame (after
             ``platform_offset``); deflections are taken there.
+        platform_mass: The platform as a rigid body, for natural frequencies.
         source: File the design was read from, if any.
     """
 
@@ -143,6 +145,7 @@ class MachineDesign:
     table_note: str = ""
     passive_leg: PassiveLeg | None = None
     tool: Tool = field(default_factory=Tool)
+    platform_mass: PlatformMass | None = None
     source: str | None = None
 
     def __post_init__(self) -> None:

@@ -105,6 +105,32 @@ _TOOL = Table(
     required=False,
 )
 
+_PLATFORM_MASS = Table(
+    "platform_mass",
+    "The moving platform with what it carries (spindle, tool) as a rigid body, for the "
+    "natural frequencies of the rigid-platform model.",
+    (
+        Key("mass", "number", "kg", "Its mass.", range=(1e-6, 1e6)),
+        Key(
+            "centre",
+            "vector",
+            "m",
+            "Its centre of mass in the platform frame.",
+            False,
+            [0.0, 0.0, 0.0],
+            _COORDINATE,
+        ),
+        Key(
+            "inertia",
+            "numbers",
+            "kg·m²",
+            "ixx, iyy, izz, ixy, ixz, iyz about the centre of mass, platform axes.",
+            range=(-1e6, 1e6),
+        ),
+    ),
+    required=False,
+)
+
 SCHEMA: tuple[Table, ...] = (
     Table(
         "",
@@ -306,6 +332,7 @@ SCHEMA: tuple[Table, ...] = (
         array=True,
     ),
     _TOOL,
+    _PLATFORM_MASS,
     Table(
         "notes",
         "Notes of the bundled designs on the chapter's numbers; in any other file they "
@@ -365,6 +392,7 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
     ),
     _WORKSPACE_TABLE,
     _TOOL,
+    _PLATFORM_MASS,
     Table(
         "leg",
         "A leg: a serial chain from the base to the platform; with every joint value at "

@@ -23,6 +23,7 @@ from ..batch.analytic import iter_batches
 from ..design.arm import ArmDesign
 from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidDesign, InvalidParameter
+from ..indices import stiffness_indices_batch
 from ..kinematics.task_space import TASK_UNITS
 from ..result import (
     DEFAULT_FLAG_LIMIT,
@@ -132,7 +133,9 @@ def map_values(
 
     Streams :func:`~pkmkit.batch.analytic.iter_batches` chunk by chunk and keeps only the
     reductions, so that memory grows with N·12 numbers, not with N 6×6 matrices.
-    Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), ``condition``,
+    Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), the weakest and
+    stiffest ``translational`` (N/m) and ``rotational`` (N·m/rad) stiffness at the
+    platform centre (N, 2; :mod:`pkmkit.indices`), ``condition``,
     ``status`` and ``flagged`` (N,), and the ``quantity`` and ``axes`` used.
     """
     quantity = reported_quantity(design.constrained)
@@ -141,6 +144,8 @@ def map_values(
     out = {
         "diagonal": np.full((N, 6), np.nan),
         "eigenvalues": np.full((N, 6), np.nan),
+        "translational": np.full((N, 2), np.nan),
+        "rotational": np.full((N, 2), np.nan),
         "condition": np.full(N, np.nan),
         "status": np.zeros(N, np.int8),
         "flagged": np.zeros(N, bool),
@@ -156,6 +161,9 @@ def map_values(
             values = np.full((len(part.tasks), 6), np.nan)
             values[part.valid] = np.linalg.eigvalsh(matrices[part.valid])
             out["eigenvalues"][rows] = values
+        indices = stiffness_indices_batch(part.compliance)
+        out["translational"][rows] = indices["translational"]
+        out["rotational"][rows] = indices["rotational"]
         out["condition"][rows] = part.condition
         out["status"][rows] = part.status
         out["flagged"][rows] = part.flagged(flag_limit)

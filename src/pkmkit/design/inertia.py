@@ -1,0 +1,73 @@
+"""The moving platform's mass: what the natural frequencies of the machine are made of
+when its legs are light against it (the rigid-platform model of :mod:`pkmkit.modes`).
+
+The platform with what it carries (spindle, tool, fixture) is a rigid body of mass m,
+centre of mass c in the platform frame, and inertia I_c about c in platform axes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InvalidDesign
+from ..pose import Pose, skew
+from ..validate import finite_vector3
+
+__all__ = ["PlatformMass"]
+
+
+@dataclass(frozen=True)
+class PlatformMass:
+    """The platform as a rigid body (SI).
+
+    Attributes:
+        mass: m (kg).
+        centre: Its centre of mass in the platform frame (m).
+        inertia: I_c about the centre of mass, platform axes: ixx, iyy, izz, ixy, ixz,
+            iyz (kg·m²), positive definite.
+    """
+
+    mass: float
+    centre: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    inertia: tuple[float, float, float, float, float, float] = (0.0,) * 6
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.mass, (int, float)) and math.isfinite(self.mass) and self.mass > 0):
+            raise InvalidDesign("platform_mass.mass", self.mass, "must be a positive mass (kg)")
+        if finite_vector3(self.centre) is None:
+            raise InvalidDesign("platform_mass.centre", self.centre, "must be 3 finite numbers")
+        values = tuple(float(v) for v in self.inertia)
+        if len(values) != 6 or not all(math.isfinite(v) for v in values):
+            raise InvalidDesign("platform_mass.inertia", self.inertia, "needs 6 finite numbers")
+        object.__setattr__(self, "inertia", values)
+        if np.linalg.eigvalsh(self.inertia_matrix).min() <= 0:
+            raise InvalidDesign(
+                "platform_mass.inertia", self.inertia, "must be positive definite (kg·m²)"
+            )
+
+    @classmethod
+    def from_table(cls, table: dict | None) -> PlatformMass | None:
+        """The platform mass of a checked ``[platform_mass]`` table (absent: None)."""
+        if not table:
+            return None
+        return cls(table["mass"], tuple(table["centre"]), tuple(table["inertia"]))
+
+    @property
+    def inertia_matrix(self) -> np.ndarray:
+        """I_c (3×3, kg·m², platform axes)."""
+        ixx, iyy, izz, ixy, ixz, iyz = self.inertia
+        return np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+
+    def spatial_inertia(self, pose: Pose) -> np.ndarray:
+        """M (6×6, book order) with kinetic energy ½ tᵀ M t for the platform twist
+        t = [ω; v] at the platform centre, world axes, at ``pose``:
+        [[I_c − m [c]×², m [c]×], [−m [c]×, m 1]] with c the centre of mass from the
+        platform centre."""
+        R = pose.rotation
+        c = skew(R @ np.asarray(self.centre, dtype=float))
+        I_world = R @ self.inertia_matrix @ R.T
+        m = self.mass
+        return np.block([[I_world - m * c @ c, m * c], [-m * c, m * np.eye(3)]])

@@ -1,0 +1,91 @@
+"""Natural frequencies and mode shapes of the rigid-platform model: the platform (with its
+spindle and tool) as a rigid body of spatial inertia M on the machine's Cartesian
+stiffness, the legs' own mass neglected.
+
+Small vibrations about a pose obey M ẍ + K x = 0 with x the platform's small twist
+displacement [θ; δ] at its centre: ω² are the eigenvalues of K φ = ω² M φ. pkmkit solves
+it from the compliance, which also serves machines whose constraining leg makes K
+infinite in some directions: with M = L Lᵀ (Cholesky), A = Lᵀ C L is symmetric and
+positive semi-definite, and each of its eigenpairs (μ, ψ) with μ > 0 is a mode
+ω² = 1/μ, φ = L⁻ᵀ ψ; the directions held rigidly (μ = 0) have no finite frequency.
+
+This model holds while the legs are light against the platform; with heavy links the
+frequencies computed here are an upper bound (the mass of the legs lowers them).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import InvalidDesign, InvalidParameter
+from .kinematics.platform import PoseInput
+from .result import StiffnessResult
+from .routes import Method, stiffness
+
+__all__ = ["Modes", "modes_of", "natural_modes"]
+
+
+@dataclass(frozen=True, eq=False)
+class Modes:
+    """The modes of one pose, lowest first.
+
+    Attributes:
+        mechanism: Design name.
+        task: The pose's task coordinates (SI).
+        frequencies: Natural frequencies (Hz), ascending.
+        shapes: Mode shapes (6 × n, book order [θ; δ] at the platform centre, world
+            axes), normalised to unit modal mass φᵀ M φ = 1 (rad and m per √kg).
+        mass_matrix: M (6×6, book order).
+    """
+
+    mechanism: str
+    task: np.ndarray
+    frequencies: np.ndarray
+    shapes: np.ndarray
+    mass_matrix: np.ndarray
+
+
+def modes_of(compliance: np.ndarray, mass_matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies (Hz) and M-normalised shapes (columns) of C and M (module docstring).
+
+    Raises:
+        InvalidParameter: if M is not positive definite.
+    """
+    try:
+        L = np.linalg.cholesky(0.5 * (mass_matrix + mass_matrix.T))
+    except np.linalg.LinAlgError as err:
+        raise InvalidParameter(
+            "mass_matrix", "not positive definite", "the platform needs mass and inertia"
+        ) from err
+    A = L.T @ compliance @ L
+    values, vectors = np.linalg.eigh(0.5 * (A + A.T))
+    keep = values > 1e-12 * values.max()
+    mu, psi = values[keep][::-1], vectors[:, keep][:, ::-1]  # largest μ: lowest ω
+    shapes = np.linalg.solve(L.T, psi)
+    return np.sqrt(1.0 / mu) / (2 * np.pi), shapes
+
+
+def natural_modes(
+    design,
+    pose: PoseInput = None,
+    k_link: float | None = None,
+    method: Method = "auto",
+    result: StiffnessResult | None = None,
+) -> Modes:
+    """The rigid-platform modes of ``design`` at ``pose`` (its stiffness by ``method``, or
+    the ``result`` given).
+
+    Raises:
+        InvalidDesign: for a design without ``[platform_mass]``.
+    """
+    mass = getattr(design, "platform_mass", None)
+    if mass is None:
+        raise InvalidDesign(
+            "platform_mass", None, f"'{design.name}' gives no [platform_mass] (kg, kg·m²)"
+        )
+    result = result or stiffness(design, pose, k_link, method)
+    M = mass.spatial_inertia(result.pose)
+    frequencies, shapes = modes_of(result.compliance, M)
+    return Modes(design.name, result.task, frequencies, shapes, M)

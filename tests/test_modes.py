@@ -1,0 +1,112 @@
+"""Natural frequencies of the rigid-platform model against independent solutions."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+import pkmkit
+from pkmkit.cli import main
+from pkmkit.design.inertia import PlatformMass
+from pkmkit.design.loader import models_dir
+from pkmkit.errors import InvalidDesign
+from pkmkit.modes import modes_of, natural_modes
+from pkmkit.routes import stiffness
+
+MASS = "\n[platform_mass]\nmass = 40.0\ncentre = [0.01, -0.02, -0.05]\ninertia = [0.9, 1.1, 1.4, 0.05, -0.02, 0.03]\n"
+
+
+def _with_mass(name: str, tmp_path, table: str = MASS):
+    path = tmp_path / f"{name}_mass.toml"
+    path.write_text((models_dir() / f"{name}.toml").read_text() + table)
+    return pkmkit.load_design(path)
+
+
+@pytest.mark.parametrize("name", ["rus6", "stewart", "hexaglide"])
+def test_frequencies_are_the_generalised_eigenvalues_of_K_and_M(name, tmp_path):
+    """A rigid platform on massless legs: √eig(K, M) by scipy's generalised solver on K,
+    against pkmkit's from C; shapes M-orthonormal, K φ = ω² M φ, and no trial motion has
+    a Rayleigh quotient below the lowest ω²."""
+    design = _with_mass(name, tmp_path)
+    result = stiffness(design, None, 1e5)
+    found = natural_modes(design, None, 1e5)
+    M = found.mass_matrix
+    expected = np.sqrt(scipy.linalg.eigh(result.stiffness, M, eigvals_only=True)) / (2 * np.pi)
+    np.testing.assert_allclose(found.frequencies, expected, rtol=1e-9)
+    phi = found.shapes
+    np.testing.assert_allclose(phi.T @ M @ phi, np.eye(6), atol=1e-9)
+    omega2 = (2 * np.pi * found.frequencies) ** 2
+    residual = result.stiffness @ phi - M @ phi * omega2
+    assert np.abs(residual).max() <= 1e-8 * np.abs(result.stiffness @ phi).max()
+    trials = np.random.default_rng(3).normal(size=(6, 500))
+    quotients = np.einsum("ik,ij,jk->k", trials, result.stiffness, trials) / np.einsum(
+        "ik,ij,jk->k", trials, M, trials
+    )
+    assert quotients.min() >= omega2[0] * (1 - 1e-9)
+
+
+@pytest.mark.parametrize("name", ["rus3p", "rus4p", "tricept"])
+def test_machines_held_by_a_constraining_leg(name, tmp_path):
+    """Rigid links: K is infinite where the constraining leg holds the platform, and the
+    modes live in the motions it allows, C = V Λ Vᵀ: scipy's eig(Λ⁻¹, Vᵀ M V) on that
+    subspace gives the same frequencies, one per allowed motion."""
+    design = _with_mass(name, tmp_path)
+    result = stiffness(design)
+    assert result.stiffness is None
+    found = natural_modes(design)
+    values, vectors = np.linalg.eigh(result.compliance)
+    keep = values > 1e-12 * values.max()
+    V, Lam = vectors[:, keep], values[keep]
+    reduced = scipy.linalg.eigh(np.diag(1 / Lam), V.T @ found.mass_matrix @ V, eigvals_only=True)
+    assert len(found.frequencies) == design.dof == keep.sum()
+    np.testing.assert_allclose(found.frequencies, np.sqrt(reduced) / (2 * np.pi), rtol=1e-9)
+    residual = result.compliance @ found.mass_matrix @ found.shapes
+    np.testing.assert_allclose(
+        residual * (2 * np.pi * found.frequencies) ** 2, found.shapes, atol=1e-9
+    )
+
+
+def test_spatial_inertia_is_the_kinetic_energy():
+    """½ tᵀ M t equals ½ m |v_G|² + ½ ωᵀ I ω with v_G = v + ω × c, at a turned pose."""
+    body = PlatformMass(7.0, (0.1, -0.05, 0.2), (0.3, 0.4, 0.5, 0.01, 0.02, -0.03))
+    pose = pkmkit.Pose.from_xyz_rpy(0.1, 0.2, 0.5, 0.3, -0.2, 0.7)
+    M = body.spatial_inertia(pose)
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        omega, v = rng.normal(size=3), rng.normal(size=3)
+        c = pose.rotation @ np.array(body.centre)
+        inertia = pose.rotation @ body.inertia_matrix @ pose.rotation.T
+        v_G = v + np.cross(omega, c)
+        energy = 0.5 * 7.0 * v_G @ v_G + 0.5 * omega @ inertia @ omega
+        t = np.concatenate([omega, v])
+        assert 0.5 * t @ M @ t == pytest.approx(energy, rel=1e-12)
+
+
+def test_modes_cli(tmp_path, capsys):
+    pose = ["--pose", "0", "0", "0.7", "0", "0", "0"]
+    assert main(["modes", "stewart_beams", *pose, "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert list(document) == ["mechanism", "pose", "axes", "frequencies_hz", "shapes"]
+    found = natural_modes(pkmkit.load_design("stewart_beams"), [0, 0, 0.7, 0, 0, 0])
+    np.testing.assert_allclose(document["frequencies_hz"], found.frequencies, rtol=1e-12)
+    assert main(["modes", "stewart_beams", *pose]) == 0
+    assert "Hz" in capsys.readouterr().out
+    assert main(["modes", "stewart", *pose]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "platform_mass" in err
+
+
+def test_bad_platform_mass(tmp_path):
+    for table, key in (
+        ("\n[platform_mass]\nmass = -1.0\ninertia = [1, 1, 1, 0, 0, 0]\n", "mass"),
+        ("\n[platform_mass]\nmass = 1.0\ninertia = [1, 1, -1, 0, 0, 0]\n", "inertia"),
+        ("\n[platform_mass]\nmass = 1.0\ninertia = [1, 1, 1]\n", "inertia"),
+        ("\n[platform_mass]\nmas = 1.0\ninertia = [1, 1, 1, 0, 0, 0]\n", "mas"),
+    ):
+        with pytest.raises(InvalidDesign, match=key):
+            _with_mass("stewart", tmp_path, table)
+    with pytest.raises(pkmkit.InvalidParameter, match="mass"):
+        modes_of(np.eye(6), np.zeros((6, 6)))
