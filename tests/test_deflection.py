@@ -4,6 +4,7 @@ by moving wrenches and twists by hand, and the `deflection` command."""
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -103,10 +104,10 @@ def test_deflection_cli_json_and_text(tmp_path, capsys):
     assert main(["deflection", "stewart", *pose, *wrench, "--at", "platform"]) == 0
     out = capsys.readouterr().out
     assert "µm" in out and "µrad" in out and "platform centre" in out and "holds" in out
-    big = ["--wrench", "0", "0", "-1e7", "0", "0", "0"]
-    assert main(["deflection", "stewart", *pose, *big, "--json"]) == 0
+    big = ["--wrench", "0", "0", "-1e7", "0", "0", "0"]  # far beyond what it holds
+    assert main(["deflection", "stewart", *pose, *big, "--json"]) == 2
     captured = capsys.readouterr()
-    assert json.loads(captured.out)["linear"] is False and "warning" in captured.err
+    assert captured.out == "" and captured.err.count("\n") == 1 and "load" in captured.err
 
 
 def test_deflection_bad_inputs(tmp_path, capsys):
@@ -127,3 +128,35 @@ def test_deflection_bad_inputs(tmp_path, capsys):
     path.write_text((models_dir() / "stewart.toml").read_text() + "\n[tool]\npoynt = [0, 0, 0]\n")
     with pytest.raises(InvalidDesign, match="poynt"):
         pkmkit.load_design(path)
+
+
+def test_beyond_the_linear_model_the_loaded_equilibrium_is_reported(capsys):
+    """A soft Stewart platform under a large load at its tool: flagged, and the reported
+    displacement is the tool's at the loaded equilibrium; the linear and loaded answers
+    agree to the order of the nonlinearity for a load at the limit."""
+    from pkmkit.loaded import loaded_equilibrium
+
+    design = pkmkit.load_design("stewart_beams").with_actuator_stiffness(1e6)
+    task = [0.0, 0.0, 0.7, 0.0, 0.0, 0.0]
+    wrench = np.array([300.0, -150.0, -20000.0, 30.0, -20.0, 10.0])
+    moved = deflection(design, task, wrench, "tool")
+    assert not moved.linear and moved.equilibrium is not None
+    found = loaded_equilibrium(design, task, wrench, None, design.tool.point)
+    r = np.array(design.tool.point)
+    tool_moved = found.pose.position + found.pose.rotation @ r - (found.unloaded.position + r)
+    np.testing.assert_allclose(moved.translation, tool_moved, rtol=1e-9)
+    small = deflection(design, task, wrench * 1e-3, "tool")
+    assert small.linear and small.equilibrium is None
+    edge = deflection(design, task, wrench * 1e-2, "tool")  # nonlinearity about 1e-3
+    from pkmkit.deflection import with_equilibrium
+
+    forced = with_equilibrium(replace(edge, linear=False), design, None, design.tool.point)
+    gap = np.linalg.norm(forced.translation - edge.translation) / np.linalg.norm(edge.translation)
+    assert gap < 10 * edge.nonlinearity
+    pose = ["--pose", "0", "0", "0.7", "0", "0", "0", "--k-act", "1e6"]
+    load = ["--wrench", *map(str, wrench), "--json"]
+    assert main(["deflection", "stewart_beams", *pose, *load]) == 0
+    captured = capsys.readouterr()
+    document = json.loads(captured.out)
+    assert document["linear"] is False and "loaded equilibrium" in captured.err
+    np.testing.assert_allclose(document["translation"], moved.translation, rtol=1e-9)

@@ -16,6 +16,7 @@ ARGUMENTS = {
     "benchmark.py": ["--poses", "200", "--map-poses", "2000", "--quick"],
     "design_format.py": ["--out", "{tmp}/design-format.md"],
     "chain_models.py": ["--out", "{tmp}"],
+    "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
 }
 
 
@@ -44,3 +45,19 @@ def test_readme_python_example_runs():
     for block in blocks:
         exec(compile(block.split("```")[0], "README.md", "exec"), namespace)
     assert namespace["batch"].status.tolist() == [0, 0]
+
+
+def test_every_subpackage_is_packaged():
+    """A subpackage missing from pyproject's list installs nowhere but in editable mode."""
+    import tomllib
+
+    root = SCRIPTS.parent
+    listed = set(
+        tomllib.loads((root / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"]
+    )
+    found = {
+        "pkmkit." + ".".join(path.parent.relative_to(root / "src" / "pkmkit").parts)
+        for path in (root / "src" / "pkmkit").rglob("__init__.py")
+    }
+    found = {name.rstrip(".") for name in found}
+    assert found <= listed, sorted(found - listed)

@@ -9,26 +9,36 @@ rotation (rad, a rotation vector).
 This is the linear model about the unloaded pose. It holds while the displacement is
 small against the machine: :data:`LINEAR_LIMIT` bounds the rotation (rad) and the
 translation over the machine's size (the distance of the platform centre from the base
-origin at the reference pose). Beyond it the result is flagged ``linear = False``; the
-loaded equilibrium, with the geometric stiffness of the joint loads, is what then holds
-(it is not computed yet).
+origin at the reference pose). Beyond it the result is flagged ``linear = False``, and
+for chain designs :func:`with_equilibrium` replaces it by the loaded equilibrium
+(:mod:`pkmkit.loaded`), with the geometric stiffness of the joint loads.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
 
+from .design.chain import ChainDesign
 from .errors import InvalidParameter
 from .kinematics.platform import PoseInput
-from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
+from .loaded import LoadedEquilibrium, loaded_equilibrium
+from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log
 from .result import StiffnessResult
 from .routes import Method, stiffness
 from .validate import check_option
 
-__all__ = ["AT_POINTS", "LINEAR_LIMIT", "At", "Deflection", "deflection", "deflection_of"]
+__all__ = [
+    "AT_POINTS",
+    "LINEAR_LIMIT",
+    "At",
+    "Deflection",
+    "deflection",
+    "deflection_of",
+    "with_equilibrium",
+]
 
 At = Literal["tool", "platform"]
 AT_POINTS = ("tool", "platform")
@@ -51,8 +61,10 @@ class Deflection:
         point: That point, world frame (m).
         translation: Its displacement (m), world axes.
         rotation: The platform's small rotation (rad), a rotation vector in world axes.
-        linear: Whether the displacement is within :data:`LINEAR_LIMIT`.
-        nonlinearity: max(|rotation|, |translation| / size), the measure compared.
+        linear: Whether the linear model's displacement is within :data:`LINEAR_LIMIT`.
+        nonlinearity: max(|rotation|, |translation| / size) of the linear model.
+        equilibrium: The loaded equilibrium whose displacement is reported, where the
+            linear model does not hold (chain designs), else None.
     """
 
     mechanism: str
@@ -65,6 +77,26 @@ class Deflection:
     rotation: np.ndarray
     linear: bool
     nonlinearity: float
+    equilibrium: LoadedEquilibrium | None = None
+
+
+def with_equilibrium(moved: Deflection, design, k_link: float | None, tool) -> Deflection:
+    """``moved`` itself where the linear model holds or the design is not a chain
+    design; otherwise the displacement of the same point at the loaded equilibrium.
+
+    Raises:
+        UnreachablePose: where the machine has no equilibrium under the load.
+    """
+    if moved.linear or not isinstance(design, ChainDesign):
+        return moved
+    local = np.asarray(tool if moved.at == "tool" else (0.0, 0.0, 0.0), dtype=float)
+    found = loaded_equilibrium(design, moved.pose, moved.wrench, k_link, local)
+    before, after = found.unloaded, found.pose
+    translation = (after.position + after.rotation @ local) - (
+        before.position + before.rotation @ local
+    )
+    rotation = rotation_log(after.rotation @ before.rotation.T)
+    return replace(moved, translation=translation, rotation=rotation, equilibrium=found)
 
 
 def deflection_of(
@@ -124,10 +156,13 @@ def deflection(
     method: Method = "auto",
 ) -> Deflection:
     """The deflection of ``design`` at ``pose`` under ``wrench`` (see
-    :func:`deflection_of`), its stiffness by the route ``method``."""
+    :func:`deflection_of`), its stiffness by the route ``method``; beyond the linear
+    model, that of the loaded equilibrium for chain designs (:func:`with_equilibrium`)."""
     check_option("at", at, AT_POINTS)
     result = stiffness(design, pose, k_link, method)
-    return deflection_of(result, wrench, tool_point(design), machine_size(design, result), at)
+    tool = tool_point(design)
+    moved = deflection_of(result, wrench, tool, machine_size(design, result), at)
+    return with_equilibrium(moved, design, k_link, tool)
 
 
 def tool_point(design) -> tuple[float, float, float]:

@@ -146,18 +146,29 @@ def _stiffness_from_args(args: argparse.Namespace, design):
 
 
 def cmd_deflection(args: argparse.Namespace) -> None:
-    from ..deflection import LINEAR_LIMIT, deflection_of, machine_size, tool_point
+    from ..deflection import (
+        LINEAR_LIMIT,
+        deflection_of,
+        machine_size,
+        tool_point,
+        with_equilibrium,
+    )
 
     design = design_from_args(args)
     result = _stiffness_from_args(args, design)
-    moved = deflection_of(
-        result, args.wrench, tool_point(design), machine_size(design, result), args.at
-    )
+    tool = tool_point(design)
+    moved = deflection_of(result, args.wrench, tool, machine_size(design, result), args.at)
     if not moved.linear:
+        k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+        moved = with_equilibrium(moved, design, k_link, tool)
+        solved = (
+            "the loaded equilibrium (Newton on the closed-loop statics) is reported"
+            if moved.equilibrium is not None
+            else "the loaded equilibrium is computed for chain designs only (e.g. MECH_chain)"
+        )
         print(
             f"warning: rotation (rad) or translation per metre of machine {moved.nonlinearity:.3g}"
-            f" > {LINEAR_LIMIT:g}: the linear model is off by about that share; the loaded "
-            "equilibrium is not computed yet",
+            f" > {LINEAR_LIMIT:g} in the linear model: {solved}",
             file=sys.stderr,
         )
     if args.json:
@@ -189,6 +200,8 @@ def cmd_deflection(args: argparse.Namespace) -> None:
         + f"   |θ| = {np.linalg.norm(rotation):.4g} µrad"
     )
     holds = "holds" if moved.linear else f"NOT within {LINEAR_LIMIT:g}"
+    if moved.equilibrium is not None:
+        holds += f"; loaded equilibrium after {moved.equilibrium.iterations} Newton steps"
     print(f"  linear model: {holds}")
 
 
