@@ -160,3 +160,37 @@ def test_beyond_the_linear_model_the_loaded_equilibrium_is_reported(capsys):
     document = json.loads(captured.out)
     assert document["linear"] is False and "loaded equilibrium" in captured.err
     np.testing.assert_allclose(document["translation"], moved.translation, rtol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["stewart_beams", "rus3p", "tricept"])
+def test_batched_tool_deflection_and_self_weight(name, tmp_path):
+    """Over a batch of poses the tool deflections equal the single-pose ones, under a
+    cutting wrench and under the platform's weight (m g at its centre of mass)."""
+    from pkmkit.deflection import self_weight, tool_deflections
+
+    design = pkmkit.load_design(name)
+    if design.platform_mass is None:
+        text = (models_dir() / f"{name}.toml").read_text()
+        text += "\n[tool]\npoint = [0.0, 0.02, -0.1]\n"
+        text += "\n[platform_mass]\nmass = 20.0\ncentre = [0.0, 0.0, -0.04]\n"
+        text += "inertia = [0.3, 0.3, 0.4, 0.0, 0.0, 0.0]\n"
+        path = tmp_path / f"{name}.toml"
+        path.write_text(text)
+        design = pkmkit.load_design(path)
+    tasks = reference_task(design)[None] + np.random.default_rng(6).uniform(
+        -0.01, 0.01, (4, design.dof)
+    )
+    batch = pkmkit.batch_stiffness(design, tasks, 1e5)
+    wrench = np.array([50.0, -20.0, -300.0, 2.0, 1.0, -1.0])
+    translations, rotations = tool_deflections(design, batch, wrench)
+    weight_t, _ = tool_deflections(design, batch, None)
+    for row, task in enumerate(tasks):
+        single = deflection(design, task, wrench, "tool", 1e5)
+        np.testing.assert_allclose(translations[row], single.translation, rtol=1e-9, atol=1e-15)
+        np.testing.assert_allclose(rotations[row], single.rotation, rtol=1e-9, atol=1e-15)
+        sag = self_weight(design, task, 1e5)
+        np.testing.assert_allclose(weight_t[row], sag.translation, rtol=1e-9, atol=1e-15)
+        mass = design.platform_mass
+        assert sag.wrench[2] == pytest.approx(-mass.mass * 9.80665)
+    with pytest.raises(InvalidDesign, match="platform_mass"):
+        self_weight(pkmkit.load_design("stewart"))

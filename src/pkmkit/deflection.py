@@ -22,11 +22,11 @@ from typing import Literal
 import numpy as np
 
 from .design.chain import ChainDesign
-from .errors import InvalidParameter
+from .errors import InvalidDesign, InvalidParameter, PkmError
 from .kinematics.platform import PoseInput
 from .loaded import LoadedEquilibrium, loaded_equilibrium
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log
-from .result import StiffnessResult
+from .result import BatchResult, StiffnessResult
 from .routes import Method, stiffness
 from .validate import check_option
 
@@ -37,6 +37,9 @@ __all__ = [
     "Deflection",
     "deflection",
     "deflection_of",
+    "self_weight",
+    "tool_deflections",
+    "weight_at_tool",
     "with_equilibrium",
 ]
 
@@ -181,3 +184,79 @@ def machine_size(design, result: StiffnessResult | None = None) -> float:
     if position is None and result is not None:
         position = result.pose.position
     return max(float(np.linalg.norm(position)) if position is not None else 0.0, 1e-3)
+
+
+def self_weight(
+    design, pose: PoseInput = None, k_link: float | None = None, method: Method = "auto"
+) -> Deflection:
+    """The tool's deflection under the weight of the platform (``[platform_mass]``): its
+    weight moved to the tool point as a wrench there.
+
+    Raises:
+        InvalidDesign: for a design without ``[platform_mass]``.
+    """
+    result = stiffness(design, pose, k_link, method)
+    tool = tool_point(design)
+    weight = weight_at_tool(design, result.pose)
+    moved = deflection_of(result, weight, tool, machine_size(design, result), "tool")
+    return with_equilibrium(moved, design, k_link, tool)
+
+
+def weight_at_tool(design, pose: Pose) -> np.ndarray:
+    """The platform's weight as ``fx fy fz mx my mz`` (N, N·m) about the tool point.
+
+    Raises:
+        InvalidDesign: for a design without ``[platform_mass]``.
+    """
+    mass = getattr(design, "platform_mass", None)
+    if mass is None:
+        raise InvalidDesign(
+            "platform_mass", None, f"'{design.name}' gives no [platform_mass] for its weight"
+        )
+    return mass.weight_at(pose, pose.position + pose.rotation @ np.asarray(tool_point(design)))
+
+
+def tool_deflections(
+    design, batch: BatchResult, wrench=None, at: At = "tool"
+) -> tuple[np.ndarray, np.ndarray]:
+    """Translations (N, 3; m) of the tool point (or the platform centre) and rotations
+    (N, 3; rad) over a batch, under a constant ``wrench`` (``fx fy fz mx my mz`` at that
+    point, world axes) or, for None, the platform's weight; NaN where the batch has
+    none. The linear model, as :func:`deflection_of`, pose by pose."""
+    check_option("at", at, AT_POINTS)
+    poses = [Pose.from_xyz_rpy(*row) for row in _xyz_rpy(design, batch.tasks)]
+    local = np.asarray(tool_point(design) if at == "tool" else (0.0, 0.0, 0.0), dtype=float)
+    offsets = np.array([pose.rotation @ local for pose in poses]).reshape(-1, 3)
+    if wrench is None:
+        if getattr(design, "platform_mass", None) is None:
+            weight_at_tool(design, Pose.from_xyz_rpy(0, 0, 0, 0, 0, 0))  # raises
+        loads = np.array(
+            [design.platform_mass.weight_at(p, p.position + r) for p, r in zip(poses, offsets)]
+        )
+    else:
+        loads = np.broadcast_to(np.asarray(wrench, dtype=float), (len(poses), 6))
+    book = np.concatenate([loads[:, 3:], loads[:, :3]], axis=1)  # [m; f] at the point
+    at_centre = book.copy()
+    at_centre[:, :3] += np.cross(offsets, book[:, 3:])
+    twist = np.einsum("nij,nj->ni", batch.compliance, at_centre)
+    rotation = twist[:, :3]
+    return twist[:, 3:] + np.cross(rotation, offsets), rotation
+
+
+def _xyz_rpy(design, tasks: np.ndarray) -> np.ndarray:
+    """Full poses (N, 6) of task rows: the rows themselves for 6-dof designs; for the
+    others, completed by the platform pose the kinematics give."""
+    tasks = np.asarray(tasks, dtype=float)
+    if tasks.shape[1] == 6:
+        return tasks
+    from .kinematics.chains import chain_pose
+    from .kinematics.platform import platform_pose
+
+    solve = chain_pose if isinstance(design, ChainDesign) else platform_pose
+    rows = []
+    for row in tasks:
+        try:
+            rows.append(solve(design, row)[0].xyz_rpy())
+        except PkmError:
+            rows.append(np.full(6, np.nan))
+    return np.array(rows)

@@ -151,13 +151,19 @@ def cmd_deflection(args: argparse.Namespace) -> None:
         deflection_of,
         machine_size,
         tool_point,
+        weight_at_tool,
         with_equilibrium,
     )
 
     design = design_from_args(args)
     result = _stiffness_from_args(args, design)
     tool = tool_point(design)
-    moved = deflection_of(result, args.wrench, tool, machine_size(design, result), args.at)
+    wrench = args.wrench
+    if args.self_weight:
+        if args.at != "tool":
+            raise InvalidParameter("--at", args.at, "the self-weight is measured at the tool")
+        wrench = weight_at_tool(design, result.pose)
+    moved = deflection_of(result, wrench, tool, machine_size(design, result), args.at)
     if not moved.linear:
         k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
         moved = with_equilibrium(moved, design, k_link, tool)
@@ -187,7 +193,9 @@ def cmd_deflection(args: argparse.Namespace) -> None:
     where = "tool centre point" if moved.at == "tool" else "platform centre"
     point = " ".join(f"{v:.6g}" for v in moved.point)
     print(f"{design.name}: deflection at the {where} ({point}) m, world axes")
-    print("  wrench fx fy fz (N), mx my mz (N·m): " + " ".join(f"{v:g}" for v in moved.wrench))
+    print(
+        "  wrench fx fy fz (N), mx my mz (N·m): " + " ".join(f"{v:g}" for v in _clean(moved.wrench))
+    )
     translation, rotation = moved.translation * 1e6, moved.rotation * 1e6
     print(
         "  translation dx dy dz (µm): "

@@ -116,13 +116,18 @@ def build_parser() -> argparse.ArgumentParser:
         "deflection", help="how far the tool moves under a wrench (linear model at one pose)"
     )
     add_evaluation(bend)
-    bend.add_argument(
+    load = bend.add_mutually_exclusive_group(required=True)
+    load.add_argument(
         "--wrench",
         type=float,
         nargs=6,
-        required=True,
         metavar=("FX", "FY", "FZ", "MX", "MY", "MZ"),
         help="the load (N, N·m), world axes, applied at the point --at",
+    )
+    load.add_argument(
+        "--self-weight",
+        action="store_true",
+        help="the weight of the design's [platform_mass] instead (measured at the tool)",
     )
     bend.add_argument(
         "--at",

@@ -16,7 +16,10 @@ from ..errors import InvalidDesign
 from ..pose import Pose, skew
 from ..validate import finite_vector3
 
-__all__ = ["PlatformMass"]
+__all__ = ["GRAVITY", "PlatformMass"]
+
+GRAVITY = 9.80665
+"""Standard gravity (m/s²), along −z of the world frame."""
 
 
 @dataclass(frozen=True)
@@ -71,3 +74,11 @@ class PlatformMass:
         I_world = R @ self.inertia_matrix @ R.T
         m = self.mass
         return np.block([[I_world - m * c @ c, m * c], [-m * c, m * np.eye(3)]])
+
+    def weight_at(self, pose: Pose, point_world) -> np.ndarray:
+        """The platform's weight as ``fx fy fz mx my mz`` (N, N·m, world axes) about the
+        world point ``point_world`` (m), at ``pose``: m g along −z at the centre of mass."""
+        force = np.array([0.0, 0.0, -self.mass * GRAVITY])
+        centre = pose.position + pose.rotation @ np.asarray(self.centre, dtype=float)
+        arm = centre - np.asarray(point_world, dtype=float)
+        return np.concatenate([force, np.cross(arm, force)])
