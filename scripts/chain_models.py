@@ -1,6 +1,6 @@
 """Write the bundled chain designs into models/: the chapter's machines as joint chains
 (rus6_chain … rus3p_chain, for cross-validation) and three machines of other kinds
-(stewart, stewart_beams, hexaglide, tricept).
+(stewart, stewart_beams, rus6_beams, hexaglide, tricept).
 
 Usage: python scripts/chain_models.py [--out models]
 """
@@ -226,6 +226,51 @@ def stewart_beams() -> str:
     return head + "".join("[[leg]]\n" + leg + "\n" for leg in out).rstrip("\n") + "\n"
 
 
+def rus6_beams() -> str:
+    """rus6 with its links as steel tubes instead of the chapter's lumped springs,
+    machine-tool actuators, a tool and a platform mass."""
+    design = pkmkit.load_design("rus6")
+    kin = inverse_kinematics(design, design.reference_pose)
+    workspace = {
+        **{k: tuple(v) for k, v in design.workspace.ranges.items()},
+        **design.workspace.fixed,
+    }
+    text = _header(
+        "rus6_beams",
+        "rus6 (the chapter's 6-R-U-S geometry) with its cranks and rods as steel tubes "
+        "(80 × 8 mm and 40 × 4 mm, Timoshenko) in place of the lumped link springs, geared "
+        "servos of 5e6 N·m/rad, a tool 0.1 m below the platform and a 15 kg spindle "
+        "platform; pkmkit's own variant",
+        design.task_coordinates,
+        (design.reference_pose.position, np.degrees(design.reference_pose.rpy())),
+        5.0e6,
+        workspace,
+    )
+    mass, drop = 15.0, -0.05
+    ixx = mass * (0.08**2 / 4 + 0.2**2 / 12)
+    text += "[tool]\npoint = [0.0, 0.0, -0.1]\naxis = [0.0, 0.0, 1.0]\n\n"
+    text += (
+        f"[platform_mass]\nmass = {mass!r}\ncentre = [0.0, 0.0, {drop!r}]\n"
+        f"inertia = [{ixx!r}, {ixx!r}, {mass * 0.08**2 / 2!r}, 0.0, 0.0, 0.0]\n\n"
+    )
+    crank = {"section": "tube", "outer_diameter": 0.08, "wall": 0.008, "theory": "timoshenko"}
+    rod = {"section": "tube", "outer_diameter": 0.04, "wall": 0.004, "theory": "timoshenko"}
+    for i, leg in enumerate(design.legs):
+        base, knee, sphere = kin.base_points[i], kin.knee_points[i], kin.platform_points[i]
+        a = design.actuator_axes[i]
+        link2 = _unit(sphere - knee)
+        joints = [
+            _joint("actuated", "revolute", a, base, "actuated"),
+            _joint("hooke1", "revolute", a, knee, "passive"),
+            _joint("hooke2", "revolute", np.cross(a, link2), knee, "passive"),
+            *_spherical("sph", sphere, link2),
+        ]
+        text += f'[[leg]]\nname = "leg{leg.number}"\n\n' + "\n".join(joints) + "\n"
+        text += _beam("crank", "actuated", base, knee, crank) + "\n"
+        text += _beam("rod", "hooke2", knee, sphere, rod) + "\n"
+    return text.rstrip("\n") + "\n"
+
+
 def hexaglide() -> str:
     """A Hexaglide: six P-U-S legs whose slides run on parallel rails along x."""
     height = 0.5
@@ -302,6 +347,7 @@ def main() -> None:
         {
             "stewart.toml": stewart(),
             "stewart_beams.toml": stewart_beams(),
+            "rus6_beams.toml": rus6_beams(),
             "hexaglide.toml": hexaglide(),
             "tricept.toml": tricept(),
         }

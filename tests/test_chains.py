@@ -21,7 +21,7 @@ from pkmkit.screw import screw_stiffness
 
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTER = ["rus6", "rus5p", "rus4p", "rus3p"]
-OTHERS = ["stewart", "stewart_beams", "hexaglide", "tricept"]
+OTHERS = ["stewart", "stewart_beams", "rus6_beams", "hexaglide", "tricept"]
 
 
 def _rel(a, b):

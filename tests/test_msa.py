@@ -18,6 +18,7 @@ from pkmkit.screw import screw_stiffness
 CHAIN_DESIGNS = [
     "stewart",
     "stewart_beams",
+    "rus6_beams",
     "hexaglide",
     "tricept",
     "rus6_chain",

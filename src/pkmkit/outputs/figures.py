@@ -20,7 +20,7 @@ from .maps import WorkspaceMap
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
-__all__ = ["k_link_figure", "map_figure"]
+__all__ = ["deflection_figure", "k_link_figure", "map_figure"]
 
 _SYMBOL = {"x": "x", "y": "y", "z": "z", "rx": "θx", "ry": "θy", "rz": "θz"}
 
@@ -112,4 +112,20 @@ def k_link_figure(
         ax.set_ylabel(_label("stiffness", axes[k]))
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
+    return fig
+
+
+def deflection_figure(workspace_map: WorkspaceMap, microns: np.ndarray, what: str) -> Figure:
+    """The tool's displacement (µm, magnitude) over a map's grid, ``microns`` shaped
+    (nv, nu) with NaN at gaps, under the load ``what`` (for the title)."""
+    plt = _pyplot()
+    m = workspace_map
+    fig, ax = plt.subplots(figsize=(5.6, 4.4), layout="constrained")
+    image = ax.pcolormesh(m.u, m.v, microns, cmap="magma", shading="nearest")
+    colorbar = fig.colorbar(image, ax=ax)
+    colorbar.set_label("|tool displacement| (µm)")
+    first, second = m.grid_names
+    ax.set_xlabel(f"{first} ({'m' if first in 'xyz' else 'rad'})")
+    ax.set_ylabel(f"{second} ({'m' if second in 'xyz' else 'rad'})")
+    ax.set_title(f"{m.mechanism}: tool deflection under {what}", fontsize=10)
     return fig

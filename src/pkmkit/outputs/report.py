@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..design.chain import ChainDesign
+from ..batch import batch_stiffness
 from ..design.loader import load_design
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
@@ -25,7 +25,17 @@ from .tables import render_markdown, stiffness_table, table_json
 
 __all__ = ["REPORT_MACHINES", "k_link_sweep", "write_report"]
 
-REPORT_MACHINES = ("rus6", "rus5p", "rus4p", "rus3p", "stewart", "hexaglide", "tricept")
+REPORT_MACHINES = (
+    "rus6",
+    "rus5p",
+    "rus4p",
+    "rus3p",
+    "stewart",
+    "stewart_beams",
+    "rus6_beams",
+    "hexaglide",
+    "tricept",
+)
 SWEEP_K_LINKS = np.logspace(3, 10, 57)
 
 
@@ -117,9 +127,9 @@ def _write_into(
             figure.savefig(folder / "k_link_sweep.png", dpi=110)
             plt.close(figure)
             written.append(folder / "k_link_sweep.png")
-        if html and not isinstance(design, (MachineDesign, ChainDesign)):
-            bar.update()  # serial arms and imported models have no page yet
-        elif html:
+        if getattr(design, "platform_mass", None) is not None:
+            written += _deflection_and_modes(folder, design, workspace_map)
+        if html:
             with step(name, "meshcat page"):
                 from .viewer import MachineViewer
 
@@ -132,6 +142,41 @@ def _write_into(
     index = out / "README.md"
     index.write_text(_index(out, written), encoding="utf-8")
     return [index, *written]
+
+
+def _deflection_and_modes(folder: Path, design, workspace_map) -> list[Path]:
+    """The tool's sag under the platform's weight over the map's grid (µm), and the
+    rigid-platform modes at the reference pose, of a design with a platform mass."""
+    import matplotlib.pyplot as plt
+
+    from ..deflection import tool_deflections
+    from ..modes import natural_modes
+    from .figures import deflection_figure
+
+    m = workspace_map
+    tasks = np.array([m.task_at(r, c, design) for r in range(len(m.v)) for c in range(len(m.u))])
+    batch = batch_stiffness(design, tasks)
+    translations, _ = tool_deflections(design, batch, None)
+    microns = (np.linalg.norm(translations, axis=1) * 1e6).reshape(len(m.v), len(m.u))
+    weight = f"its {design.platform_mass.mass:g} kg platform's weight"
+    figure = deflection_figure(m, microns, weight)
+    path = folder / "map_tool_self_weight_um.png"
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+    modes = natural_modes(design)
+    lines = [
+        f"# {design.name}: natural modes at the reference pose",
+        "",
+        f"Rigid platform of {design.platform_mass.mass:g} kg on the machine's stiffness "
+        "(rigid links but for the design's beams; legs massless).",
+        "",
+        "| mode | frequency (Hz) |",
+        "|---:|---:|",
+        *(f"| {i} | {f:.4g} |" for i, f in enumerate(modes.frequencies, 1)),
+    ]
+    table = folder / "modes.md"
+    table.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return [path, table]
 
 
 def _index(out: Path, written: list[Path]) -> str:
