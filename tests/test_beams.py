@@ -167,3 +167,39 @@ def test_bad_beams(tmp_path):
             section="solid",
             dimensions=(("diameter", 0.01),),
         )
+
+
+def test_beams_and_the_platform_carry_their_mass_in_the_urdf():
+    """The generated assembled URDF puts each beam's ρAL (with its inertia) on the link
+    after its midpoint springs, and [platform_mass] on the platform link: the links
+    weigh that much more than those of the same joints without beams or payload."""
+    import io
+    from dataclasses import replace
+
+    import yourdfpy
+
+    from pkmkit.urdf.chains import chain_assembled_urdf
+
+    design = load_design("stewart_beams")
+    bare = replace(
+        design, legs=tuple(replace(leg, beams=()) for leg in design.legs), platform_mass=None
+    )
+
+    def links(d):
+        text = chain_assembled_urdf(d)
+        return yourdfpy.URDF.load(io.StringIO(text), load_meshes=False).link_map
+
+    loaded, empty = links(design), links(bare)
+    for leg in design.legs:
+        names = [j.name for j in leg.joints]
+        for beam in leg.beams:
+            link = f"{leg.name}_body{names.index(beam.spring_names[-1]) + 1}"
+            added = loaded[link].inertial.mass - empty[link].inertial.mass
+            assert added == pytest.approx(beam.mass, rel=1e-12)
+            m, _, inertia = beam.inertia()
+            outer, wall = dict(beam.dimensions)["outer_diameter"], dict(beam.dimensions)["wall"]
+            inner = outer - 2 * wall
+            axial = beam.x_axis @ inertia @ beam.x_axis  # a tube: m (D² + d²) / 8
+            assert axial == pytest.approx(m * (outer**2 + inner**2) / 8, rel=1e-9)
+    added = loaded["platform"].inertial.mass - empty["platform"].inertial.mass
+    assert added == pytest.approx(design.platform_mass.mass, rel=1e-12)

@@ -14,6 +14,7 @@ from pkmkit.design.inertia import PlatformMass
 from pkmkit.design.loader import models_dir
 from pkmkit.errors import InvalidDesign
 from pkmkit.modes import modes_of, natural_modes
+from pkmkit.pose import rotation_log
 from pkmkit.routes import stiffness
 
 MASS = "\n[platform_mass]\nmass = 40.0\ncentre = [0.01, -0.02, -0.05]\ninertia = [0.9, 1.1, 1.4, 0.05, -0.02, 0.03]\n"
@@ -110,3 +111,44 @@ def test_bad_platform_mass(tmp_path):
             _with_mass("stewart", tmp_path, table)
     with pytest.raises(pkmkit.InvalidParameter, match="mass"):
         modes_of(np.eye(6), np.zeros((6, 6)))
+
+
+@pytest.mark.parametrize("name", ["stewart_beams", "rus6_beams"])
+def test_closed_loop_mass_matrix_is_the_kinetic_energy_of_every_link(name):
+    """M_y = Nᵀ M N (Pinocchio's CRBA on the closed-loop motions) against the kinetic
+    energy of every body, Σ ½ m |v_G|² + ½ ωᵀ I ω, from central differences of the
+    bodies' placements along the same motion; the legs' mass lowers the frequencies."""
+    import pinocchio as pin
+
+    from pkmkit.pinocchio import ConstraintMachine
+
+    design = pkmkit.load_design(name)
+    machine = ConstraintMachine(design)
+    q = machine.closed_configuration(None)
+    M_y, _ = machine.closed_mass_matrix(q)
+    columns, null, _ = machine._closed_motions(q)
+    model, data = machine.model, machine.model.createData()
+    rng = np.random.default_rng(8)
+    for _ in range(3):
+        y = rng.normal(size=null.shape[1])
+        v = np.zeros(model.nv)
+        v[columns] = null @ y
+        h = 1e-6
+        placements = []
+        for sign in (1.0, -1.0):
+            pin.forwardKinematics(model, data, pin.integrate(model, q, sign * h * v))
+            placements.append([data.oMi[j].copy() for j in range(model.njoints)])
+        energy = 0.0
+        for j in range(1, model.njoints):
+            ahead, behind = placements[0][j], placements[1][j]
+            inertia = model.inertias[j]
+            omega = rotation_log(ahead.rotation @ behind.rotation.T) / (2 * h)
+            centre = [p.rotation @ inertia.lever + p.translation for p in (ahead, behind)]
+            velocity = (centre[0] - centre[1]) / (2 * h)
+            R = 0.5 * (ahead.rotation + behind.rotation)
+            spin = R @ inertia.inertia @ R.T
+            energy += 0.5 * inertia.mass * velocity @ velocity + 0.5 * omega @ spin @ omega
+        assert 0.5 * y @ M_y @ y == pytest.approx(energy, rel=1e-6)
+    rigid = natural_modes(design).frequencies
+    with_legs = natural_modes(design, legs=True).frequencies
+    assert np.all(with_legs < rigid)

@@ -9,8 +9,12 @@ infinite in some directions: with M = L Lᵀ (Cholesky), A = Lᵀ C L is symmetr
 positive semi-definite, and each of its eigenpairs (μ, ψ) with μ > 0 is a mode
 ω² = 1/μ, φ = L⁻ᵀ ψ; the directions held rigidly (μ = 0) have no finite frequency.
 
-This model holds while the legs are light against the platform; with heavy links the
-frequencies computed here are an upper bound (the mass of the legs lowers them).
+This model holds while the legs are light against the platform. With ``legs=True`` the
+legs' mass counts too: Pinocchio's CRBA of the assembled tree (every link with the mass
+of its URDF: beams, payload, and the joints' small shapes) on the machine's closed-loop
+motions, M_y = Nᵀ M N, with the stiffness on the same coordinates (t = T y):
+C_y = T⁺ C T⁺ᵀ. The legs then move as the rigid kinematics carry them; the masses of
+their elastic deformation are not modelled.
 """
 
 from __future__ import annotations
@@ -73,9 +77,11 @@ def natural_modes(
     k_link: float | None = None,
     method: Method = "auto",
     result: StiffnessResult | None = None,
+    legs: bool = False,
 ) -> Modes:
-    """The rigid-platform modes of ``design`` at ``pose`` (its stiffness by ``method``, or
-    the ``result`` given).
+    """The modes of ``design`` at ``pose`` (its stiffness by ``method``, or the
+    ``result`` given): of the rigid platform, or with ``legs`` of the whole machine
+    (module docstring; pkmkit's own R-U-S and chain designs).
 
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.
@@ -86,6 +92,15 @@ def natural_modes(
             "platform_mass", None, f"'{design.name}' gives no [platform_mass] (kg, kg·m²)"
         )
     result = result or stiffness(design, pose, k_link, method)
-    M = mass.spatial_inertia(result.pose)
-    frequencies, shapes = modes_of(result.compliance, M)
-    return Modes(design.name, result.task, frequencies, shapes, M)
+    if not legs:
+        M = mass.spatial_inertia(result.pose)
+        frequencies, shapes = modes_of(result.compliance, M)
+        return Modes(design.name, result.task, frequencies, shapes, M)
+    from .pinocchio import ConstraintMachine
+
+    machine = ConstraintMachine(design)
+    M_y, T = machine.closed_mass_matrix(machine.closed_configuration(result.pose))
+    T_plus = np.linalg.pinv(T)
+    frequencies, shapes_y = modes_of(T_plus @ result.compliance @ T_plus.T, M_y)
+    T_pinv_T = T_plus.T @ M_y @ T_plus  # M on platform twists, within the motions
+    return Modes(design.name, result.task, frequencies, T @ shapes_y, T_pinv_T)

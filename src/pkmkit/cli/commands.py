@@ -218,7 +218,7 @@ def cmd_modes(args: argparse.Namespace) -> None:
     from ..pose import BOOK_AXES
 
     design = design_from_args(args)
-    found = natural_modes(design, result=_stiffness_from_args(args, design))
+    found = natural_modes(design, result=_stiffness_from_args(args, design), legs=args.with_legs)
     shapes = found.shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]  # rows
     if args.json:
         document = {
@@ -230,9 +230,10 @@ def cmd_modes(args: argparse.Namespace) -> None:
         }
         print(json.dumps(document, allow_nan=False))
         return
+    legs = "legs with their URDF masses" if args.with_legs else "legs massless"
     print(
-        f"{design.name}: natural modes of the rigid platform (mass "
-        f"{design.platform_mass.mass:g} kg) on the machine's stiffness; legs massless"
+        f"{design.name}: natural modes of the platform (mass "
+        f"{design.platform_mass.mass:g} kg) on the machine's stiffness; {legs}"
     )
     print("  mode  frequency (Hz)  shape x y z (m/√kg), rx ry rz (rad/√kg)")
     for number, (frequency, shape) in enumerate(zip(found.frequencies, shapes.T), 1):

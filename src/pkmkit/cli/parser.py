@@ -142,6 +142,11 @@ def build_parser() -> argparse.ArgumentParser:
         "modes", help="natural frequencies and mode shapes of the rigid platform at one pose"
     )
     add_evaluation(modes)
+    modes.add_argument(
+        "--with-legs",
+        action="store_true",
+        help="count the legs' mass too (CRBA of the assembled URDF on the closed loops)",
+    )
     modes.set_defaults(run=commands.cmd_modes)
 
     show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")

@@ -201,6 +201,22 @@ class Beam:
         """ρ A L (kg)."""
         return self.density * self.section_properties["A"] * self.length
 
+    def inertia(self) -> tuple[float, np.ndarray, np.ndarray]:
+        """Mass (kg), centre (the midpoint; world at the reference pose, m) and inertia
+        about it (kg·m², world axes) of the uniform beam: ρL(Iy + Iz) about its axis,
+        ρL·I + mL²/12 about the section's axes."""
+        p, L, m = self.section_properties, self.length, self.mass
+        local = np.diag(
+            [
+                self.density * L * (p["Iy"] + p["Iz"]),
+                self.density * L * p["Iy"] + m * L**2 / 12,
+                self.density * L * p["Iz"] + m * L**2 / 12,
+            ]
+        )
+        axes = self.axes
+        centre = 0.5 * (np.asarray(self.start, dtype=float) + np.asarray(self.end, dtype=float))
+        return m, centre, axes @ local @ axes.T
+
     def compliance(self) -> np.ndarray:
         """The cantilever compliance at the end, local axes, book order (module doc)."""
         p = self.section_properties

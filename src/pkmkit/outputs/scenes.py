@@ -39,7 +39,6 @@ from ..result import StiffnessResult
 from ..routes import reference_task, stiffness, workspace_ranges
 from ..urdf import assembled_urdf
 from ..urdf.chains import chain_assembled_urdf
-from ..urdf.names import chain_joint_name
 from .stick_figure import stick_figure
 
 __all__ = ["Scene", "animation_path", "scene_for"]
@@ -121,18 +120,7 @@ class MachineScene(Scene):
 
     def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:
         _no_joints(self.design, joints)
-        platform, _, passive_q = self.legs.platform(pose)
-        if isinstance(self.design, ChainDesign):
-            closed = self.legs.close(platform, passive_q)
-            return self.closures.named_configuration(
-                {
-                    chain_joint_name(model.leg.name, joint): value
-                    for model, (q, _) in zip(self.legs.legs, closed)
-                    for joint, value in zip(model.leg.joints, q)
-                }
-            )
-        solutions = dict(zip((g.number for g in self.legs.legs), self.legs.solve(platform)))
-        return self.closures.configuration(solutions, self.legs, passive_q)
+        return self.closures.closed_configuration(pose, self.legs)
 
     def camera(self, q: np.ndarray) -> tuple[np.ndarray, float]:
         height = float(self.design.reference_pose.position[2])

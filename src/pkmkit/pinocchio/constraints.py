@@ -127,8 +127,10 @@ class ConstraintMachine:
             worst = max(worst, float(np.linalg.norm(error)))
         return worst
 
-    def platform_jacobian(self, q: np.ndarray) -> np.ndarray:
-        """J_c with t = J_c θ̇ (book order [ω; v], world axes at the platform centre)."""
+    def _closed_motions(self, q: np.ndarray):
+        """The tree's velocity columns (actuated, then free: virtual joints held), a
+        basis of their closed-loop motions (columns), and the platform twists of those
+        motions (book order, world axes, at the platform centre)."""
         model, data = self.model, self.data
         pin.forwardKinematics(model, data, q)
         pin.computeJointJacobians(model, data, q)
@@ -138,15 +140,29 @@ class ConstraintMachine:
             cm.calc(model, data, cd)  # pin 4.1: required before getConstraintJacobian
             rows.append(pin.getConstraintJacobian(model, data, cm, cd))
         columns = np.concatenate([self.actuated, self.free])
-        n_act = len(self.actuated)
-        null = closure_null_space(np.vstack(rows)[:, columns], n_act, self.limit)
-        actuated_part = null[:n_act]
+        null = closure_null_space(np.vstack(rows)[:, columns], len(self.actuated), self.limit)
+        frame_J = pin.getFrameJacobian(model, data, self.platform_frame, pin.LOCAL_WORLD_ALIGNED)
+        return columns, null, frame_J[BOOK_FROM_PINOCCHIO][:, columns] @ null
+
+    def platform_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """J_c with t = J_c θ̇ (book order [ω; v], world axes at the platform centre)."""
+        _, null, twists = self._closed_motions(q)
+        actuated_part = null[: len(self.actuated)]
         check_condition(
             "actuated part of the closure null space", condition_2norm(actuated_part), self.limit
         )
-        frame_J = pin.getFrameJacobian(model, data, self.platform_frame, pin.LOCAL_WORLD_ALIGNED)
-        twists = frame_J[BOOK_FROM_PINOCCHIO][:, columns] @ null
         return np.linalg.solve(actuated_part.T, twists.T).T
+
+    def closed_mass_matrix(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The machine's mass matrix on its closed-loop motions, and those motions'
+        platform twists: M_y = Nᵀ M N with M Pinocchio's CRBA of the assembled tree
+        (every link's inertia) and N a basis of the joint velocities that keep the
+        loops closed with the virtual joints held; T (6 × dof) with t = T y."""
+        columns, null, twists = self._closed_motions(q)
+        M = pin.crba(self.model, self.data, q)
+        M = np.triu(M) + np.triu(M, 1).T  # CRBA fills the upper triangle
+        block = M[np.ix_(columns, columns)]
+        return null.T @ block @ null, twists
 
     def named_configuration(self, values: dict[str, float]) -> np.ndarray:
         """Assembled joint values from values by joint name (the others 0)."""
@@ -156,13 +172,15 @@ class ConstraintMachine:
                 q[self.model.joints[self.model.getJointId(name)].idx_q] = value
         return q
 
-    def closed_loop_jacobian(
-        self, pose: PoseInput = None, legs: PinocchioMachine | None = None
+    def closed_configuration(
+        self, pose: PoseInput = None, legs: PinocchioMachine | PinocchioChains | None = None
     ) -> np.ndarray:
-        """Close the machine on ``pose`` and return J_c of :meth:`platform_jacobian`.
+        """The assembled tree's joint values with every loop closed on ``pose``: each
+        chain closed on its own by the Pinocchio route, then the assembled closures
+        checked (``pose`` as in :func:`pkmkit.kinematics.platform.platform_pose`).
 
-        ``pose`` is as in :func:`pkmkit.kinematics.platform.platform_pose`; each chain is
-        closed on its own by the Pinocchio route, then the assembled closures are checked.
+        Raises:
+            ModelFileError: if the assembled tree does not close where its legs do.
         """
         if isinstance(self.design, ChainDesign):
             chains = legs or PinocchioChains(self.design, limit=self.limit)
@@ -173,16 +191,11 @@ class ConstraintMachine:
                 for joint, value in zip(model.leg.joints, q)
             }
             q = self.named_configuration(values)
-            residual = self.residual(q)
-            if residual > CLOSURE_TOLERANCE:
-                raise ModelFileError(
-                    self.source, f"the assembled tree does not close (residual {residual:.3g})"
-                )
-            return self.platform_jacobian(q)
-        legs = legs or PinocchioMachine(self.design, limit=self.limit)
-        platform, _, passive_q = legs.platform(pose)
-        solutions = dict(zip((g.number for g in legs.legs), legs.solve(platform)))
-        q = self.configuration(solutions, legs, passive_q)
+        else:
+            legs = legs or PinocchioMachine(self.design, limit=self.limit)
+            platform, _, passive_q = legs.platform(pose)
+            solutions = dict(zip((g.number for g in legs.legs), legs.solve(platform)))
+            q = self.configuration(solutions, legs, passive_q)
         residual = self.residual(q)
         if residual > CLOSURE_TOLERANCE:
             raise ModelFileError(
@@ -190,4 +203,10 @@ class ConstraintMachine:
                 f"the assembled tree does not close where its legs do (residual "
                 f"{residual:.3g} > {CLOSURE_TOLERANCE:g}): its closures are not the legs' ones",
             )
-        return self.platform_jacobian(q)
+        return q
+
+    def closed_loop_jacobian(
+        self, pose: PoseInput = None, legs: PinocchioMachine | PinocchioChains | None = None
+    ) -> np.ndarray:
+        """Close the machine on ``pose`` and return J_c of :meth:`platform_jacobian`."""
+        return self.platform_jacobian(self.closed_configuration(pose, legs))

@@ -37,6 +37,15 @@ def _carrier(design: ChainDesign) -> Chain:
     return design.constraining_leg or design.legs[0]
 
 
+def _beam_bodies(leg: Chain) -> dict[int, list]:
+    """Each beam's mass and inertia, on the link after its last midpoint spring."""
+    names = [joint.name for joint in leg.joints]
+    bodies: dict[int, list] = {}
+    for beam in leg.beams:
+        bodies.setdefault(names.index(beam.spring_names[-1]), []).append(beam.inertia())
+    return bodies
+
+
 def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
     colour = "constraint" if leg is design.constraining_leg else "link1"
     add_joint_chain(
@@ -46,6 +55,7 @@ def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
         chain_platform_frame(leg.name),
         design.reference_pose,
         colour,
+        _beam_bodies(leg),
     )
 
 
@@ -63,7 +73,9 @@ def chain_assembled_urdf(design: ChainDesign) -> str:
     b.link("base")
     for leg in design.legs:
         _add(b, design, leg)
-    b.link(PLATFORM_FRAME, (("sphere", (0.03,), (0, 0, 0), (0, 0, 0), "platform"),))
+    payload = design.platform_mass
+    bodies = () if payload is None else ((payload.mass, payload.centre, payload.inertia_matrix),)
+    b.link(PLATFORM_FRAME, (("sphere", (0.03,), (0, 0, 0), (0, 0, 0), "platform"),), bodies)
     b.joint(
         f"{PLATFORM_FRAME}_frame",
         "fixed",

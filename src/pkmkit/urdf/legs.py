@@ -139,13 +139,16 @@ def add_joint_chain(
     platform_frame: str,
     reference,
     colour: str,
+    bodies: dict[int, list] | None = None,
 ) -> None:
     """Append a chain of joints below ``base``; its last frame is ``platform_frame``, at
     the platform frame of the reference pose.
 
     ``joints`` holds (URDF name, type, axis, location, slide length) in chain order.
     Every joint frame is parallel to the world frame at the reference pose, at the
-    joint's location, so that the axes can be written as they are.
+    joint's location, so that the axes can be written as they are. ``bodies`` adds, to
+    the link after joint k, rigid bodies (mass, centre, inertia; world frame at the
+    reference pose).
     """
     parent, previous = "base", np.zeros(3)
     for index, (name, kind, axis, location, length) in enumerate(joints):
@@ -160,7 +163,11 @@ def add_joint_chain(
         if following is not None and following[1] == "prismatic":  # its housing
             start = np.array(following[3]) - location
             visuals.append(cylinder_along(following[2], start, following[4] / 2, 0.014, colour))
-        b.link(child, tuple(visuals))
+        extra = tuple(
+            (mass, np.asarray(centre) - location, inertia)
+            for mass, centre, inertia in (bodies or {}).get(index, ())
+        )
+        b.link(child, tuple(visuals), extra)
         b.joint(name, kind, parent, child, location - previous, axis=axis)
         parent, previous = child, location
     b.link(platform_frame)

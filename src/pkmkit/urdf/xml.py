@@ -49,9 +49,11 @@ class UrdfBuilder:
                 ET.SubElement(self.robot, "material", name=colour), "color", rgba=_fmt(rgba)
             )
 
-    def link(self, name: str, visuals: tuple = ()) -> None:
+    def link(self, name: str, visuals: tuple = (), bodies: tuple = ()) -> None:
+        """A link with its visual shapes; its inertial is theirs (as solid aluminium)
+        and that of ``bodies`` (see :func:`inertia_of`)."""
         link = ET.SubElement(self.robot, "link", name=name)
-        mass, centre, inertia = inertia_of(visuals)
+        mass, centre, inertia = inertia_of(visuals, bodies)
         inertial = ET.SubElement(link, "inertial")
         ET.SubElement(inertial, "origin", xyz=_fmt(centre), rpy="0.0 0.0 0.0")
         ET.SubElement(inertial, "mass", value=_fmt([mass]))
@@ -112,10 +114,14 @@ def sphere(radius: float, colour: str, xyz=(0, 0, 0)) -> tuple:
     return ("sphere", (radius,), xyz, (0, 0, 0), colour)
 
 
-def inertia_of(visuals: tuple) -> tuple[float, np.ndarray, np.ndarray]:
+def inertia_of(visuals: tuple, bodies: tuple = ()) -> tuple[float, np.ndarray, np.ndarray]:
     """Mass (kg), centre of mass (m) and inertia about it (kg·m², link axes) of the solid
-    visual shapes at :data:`DENSITY`; a 10 g bead at the origin without shapes."""
-    parts = []
+    visual shapes at :data:`DENSITY`, plus ``bodies`` (mass, centre, inertia about it, in
+    link coordinates: a beam, a platform's payload); a 10 g bead at the origin without
+    either."""
+    parts = [
+        (float(m), np.asarray(c, dtype=float), np.asarray(i, dtype=float)) for m, c, i in bodies
+    ]
     for shape, size, xyz, rpy, _ in visuals:
         if shape == "cylinder":
             radius, length = size
