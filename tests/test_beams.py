@@ -203,3 +203,42 @@ def test_beams_and_the_platform_carry_their_mass_in_the_urdf():
             assert axial == pytest.approx(m * (outer**2 + inner**2) / 8, rel=1e-9)
     added = loaded["platform"].inertial.mass - empty["platform"].inertial.mass
     assert added == pytest.approx(design.platform_mass.mass, rel=1e-12)
+
+
+def test_the_lumped_spring_is_the_limit_of_a_beam():
+    """A beam whose other five compliances vanish is a lumped 1-dof spring: with only its
+    axial compliance L/EA left, each strut rod of the Stewart platform equals one
+    virtual slide along the rod, by the virtual-joint method and by matrix structural
+    analysis (which models a 12×12 beam element, not springs). (A beam cannot leave a
+    single bending spring: L³/12EI and L/EI share EI.)"""
+    from dataclasses import replace
+
+    from pkmkit.design.chain import ChainJoint
+    from pkmkit.design.chain_loader import with_beam_joints
+    from pkmkit.msa import msa_stiffness
+
+    design = load_design("stewart")
+    E, G, rigid_I = 210e9, 81e9, 1.0  # m⁴: rigid in bending and torsion
+    beam_legs, lumped_legs = [], []
+    for leg in design.legs:
+        slide = next(j for j in leg.joints if j.name == "slide")
+        base, tip = np.array(slide.location), np.array(leg.joints[-1].location)
+        start = base + 0.5 * (tip - base)
+        length = float(np.linalg.norm(tip - start))
+        dims = (("A", 2e-4), ("Iy", rigid_I), ("Iz", rigid_I), ("J", rigid_I))
+        beam = Beam("rod", "slide", tuple(start), tuple(tip), E, G, 7850.0, "properties", dims)
+        joints = with_beam_joints(list(leg.joints), (beam,))
+        beam_legs.append(replace(leg, joints=joints, beams=(beam,)))
+        axis = tuple((tip - base) / np.linalg.norm(tip - base))
+        spring = ChainJoint("lumped", "prismatic", axis, tuple(base), "virtual", E * 2e-4 / length)
+        at = [j.name for j in leg.joints].index("slide") + 1
+        lumped_legs.append(replace(leg, joints=(*leg.joints[:at], spring, *leg.joints[at:])))
+    with_beams = replace(design, legs=tuple(beam_legs))
+    lumped = replace(design, legs=tuple(lumped_legs))
+    task = [0.02, -0.01, 0.72, 0.03, -0.02, 0.05]
+    expected = screw_stiffness(lumped, task).stiffness
+    for route in (screw_stiffness, msa_stiffness):
+        K = route(with_beams, task).stiffness
+        assert np.linalg.norm(K - expected) / np.linalg.norm(expected) < 1e-9
+    rigid = screw_stiffness(design, task).stiffness
+    assert np.linalg.norm(rigid - expected) / np.linalg.norm(expected) > 1e-2

@@ -278,3 +278,30 @@ def test_show_on_arms_and_imports_cli(tmp_path, capsys):
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and message in err, (command, err)
     assert not (tmp_path / "x.html").exists()
+
+
+def test_show_animates_a_mode(tmp_path, capsys):
+    """`show --mode N` animates natural mode N about the pose: its frames follow the mode
+    shape with the largest excursion the amplitude asked for."""
+    import pkmkit
+    from pkmkit.modes import natural_modes
+    from pkmkit.outputs.scenes import mode_path
+    from pkmkit.pose import Pose, rotation_log
+
+    page = tmp_path / "mode.html"
+    assert main(["show", "stewart_beams", "--mode", "2", "--html", str(page)]) == 0
+    assert "mode 2:" in capsys.readouterr().out and page.stat().st_size > 500_000
+    design = pkmkit.load_design("stewart_beams")
+    modes = natural_modes(design)
+    path = mode_path(design, modes, 1, amplitude=0.02, frames=8)
+    reference = Pose.from_xyz_rpy(*modes.task)
+    quarter = Pose.from_xyz_rpy(*path[2])  # sin = 1
+    turned = rotation_log(quarter.rotation @ reference.rotation.T)
+    moved = quarter.position - reference.position
+    size = float(np.linalg.norm(reference.position))
+    assert max(np.abs(turned).max(), np.abs(moved).max() / size) == pytest.approx(0.02, rel=1e-6)
+    shape = modes.shapes[:, 0]
+    np.testing.assert_allclose(np.cross(turned, shape[:3]), 0.0, atol=1e-9)
+    for command in (["--mode", "7"], ["--mode", "1", "--animate"]):
+        assert main(["show", "stewart_beams", *command, "--html", str(tmp_path / "x.html")]) == 2
+        assert capsys.readouterr().err.count("\n") == 1

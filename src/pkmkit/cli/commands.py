@@ -360,9 +360,19 @@ def _show(viewer, task, k_link: float | None, args) -> None:
         moved = viewer.show_deflection(args.wrench, task, k_link, args.scale, joints=joints)
         text = " ".join(f"{v:.4g}" for v in np.concatenate([_clean(moved[:3]), _clean(moved[3:])]))
         print("deflection dx dy dz (m), dθx dθy dθz (rad): " + text)
+    if args.animate and args.mode is not None:
+        raise InvalidParameter("--mode", args.mode, "animate either the workspace or a mode")
     if args.animate:
         frames = viewer.animate(viewer.scene.path(), fps=args.fps)
         print(f"animation: {frames} frames along the workspace")
+    if args.mode is not None:
+        from ..modes import natural_modes
+        from ..outputs.scenes import mode_path
+
+        modes = natural_modes(viewer.design, task, k_link)
+        frames = viewer.animate(mode_path(viewer.design, modes, args.mode), fps=args.fps)
+        frequency = modes.frequencies[args.mode - 1]
+        print(f"mode {args.mode}: {frequency:.4g} Hz, {frames} frames (amplitude exaggerated)")
     if args.html is not None:
         print(viewer.save_html(args.html, force=args.force))
         return

@@ -181,6 +181,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_bounded(show, "--scale", 10.0, commands.MAX_SCALE, "magnification of the deflection")
     show.add_argument("--animate", action="store_true", help="sweep through the workspace")
+    show.add_argument(
+        "--mode",
+        type=int,
+        metavar="N",
+        help="animate natural mode N (1 = lowest; the design needs a [platform_mass])",
+    )
     add_bounded(show, "--fps", 20.0, commands.MAX_FPS, "frames per second of the animation")
     show.add_argument("--html", help="write a self-contained HTML page FILE instead of serving")
     add_bounded(show, "--seconds", None, commands.MAX_SECONDS, "serve this long (s), then exit")

@@ -26,7 +26,9 @@ from ..design.chain import ChainDesign
 from ..design.imported import ImportedDesign
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
-from ..kinematics.platform import PoseInput
+from ..kinematics.chains import chain_pose
+from ..kinematics.platform import PoseInput, platform_pose
+from ..kinematics.task_space import task_values
 from ..pinocchio import (
     ConstraintMachine,
     ImportedMachine,
@@ -35,13 +37,14 @@ from ..pinocchio import (
     SerialArm,
 )
 from ..pinocchio.models import read_model_file
+from ..pose import Pose, rodrigues
 from ..result import StiffnessResult
 from ..routes import reference_task, stiffness, workspace_ranges
 from ..urdf import assembled_urdf
 from ..urdf.chains import chain_assembled_urdf
 from .stick_figure import stick_figure
 
-__all__ = ["Scene", "animation_path", "scene_for"]
+__all__ = ["Scene", "animation_path", "mode_path", "scene_for"]
 
 Design = MachineDesign | ChainDesign | ArmDesign | ImportedDesign
 
@@ -58,6 +61,39 @@ def animation_path(design: MachineDesign | ChainDesign | ArmDesign, frames: int 
             low, high = ranges[name]
             values[name] = 0.5 * (low + high) + 0.4 * (high - low) * phase
         path.append(np.array([values[n] for n in design.task_coordinates]))
+    return path
+
+
+def mode_path(design, modes, number: int, amplitude: float = 0.03, frames: int = 40):
+    """Poses (task coordinates) through one period of mode ``number`` (1 = lowest) of
+    ``modes`` (:func:`pkmkit.modes.natural_modes`), about its pose, scaled so that the
+    largest rotation is ``amplitude`` rad or the largest translation ``amplitude`` times
+    the machine's size, whichever comes first.
+
+    Raises:
+        InvalidParameter: for a mode the machine does not have.
+    """
+
+    count = modes.shapes.shape[1]
+    if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= count:
+        raise InvalidParameter("mode", number, f"the machine has modes 1 … {count}")
+    shape = modes.shapes[:, number - 1]
+    if len(modes.task) == 6:
+        reference = Pose.from_xyz_rpy(*modes.task)
+    elif isinstance(design, ChainDesign):
+        reference = chain_pose(design, modes.task)[0]
+    else:
+        reference = platform_pose(design, modes.task)[0]
+    size = max(float(np.linalg.norm(reference.position)), 1e-3)
+    scale = amplitude / max(np.abs(shape[:3]).max(), np.abs(shape[3:]).max() / size, 1e-300)
+    path = []
+    for t in np.linspace(0.0, 2 * np.pi, frames, endpoint=False):
+        twist = scale * np.sin(t) * shape
+        angle = float(np.linalg.norm(twist[:3]))
+        R = np.eye(3) if angle == 0 else rodrigues(twist[:3] / angle, angle)
+        moved = Pose(reference.position + twist[3:], R @ reference.rotation)
+        names = design.task_coordinates
+        path.append(moved.xyz_rpy() if len(names) == 6 else task_values(moved, names))
     return path
 
 

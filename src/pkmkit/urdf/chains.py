@@ -20,12 +20,18 @@ __all__ = ["chain_assembled_urdf", "chain_leg_urdf", "chain_model_files", "chain
 
 
 def _specs(leg: Chain) -> list[tuple]:
-    """(URDF name, type, axis, location, slide length) of every joint of ``leg``."""
+    """(URDF name, type, axis, location, slide length) of every joint of ``leg``: a
+    real slide reaches to the next joint that is not virtual (or to the next joint); a
+    virtual slide (a link's compliance) is drawn 1 mm long, i.e. not at all."""
     specs = []
     for k, joint in enumerate(leg.joints):
         length = 0.1
-        if joint.type == "prismatic" and k + 1 < len(leg.joints):
-            reach = np.array(leg.joints[k + 1].location) - np.array(joint.location)
+        rest = leg.joints[k + 1 :]
+        following = [j for j in rest if j.role != "virtual"] or list(rest)
+        if joint.type == "prismatic" and joint.role == "virtual":
+            length = 0.001
+        elif joint.type == "prismatic" and following:
+            reach = np.array(following[0].location) - np.array(joint.location)
             length = max(float(reach @ np.array(joint.axis)), 0.05)
         specs.append(
             (chain_joint_name(leg.name, joint), joint.type, joint.axis, joint.location, length)
