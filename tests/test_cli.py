@@ -35,7 +35,7 @@ def test_table_json_matches_api(capsys):
 def test_table_text(capsys):
     status, out, _ = run(capsys, "table", "rus6", "--k-act", "2000")
     assert status == 0
-    assert "2,000" in out and "Rigid" in out and "15,449.5" in out  # 2 × 7,724.76
+    assert "2,000" in out and "rigid" in out and "15,449.5" in out  # 2 × 7,724.76
 
 
 def test_stiffness_json_schema(capsys):
@@ -102,7 +102,8 @@ def test_negative_values_and_numpy_scalars_are_accepted(capsys):
 
     assert main(["stiffness", "rus6", "--pose", "-1e-3", "0", "0.68", "0", "-.5", "0"]) == 0
     out = capsys.readouterr().out
-    assert "x=-0.001 m" in out and "pitch=-0.00872665 rad" in out
+    assert "x=-0.001 m" in out and "pitch=-0.5° (-0.00872665 rad)" in out
+    assert "-0 " not in out and "=-0°" not in out
     design = load_design("rus6")
     same = analytic_stiffness(design, None, np.int64(100000))
     assert same.k_link == 1e5 and isinstance(same.k_link, float)
@@ -158,3 +159,12 @@ def test_urdf_folder_is_the_models_folder(tmp_path, capsys):
         )
         == 0
     )
+
+
+def test_pose_errors_name_the_pose_as_typed(capsys):
+    """An unreachable or singular pose: the error names the leg, the quantity crossed,
+    and the pose as typed (m, degrees)."""
+    assert main(["stiffness", "rus6", "--pose", "0", "0", "1.5", "0", "0", "10"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "leg 1" in err and "H = " in err
+    assert "--pose 0 0 1.5 0 0 10 (m, degrees)" in err

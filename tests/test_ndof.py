@@ -136,7 +136,7 @@ def test_table_layout(design_n, capsys):
     assert main(["table", design_n.name]) == 0
     out = capsys.readouterr().out
     header = out.splitlines()[1].split()
-    assert header[2:4] == ["κθx", "(rad/(N·m))"] and "κz" in header and "(m/N)" in header
+    assert header[3:5] == ["κθx", "(rad/(N·m))"] and "κz" in header and "(m/N)" in header
     assert main(["table", design_n.name, "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
     assert document == json.loads(json.dumps(table_json(table)))

@@ -9,6 +9,7 @@ import pytest
 
 from pkmkit import load_design
 from pkmkit.outputs.tables import TABLE_K_LINKS, render_table, stiffness_table, table_json
+from pkmkit.routes import reference_task
 
 # Table 6.1 as printed (K_actuator = 1000 N·m/rad). Columns Kx Ky Kz (N/m), Kθx Kθy
 # (N·m/rad); rows K_link = 10^3 ... 10^10 and rigid. Typed in from the chapter.
@@ -79,15 +80,28 @@ def test_text_layout_and_note(table):
     text = render_table(stiffness_table(design, note=design.table_note))
     lines = text.splitlines()
     assert "Kx (N/m)" in lines[1] and "Kθz (N·m/rad)" in lines[1]
-    assert lines[3].split()[:3] == ["1,000", "1,000", "3,700.65"]
-    assert lines[4].split()[1:3] == ["10^1", "K_a"]
-    assert lines[11].split()[1] == "Rigid"
+    assert lines[3].split()[:4] == ["1,000", "10³", "10⁰", "3,700.65"]
+    assert lines[4].split()[1:3] == ["10⁴", "10¹"]
+    assert lines[11].split()[1:3] == ["rigid", "—"]
+    assert "-0" not in text and "e-" not in text  # noise prints as 0
     assert "discrepancy" in text and "Kθz" in text
 
 
 def test_json_schema(table):
     document = table_json(table)
-    assert set(document) == {"mechanism", "quantity", "axes", "rows"}
+    assert set(document) == {
+        "mechanism",
+        "quantity",
+        "axes",
+        "units",
+        "k_act",
+        "k_act_unit",
+        "k_link_unit",
+        "pose",
+        "rows",
+    }
+    assert document["k_act"] == 1000.0 and document["units"][0] == "N/m"
+    assert document["pose"] == pytest.approx(list(reference_task(load_design("rus6"))))
     assert document["quantity"] == "stiffness"
     assert document["rows"][-1]["k_link"] is None
     assert all(len(r["diagonal"]) == 6 for r in document["rows"])

@@ -241,6 +241,18 @@ def cmd_modes(args: argparse.Namespace) -> None:
         print(f"  {number:4d}  {frequency:14.4g}  {values}")
 
 
+def _task_text(names, values) -> str:
+    """Task coordinates as typed (m, and degrees for angles, with their SI value)."""
+    parts = []
+    for name, value in zip(names, values):
+        value = float(value) + 0.0
+        if TASK_UNITS[name] == "rad":
+            parts.append(f"{name}={math.degrees(value) + 0.0:.6g}° ({value:.6g} rad)")
+        else:
+            parts.append(f"{name}={value:.6g} m")
+    return ", ".join(parts)
+
+
 def _finite_or_none(value: float) -> float | None:
     """JSON has no infinity: an infinite stiffness (a rigidly held direction) is null."""
     return float(value) if math.isfinite(value) else None
@@ -278,14 +290,12 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
         return
     links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
     print(f"{result.mechanism} ({result.method}, {links})")
-    task = ", ".join(
-        f"{n}={v + 0.0:.6g} {TASK_UNITS[n]}" for n, v in zip(design.task_coordinates, result.task)
-    )
-    x, y, z, roll, pitch, yaw = result.pose.xyz_rpy() + 0.0  # no "-0"
-    print(f"task coordinates: {task}")
+    print(f"task coordinates: {_task_text(design.task_coordinates, result.task)}")
+    x, y, z, roll, pitch, yaw = _clean(result.pose.xyz_rpy())  # no "-0"
+    roll, pitch, yaw = np.degrees([roll, pitch, yaw]) + 0.0
     print(
         f"platform pose: x={x:.6g} y={y:.6g} z={z:.6g} m, "
-        f"roll={roll:.6g} pitch={pitch:.6g} yaw={yaw:.6g} rad"
+        f"roll={roll:.6g}° pitch={pitch:.6g}° yaw={yaw:.6g}°"
     )
     which = "A·J_{n+1}" if design.constrained else "A"
     print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")

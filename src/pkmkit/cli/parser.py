@@ -16,7 +16,7 @@ from typing import NoReturn
 
 import numpy as np
 
-from ..errors import PkmError
+from ..errors import PkmError, SingularConfiguration, UnreachablePose
 from ..outputs.maps import MAX_RESOLUTION
 from . import commands
 
@@ -255,7 +255,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             warnings.simplefilter("error", RuntimeWarning)
             args.run(args)
     except PkmError as err:
-        print(f"pkmkit: error: {err}".replace("\n", " "), file=sys.stderr)
+        message = str(err)
+        pose = getattr(args, "pose", None)
+        if isinstance(err, (UnreachablePose, SingularConfiguration)) and pose is not None:
+            typed = " ".join(f"{v:g}" for v in pose)
+            message += (
+                f"; at --pose {typed} (m, degrees): move it towards the reference pose, "
+                "or inside the design's [workspace]"
+            )
+        print(f"pkmkit: error: {message}".replace("\n", " "), file=sys.stderr)
         return EXIT_USER_ERROR
     except (FloatingPointError, RuntimeWarning) as err:
         print(f"pkmkit: error: numerical failure: {err}".replace("\n", " "), file=sys.stderr)

@@ -47,6 +47,8 @@ class StiffnessTable:
         k_links: One entry per row, ``None`` for rigid links.
         diagonals: Array (rows, 6) in the order ``axes``.
         note: Text printed under the table (from the design), may be empty.
+        actuator_unit: Unit of ``k_act``.
+        pose: The reference pose's task coordinates (SI), in the design's order.
     """
 
     mechanism: str
@@ -57,6 +59,7 @@ class StiffnessTable:
     diagonals: np.ndarray
     note: str = ""
     actuator_unit: str = "N·m/rad"
+    pose: tuple[float, ...] = ()
 
 
 def stiffness_table(
@@ -91,32 +94,51 @@ def stiffness_table(
         k_links=tuple(k_links),
         diagonals=np.array(rows),
         note=note,
+        pose=tuple(float(v) for v in reference[0]),
     )
 
 
-def _number(value: float) -> str:
-    """Six significant digits with thousands separators, as the chapter prints them."""
-    return format(float(value), ",.6g")
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
-def _k_link_label(k_link: float | None, k_act: float) -> str:
-    if k_link is None:
-        return "Rigid"
-    ratio = k_link / k_act
-    exponent = round(np.log10(ratio)) if ratio > 0 else 0
-    if exponent > 0 and np.isclose(ratio, 10.0**exponent, rtol=1e-12):
-        return f"10^{exponent} K_a"
-    return _number(k_link)
+def _number(value: float, scale: float | None = None) -> str:
+    """Six significant digits with thousands separators, as the chapter prints them;
+    a value at the rounding level of ``scale`` (below 1e-12 of it) prints as 0, and
+    no value prints as -0."""
+    value = float(value)
+    if scale is not None and abs(value) <= 1e-12 * scale:
+        value = 0.0
+    return format(value + 0.0, ",.6g")
+
+
+def _power(value: float) -> str:
+    """One rule for stiffness labels: 10ⁿ for a power of ten, else m·10ⁿ (6 digits)."""
+    exponent = int(np.floor(np.log10(value)))
+    mantissa = value / 10.0**exponent
+    power = "10" + str(exponent).translate(_SUPERSCRIPT)
+    if np.isclose(mantissa, 1.0, rtol=1e-12):
+        return power
+    return f"{mantissa:.6g}·{power}"
+
+
+def _k_link_label(k_link: float | None) -> str:
+    return "rigid" if k_link is None else _power(k_link)
 
 
 def table_cells(table: StiffnessTable) -> tuple[list[str], list[list[str]]]:
-    """Header and rows of the table as strings, in the chapter's layout."""
+    """Header and rows of the table as strings, in the chapter's layout: K_link in
+    N·m/rad and as a multiple of K_actuator, both by one rule."""
     labels, units = _LABELS[table.quantity], QUANTITY_UNITS[table.quantity]
-    header = ["K_actuator", "K_link"] + [f"{labels[a]} ({units[a]})" for a in table.axes]
-    rows = [
-        [_number(table.k_act), _k_link_label(k, table.k_act)] + [_number(v) for v in row]
-        for k, row in zip(table.k_links, table.diagonals)
+    header = ["K_actuator", "K_link", "K_link/K_actuator"] + [
+        f"{labels[a]} ({units[a]})" for a in table.axes
     ]
+    rows = []
+    for k, row in zip(table.k_links, table.diagonals):
+        ratio = "—" if k is None or not np.isfinite(table.k_act) else _power(k / table.k_act)
+        scale = float(np.abs(row).max())
+        rows.append(
+            [_number(table.k_act), _k_link_label(k), ratio] + [_number(v, scale) for v in row]
+        )
     return header, rows
 
 
@@ -127,7 +149,7 @@ def render_table(table: StiffnessTable) -> str:
     lines = [
         f"{table.mechanism}: {table.quantity} at the reference pose "
         f"(K_actuator in {table.actuator_unit}, K_link in N·m/rad)",
-        "  ".join(h.ljust(w) for h, w in zip(header, widths)),
+        "  ".join(h.ljust(w) for h, w in zip(header, widths)).rstrip(),
         "  ".join("-" * w for w in widths),
     ]
     lines += ["  ".join(c.rjust(w) for c, w in zip(row, widths)) for row in body]
@@ -152,11 +174,18 @@ def render_markdown(table: StiffnessTable) -> str:
 
 
 def table_json(table: StiffnessTable) -> dict:
-    """The JSON document of ``pkmkit table --json``."""
+    """The JSON document of ``pkmkit table --json``: the table with its actuator
+    stiffness, pose (SI task coordinates) and units."""
+    units = QUANTITY_UNITS[table.quantity]
     return {
         "mechanism": table.mechanism,
         "quantity": table.quantity,
         "axes": list(table.axes),
+        "units": [units[a] for a in table.axes],
+        "k_act": None if not np.isfinite(table.k_act) else table.k_act,
+        "k_act_unit": table.actuator_unit,
+        "k_link_unit": "N·m/rad",
+        "pose": [float(v) + 0.0 for v in table.pose],
         "rows": [
             {"k_link": k, "diagonal": [float(v) for v in row]}
             for k, row in zip(table.k_links, table.diagonals)
