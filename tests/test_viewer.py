@@ -60,7 +60,11 @@ def screenshot(browser: str, page: Path, png: Path) -> np.ndarray:
             capture_output=True,
             timeout=120,
         )
-    return matplotlib.image.imread(png)[:, :, :3]
+    pixels = matplotlib.image.imread(png)[:, :, :3].copy()
+    # The legend box (top left, pkmkit.outputs.legend) is not the machine: blank it.
+    height, width = pixels.shape[:2]
+    pixels[: int(0.35 * height), : int(0.37 * width)] = 1.0
+    return pixels
 
 
 def _colour_counts(pixels: np.ndarray) -> dict[str, int]:
@@ -305,3 +309,20 @@ def test_show_animates_a_mode(tmp_path, capsys):
     for command in (["--mode", "7"], ["--mode", "1", "--animate"]):
         assert main(["show", "stewart_beams", *command, "--html", str(tmp_path / "x.html")]) == 2
         assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_pages_explain_themselves(tmp_path):
+    """Every page carries its title (machine and pose), a legend of the colours it uses
+    and, when drawn, what the ellipsoid and the deflection mean and their scale."""
+    page = tmp_path / "p.html"
+    arguments = ["--pose", "0.01", "0", "0.7", "0", "0", "5", "--ellipsoid"]
+    load = ["--wrench", "0", "0", "-1000", "0", "0", "0"]
+    assert main(["show", "stewart_beams", *arguments, *load, "--html", str(page)]) == 0
+    text = page.read_text()
+    assert 'id="pkmkit-legend"' in text and "stewart_beams: x = 0.01 m" in text
+    assert "yaw = 5°" in text and "legs (joints" in text and "second links" not in text
+    assert "purple ellipsoid" in text and "µm" in text and "drawn ×" in text
+    assert main(["show", "rus6", "--html", str(page), "--force"]) == 0
+    text = page.read_text()
+    assert "first links (cranks)" in text and "second links (rods)" in text
+    assert "reference pose" in text and "purple ellipsoid" not in text

@@ -179,7 +179,13 @@ def build_parser() -> argparse.ArgumentParser:
             "--force", action="store_true", help=f"overwrite {what} not written by pkmkit"
         )
 
-    add_bounded(show, "--scale", 10.0, commands.MAX_SCALE, "magnification of the deflection")
+    add_bounded(
+        show,
+        "--scale",
+        None,
+        commands.MAX_SCALE,
+        "magnification of the deflection (default: drawn 15 %% of the machine's size)",
+    )
     show.add_argument("--animate", action="store_true", help="sweep through the workspace")
     show.add_argument(
         "--mode",

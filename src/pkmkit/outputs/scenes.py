@@ -112,6 +112,7 @@ class Scene:
         self.model, self.data, self.visual = model, model.createData(), visual
         self.closure_frames: list[str] = []
         self.marker_radius = 0.0  # m: the loop closures' spheres (0: a share of the size)
+        self.legend = _LEGENDS["stick"]
 
     def configuration(self, pose: PoseInput = None, joints: Sequence[float] | None = None):
         """Joint values of :attr:`model` at ``pose`` or ``joints``."""
@@ -139,6 +140,24 @@ class Scene:
         return 0.5 * (low + high), max(float(np.max(high - low)), 0.05)
 
 
+_LEGENDS = {
+    "machine": [
+        ((0.16, 0.40, 0.80), "first links (cranks)"),
+        ((0.95, 0.55, 0.10), "second links (rods)"),
+        ((0.55, 0.35, 0.70), "constraining leg"),
+        ((0.20, 0.70, 0.35), "platform"),
+        ((0.84, 0.15, 0.16), "loop closures"),
+    ],
+    "stick": [
+        ((1.0, 0.5, 0.05), "actuated joints"),
+        ((0.55, 0.55, 0.55), "passive joints"),
+        ((0.12, 0.47, 0.71), "links"),
+        ((0.17, 0.63, 0.17), "end effector / platform frame"),
+        ((0.84, 0.15, 0.16), "loop closures"),
+    ],
+}
+
+
 class MachineScene(Scene):
     """pkmkit's own designs: the assembled URDF, closed on the platform pose."""
 
@@ -153,6 +172,12 @@ class MachineScene(Scene):
         self.legs = PinocchioChains(design) if chain else PinocchioMachine(design)
         self.closure_frames = [first for first, _ in self.closures.sidecar.closed_loop]
         self.marker_radius = 0.017
+        first, second, constraining, platform, closures = _LEGENDS["machine"]
+        if chain:
+            first = (first[0], "legs (joints at their ends and midpoints)")
+        self.legend = [first, *([] if chain else [second])]
+        self.legend += [constraining] if design.constrained else []
+        self.legend += [platform, closures]
 
     def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:
         _no_joints(self.design, joints)

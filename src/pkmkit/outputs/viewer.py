@@ -30,6 +30,7 @@ from ..errors import InvalidParameter, PkmError
 from ..files import write_text
 from ..kinematics.platform import PoseInput
 from ..pose import BOOK_AXES, CARTESIAN_AXES, reorder
+from .legend import legend_html, with_overlay
 from .scenes import Design, Scene, animation_path, scene_for
 
 __all__ = ["MachineViewer", "animation_path"]
@@ -37,6 +38,13 @@ __all__ = ["MachineViewer", "animation_path"]
 _CLOSURE_COLOUR = 0xD62728
 _ELLIPSOID_COLOUR = 0x9467BD
 _DEFLECTION_COLOUR = 0xE377C2
+
+
+def _round_factor(value: float) -> float:
+    """The largest of 1, 2, 5 × 10ⁿ not above ``value``."""
+    exponent = np.floor(np.log10(value))
+    mantissa = value / 10**exponent
+    return float(max(m for m in (1.0, 2.0, 5.0) if m <= mantissa) * 10**exponent)
 
 
 def _meshcat():
@@ -110,6 +118,7 @@ class MachineViewer:
             self.close()
             raise
         self.visualizer.loadViewerModel(rootNodeName=self.design.name)
+        self.title, self.notes = self.design.name, []
         viewer = self.viewer
         viewer["/Grid"].set_property("visible", False)
         viewer["/Axes"].set_property("visible", False)
@@ -163,6 +172,7 @@ class MachineViewer:
         q = self.configuration(pose, joints)
         self.visualizer.display(q)
         self._aim(q)
+        self.title = f"{self.design.name}: {self._pose_text(pose, joints)}"
         model, data = self.scene.model, self.scene.data
         pin.framesForwardKinematics(model, data, q)
         radius = self.scene.marker_radius or 0.035 * self.scene.camera(q)[1]
@@ -186,7 +196,7 @@ class MachineViewer:
 
         Its semi-axes are the square roots of the eigenvalues of the 3×3 translational
         block of C (m/N), scaled so that the largest is ``size`` (m). Returns the radii
-        before scaling, in m/√N.
+        before scaling, in √(m/N).
         """
         _, geometry, _, _ = _meshcat()
         result = self.scene.stiffness(pose, k_link, joints)
@@ -203,6 +213,11 @@ class MachineViewer:
             geometry.MeshLambertMaterial(color=_ELLIPSOID_COLOUR, opacity=0.45, transparent=True),
         )
         node.set_transform(transform)
+        self.notes.append(
+            f"purple ellipsoid: translational compliance at the platform centre, semi-axes "
+            f"√λ of C_tt (√(m/N)), the longest drawn {100 * size:.3g} cm: along it, the "
+            f"weakest direction, 1 kN moves the centre {radii.max() ** 2 * 1e9:.3g} µm"
+        )
         return radii
 
     def show_deflection(
@@ -210,14 +225,16 @@ class MachineViewer:
         wrench: Sequence[float],
         pose: PoseInput = None,
         k_link: float | None = None,
-        scale: float = 1.0,
+        scale: float | None = None,
         joints: Sequence[float] | None = None,
     ) -> np.ndarray:
         """Draw the platform centre's displacement under ``wrench`` (N, N·m).
 
         ``wrench`` is ``fx fy fz mx my mz`` (world axes, moment about the platform
-        centre). The displacement C w is drawn as a line, magnified ``scale`` times.
-        Returns the small displacement ``dx dy dz dθx dθy dθz`` (m, rad).
+        centre). The displacement C w is drawn as a line, magnified ``scale`` times
+        (None: by the round factor 1, 2 or 5 × 10ⁿ that draws it about 15 % of the
+        machine's size), the factor written on the page. Returns the small displacement
+        ``dx dy dz dθx dθy dθz`` (m, rad).
         """
         _, geometry, _, _ = _meshcat()
         wrench = np.asarray(wrench, dtype=float)
@@ -225,6 +242,10 @@ class MachineViewer:
             raise InvalidParameter("wrench", wrench.tolist(), "need 6 finite values")
         result = self.scene.stiffness(pose, k_link, joints)
         displacement = result.compliance @ reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
+        if scale is None:
+            length = float(np.linalg.norm(displacement[3:]))
+            wanted = 0.15 * self.scene.camera(self.scene.configuration(pose, joints))[1]
+            scale = _round_factor(wanted / length) if length > 0 else 1.0
         start = result.pose.position
         end = start + scale * displacement[3:]
         points = np.stack([start, end], axis=1).astype(np.float32)
@@ -241,7 +262,26 @@ class MachineViewer:
         tip.set_transform(
             np.block([[np.eye(3), end[:, None]], [np.zeros((1, 3)), np.ones((1, 1))]])
         )
+        self.notes.append(
+            f"pink line: the platform centre's displacement under fx fy fz mx my mz = "
+            f"{' '.join(f'{v:g}' for v in wrench)} (N, N·m), "
+            f"{np.linalg.norm(displacement[3:]) * 1e6:.3g} µm, drawn ×{scale:g}"
+        )
         return reorder(displacement, BOOK_AXES, CARTESIAN_AXES)
+
+    def _pose_text(self, pose, joints) -> str:
+        if joints is not None:
+            return "joints " + " ".join(f"{v:g}" for v in joints) + " (degrees, m)"
+        if pose is None:
+            return "reference pose"
+        values = pose.xyz_rpy() if hasattr(pose, "xyz_rpy") else np.asarray(pose, dtype=float)
+        names = getattr(self.design, "task_coordinates", ("x", "y", "z", "roll", "pitch", "yaw"))
+        return ", ".join(
+            f"{n} = {np.degrees(v) + 0.0:.4g}°"
+            if n in ("roll", "pitch", "yaw")
+            else f"{n} = {v + 0.0:.4g} m"
+            for n, v in zip(names, values)
+        )
 
     def animate(self, path: Sequence[PoseInput], fps: float = 20.0) -> int:
         """Sweep the machine along ``path`` as a meshcat animation; return frames kept.
@@ -275,8 +315,10 @@ class MachineViewer:
         return kept
 
     def html(self) -> str:
-        """The scene as a self-contained HTML page (three.js inlined)."""
-        return self.viewer.static_html()
+        """The scene as a self-contained HTML page (three.js inlined), with its title,
+        legend and notes (:mod:`pkmkit.outputs.legend`)."""
+        overlay = legend_html(self.title, self.scene.legend, self.notes)
+        return with_overlay(self.viewer.static_html(), overlay)
 
     def save_html(self, path: str | Path, force: bool = False) -> Path:
         """Write :meth:`html` to ``path``, whole; a file that pkmkit did not write is not
