@@ -22,7 +22,8 @@ from typing import Literal
 import numpy as np
 
 from .design.chain import ChainDesign
-from .errors import InvalidDesign, InvalidParameter, PkmError
+from .design.inertia import platform_mass_of
+from .errors import InvalidParameter, PkmError
 from .kinematics.platform import PoseInput
 from .loaded import LoadedEquilibrium, loaded_equilibrium
 from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log
@@ -208,12 +209,8 @@ def weight_at_tool(design, pose: Pose) -> np.ndarray:
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.
     """
-    mass = getattr(design, "platform_mass", None)
-    if mass is None:
-        raise InvalidDesign(
-            "platform_mass", None, f"'{design.name}' gives no [platform_mass] for its weight"
-        )
-    return mass.weight_at(pose, pose.position + pose.rotation @ np.asarray(tool_point(design)))
+    at_tool = pose.position + pose.rotation @ np.asarray(tool_point(design))
+    return platform_mass_of(design).weight_at(pose, at_tool)
 
 
 def tool_deflections(
@@ -228,11 +225,8 @@ def tool_deflections(
     local = np.asarray(tool_point(design) if at == "tool" else (0.0, 0.0, 0.0), dtype=float)
     offsets = np.array([pose.rotation @ local for pose in poses]).reshape(-1, 3)
     if wrench is None:
-        if getattr(design, "platform_mass", None) is None:
-            weight_at_tool(design, Pose.from_xyz_rpy(0, 0, 0, 0, 0, 0))  # raises
-        loads = np.array(
-            [design.platform_mass.weight_at(p, p.position + r) for p, r in zip(poses, offsets)]
-        )
+        mass = platform_mass_of(design)
+        loads = np.array([mass.weight_at(p, p.position + r) for p, r in zip(poses, offsets)])
     else:
         loads = np.broadcast_to(np.asarray(wrench, dtype=float), (len(poses), 6))
     book = np.concatenate([loads[:, 3:], loads[:, :3]], axis=1)  # [m; f] at the point

@@ -120,8 +120,7 @@ class _Leg:
                 "Newton did not converge under this load",
             )
         self.q, self.wrench = q, wrench
-        _, _, J = self._forward(q)
-        H = self._geometric(q, wrench)
+        H = self._geometric(q, wrench)  # J is the converged iterate's
         system = np.block([[np.diag(self.k) + H, J.T], [J, np.zeros((6, 6))]])
         rhs = np.vstack([np.zeros((n, 6)), np.eye(6)])
         return wrench, -np.linalg.solve(system, rhs)[n:]

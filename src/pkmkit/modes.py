@@ -23,7 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InvalidDesign, InvalidParameter
+from .design.inertia import platform_mass_of
+from .errors import InvalidParameter
 from .kinematics.platform import PoseInput
 from .result import StiffnessResult
 from .routes import Method, stiffness
@@ -86,11 +87,7 @@ def natural_modes(
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.
     """
-    mass = getattr(design, "platform_mass", None)
-    if mass is None:
-        raise InvalidDesign(
-            "platform_mass", None, f"'{design.name}' gives no [platform_mass] (kg, kg·m²)"
-        )
+    mass = platform_mass_of(design)
     result = result or stiffness(design, pose, k_link, method)
     if not legs:
         M = mass.spatial_inertia(result.pose)
@@ -102,5 +99,5 @@ def natural_modes(
     M_y, T = machine.closed_mass_matrix(machine.closed_configuration(result.pose))
     T_plus = np.linalg.pinv(T)
     frequencies, shapes_y = modes_of(T_plus @ result.compliance @ T_plus.T, M_y)
-    T_pinv_T = T_plus.T @ M_y @ T_plus  # M on platform twists, within the motions
-    return Modes(design.name, result.task, frequencies, T @ shapes_y, T_pinv_T)
+    mass_on_twists = T_plus.T @ M_y @ T_plus  # M on platform twists, within the motions
+    return Modes(design.name, result.task, frequencies, T @ shapes_y, mass_on_twists)

@@ -132,7 +132,7 @@ def iter_batches(
         ) from err
     if tasks.ndim != 2 or tasks.shape[1] != design.dof:
         raise InvalidParameter("tasks", tasks.shape, f"need shape (N, {design.dof})")
-    evaluate = _evaluate
+    evaluate, compiled = _evaluate, False
     if isinstance(design, ArmDesign):
         from .serial import arm_evaluate
 
@@ -141,14 +141,13 @@ def iter_batches(
         from .chain_kernel import chain_kernel_applies, chain_kernel_evaluate
         from .screw import screw_evaluate
 
-        fast = engine != "numpy" and chain_kernel_applies(design)
-        evaluate = chain_kernel_evaluate if engine == "kernel" or fast else screw_evaluate
+        compiled = engine == "kernel" or (engine != "numpy" and chain_kernel_applies(design))
+        evaluate = chain_kernel_evaluate if compiled else screw_evaluate
     elif engine != "numpy":
         from .kernel import kernel_applies, kernel_evaluate
 
         if engine == "kernel" or kernel_applies(design):
-            evaluate = kernel_evaluate
-    compiled = evaluate.__name__ in ("kernel_evaluate", "chain_kernel_evaluate")
+            evaluate, compiled = kernel_evaluate, True
     if chunk_size is None:
         chunk_size = max(len(tasks), 1) if compiled else 16384
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:

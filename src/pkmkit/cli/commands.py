@@ -165,8 +165,7 @@ def cmd_deflection(args: argparse.Namespace) -> None:
         wrench = weight_at_tool(design, result.pose)
     moved = deflection_of(result, wrench, tool, machine_size(design, result), args.at)
     if not moved.linear:
-        k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
-        moved = with_equilibrium(moved, design, k_link, tool)
+        moved = with_equilibrium(moved, design, result.k_link, tool)
         solved = (
             "the loaded equilibrium (Newton on the closed-loop statics) is reported"
             if moved.equilibrium is not None

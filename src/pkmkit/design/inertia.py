@@ -16,7 +16,7 @@ from ..errors import InvalidDesign
 from ..pose import Pose, skew
 from ..validate import finite_vector3
 
-__all__ = ["GRAVITY", "PlatformMass"]
+__all__ = ["GRAVITY", "PlatformMass", "platform_mass_of"]
 
 GRAVITY = 9.80665
 """Standard gravity (m/s²), along −z of the world frame."""
@@ -82,3 +82,17 @@ class PlatformMass:
         centre = pose.position + pose.rotation @ np.asarray(self.centre, dtype=float)
         arm = centre - np.asarray(point_world, dtype=float)
         return np.concatenate([force, np.cross(arm, force)])
+
+
+def platform_mass_of(design) -> PlatformMass:
+    """The design's ``[platform_mass]``.
+
+    Raises:
+        InvalidDesign: for a design without one (frequencies and weights need it).
+    """
+    mass = getattr(design, "platform_mass", None)
+    if mass is None:
+        raise InvalidDesign(
+            "platform_mass", None, f"'{design.name}' gives no [platform_mass] (kg, kg·m²)"
+        )
+    return mass
