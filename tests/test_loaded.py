@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import pkmkit
-from pkmkit.loaded import _Leg, _moved, loaded_equilibrium
+from pkmkit.loaded import _Leg, loaded_equilibrium
 from pkmkit.pose import BOOK_AXES, CARTESIAN_AXES, Pose, rotation_log
 from pkmkit.screw import screw_stiffness
 
@@ -82,7 +82,7 @@ def test_loaded_stiffness_is_the_hessian_of_the_energy():
                 twist = np.zeros(6)
                 twist[i] += si * h
                 twist[j] += sj * h
-                values.append(energy(_moved(found.pose, twist)))
+                values.append(energy(found.pose.moved(twist)))
             H[i, j] = H[j, i] = (values[0] - values[1] - values[2] + values[3]) / (4 * h * h)
     K = 0.5 * (found.stiffness + found.stiffness.T)
     assert np.linalg.norm(H - K) / np.linalg.norm(K) < 1e-4

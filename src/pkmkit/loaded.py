@@ -39,7 +39,7 @@ from .errors import InvalidParameter, UnreachablePose
 from .kinematics.chains import chain_pose
 from .kinematics.platform import PoseInput
 from .kinematics.screws import chain_forward_batch
-from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rodrigues, rotation_log, skew
+from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log, skew
 from .validate import check_stiffness
 
 __all__ = ["LoadedEquilibrium", "loaded_equilibrium"]
@@ -54,13 +54,6 @@ BALANCE = 1e-10
 def _error(position, rotation, target: Pose) -> np.ndarray:
     """The twist [θ; δ] that moves the frame (position, rotation) onto ``target``."""
     return np.concatenate([rotation_log(target.rotation @ rotation.T), target.position - position])
-
-
-def _moved(pose: Pose, twist: np.ndarray) -> Pose:
-    """``pose`` moved by the small twist [θ; δ] (rotation about its centre, world axes)."""
-    angle = float(np.linalg.norm(twist[:3]))
-    R = np.eye(3) if angle == 0 else rodrigues(twist[:3] / angle, angle)
-    return Pose(pose.position + twist[3:], R @ pose.rotation)
 
 
 class _Leg:
@@ -228,7 +221,7 @@ def _balance(name: str, legs: list[_Leg], start: Pose, load: np.ndarray, local: 
             return current, stiffness, iterations
         if not np.all(np.isfinite(step)) or np.abs(step[:3]).max() > 0.5:
             break  # diverging: a smaller load step
-        current = _moved(current, step)
+        current = current.moved(step)
     raise UnreachablePose(
         name,
         "loaded force balance (N)",

@@ -26,6 +26,7 @@ import numpy as np
 from .design.inertia import platform_mass_of
 from .errors import InvalidParameter
 from .kinematics.platform import PoseInput
+from .pose import Pose
 from .result import StiffnessResult
 from .routes import Method, stiffness
 
@@ -39,6 +40,7 @@ class Modes:
     Attributes:
         mechanism: Design name.
         task: The pose's task coordinates (SI).
+        pose: The platform pose.
         frequencies: Natural frequencies (Hz), ascending.
         shapes: Mode shapes (6 × n, book order [θ; δ] at the platform centre, world
             axes), normalised to unit modal mass φᵀ M φ = 1 (rad and m per √kg).
@@ -47,6 +49,7 @@ class Modes:
 
     mechanism: str
     task: np.ndarray
+    pose: Pose
     frequencies: np.ndarray
     shapes: np.ndarray
     mass_matrix: np.ndarray
@@ -92,7 +95,7 @@ def natural_modes(
     if not legs:
         M = mass.spatial_inertia(result.pose)
         frequencies, shapes = modes_of(result.compliance, M)
-        return Modes(design.name, result.task, frequencies, shapes, M)
+        return Modes(design.name, result.task, result.pose, frequencies, shapes, M)
     from .pinocchio import ConstraintMachine
 
     machine = ConstraintMachine(design)
@@ -100,4 +103,4 @@ def natural_modes(
     T_plus = np.linalg.pinv(T)
     frequencies, shapes_y = modes_of(T_plus @ result.compliance @ T_plus.T, M_y)
     mass_on_twists = T_plus.T @ M_y @ T_plus  # M on platform twists, within the motions
-    return Modes(design.name, result.task, frequencies, T @ shapes_y, mass_on_twists)
+    return Modes(design.name, result.task, result.pose, frequencies, T @ shapes_y, mass_on_twists)

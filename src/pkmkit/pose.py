@@ -215,6 +215,14 @@ class Pose:
         """The six numbers ``x y z roll pitch yaw`` (m, rad)."""
         return np.concatenate([self.position, self.rpy()])
 
+    def moved(self, twist) -> Pose:
+        """This pose moved by the displacement [θ; δ] (rad, m; world axes): turned by the
+        rotation vector θ about its own position, then shifted by δ."""
+        twist = np.asarray(twist, dtype=float)
+        angle = float(np.linalg.norm(twist[:3]))
+        R = np.eye(3) if angle == 0 else rodrigues(twist[:3] / angle, angle)
+        return Pose(self.position + twist[3:], R @ self.rotation)
+
     def displaced(self, twist_book: np.ndarray) -> Pose:
         """The pose moved by a small twist ``[δθ; δp]`` (rad, m; book order, world axes).
 

@@ -26,8 +26,7 @@ from ..design.chain import ChainDesign
 from ..design.imported import ImportedDesign
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
-from ..kinematics.chains import chain_pose
-from ..kinematics.platform import PoseInput, platform_pose
+from ..kinematics.platform import PoseInput
 from ..kinematics.task_space import task_values
 from ..pinocchio import (
     ConstraintMachine,
@@ -37,7 +36,6 @@ from ..pinocchio import (
     SerialArm,
 )
 from ..pinocchio.models import read_model_file
-from ..pose import Pose, rodrigues
 from ..result import StiffnessResult
 from ..routes import reference_task, stiffness, workspace_ranges
 from ..urdf import assembled_urdf
@@ -77,21 +75,12 @@ def mode_path(design, modes, number: int, amplitude: float = 0.03, frames: int =
     count = modes.shapes.shape[1]
     if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= count:
         raise InvalidParameter("mode", number, f"the machine has modes 1 … {count}")
-    shape = modes.shapes[:, number - 1]
-    if len(modes.task) == 6:
-        reference = Pose.from_xyz_rpy(*modes.task)
-    elif isinstance(design, ChainDesign):
-        reference = chain_pose(design, modes.task)[0]
-    else:
-        reference = platform_pose(design, modes.task)[0]
+    shape, reference = modes.shapes[:, number - 1], modes.pose
     size = max(float(np.linalg.norm(reference.position)), 1e-3)
     scale = amplitude / max(np.abs(shape[:3]).max(), np.abs(shape[3:]).max() / size, 1e-300)
     path = []
     for t in np.linspace(0.0, 2 * np.pi, frames, endpoint=False):
-        twist = scale * np.sin(t) * shape
-        angle = float(np.linalg.norm(twist[:3]))
-        R = np.eye(3) if angle == 0 else rodrigues(twist[:3] / angle, angle)
-        moved = Pose(reference.position + twist[3:], R @ reference.rotation)
+        moved = reference.moved(scale * np.sin(t) * shape)
         names = design.task_coordinates
         path.append(moved.xyz_rpy() if len(names) == 6 else task_values(moved, names))
     return path
