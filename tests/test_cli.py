@@ -102,7 +102,7 @@ def test_negative_values_and_numpy_scalars_are_accepted(capsys):
 
     assert main(["stiffness", "rus6", "--pose", "-1e-3", "0", "0.68", "0", "-.5", "0"]) == 0
     out = capsys.readouterr().out
-    assert "x=-0.001 m" in out and "pitch=-0.5° (-0.00872665 rad)" in out
+    assert "x = -0.001 m" in out and "pitch = -0.5° (-0.00872665 rad)" in out
     assert "-0 " not in out and "=-0°" not in out
     design = load_design("rus6")
     same = analytic_stiffness(design, None, np.int64(100000))
@@ -127,7 +127,7 @@ def test_report_of_a_user_design(tmp_path, capsys):
     out = tmp_path / "report"
     argv = ["report", str(design), "--out", str(out), "--no-html", "--resolution", "4"]
     assert main(argv) == 0 and main(argv) == 0
-    assert (out / "mine" / "table.md").exists() and (out / "README.md").exists()
+    assert (out / "mine" / "table.md").exists() and (out / "index.html").exists()
     table = (out / "mine" / "table.md").read_text(encoding="utf-8")
     assert "Known discrepancy" not in table  # the bundled notes stay with the bundled file
     (out / "notes.txt").write_text("mine", encoding="utf-8")
@@ -168,3 +168,29 @@ def test_pose_errors_name_the_pose_as_typed(capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "leg 1" in err and "H = " in err
     assert "--pose 0 0 1.5 0 0 10 (m, degrees)" in err
+
+
+def test_every_option_has_help():
+    """`pkmkit --help` and every command's help say what each option is."""
+    import argparse
+
+    from pkmkit.cli.parser import build_parser
+
+    parser = build_parser()
+    assert "Kinetostatics" in parser.description and "``" not in parser.format_help()
+    commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    for name, sub in commands.choices.items():
+        assert sub.description or any(c.dest == name for c in commands._choices_actions)
+        for action in sub._actions:
+            assert action.help and action.help.strip(), (name, action.option_strings)
+
+
+def test_cli_reference_is_generated_from_the_parser():
+    """docs/cli.md is what the parser prints (regenerate with scripts/cli_reference.py)."""
+    from pathlib import Path
+
+    from pkmkit.cli.parser import cli_reference
+
+    doc = Path(__file__).resolve().parents[1] / "docs" / "cli.md"
+    assert doc.read_text(encoding="utf-8") == cli_reference()
+    assert "## pkmkit report" in doc.read_text(encoding="utf-8")

@@ -15,6 +15,7 @@ ARGUMENTS = {
     "generate_models.py": ["--out", "{tmp}"],
     "benchmark.py": ["--poses", "200", "--map-poses", "2000", "--quick"],
     "design_format.py": ["--out", "{tmp}/design-format.md"],
+    "cli_reference.py": ["--out", "{tmp}/cli.md"],
     "chain_models.py": ["--out", "{tmp}"],
     "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
 }

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -326,3 +327,85 @@ def test_pages_explain_themselves(tmp_path):
     text = page.read_text()
     assert "first links (cranks)" in text and "second links (rods)" in text
     assert "reference pose" in text and "purple ellipsoid" not in text
+    assert "<title>pkmkit: rus6: reference pose, x = 0 m" in text
+    assert "axes x, y, z in red, green, blue" in text
+
+
+BUNDLED = [
+    "rus6",
+    "rus5p",
+    "rus4p",
+    "rus3p",
+    "rus6_chain",
+    "rus5p_chain",
+    "rus4p_chain",
+    "rus3p_chain",
+    "stewart",
+    "stewart_beams",
+    "rus6_beams",
+    "hexaglide",
+    "tricept",
+]
+
+
+def _drawn(pixels: np.ndarray) -> np.ndarray:
+    """Pixels that are not the page's background (a white-to-grey-blue gradient):
+    coloured ones, or darker than it (the grey base plate, the joints)."""
+    pixels = pixels.copy()
+    height, width = pixels.shape[:2]
+    pixels[: int(0.035 * height), int(0.74 * width) :] = 1.0  # meshcat's "Open Controls" bar
+    r, g, b = pixels[..., 0], pixels[..., 1], pixels[..., 2]
+    coloured = (np.abs(r - g) > 0.12) | (np.abs(g - b) > 0.12) | (np.abs(r - b) > 0.12)
+    return coloured | ((r + g + b) / 3 < 0.7)
+
+
+@pytest.mark.parametrize("name", BUNDLED)
+def test_every_bundled_machine_is_drawn_centred(name, tmp_path, chromium):
+    """The page of each bundled machine, as the report writes it (ellipsoid included),
+    in headless Chromium: the bounding box of the drawing covers the middle of the
+    frame, is centred on it and fills a good part of it."""
+    page = tmp_path / f"{name}.html"
+    assert main(["show", name, "--ellipsoid", "--html", str(page)]) == 0
+    pixels = screenshot(chromium, page, tmp_path / f"{name}.png")
+    rows, columns = np.nonzero(_drawn(pixels))
+    height, width = pixels.shape[:2]
+    top, bottom = rows.min() / height, rows.max() / height
+    left, right = columns.min() / width, columns.max() / width
+    assert top < 0.45 and bottom > 0.55 and left < 0.45 and right > 0.55, (top, bottom, left, right)
+    assert abs((top + bottom) / 2 - 0.5) < 0.15 and abs((left + right) / 2 - 0.5) < 0.15
+    assert bottom - top > 0.35, "the machine is drawn too small"
+
+
+def _difference(a: np.ndarray, b: np.ndarray) -> int:
+    return int(np.sum(np.abs(a - b).max(axis=-1) > 0.1))
+
+
+@pytest.mark.parametrize("name", ["rus5p", "rus4p"])
+def test_ellipsoid_is_visible_on_machines_with_a_passive_leg(name, tmp_path, chromium):
+    """Where the translational compliance is nearly flat (the leg holds a direction),
+    the ellipsoid is still drawn large enough to see: thousands of pixels change."""
+    plain, with_ellipsoid = tmp_path / "plain.html", tmp_path / "ellipsoid.html"
+    assert main(["show", name, "--html", str(plain)]) == 0
+    assert main(["show", name, "--ellipsoid", "--html", str(with_ellipsoid)]) == 0
+    a = screenshot(chromium, plain, tmp_path / "a.png")
+    b = screenshot(chromium, with_ellipsoid, tmp_path / "b.png")
+    assert _difference(a, b) > 1500
+    assert "semi-axis drawn at 10 % of the longest" in with_ellipsoid.read_text() or name == "rus5p"
+
+
+def test_wrench_draws_a_force_arrow_and_a_fitted_deflection(tmp_path, chromium):
+    """A wrench on the Stewart platform with beam struts: a cyan force arrow at the
+    platform, a pink deflection line drawn to fit, its factor on the page."""
+    page = tmp_path / "load.html"
+    load = ["--wrench", "2000", "0", "-3000", "0", "0", "0"]
+    assert main(["show", "stewart_beams", *load, "--html", str(page)]) == 0
+    text = page.read_text()
+    assert "cyan arrow: the force" in text and "drawn ×" in text
+    pixels = screenshot(chromium, page, tmp_path / "load.png")
+    r, g, b = pixels[..., 0], pixels[..., 1], pixels[..., 2]
+    cyan = (g > 0.55) & (b > 0.6) & (r < 0.35)
+    pink = (r > 0.75) & (g < 0.6) & (b > 0.6)
+    assert cyan.sum() > 300 and pink.sum() > 50, (cyan.sum(), pink.sum())
+    factor = float(re.search(r"drawn ×([0-9.e+]+)", text).group(1))
+    mantissa = factor / 10 ** np.floor(np.log10(factor))
+    assert np.isclose(mantissa, [1, 2, 5]).any()

@@ -23,10 +23,17 @@
   </material>
   <link name="base">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.01" />
-      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <mass value="1.9085175370557994" />
+      <inertia ixx="0.010751315458747671" ixy="0.0" ixz="0.0" iyy="0.010751315458747671" iyz="0.0" izz="0.02147082229187774" />
     </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.15" length="0.01" />
+      </geometry>
+      <material name="base" />
+    </visual>
   </link>
   <link name="leg1_body1">
     <inertial>
@@ -1076,13 +1083,13 @@
   <link name="platform">
     <inertial>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.30536280592892784" />
-      <inertia ixx="0.00010993061013441402" ixy="0.0" ixz="0.0" iyy="0.00010993061013441402" iyz="0.0" izz="0.00010993061013441402" />
+      <mass value="0.305362805928928" />
+      <inertia ixx="0.000277371215385443" ixy="0.0" ixz="0.0" iyy="0.000277371215385443" iyz="0.0" izz="0.0005496530506720705" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
-        <sphere radius="0.03" />
+        <cylinder radius="0.060000000000000005" length="0.01" />
       </geometry>
       <material name="platform" />
     </visual>

@@ -23,10 +23,17 @@
   </material>
   <link name="base">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.01" />
-      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <mass value="1.9085175370558" />
+      <inertia ixx="0.010751315458747676" ixy="0.0" ixz="0.0" iyy="0.010751315458747676" iyz="0.0" izz="0.021470822291877755" />
     </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.15000000000000002" length="0.01" />
+      </geometry>
+      <material name="base" />
+    </visual>
   </link>
   <link name="leg1_body1">
     <inertial>
@@ -2624,12 +2631,12 @@
     <inertial>
       <origin xyz="0.0 0.0 -0.04900243199131928" rpy="0.0 0.0 0.0" />
       <mass value="15.305362805928928" />
-      <inertia ixx="0.07485810661664495" ixy="0.0" ixz="0.0" iyy="0.07485810661664495" iyz="0.0" izz="0.04810993061013442" />
+      <inertia ixx="0.07502554722189599" ixy="0.0" ixz="0.0" iyy="0.07502554722189599" iyz="0.0" izz="0.04854965305067207" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
-        <sphere radius="0.03" />
+        <cylinder radius="0.060000000000000005" length="0.01" />
       </geometry>
       <material name="platform" />
     </visual>

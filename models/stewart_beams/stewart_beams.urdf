@@ -23,10 +23,17 @@
   </material>
   <link name="base">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.01" />
-      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <mass value="17.1766578335022" />
+      <inertia ixx="0.8697114416363284" ixy="0.0" ixz="0.0" iyy="0.8697114416363284" iyz="0.0" izz="1.7391366056420985" />
     </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.45000000000000007" length="0.01" />
+      </geometry>
+      <material name="base" />
+    </visual>
   </link>
   <link name="leg1_body1">
     <inertial>
@@ -2664,14 +2671,14 @@
   </joint>
   <link name="platform">
     <inertial>
-      <origin xyz="0.0 0.0 -0.05803795611450823" rpy="0.0 0.0 0.0" />
-      <mass value="60.30536280592893" />
-      <inertia ixx="0.8316020842093556" ixy="0.0" ixz="0.0" iyy="0.8316020842093556" iyz="0.0" izz="0.8443599306101344" />
+      <origin xyz="0.0 0.0 -0.054597556259053034" rpy="0.0 0.0 0.0" />
+      <mass value="64.10543327971115" />
+      <inertia ixx="0.8932435077218168" ixy="0.0" ixz="0.0" iyy="0.8932435077218168" iyz="0.0" izz="0.9436014853690097" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
-        <sphere radius="0.03" />
+        <cylinder radius="0.22000000000000003" length="0.01" />
       </geometry>
       <material name="platform" />
     </visual>

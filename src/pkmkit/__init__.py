@@ -1,10 +1,13 @@
-"""pkmkit: kinetostatics of parallel kinematic machines with revolute actuators.
+"""pkmkit: kinetostatics and stiffness of parallel kinematic machines, on Pinocchio.
 
-Implements the models of D. Zhang, *Parallel Robotic Machine Tools*, ch. 6, by three
-routes: the book's closed-form formulas (:mod:`pkmkit.analytic`), URDF leg models in
-Pinocchio with the virtual-joint method, and Pinocchio's loop-closure constraints on
-the assembled machine (:mod:`pkmkit.pinocchio`); each also runs batched over many poses
-(:mod:`pkmkit.batch`).
+It implements D. Zhang, *Parallel Robotic Machine Tools*, ch. 6 (R-U-S machines, with
+and without a passive constraining leg), and extends it to machines whose legs are
+chains of joints, imported Extended-URDF models and serial arms. Each result comes from
+independent routes that agree to rounding: the book's closed forms
+(:mod:`pkmkit.analytic`), the product of exponentials of joint screws
+(:mod:`pkmkit.screw`), URDF models in Pinocchio with the virtual-joint method and with
+loop-closure constraints (:mod:`pkmkit.pinocchio`), and matrix structural analysis
+(:mod:`pkmkit.msa`); :mod:`pkmkit.batch` evaluates many poses at once.
 """
 
 from .analytic import analytic_stiffness

@@ -49,7 +49,9 @@ def analytic_stiffness(
         limit: Largest accepted condition number of A, B (or A·J_{n+1}).
 
     Raises:
-        InvalidParameter, UnreachablePose, SingularConfiguration.
+        InvalidParameter: for a link stiffness that is not positive or a bad pose.
+        UnreachablePose: where a leg cannot reach the pose.
+        SingularConfiguration: where A, B (or A·J_{n+1}) is past ``limit``.
     """
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     pose, task, q = platform_pose(design, pose)

@@ -16,7 +16,7 @@ from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from ..indices import stiffness_indices
-from ..kinematics.task_space import TASK_UNITS
+from ..kinematics.task_space import TASK_UNITS, task_text
 from ..outputs.maps import MAX_RESOLUTION
 from ..pose import CARTESIAN_AXES
 from ..validate import check_stiffness
@@ -50,8 +50,23 @@ __all__ = [
 ]
 
 
+def _clean_blocks(matrix: np.ndarray, axes: Sequence[str]) -> np.ndarray:
+    """``matrix`` with rounding noise printed as 0: an entry below 1e-12 of the largest
+    of its unit block (translation-translation, translation-rotation, rotation-rotation)
+    is 0, and no entry is -0."""
+    matrix = np.array(matrix, dtype=float)
+    rotational = np.array([a.startswith("r") for a in axes])
+    for rows in (rotational, ~rotational):
+        for columns in (rotational, ~rotational):
+            block = np.ix_(rows, columns)
+            scale = np.abs(matrix[block]).max(initial=0.0)
+            matrix[block] = np.where(np.abs(matrix[block]) <= 1e-12 * scale, 0.0, matrix[block])
+    return matrix + 0.0
+
+
 def _format_matrix(matrix: np.ndarray, axes: Sequence[str]) -> str:
     head = "      " + "".join(f"{a:>14}" for a in axes)
+    matrix = _clean_blocks(matrix, axes)
     rows = [f"{a:>6}" + "".join(f"{v:14.6g}" for v in row) for a, row in zip(axes, matrix)]
     return "\n".join([head, *rows])
 
@@ -240,18 +255,6 @@ def cmd_modes(args: argparse.Namespace) -> None:
         print(f"  {number:4d}  {frequency:14.4g}  {values}")
 
 
-def _task_text(names, values) -> str:
-    """Task coordinates as typed (m, and degrees for angles, with their SI value)."""
-    parts = []
-    for name, value in zip(names, values):
-        value = float(value) + 0.0
-        if TASK_UNITS[name] == "rad":
-            parts.append(f"{name}={math.degrees(value) + 0.0:.6g}° ({value:.6g} rad)")
-        else:
-            parts.append(f"{name}={value:.6g} m")
-    return ", ".join(parts)
-
-
 def _finite_or_none(value: float) -> float | None:
     """JSON has no infinity: an infinite stiffness (a rigidly held direction) is null."""
     return float(value) if math.isfinite(value) else None
@@ -289,13 +292,9 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
         return
     links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
     print(f"{result.mechanism} ({result.method}, {links})")
-    print(f"task coordinates: {_task_text(design.task_coordinates, result.task)}")
-    x, y, z, roll, pitch, yaw = _clean(result.pose.xyz_rpy())  # no "-0"
-    roll, pitch, yaw = np.degrees([roll, pitch, yaw]) + 0.0
-    print(
-        f"platform pose: x={x:.6g} y={y:.6g} z={z:.6g} m, "
-        f"roll={roll:.6g}° pitch={pitch:.6g}° yaw={yaw:.6g}°"
-    )
+    print(f"task coordinates: {task_text(design.task_coordinates, result.task, 6, si=True)}")
+    full = ("x", "y", "z", "roll", "pitch", "yaw")
+    print(f"platform pose: {task_text(full, result.pose.xyz_rpy(), 6)}")
     which = "A·J_{n+1}" if design.constrained else "A"
     print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
     if result.near_singular(args.flag_limit):
@@ -391,16 +390,53 @@ def _show(viewer, task, k_link: float | None, args) -> None:
         time.sleep(1e9 if args.seconds is None else args.seconds)
 
 
+def workspace_from_args(values: Sequence[str] | None) -> dict[str, tuple[float, float]] | None:
+    """``NAME=LOW:HIGH`` ranges (m; degrees for angles) to SI ranges."""
+    if not values:
+        return None
+    ranges = {}
+    for text in values:
+        name, _, bounds = text.partition("=")
+        low, _, high = bounds.partition(":")
+        if name not in TASK_UNITS:
+            raise InvalidParameter(
+                "--workspace", text, f"need NAME=LOW:HIGH with NAME one of {' '.join(TASK_UNITS)}"
+            )
+        try:
+            pair = (float(low), float(high))
+        except ValueError as err:
+            raise InvalidParameter("--workspace", text, "need NAME=LOW:HIGH, numbers") from err
+        if not all(math.isfinite(v) for v in pair) or not pair[0] < pair[1]:
+            raise InvalidParameter("--workspace", text, "need finite LOW < HIGH")
+        if name in ranges:
+            raise InvalidParameter("--workspace", text, f"{name} is given twice")
+        angle = TASK_UNITS[name] == "rad"
+        ranges[name] = tuple(math.radians(v) for v in pair) if angle else pair
+    return ranges
+
+
 def cmd_report(args: argparse.Namespace) -> None:
-    from ..outputs.report import REPORT_MACHINES, write_report
+    from ..outputs.report import REPORT_MACHINES, ReportSettings, write_report
 
     if not 2 <= args.resolution <= MAX_RESOLUTION:
         raise InvalidParameter(
             "--resolution", args.resolution, f"need 2 … {MAX_RESOLUTION} points a side"
         )
+    for flag, value in (("--k-act", args.k_act), ("--k-link", args.k_link)):
+        if value is not None:
+            check_stiffness(flag, value)
+    if args.wrench is not None and not all(math.isfinite(v) for v in args.wrench):
+        raise InvalidParameter("--wrench", args.wrench, "values must be finite")
+    settings = ReportSettings(
+        k_act=args.k_act,
+        k_link=args.k_link,
+        workspace=workspace_from_args(args.workspace),
+        wrench=None if args.wrench is None else tuple(args.wrench),
+        resolution=args.resolution,
+    )
     machines = tuple(args.mechanisms) or REPORT_MACHINES
     paths = write_report(
-        args.out, machines, html=not args.no_html, resolution=args.resolution, force=args.force
+        args.out, machines, html=not args.no_html, force=args.force, settings=settings
     )
     print(f"report written to {args.out}/:")
     for path in paths:

@@ -18,9 +18,10 @@ import numpy as np
 
 from ..errors import PkmError, SingularConfiguration, UnreachablePose
 from ..outputs.maps import MAX_RESOLUTION
+from ..outputs.report import DEFAULT_RESOLUTION
 from . import commands
 
-__all__ = ["main"]
+__all__ = ["build_parser", "cli_reference", "main"]
 
 EXIT_USER_ERROR = 2
 
@@ -218,11 +219,34 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument(
         "--resolution",
         type=int,
-        default=31,
+        default=DEFAULT_RESOLUTION,
         help=f"map grid points along each axis, 2 … {MAX_RESOLUTION} (default: %(default)s)",
     )
+    report.add_argument(
+        "--k-act", type=float, help="actuator stiffness of every leg (N·m/rad; N/m for slides)"
+    )
+    report.add_argument(
+        "--k-link",
+        type=float,
+        help="link stiffness (N·m/rad) of the maps, deflections, modes and pages "
+        "(default: rigid links)",
+    )
+    report.add_argument(
+        "--workspace",
+        nargs="+",
+        metavar="NAME=LOW:HIGH",
+        help="map ranges of task coordinates (m; degrees for roll, pitch, yaw), "
+        "e.g. x=-0.05:0.05 y=-0.05:0.05; one range replaces that coordinate's",
+    )
+    report.add_argument(
+        "--wrench",
+        type=float,
+        nargs=6,
+        metavar=("FX", "FY", "FZ", "MX", "MY", "MZ"),
+        help="cutting load at the tool (N, N·m, world axes) for the deflection maps and pages",
+    )
     add_force(report, "files")
-    report.set_defaults(run=commands.cmd_report, k_act=None)
+    report.set_defaults(run=commands.cmd_report)
 
     fk = sub.add_parser("fk", help="closed-loop forward kinematics: actuated joints → pose")
     add_mechanism(fk)
@@ -245,6 +269,35 @@ def build_parser() -> argparse.ArgumentParser:
     add_force(urdf, "files")
     urdf.set_defaults(run=commands.cmd_urdf)
     return parser
+
+
+def cli_reference(width: int = 88) -> str:
+    """The command-line reference (Markdown): ``pkmkit --help`` and every command's help,
+    as the parser prints them at ``width`` columns (docs/cli.md is this text)."""
+    parser = build_parser()
+    commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+
+    def text(p: argparse.ArgumentParser) -> str:
+        p.formatter_class = lambda prog: argparse.HelpFormatter(prog, width=width)
+        return p.format_help().rstrip()
+
+    lines = [
+        "# Command line",
+        "",
+        "Every command takes SI units but for angles, which it reads and echoes in degrees."
+        " A user error (unknown machine, bad design file, unreachable or singular pose,"
+        " bad number) prints one line on stderr and exits with status 2; output files are"
+        " written whole or not at all.",
+        "",
+        "This page is generated from the parser (`scripts/cli_reference.py`).",
+        "",
+        "```text",
+        text(parser),
+        "```",
+    ]
+    for name, sub in commands.choices.items():
+        lines += ["", f"## pkmkit {name}", "", "```text", text(sub), "```"]
+    return "\n".join(lines) + "\n"
 
 
 def main(argv: Sequence[str] | None = None) -> int:

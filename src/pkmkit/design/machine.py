@@ -109,6 +109,13 @@ class Workspace:
         for name, value in self.fixed.items():
             _check_finite(f"workspace.{name}", value)
 
+    def with_ranges(self, ranges: dict[str, tuple[float, float]]) -> Workspace:
+        """This region with ``ranges`` (SI) replacing its own; a coordinate given a
+        range is no longer fixed."""
+        ranges = {name: (float(low), float(high)) for name, (low, high) in ranges.items()}
+        fixed = {n: v for n, v in self.fixed.items() if n not in ranges}
+        return Workspace(ranges, fixed)
+
 
 @dataclass(frozen=True)
 class MachineDesign:

@@ -23,12 +23,33 @@ __all__ = [
     "task_array",
     "task_jacobian",
     "task_jacobian_batch",
+    "task_text",
     "task_values",
     "task_values_batch",
 ]
 
 TASK_UNITS = {"x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 """Unit of each task coordinate (SI)."""
+
+
+def _tidy(value: float, digits: int) -> float:
+    """``value`` rounded to ``digits`` significant digits, with -0 and values below
+    1e-12 (rounding noise of a pose at the origin) turned into 0."""
+    value = float(value)
+    return 0.0 if abs(value) < 1e-12 else float(f"{value:.{digits}g}") + 0.0
+
+
+def task_text(names: Sequence[str], values, digits: int = 4, si: bool = False) -> str:
+    """Task coordinates as people read them: ``x = 0.01 m, roll = 5°`` (angles in degrees;
+    with ``si`` also in rad), ``digits`` significant digits, never ``-0``."""
+    parts = []
+    for name, value in zip(names, np.asarray(values, dtype=float).ravel()):
+        if TASK_UNITS[name] == "rad":
+            text = f"{name} = {_tidy(np.degrees(value), digits):.{digits}g}°"
+            parts.append(text + (f" ({_tidy(value, digits):.{digits}g} rad)" if si else ""))
+        else:
+            parts.append(f"{name} = {_tidy(value, digits):.{digits}g} m")
+    return ", ".join(parts)
 
 
 def task_array(values, names: Sequence[str]) -> np.ndarray:

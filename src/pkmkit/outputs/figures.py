@@ -1,8 +1,13 @@
 """Figures of maps and of the link-stiffness sweep (matplotlib, imported lazily).
 
 Each function returns a matplotlib Figure; nothing is shown or saved here, so that a
-test can read the labels back. Gaps (unreachable or singular points) stay blank: the
-colour map's "bad" colour is transparent and the colour range ignores them.
+test can read the labels back. Every map panel is drawn by
+:func:`pkmkit.outputs.panels.draw_panel` (robust colour scale, hatched gaps, outlined
+flags, the reference pose marked), with one legend under the figure. Titles name the
+quantity; its unit is on the colour bar (maps) or the axis (sweeps), never both.
+
+A machine shows one quantity everywhere, as its table does: the stiffness of a 6-dof
+machine, the compliance of a machine with a passive leg.
 """
 
 from __future__ import annotations
@@ -12,15 +17,16 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
-from ..kinematics.task_space import TASK_UNITS
+from ..kinematics.task_space import task_text
 from ..result import QUANTITY_UNITS
 from ..validate import check_option
 from .maps import WorkspaceMap
+from .panels import draw_panel, legend_handles
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
-__all__ = ["deflection_figure", "k_link_figure", "map_figure"]
+__all__ = ["deflection_figure", "indices_figure", "k_link_figure", "map_figure"]
 
 _SYMBOL = {"x": "x", "y": "y", "z": "z", "rx": "θx", "ry": "θy", "rz": "θz"}
 
@@ -36,82 +42,120 @@ def _pyplot():
     return plt
 
 
+def _symbol(quantity: str, axis: str) -> str:
+    return ("K" if quantity == "stiffness" else "κ") + _SYMBOL[axis]
+
+
 def _label(quantity: str, axis: str) -> str:
-    letter = "K" if quantity == "stiffness" else "κ"
-    return f"{letter}{_SYMBOL[axis]} ({QUANTITY_UNITS[quantity][axis]})"
+    return f"{_symbol(quantity, axis)} ({QUANTITY_UNITS[quantity][axis]})"
 
 
-MapValues = Literal["diagonal", "eigenvalues"]
+def map_setting(m: WorkspaceMap) -> str:
+    """The map's links, the fixed task coordinates and the dependent ones, for titles."""
+    links = "rigid links" if m.k_link is None else f"k_link = {m.k_link:g} N·m/rad"
+    fixed = task_text(tuple(m.fixed), tuple(m.fixed.values()))
+    parts = [links] + ([fixed] if fixed else [])
+    if m.dependent:
+        parts.append(f"{', '.join(m.dependent)} set by the passive leg")
+    return "; ".join(parts)
+
+
+def _finish(fig, m: WorkspaceMap, title: str) -> None:
+    fig.suptitle(f"{m.mechanism}: {title}\n{map_setting(m)}")
+    fig.legend(handles=legend_handles(m), loc="outside lower center", ncols=4, fontsize=9)
+
+
+def _held(quantity: str, axis: str) -> str:
+    what = "translation" if axis in ("x", "y", "z") else "rotation"
+    value = "0" if quantity == "compliance" else "∞"
+    return f"{_symbol(quantity, axis)} ≡ {value}:\nthe passive leg holds this {what}\nrigidly (constrained)"
+
+
+MapValues = Literal["diagonal"]
 
 
 def map_figure(workspace_map: WorkspaceMap, values: MapValues = "diagonal") -> Figure:
-    """Six panels over the grid: the diagonal terms (as Fig. 6.4) or the eigenvalues."""
-    check_option("values", values, ("diagonal", "eigenvalues"))
+    """Six panels over the grid: the diagonal terms of K or C (as Fig. 6.4)."""
+    check_option("values", values, ("diagonal",))
     plt = _pyplot()
     m = workspace_map
-    data = m.diagonal if values == "diagonal" else m.eigenvalues
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5), constrained_layout=True)
-    u_name, v_name = m.grid_names
-    links = "rigid links" if m.k_link is None else f"k_link = {m.k_link:g} N·m/rad"
-    what = "diagonal terms" if values == "diagonal" else "eigenvalues"
-    fixed = ", ".join(f"{n} = {v:g} {TASK_UNITS[n]}" for n, v in m.fixed.items())
-    fig.suptitle(f"{m.mechanism}: {m.quantity} {what}, {links}; {fixed}")
-    cmap = plt.get_cmap("viridis").with_extremes(bad=(0.0, 0.0, 0.0, 0.0))
-    scale = np.nanmax(np.abs(data)) if np.isfinite(data).any() else 1.0
+    fig, axes = plt.subplots(2, 3, figsize=(13, 8.2), layout="constrained")
+    finite = m.diagonal[np.isfinite(m.diagonal)]
+    scale = float(np.abs(finite).max()) if finite.size else 0.0
     for k, ax in enumerate(axes.flat):
-        panel = np.ma.masked_invalid(data[:, :, k])
-        # Entries at rounding level (constrained directions of a rigid passive leg) are
-        # zero: drawn as zero, not as colourful noise.
-        zero = panel.count() > 0 and np.abs(panel).max() <= 1e-12 * scale
-        if zero:
-            panel = np.ma.where(panel.mask, panel, 0.0)
-        constant = panel.count() > 0 and np.ptp(panel.compressed()) <= 1e-12 * scale
-        image = ax.pcolormesh(m.u, m.v, panel, cmap=cmap, shading="nearest")
-        if m.flagged.any():
-            ax.contour(
-                m.u, m.v, m.flagged.astype(float), levels=[0.5], colors="red", linewidths=1.0
-            )
-        if values == "diagonal":
-            title = _label(m.quantity, m.axes[k])
-            unit = QUANTITY_UNITS[m.quantity][m.axes[k]]
-        else:
-            title, unit = f"eigenvalue {k + 1}", "mixed units"
-        ax.set_title(title + (" ≡ 0 (constrained)" if zero else " (constant)" if constant else ""))
-        ax.set_xlabel(f"{u_name} ({TASK_UNITS[u_name]})")
-        ax.set_ylabel(f"{v_name} ({TASK_UNITS[v_name]})")
-        ax.set_aspect("auto")
-        fig.colorbar(image, ax=ax, label=unit)
+        axis = m.axes[k]
+        draw_panel(
+            fig,
+            ax,
+            m,
+            m.diagonal[:, :, k],
+            _symbol(m.quantity, axis),
+            QUANTITY_UNITS[m.quantity][axis],
+            _held(m.quantity, axis),
+            scale,
+        )
+    _finish(fig, m, f"{m.quantity} diagonal terms at the platform centre")
     return fig
 
 
-def k_link_figure(
-    mechanism: str,
-    k_links: np.ndarray,
-    diagonals: np.ndarray,
-    rigid: np.ndarray | None,
-    axes: Sequence[str],
-    k_act: float,
-) -> Figure:
-    """Each stiffness term against k_link on log axes (as Fig. 6.3).
+def index_panels(m: WorkspaceMap) -> list[tuple[str, str, np.ndarray, str]]:
+    """(title, unit, values, note if held) of the engineering indices of a map: the
+    weakest translational and rotational stiffness (6-dof machines) or the largest
+    compliance (machines with a passive leg), and the condition number."""
+    with np.errstate(divide="ignore"):
+        if m.quantity == "stiffness":
+            panels = [
+                ("weakest translational stiffness", "N/m", m.translational[:, :, 0], ""),
+                ("weakest rotational stiffness", "N·m/rad", m.rotational[:, :, 0], ""),
+            ]
+        else:
+            held = "≡ 0: the passive leg holds every {} rigidly"
+            panels = [
+                (
+                    "largest translational compliance",
+                    "m/N",
+                    1.0 / m.translational[:, :, 0],
+                    held.format("translation"),
+                ),
+                (
+                    "largest rotational compliance",
+                    "rad/(N·m)",
+                    1.0 / m.rotational[:, :, 0],
+                    held.format("rotation"),
+                ),
+            ]
+    panels.append(("condition number of the Jacobian", "dimensionless", m.condition, ""))
+    return panels
 
-    Args:
-        diagonals: Shape (len(k_links), 6), stiffness diagonal in the order ``axes``.
-        rigid: The rigid-link diagonal (``inf`` where the passive leg constrains), or None.
-    """
+
+def indices_figure(
+    workspace_map: WorkspaceMap,
+    deflection_um: np.ndarray | None = None,
+    wrench_text: str = "",
+) -> Figure:
+    """The engineering indices over the grid (:func:`index_panels`) and, given
+    ``deflection_um`` (nv, nu), the tool deflection under the wrench ``wrench_text``."""
     plt = _pyplot()
-    fig, panels = plt.subplots(2, 3, figsize=(13, 7.5), constrained_layout=True)
-    fig.suptitle(
-        f"{mechanism}: stiffness against the lumped link stiffness (k_act = {k_act:g} N·m/rad)"
-    )
-    for k, ax in enumerate(panels.flat):
-        ax.loglog(k_links, diagonals[:, k], color="tab:blue", label="flexible links")
-        if rigid is not None and np.isfinite(rigid[k]):
-            ax.axhline(rigid[k], color="tab:orange", linestyle="--", label="rigid links")
-        ax.set_title(_label("stiffness", axes[k]))
-        ax.set_xlabel("k_link (N·m/rad)")
-        ax.set_ylabel(_label("stiffness", axes[k]))
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
+    m = workspace_map
+    panels = index_panels(m)
+    if deflection_um is not None:
+        beyond = int(np.sum(m.valid & ~np.isfinite(deflection_um)))
+        title = "tool deflection" + (
+            f" ({beyond} points beyond\nthe linear model left blank)" if beyond else ""
+        )
+        everywhere = (
+            "beyond the linear model at every point\n(rotation or strain > 10⁻³):\n"
+            "pkmkit deflection gives the loaded equilibrium"
+        )
+        panels.append((title, "µm", deflection_um, everywhere))
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 5.0), layout="constrained")
+    for ax, (title, unit, values, held) in zip(np.atleast_1d(axes), panels):
+        values = np.where(np.isfinite(values), values, np.nan) if not held else values
+        draw_panel(fig, ax, m, values, title, unit, held, 0.0)
+    what = "engineering indices"
+    if deflection_um is not None:
+        what += f"; tool deflection under {wrench_text} (linear model)"
+    _finish(fig, m, what)
     return fig
 
 
@@ -120,12 +164,64 @@ def deflection_figure(workspace_map: WorkspaceMap, microns: np.ndarray, what: st
     (nv, nu) with NaN at gaps, under the load ``what`` (for the title)."""
     plt = _pyplot()
     m = workspace_map
-    fig, ax = plt.subplots(figsize=(5.6, 4.4), layout="constrained")
-    image = ax.pcolormesh(m.u, m.v, microns, cmap="magma", shading="nearest")
-    colorbar = fig.colorbar(image, ax=ax)
-    colorbar.set_label("|tool displacement| (µm)")
-    first, second = m.grid_names
-    ax.set_xlabel(f"{first} ({'m' if first in 'xyz' else 'rad'})")
-    ax.set_ylabel(f"{second} ({'m' if second in 'xyz' else 'rad'})")
-    ax.set_title(f"{m.mechanism}: tool deflection under {what}", fontsize=10)
+    fig, ax = plt.subplots(figsize=(6.4, 5.6), layout="constrained")
+    draw_panel(fig, ax, m, microns, "|tool displacement|", "µm", "", 0.0)
+    fig.suptitle(f"{m.mechanism}: tool deflection under {what}\n{map_setting(m)}", fontsize=10)
+    fig.legend(handles=legend_handles(m), loc="outside lower center", ncols=2, fontsize=8)
+    return fig
+
+
+def k_link_figure(
+    mechanism: str,
+    k_links: np.ndarray,
+    diagonals: np.ndarray,
+    rigid: np.ndarray,
+    axes: Sequence[str],
+    k_act: float,
+    quantity: str = "stiffness",
+    pose: str = "reference pose",
+    k_act_unit: str = "N·m/rad",
+) -> Figure:
+    """Each diagonal term of K (or C) against k_link on log axes (as Fig. 6.3), with the
+    rigid-link value as a dashed asymptote.
+
+    Args:
+        diagonals: Shape (len(k_links), 6), in the order ``axes``.
+        rigid: The rigid-link diagonal; a term that is 0 (C) or ``inf`` (K) there is
+            held by the passive leg, and the panel says so.
+        pose: The pose of the sweep, for the title.
+    """
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    plt = _pyplot()
+    fig, panels = plt.subplots(2, 3, figsize=(13, 7.8), layout="constrained")
+    fig.suptitle(
+        f"{mechanism}: {quantity} against the lumped link stiffness k_link\n"
+        f"{pose}; k_act = {k_act:g} {k_act_unit}"
+    )
+    for k, ax in enumerate(panels.flat):
+        unit = QUANTITY_UNITS[quantity][axes[k]]
+        ax.loglog(k_links, diagonals[:, k], color="tab:blue", label="flexible links")
+        held = not np.isfinite(rigid[k]) or rigid[k] <= 1e-12 * np.abs(diagonals).max()
+        if held:
+            limit = "0" if quantity == "compliance" else "∞"
+            ax.plot([], [], " ", label=f"rigid links: {limit} (held by the passive leg)")
+        else:
+            label = f"rigid links: {rigid[k]:.4g} {unit}"
+            ax.axhline(rigid[k], color="tab:orange", linestyle="--", label=label)
+        column = diagonals[:, k]
+        constant = np.ptp(column) <= 1e-9 * np.abs(column).max()
+        ax.set_title(_symbol(quantity, axes[k]) + (" (independent of k_link)" if constant else ""))
+        if constant and column[0] > 0:
+            ax.set_ylim(column[0] / 1.5, column[0] * 1.5)
+        ax.set_xlabel("k_link (N·m/rad)")
+        ax.set_ylabel(f"{_symbol(quantity, axes[k])} ({unit})")
+        low, high = ax.get_ylim()
+        if high / low < 30:  # a plateau: label every 1…9 × 10ⁿ tick, in plain numbers
+            plain = FuncFormatter(lambda value, _: f"{value:.3g}")
+            ax.yaxis.set_major_locator(LogLocator(subs=tuple(range(1, 10))))
+            ax.yaxis.set_major_formatter(plain)
+            ax.yaxis.set_minor_formatter(NullFormatter())
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
     return fig

@@ -30,7 +30,10 @@ def legend_html(title: str, entries: list[tuple[tuple, str]], notes: list[str]) 
     )
 
 
-def with_overlay(page: str, overlay: str) -> str:
-    """``page`` (a self-contained HTML document) with ``overlay`` at the end of its body."""
+def with_overlay(page: str, overlay: str, title: str | None = None) -> str:
+    """``page`` (a self-contained HTML document) with ``overlay`` at the end of its body
+    and, given ``title``, that document title instead of meshcat's."""
+    if title is not None:
+        page = page.replace("<title>MeshCat</title>", f"<title>{html.escape(title)}</title>", 1)
     at = page.rfind("</body>")
     return page + overlay if at < 0 else page[:at] + overlay + page[at:]

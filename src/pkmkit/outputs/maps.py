@@ -63,6 +63,14 @@ class WorkspaceMap:
         valid: Shape (nv, nu): the model was evaluated there.
         flagged: Shape (nv, nu): valid, but closer to singular than ``flag_limit``.
         gaps: Why points are gaps: ``"unreachable"`` or ``"singular"`` → count.
+        status: Shape (nv, nu): :data:`pkmkit.result.STATUS_NAMES` code of each point.
+        translational, rotational: Shape (nv, nu, 2): weakest and stiffest
+            translational (N/m) and rotational (N·m/rad) stiffness at the platform
+            centre (:mod:`pkmkit.indices`); ``inf`` where held rigidly, NaN at gaps.
+        reference: The reference pose's values of the two grid coordinates (SI).
+        dependent: Pose coordinates that are not task coordinates (set by the passive
+            leg), for titles.
+        flag_limit: The condition number above which points are flagged.
     """
 
     mechanism: str
@@ -79,6 +87,12 @@ class WorkspaceMap:
     valid: np.ndarray
     flagged: np.ndarray
     gaps: dict[str, int] = field(default_factory=dict)
+    status: np.ndarray | None = None
+    translational: np.ndarray | None = None
+    rotational: np.ndarray | None = None
+    reference: tuple[float, float] | None = None
+    dependent: tuple[str, ...] = ()
+    flag_limit: float = DEFAULT_FLAG_LIMIT
 
     def task_at(self, row: int, column: int, design: MachineDesign) -> np.ndarray:
         """Task coordinates of grid point (row, column), in the design's order."""
@@ -117,7 +131,7 @@ def _grid(design: MachineDesign, resolution: int):
     }
     names = tuple(n for n in design.task_coordinates if n in ranges)
     u, v = (np.linspace(*ranges[n], resolution) for n in names)
-    return names, u, v, fixed
+    return names, u, v, fixed, tuple(reference[n] for n in names)
 
 
 def map_values(
@@ -180,7 +194,7 @@ def compute_map(
     show_progress: bool = True,
 ) -> WorkspaceMap:
     """Evaluate the model over the design's workspace grid by the batched route."""
-    names, u, v, fixed = _grid(design, resolution)
+    names, u, v, fixed, reference = _grid(design, resolution)
     grid = {names[0]: np.tile(u, len(v)), names[1]: np.repeat(v, len(u))}
     tasks = np.stack(
         [
@@ -212,6 +226,12 @@ def compute_map(
         status == 0,
         values["flagged"].reshape(shape),
         gaps,
+        status,
+        values["translational"].reshape(*shape, 2),
+        values["rotational"].reshape(*shape, 2),
+        reference,
+        tuple(n for n in TASK_UNITS if n not in design.task_coordinates),
+        flag_limit,
     )
 
 

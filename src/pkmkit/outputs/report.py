@@ -1,14 +1,19 @@
-"""``pkmkit report``: tables, maps, figures and a Meshcat page for every bundled machine.
+"""``pkmkit report``: tables, maps, figures and a Meshcat page of each machine.
 
-The report is what a designer looks at first: for each reference machine it writes the
-analog of the chapter's table (Markdown and JSON), the workspace map of Fig. 6.4 (data
-and figures), the link-stiffness sweep of Fig. 6.3, and a static Meshcat page.
+The report is what a designer looks at first. For every machine, bundled or a design
+file, it writes the analog of the chapter's table (Markdown and JSON), the workspace
+map of Fig. 6.4 (data, the diagonal terms and the engineering indices), the
+link-stiffness sweep of Fig. 6.3, the tool's deflection under a cutting wrench and
+under the platform's weight where those are given, the natural modes, and a static
+Meshcat page; ``index.html`` shows it all on one page (:mod:`pkmkit.outputs.report_page`).
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from contextlib import contextmanager
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -18,12 +23,22 @@ from ..design.loader import load_design
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from ..files import output_folder
-from ..pose import CARTESIAN_AXES
-from ..routes import stiffness
+from ..kinematics.task_space import task_text
+from ..result import DISPLAY_AXES, reported_quantity
+from ..routes import reference_task, stiffness
+from ..validate import check_stiffness
 from .maps import compute_map, save_map
-from .tables import render_markdown, stiffness_table, table_json
+from .report_page import MachineSection, index_html
+from .tables import render_html, render_markdown, stiffness_table, table_json
 
-__all__ = ["REPORT_MACHINES", "k_link_sweep", "write_report"]
+__all__ = [
+    "REPORT_MACHINES",
+    "ReportSettings",
+    "k_link_sweep",
+    "map_batch",
+    "tool_deflection_grid",
+    "write_report",
+]
 
 REPORT_MACHINES = (
     "rus6",
@@ -37,58 +52,118 @@ REPORT_MACHINES = (
     "tricept",
 )
 SWEEP_K_LINKS = np.logspace(3, 10, 57)
+DEFAULT_RESOLUTION = 61
+"""Map points a side: 61 × 61 resolves the maps' features at 1 mm on the bundled machines."""
+
+
+@dataclass(frozen=True)
+class ReportSettings:
+    """What ``pkmkit report`` varies from the designs' own values.
+
+    Attributes:
+        k_act: Actuator stiffness of every leg (N·m/rad, N/m for slides), or None.
+        k_link: Link stiffness of the maps, the deflections, the modes and the pages
+            (N·m/rad), or None for rigid links (but for a design's beams).
+        workspace: Map ranges (SI) per task coordinate: two replace the design's, one
+            replaces the range of its coordinate.
+        wrench: The cutting load ``fx fy fz mx my mz`` (N, N·m) at the tool, world
+            axes, for the deflection maps and pages, or None.
+        resolution: Map points a side.
+    """
+
+    k_act: float | None = None
+    k_link: float | None = None
+    workspace: dict[str, tuple[float, float]] | None = None
+    wrench: tuple[float, ...] | None = None
+    resolution: int = DEFAULT_RESOLUTION
+
+    def __post_init__(self) -> None:
+        if self.k_act is not None:
+            check_stiffness("k_act", self.k_act)
+        if self.k_link is not None:
+            check_stiffness("k_link", self.k_link)
+        if self.wrench is not None:
+            wrench = np.asarray(self.wrench, dtype=float)
+            if wrench.shape != (6,) or not np.all(np.isfinite(wrench)):
+                raise InvalidParameter("wrench", list(self.wrench), "need fx fy fz mx my mz")
+
+    def applied(self, design: MachineDesign) -> MachineDesign:
+        """``design`` with this actuator stiffness and workspace."""
+        if self.k_act is not None:
+            design = design.with_actuator_stiffness(self.k_act)
+        if self.workspace:
+            unknown = [n for n in self.workspace if n not in design.task_coordinates]
+            if unknown:
+                raise InvalidParameter(
+                    "workspace",
+                    unknown[0],
+                    f"not a task coordinate of {design.name} ({' '.join(design.task_coordinates)})",
+                )
+            given = dict(self.workspace)
+            ranges = given if len(given) >= 2 else {**design.workspace.ranges, **given}
+            design = replace(design, workspace=design.workspace.with_ranges(ranges))
+        return design
 
 
 def k_link_sweep(
-    design: MachineDesign, k_links: np.ndarray = SWEEP_K_LINKS
-) -> tuple[np.ndarray, np.ndarray | None]:
-    """Stiffness diagonal (x y z rx ry rz) for each k_link, and the rigid one (or None)."""
-    diagonals = np.array(
-        [np.diag(stiffness(design, None, k).stiffness_in(CARTESIAN_AXES)) for k in k_links]
-    )
-    rigid = None
-    if not design.constrained:
-        rigid = np.diag(stiffness(design).stiffness_in(CARTESIAN_AXES))
-    return diagonals, rigid
+    design: MachineDesign, k_links: np.ndarray = SWEEP_K_LINKS, pose=None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The diagonal of the machine's quantity (K of a 6-dof machine, C of one with a
+    passive leg, in its display order) for each k_link, and with rigid links."""
+    quantity = reported_quantity(design.constrained)
+    axes = DISPLAY_AXES[quantity]
+
+    def diagonal(result) -> np.ndarray:
+        matrix = (
+            result.stiffness_in(axes) if quantity == "stiffness" else result.compliance_in(axes)
+        )
+        return np.diag(matrix)
+
+    diagonals = np.array([diagonal(stiffness(design, pose, k)) for k in k_links])
+    return diagonals, diagonal(stiffness(design, pose))
 
 
 def write_report(
     out: str | Path,
-    machines: tuple[str | Path, ...] = REPORT_MACHINES,
+    machines: Sequence[str | Path] = REPORT_MACHINES,
     html: bool = True,
-    resolution: int = 31,
+    resolution: int | None = None,
     show_progress: bool = True,
     force: bool = False,
+    settings: ReportSettings | None = None,
 ) -> list[Path]:
-    """Write the report into ``out`` whole, or nothing at all; return the files written.
+    """Write the report into ``out`` whole, or nothing at all; return the files written
+    (``index.html`` first).
 
-    A progress bar on stderr follows the steps (table, map, figures, sweep, page). The
-    files are staged and moved into ``out`` at the end (:func:`pkmkit.files.output_folder`),
-    so that a failure leaves ``out`` as it was and a user's files are never overwritten
-    unless ``force``.
+    ``machines`` are bundled names or design files. A progress bar on stderr follows
+    the steps. The files are staged and moved into ``out`` at the end
+    (:func:`pkmkit.files.output_folder`), so that a failure leaves ``out`` as it was and
+    a user's files are never overwritten unless ``force``.
     """
-    designs = [load_design(m) for m in machines]  # every name checked before any work
+    settings = settings or ReportSettings()
+    if resolution is not None:
+        settings = replace(settings, resolution=resolution)
+    designs = [settings.applied(load_design(m)) for m in machines]  # all checked first
     names = [d.name for d in designs]
     if len(set(names)) != len(names):
         raise InvalidParameter("machines", names, "two designs have the same name")
     target = Path(out)
     with output_folder(target, force) as staging:
-        paths = _write_into(staging, designs, html, resolution, show_progress)
+        paths = _write_into(staging, designs, html, settings, show_progress)
     return [target / path.relative_to(staging) for path in paths]
 
 
 def _write_into(
-    out: Path, designs: list[MachineDesign], html: bool, resolution: int, show_progress: bool
+    out: Path,
+    designs: list[MachineDesign],
+    html: bool,
+    settings: ReportSettings,
+    show_progress: bool,
 ) -> list[Path]:
-    import matplotlib.pyplot as plt
     from tqdm import tqdm
 
-    from .figures import k_link_figure, map_figure
-
-    written: list[Path] = []
-    steps = 5 if html else 4
     bar = tqdm(
-        total=steps * len(designs),
+        total=(5 if html else 4) * len(designs),
         unit="step",
         disable=not show_progress,
         bar_format="{desc:<22} {bar} {n_fmt}/{total_fmt} [{elapsed}]",
@@ -100,87 +175,172 @@ def _write_into(
         yield
         bar.update()
 
+    sections = []
     for design in designs:
-        name = design.name
-        folder = out / name
+        folder = out / design.name
         folder.mkdir(parents=True, exist_ok=True)
-        with step(name, "table"):
+        section = MachineSection(design.name, design.description or "", folder.name)
+        with step(design.name, "table"):
             table = stiffness_table(design, note=design.table_note)
-            (folder / "table.md").write_text(render_markdown(table), encoding="utf-8")
-            document = json.dumps(table_json(table), indent=1, allow_nan=False)
-            (folder / "table.json").write_text(document + "\n", encoding="utf-8")
-            written += [folder / "table.md", folder / "table.json"]
-        with step(name, "map"):
-            workspace_map = compute_map(design, resolution=resolution, show_progress=False)
-            written += save_map(workspace_map, folder / f"map_{workspace_map.quantity}")
-        with step(name, "map figures"):
-            for values in ("diagonal", "eigenvalues"):
-                figure = map_figure(workspace_map, values)
-                path = folder / f"map_{workspace_map.quantity}_{values}.png"
-                figure.savefig(path, dpi=110)
-                plt.close(figure)
-                written.append(path)
-        with step(name, "k_link sweep"):
-            diagonals, rigid = k_link_sweep(design)
-            k_act = float(design.actuator_stiffnesses[0])
-            figure = k_link_figure(name, SWEEP_K_LINKS, diagonals, rigid, CARTESIAN_AXES, k_act)
-            figure.savefig(folder / "k_link_sweep.png", dpi=110)
-            plt.close(figure)
-            written.append(folder / "k_link_sweep.png")
+            section.table_html = render_html(table)
+            section.add(folder / "table.md", render_markdown(table))
+            section.add(folder / "table.json", json.dumps(table_json(table), indent=1) + "\n")
+        with step(design.name, "map"):
+            workspace_map = compute_map(
+                design, settings.k_link, settings.resolution, show_progress=False
+            )
+            section.files += save_map(workspace_map, folder / f"map_{workspace_map.quantity}")
+        with step(design.name, "map figures"):
+            _map_figures(section, folder, design, workspace_map, settings)
+        with step(design.name, "k_link sweep"):
+            _sweep(section, folder, design)
         if getattr(design, "platform_mass", None) is not None:
-            written += _deflection_and_modes(folder, design, workspace_map)
+            _modes(section, folder, design, settings.k_link)
         if html:
-            with step(name, "meshcat page"):
-                from .viewer import MachineViewer
-
-                with MachineViewer(design) as viewer:
-                    viewer.display()
-                    viewer.show_ellipsoid()
-                    (folder / "scene.html").write_text(viewer.html(), encoding="utf-8")
-                    written.append(folder / "scene.html")
+            with step(design.name, "meshcat page"):
+                _page(section, folder, design, settings)
+        sections.append(section)
     bar.close()
-    index = out / "README.md"
-    index.write_text(_index(out, written), encoding="utf-8")
-    return [index, *written]
+    index = out / "index.html"
+    index.write_text(index_html(sections, _settings_text(settings)), encoding="utf-8")
+    return [index, *(path for section in sections for path in section.files)]
 
 
-def _deflection_and_modes(folder: Path, design, workspace_map) -> list[Path]:
-    """The tool's sag under the platform's weight over the map's grid (µm), and the
-    rigid-platform modes at the reference pose, of a design with a platform mass."""
+def _save(section: MachineSection, figure, path: Path, caption: str) -> None:
     import matplotlib.pyplot as plt
 
-    from ..deflection import tool_deflections
-    from ..modes import natural_modes
-    from .figures import deflection_figure
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+    section.figures.append((path, caption))
+    section.files.append(path)
+
+
+def _map_figures(section, folder: Path, design, workspace_map, settings) -> None:
+    from .figures import deflection_figure, indices_figure, map_figure
 
     m = workspace_map
-    tasks = np.array([m.task_at(r, c, design) for r in range(len(m.v)) for c in range(len(m.u))])
-    batch = batch_stiffness(design, tasks)
-    translations, _ = tool_deflections(design, batch, None)
-    microns = (np.linalg.norm(translations, axis=1) * 1e6).reshape(len(m.v), len(m.u))
-    weight = f"its {design.platform_mass.mass:g} kg platform's weight"
-    figure = deflection_figure(m, microns, weight)
-    path = folder / "map_tool_self_weight_um.png"
-    figure.savefig(path, dpi=110)
-    plt.close(figure)
-    modes = natural_modes(design)
+    quantity = m.quantity
+    _save(
+        section,
+        map_figure(m),
+        folder / f"map_{quantity}_diagonal.png",
+        f"{quantity} diagonal terms over the workspace",
+    )
+    loaded = settings.wrench is not None or getattr(design, "platform_mass", None) is not None
+    batch = map_batch(design, m, settings.k_link) if loaded else None
+
+    cutting, text = None, ""
+    if settings.wrench is not None:
+        cutting = tool_deflection_grid(design, m, batch, settings.wrench, linear_only=True)
+        text = "fx fy fz mx my mz = " + " ".join(f"{v:g}" for v in settings.wrench) + " N, N·m"
+    _save(
+        section,
+        indices_figure(m, cutting, text),
+        folder / "map_indices.png",
+        "engineering indices over the workspace"
+        + (": weakest stiffness, condition number, tool deflection" if cutting is not None else ""),
+    )
+    if getattr(design, "platform_mass", None) is not None:
+        weight = f"its {design.platform_mass.mass:g} kg platform's weight"
+        _save(
+            section,
+            deflection_figure(m, tool_deflection_grid(design, m, batch, None), weight),
+            folder / "map_tool_self_weight_um.png",
+            f"the tool's sag under {weight} (µm)",
+        )
+
+
+def map_batch(design, workspace_map, k_link: float | None):
+    """The stiffness results (:func:`pkmkit.batch.batch_stiffness`) at every point of
+    the map's grid, row by row."""
+    m = workspace_map
+    rows = [m.task_at(r, c, design) for r in range(len(m.v)) for c in range(len(m.u))]
+    return batch_stiffness(design, np.array(rows), k_link)
+
+
+def tool_deflection_grid(
+    design, workspace_map, batch, wrench, linear_only: bool = False
+) -> np.ndarray:
+    """|tool displacement| (µm) over the map's grid (nv, nu) under ``wrench`` at the tool
+    (N, N·m, world axes; None: the platform's weight), from :func:`map_batch`; NaN at
+    gaps and, with ``linear_only``, where the linear model does not hold (rotation or
+    displacement per metre of machine above :data:`pkmkit.deflection.LINEAR_LIMIT`)."""
+    from ..deflection import LINEAR_LIMIT, machine_size, tool_deflections
+
+    m = workspace_map
+    translations, rotations = tool_deflections(design, batch, wrench)
+    beyond = np.maximum(
+        np.linalg.norm(rotations, axis=1),
+        np.linalg.norm(translations, axis=1) / machine_size(design),
+    )
+    values = np.linalg.norm(translations, axis=1) * 1e6
+    if linear_only:
+        values = np.where(beyond > LINEAR_LIMIT, np.nan, values)
+    return values.reshape(len(m.v), len(m.u))
+
+
+def _sweep(section, folder: Path, design) -> None:
+    from .figures import k_link_figure
+
+    quantity = reported_quantity(design.constrained)
+    diagonals, rigid = k_link_sweep(design)
+    if np.all(np.ptp(diagonals, axis=0) <= 1e-9 * np.abs(diagonals).max(axis=0)):
+        section.notes.append(
+            "No k_link sweep: the lumped link stiffness acts on none of this design's "
+            "joints (its links are rigid or modelled as beams)."
+        )
+        return
+    pose = "reference pose: " + task_text(design.task_coordinates, reference_task(design))
+    k_act = float(design.actuator_stiffnesses[0])
+    figure = k_link_figure(
+        design.name,
+        SWEEP_K_LINKS,
+        diagonals,
+        rigid,
+        DISPLAY_AXES[quantity],
+        k_act,
+        quantity,
+        pose,
+        design.actuator_unit,
+    )
+    _save(section, figure, folder / "k_link_sweep.png", f"{quantity} against k_link ({pose})")
+
+
+def _modes(section, folder: Path, design, k_link: float | None) -> None:
+    from ..modes import natural_modes
+
+    modes = natural_modes(design, k_link=k_link)
     lines = [
         f"# {design.name}: natural modes at the reference pose",
         "",
         f"Rigid platform of {design.platform_mass.mass:g} kg on the machine's stiffness "
-        "(rigid links but for the design's beams; legs massless).",
+        "(legs massless).",
         "",
         "| mode | frequency (Hz) |",
         "|---:|---:|",
         *(f"| {i} | {f:.4g} |" for i, f in enumerate(modes.frequencies, 1)),
     ]
-    table = folder / "modes.md"
-    table.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return [path, table]
+    section.add(folder / "modes.md", "\n".join(lines) + "\n")
+    section.modes = [float(f) for f in modes.frequencies]
 
 
-def _index(out: Path, written: list[Path]) -> str:
-    lines = ["# pkmkit report", "", "Generated by `pkmkit report`. Units: SI (m, rad, N, N·m).", ""]
-    for path in written:
-        lines.append(f"- [{path.relative_to(out)}]({path.relative_to(out)})")
-    return "\n".join(lines) + "\n"
+def _page(section, folder: Path, design, settings: ReportSettings) -> None:
+    from .viewer import MachineViewer
+
+    with MachineViewer(design) as viewer:
+        viewer.display()
+        viewer.show_ellipsoid(k_link=settings.k_link)
+        if settings.wrench is not None:
+            viewer.show_deflection(settings.wrench, k_link=settings.k_link, at="tool")
+        section.add(folder / "scene.html", viewer.html())
+    section.page = folder / "scene.html"
+
+
+def _settings_text(settings: ReportSettings) -> str:
+    links = "rigid links" if settings.k_link is None else f"k_link = {settings.k_link:g} N·m/rad"
+    parts = [links, f"maps of {settings.resolution} × {settings.resolution} points"]
+    if settings.k_act is not None:
+        parts.append(f"k_act = {settings.k_act:g}")
+    if settings.wrench is not None:
+        parts.append("cutting wrench " + " ".join(f"{v:g}" for v in settings.wrench) + " N, N·m")
+    return "; ".join(parts)

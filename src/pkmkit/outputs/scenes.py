@@ -40,6 +40,7 @@ from ..result import StiffnessResult
 from ..routes import reference_task, stiffness, workspace_ranges
 from ..urdf import assembled_urdf
 from ..urdf.chains import chain_assembled_urdf
+from ..urdf.names import PLATFORM_FRAME
 from .stick_figure import stick_figure
 
 __all__ = ["Scene", "animation_path", "mode_path", "scene_for"]
@@ -100,6 +101,7 @@ class Scene:
         self.design, self.name = design, design.name
         self.model, self.data, self.visual = model, model.createData(), visual
         self.closure_frames: list[str] = []
+        self.platform_frame: str | None = None  # where the platform axes are drawn
         self.marker_radius = 0.0  # m: the loop closures' spheres (0: a share of the size)
         self.legend = _LEGENDS["stick"]
 
@@ -160,6 +162,7 @@ class MachineScene(Scene):
         )
         self.legs = PinocchioChains(design) if chain else PinocchioMachine(design)
         self.closure_frames = [first for first, _ in self.closures.sidecar.closed_loop]
+        self.platform_frame = PLATFORM_FRAME
         self.marker_radius = 0.017
         first, second, constraining, platform, closures = _LEGENDS["machine"]
         if chain:
@@ -185,6 +188,7 @@ class ArmScene(Scene):
         model = self.arm.model
         names = list(model.names)[1:]
         super().__init__(design, model, stick_figure(model, design.frame, actuated=names))
+        self.platform_frame = design.frame
 
     def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:
         return self.arm.configuration(pose, None if joints is None else np.radians(joints))[0]
@@ -215,6 +219,7 @@ class ImportedScene(Scene):
             )
         super().__init__(design, model, visual)
         self.closure_frames = [model.frames[a].name for a, _, _ in machine.closures]
+        self.platform_frame = design.platform_frame
 
     def _values(self, joints) -> np.ndarray | None:
         return None if joints is None else self.machine.actuated_in_model_units(joints)

@@ -19,6 +19,7 @@ from ..routes import reference_task, stiffness
 __all__ = [
     "TABLE_K_LINKS",
     "StiffnessTable",
+    "render_html",
     "render_markdown",
     "render_table",
     "stiffness_table",
@@ -171,6 +172,21 @@ def render_markdown(table: StiffnessTable) -> str:
     if table.note:
         lines += ["", " ".join(table.note.split())]
     return "\n".join(lines) + "\n"
+
+
+def render_html(table: StiffnessTable) -> str:
+    """The table as an HTML ``<table>`` with its caption and note (for report pages)."""
+    from html import escape
+
+    header, body = table_cells(table)
+    head = "".join(f"<th>{escape(h)}</th>" for h in header)
+    rows = "".join("<tr>" + "".join(f"<td>{escape(c)}</td>" for c in row) + "</tr>" for row in body)
+    caption = escape(f"{table.mechanism}: {table.quantity} at the reference pose")
+    note = f'<p class="note">{escape(" ".join(table.note.split()))}</p>' if table.note else ""
+    return (
+        f"<table><caption>{caption}</caption><thead><tr>{head}</tr></thead>"
+        f"<tbody>{rows}</tbody></table>{note}"
+    )
 
 
 def table_json(table: StiffnessTable) -> dict:

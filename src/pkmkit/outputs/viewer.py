@@ -26,10 +26,13 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from ..deflection import At, deflection_of, machine_size, tool_point
+from ..design.imported import ImportedDesign
 from ..errors import InvalidParameter, PkmError
 from ..files import write_text
 from ..kinematics.platform import PoseInput
-from ..pose import BOOK_AXES, CARTESIAN_AXES, reorder
+from ..kinematics.task_space import task_text
+from ..routes import reference_task
 from .legend import legend_html, with_overlay
 from .scenes import Design, Scene, animation_path, scene_for
 
@@ -38,6 +41,32 @@ __all__ = ["MachineViewer", "animation_path"]
 _CLOSURE_COLOUR = 0xD62728
 _ELLIPSOID_COLOUR = 0x9467BD
 _DEFLECTION_COLOUR = 0xE377C2
+_FORCE_COLOUR = 0x17BECF
+_X_AXIS_COLOUR = 0xF03C00  # an orange red, apart from the loop closures' red
+
+
+def _on_top(geometry, colour: int, opacity: float = 0.95):
+    """A material drawn over the machine (after it, without depth test): annotations
+    inside the platform plate or behind a leg stay visible."""
+    return geometry.MeshLambertMaterial(
+        color=colour, opacity=opacity, transparent=True, depthTest=False
+    )
+
+
+def _placement(rotation: np.ndarray, position: np.ndarray) -> np.ndarray:
+    """The 4×4 homogeneous transform of ``rotation`` and ``position``."""
+    transform = np.eye(4)
+    transform[:3, :3], transform[:3, 3] = rotation, position
+    return transform
+
+
+def _rotation_onto(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A rotation taking the unit vector ``a`` onto the unit vector ``b``."""
+    axis = np.cross(a, b)
+    sine, cosine = float(np.linalg.norm(axis)), float(a @ b)
+    if sine < 1e-12:
+        return np.eye(3) if cosine > 0 else np.diag([1.0, -1.0, -1.0])
+    return pin.exp3(axis / sine * np.arctan2(sine, cosine))
 
 
 def _round_factor(value: float) -> float:
@@ -119,6 +148,7 @@ class MachineViewer:
             raise
         self.visualizer.loadViewerModel(rootNodeName=self.design.name)
         self.title, self.notes = self.design.name, []
+        self.legend: list[tuple[tuple, str]] = []
         viewer = self.viewer
         viewer["/Grid"].set_property("visible", False)
         viewer["/Axes"].set_property("visible", False)
@@ -133,9 +163,10 @@ class MachineViewer:
         _, _, transformations, _ = _meshcat()
         target, size = self.scene.camera(q)
         self.viewer.set_transform(transformations.translation_matrix(-np.asarray(target)))
-        # In the camera's frame y is up: 1.55 scene sizes away, elevation 40°.
+        # In the camera's frame y is up: 1.25 scene sizes away, elevation 40°, azimuth
+        # 50° (a three-quarter view).
         self.viewer["/Cameras/default/rotated/<object>"].set_property(
-            "position", [0.9 * size, 1.0 * size, 0.75 * size]
+            "position", [0.72 * size, 0.8 * size, 0.6 * size]
         )
 
     def close(self) -> None:
@@ -183,41 +214,83 @@ class MachineViewer:
             )
             position = data.oMf[model.getFrameId(frame)].translation
             node.set_transform(transformations.translation_matrix(position))
+        self._axes(q)
         return q
+
+    def _axes(self, q: np.ndarray) -> None:
+        """World axes at the base origin and platform axes at the platform centre
+        (x red, y green, z blue; a fifth and an eighth of the scene's size)."""
+        size = self.scene.camera(q)[1]
+        self._triad("axes/world", np.eye(4), 0.2 * size)
+        frame = self.scene.platform_frame
+        if frame is not None:
+            model, data = self.scene.model, self.scene.data
+            pin.framesForwardKinematics(model, data, q)
+            placement = data.oMf[model.getFrameId(frame)].homogeneous
+            self._triad("axes/platform", placement, 0.125 * size)
+        note = (
+            "axes x, y, z in red, green, blue: the world's at the base origin, the "
+            "platform's (shorter) at the platform centre"
+        )
+        if note not in self.notes:
+            self.notes.append(note)
+
+    def _triad(self, name: str, placement: np.ndarray, length: float) -> None:
+        """Three thin cylinders of ``length`` (m) along the axes of ``placement``."""
+        _, geometry, _, _ = _meshcat()
+        for axis, colour in zip(np.eye(3), (_X_AXIS_COLOUR, 0x2CA02C, 0x1F77B4)):
+            node = self.viewer[f"{name}/{'xyz'[int(np.argmax(axis))]}"]
+            node.set_object(
+                geometry.Cylinder(length, 0.012 * length / 0.2),
+                geometry.MeshLambertMaterial(color=colour),
+            )
+            turn = _rotation_onto(np.array([0.0, 1.0, 0.0]), axis)
+            node.set_transform(placement @ _placement(turn, 0.5 * length * axis))
 
     def show_ellipsoid(
         self,
         pose: PoseInput = None,
         k_link: float | None = None,
-        size: float = 0.05,
+        size: float | None = None,
         joints: Sequence[float] | None = None,
     ) -> np.ndarray:
         """Draw the translational compliance ellipsoid at the platform centre.
 
         Its semi-axes are the square roots of the eigenvalues of the 3×3 translational
-        block of C (m/N), scaled so that the largest is ``size`` (m). Returns the radii
-        before scaling, in √(m/N).
+        block of C (m/N), scaled so that the largest is ``size`` (m; None: 20 % of the
+        scene's size). A semi-axis below 10 % of the largest (a direction held rigidly,
+        or nearly) is drawn at 10 %, and the page says so. Returns the radii before
+        scaling, in √(m/N).
         """
         _, geometry, _, _ = _meshcat()
         result = self.scene.stiffness(pose, k_link, joints)
+        if size is None:
+            size = 0.2 * self.scene.camera(self.scene.configuration(pose, joints))[1]
         block = result.compliance[3:, 3:]
         values, vectors = np.linalg.eigh(block)
         radii = np.sqrt(np.clip(values, 0.0, None))
         scale = size / radii.max()
+        thin = int(np.sum(radii < 0.1 * radii.max()))
         transform = np.eye(4)
         transform[:3, :3] = vectors * np.sign(np.linalg.det(vectors))
         transform[:3, 3] = result.pose.position
         node = self.viewer["stiffness/ellipsoid"]
         node.set_object(
-            geometry.Ellipsoid(np.maximum(radii * scale, 1e-4)),
-            geometry.MeshLambertMaterial(color=_ELLIPSOID_COLOUR, opacity=0.45, transparent=True),
+            geometry.Ellipsoid(np.maximum(radii * scale, 0.1 * size)),
+            _on_top(geometry, _ELLIPSOID_COLOUR, opacity=0.45),
         )
         node.set_transform(transform)
         self.notes.append(
             f"purple ellipsoid: translational compliance at the platform centre, semi-axes "
             f"√λ of C_tt (√(m/N)), the longest drawn {100 * size:.3g} cm: along it, the "
             f"weakest direction, 1 kN moves the centre {radii.max() ** 2 * 1e9:.3g} µm"
+            + (
+                f"; {thin} semi-axis drawn at 10 % of the longest (held rigidly or nearly)"
+                if thin
+                else ""
+            )
         )
+        self.legend.append(((0.58, 0.40, 0.74), "compliance ellipsoid (see below)"))
         return radii
 
     def show_deflection(
@@ -227,61 +300,83 @@ class MachineViewer:
         k_link: float | None = None,
         scale: float | None = None,
         joints: Sequence[float] | None = None,
+        at: At = "platform",
     ) -> np.ndarray:
-        """Draw the platform centre's displacement under ``wrench`` (N, N·m).
+        """Draw a force arrow and the displacement of the loaded point under ``wrench``.
 
-        ``wrench`` is ``fx fy fz mx my mz`` (world axes, moment about the platform
-        centre). The displacement C w is drawn as a line, magnified ``scale`` times
-        (None: by the round factor 1, 2 or 5 × 10ⁿ that draws it about 15 % of the
-        machine's size), the factor written on the page. Returns the small displacement
-        ``dx dy dz dθx dθy dθz`` (m, rad).
+        ``wrench`` is ``fx fy fz mx my mz`` (N, N·m; world axes) applied at the platform
+        centre or, with ``at="tool"``, at the design's tool point. The arrow (green, a
+        fifth of the machine's size) points along the force to that point. The
+        displacement (:func:`pkmkit.deflection.deflection_of`, linear model) is drawn
+        as a line magnified ``scale`` times (None: by the round factor 1, 2 or 5 × 10ⁿ
+        that draws it about 15 % of the machine's size), the factor written on the
+        page. Returns the small displacement ``dx dy dz dθx dθy dθz`` (m, rad) there.
         """
         _, geometry, _, _ = _meshcat()
         wrench = np.asarray(wrench, dtype=float)
         if wrench.shape != (6,) or not np.all(np.isfinite(wrench)):
             raise InvalidParameter("wrench", wrench.tolist(), "need 6 finite values")
         result = self.scene.stiffness(pose, k_link, joints)
-        displacement = result.compliance @ reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
+        size = self.scene.camera(self.scene.configuration(pose, joints))[1]
+        machine = machine_size(self.design, result)
+        moved = deflection_of(result, wrench, tool_point(self.design), machine, at)
+        length = float(np.linalg.norm(moved.translation))
         if scale is None:
-            length = float(np.linalg.norm(displacement[3:]))
-            wanted = 0.15 * self.scene.camera(self.scene.configuration(pose, joints))[1]
-            scale = _round_factor(wanted / length) if length > 0 else 1.0
-        start = result.pose.position
-        end = start + scale * displacement[3:]
-        points = np.stack([start, end], axis=1).astype(np.float32)
-        self.viewer["stiffness/deflection"].set_object(
-            geometry.Line(
-                geometry.PointsGeometry(points),
-                geometry.LineBasicMaterial(color=_DEFLECTION_COLOUR, linewidth=4),
-            )
-        )
+            scale = _round_factor(0.15 * size / length) if length > 0 else 1.0
+        start = moved.point
+        end = start + scale * moved.translation
+        material = _on_top(geometry, _DEFLECTION_COLOUR)
+        drawn = float(np.linalg.norm(end - start))
+        if drawn > 0:
+            # WebGL draws lines one pixel wide: a thin cylinder from start to end.
+            line = self.viewer["stiffness/deflection"]
+            line.set_object(geometry.Cylinder(drawn, 0.006 * size), material)
+            turn = _rotation_onto(np.array([0.0, 1.0, 0.0]), (end - start) / drawn)
+            line.set_transform(_placement(turn, 0.5 * (start + end)))
         tip = self.viewer["stiffness/deflection_tip"]
-        tip.set_object(
-            geometry.Sphere(0.008), geometry.MeshLambertMaterial(color=_DEFLECTION_COLOUR)
-        )
-        tip.set_transform(
-            np.block([[np.eye(3), end[:, None]], [np.zeros((1, 3)), np.ones((1, 1))]])
-        )
+        tip.set_object(geometry.Sphere(0.015 * size), material)
+        tip.set_transform(_placement(np.eye(3), end))
+        self._force_arrow(wrench[:3], start, 0.2 * size)
+        where = "tool point" if at == "tool" else "platform centre"
         self.notes.append(
-            f"pink line: the platform centre's displacement under fx fy fz mx my mz = "
-            f"{' '.join(f'{v:g}' for v in wrench)} (N, N·m), "
-            f"{np.linalg.norm(displacement[3:]) * 1e6:.3g} µm, drawn ×{scale:g}"
+            f"pink line: the {where}'s displacement under fx fy fz mx my mz = "
+            f"{' '.join(f'{v:g}' for v in wrench)} (N, N·m; cyan arrow: the force), "
+            f"{length * 1e6:.3g} µm, drawn ×{scale:g}"
+            + ("" if moved.linear else "; beyond the linear model (strain or rotation > 1e-3)")
         )
-        return reorder(displacement, BOOK_AXES, CARTESIAN_AXES)
+        self.legend.append(((0.09, 0.75, 0.81), "force arrow"))
+        self.legend.append(((0.89, 0.47, 0.76), "deflection (magnified, see below)"))
+        return np.concatenate([moved.translation, moved.rotation])
+
+    def _force_arrow(self, force: np.ndarray, point: np.ndarray, length: float) -> None:
+        """A shaft and a cone of total ``length`` (m) along ``force``, tip at ``point``."""
+        _, geometry, _, _ = _meshcat()
+        magnitude = float(np.linalg.norm(force))
+        if magnitude == 0.0:
+            return
+        direction = force / magnitude
+        # Meshcat's cylinders lie along their y axis: turn y onto the force.
+        rotation = _rotation_onto(np.array([0.0, 1.0, 0.0]), direction)
+        material = _on_top(geometry, _FORCE_COLOUR)
+        shaft, head = self.viewer["stiffness/force_shaft"], self.viewer["stiffness/force_head"]
+        shaft.set_object(geometry.Cylinder(0.7 * length, 0.04 * length), material)
+        shaft.set_transform(_placement(rotation, point - 0.65 * length * direction))
+        head.set_object(
+            geometry.Cylinder(0.3 * length, radiusTop=0.0, radiusBottom=0.1 * length), material
+        )
+        head.set_transform(_placement(rotation, point - 0.15 * length * direction))
 
     def _pose_text(self, pose, joints) -> str:
         if joints is not None:
             return "joints " + " ".join(f"{v:g}" for v in joints) + " (degrees, m)"
+        if pose is None and not isinstance(self.design, ImportedDesign):
+            values = reference_task(self.design)
+            return "reference pose, " + task_text(self.design.task_coordinates, values)
         if pose is None:
-            return "reference pose"
+            return "neutral configuration"
         values = pose.xyz_rpy() if hasattr(pose, "xyz_rpy") else np.asarray(pose, dtype=float)
         names = getattr(self.design, "task_coordinates", ("x", "y", "z", "roll", "pitch", "yaw"))
-        return ", ".join(
-            f"{n} = {np.degrees(v) + 0.0:.4g}°"
-            if n in ("roll", "pitch", "yaw")
-            else f"{n} = {v + 0.0:.4g} m"
-            for n, v in zip(names, values)
-        )
+        return task_text(names, values)
 
     def animate(self, path: Sequence[PoseInput], fps: float = 20.0) -> int:
         """Sweep the machine along ``path`` as a meshcat animation; return frames kept.
@@ -317,8 +412,8 @@ class MachineViewer:
     def html(self) -> str:
         """The scene as a self-contained HTML page (three.js inlined), with its title,
         legend and notes (:mod:`pkmkit.outputs.legend`)."""
-        overlay = legend_html(self.title, self.scene.legend, self.notes)
-        return with_overlay(self.viewer.static_html(), overlay)
+        overlay = legend_html(self.title, [*self.scene.legend, *self.legend], self.notes)
+        return with_overlay(self.viewer.static_html(), overlay, f"pkmkit: {self.title}")
 
     def save_html(self, path: str | Path, force: bool = False) -> Path:
         """Write :meth:`html` to ``path``, whole; a file that pkmkit did not write is not

@@ -65,6 +65,26 @@ def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
     )
 
 
+_PLATE = 0.01
+"""Thickness of the drawn base and platform plates (m)."""
+
+
+def _plates(design: ChainDesign) -> tuple[tuple, tuple]:
+    """Visuals of a base plate under the legs' first joints and a platform plate
+    through their last real joints, as discs whose radius reaches the farthest joint
+    (drawing only: the plates carry no joint)."""
+    legs = [leg for leg in design.legs if leg is not design.constraining_leg] or design.legs
+    first = np.array([leg.joints[0].location for leg in legs])
+    radius = max(float(np.max(np.hypot(first[:, 0], first[:, 1]))), 0.05)
+    base = ("cylinder", (radius, _PLATE), (0, 0, first[:, 2].min() - _PLATE / 2), (0, 0, 0), "base")
+    pose = design.reference_pose
+    last = np.array([[j for j in leg.joints if j.role != "virtual"][-1].location for leg in legs])
+    local = (last - pose.position) @ pose.rotation  # platform axes
+    radius = max(float(np.max(np.hypot(local[:, 0], local[:, 1]))), 0.03)
+    centre = (0.0, 0.0, float(np.mean(local[:, 2])))
+    return base, ("cylinder", (radius, _PLATE), centre, (0, 0, 0), "platform")
+
+
 def chain_leg_urdf(design: ChainDesign, leg: Chain) -> str:
     """URDF text of one leg, base to platform centre."""
     b = UrdfBuilder(f"{design.name}_{leg.name}")
@@ -76,12 +96,13 @@ def chain_leg_urdf(design: ChainDesign, leg: Chain) -> str:
 def chain_assembled_urdf(design: ChainDesign) -> str:
     """URDF text of the whole machine as a tree (module docstring)."""
     b = UrdfBuilder(design.name)
-    b.link("base")
+    base, platform = _plates(design)
+    b.link("base", (base,))
     for leg in design.legs:
         _add(b, design, leg)
     payload = design.platform_mass
     bodies = () if payload is None else ((payload.mass, payload.centre, payload.inertia_matrix),)
-    b.link(PLATFORM_FRAME, (("sphere", (0.03,), (0, 0, 0), (0, 0, 0), "platform"),), bodies)
+    b.link(PLATFORM_FRAME, (platform,), bodies)
     b.joint(
         f"{PLATFORM_FRAME}_frame",
         "fixed",
