@@ -35,9 +35,15 @@ def chromium() -> str:
 
 
 def screenshot(browser: str, page: Path, png: Path) -> np.ndarray:
-    """Render ``page`` headless (WebGL by SwiftShader) and return the RGB pixels."""
+    """Render ``page`` headless (WebGL by SwiftShader) and return the RGB pixels of the
+    3-D drawing: the page's legend box (its text is tested on its own) is hidden."""
     import matplotlib.image
 
+    marker = '<div id="pkmkit-legend" style="'
+    text = page.read_text(encoding="utf-8")
+    if marker in text:
+        page = png.with_suffix(".drawing.html")
+        page.write_text(text.replace(marker, marker + "display:none;"), encoding="utf-8")
     with tempfile.TemporaryDirectory() as profile:
         subprocess.run(
             [

@@ -137,6 +137,8 @@ _LEGENDS = {
         ((0.95, 0.55, 0.10), "second links (rods)"),
         ((0.55, 0.35, 0.70), "constraining leg"),
         ((0.20, 0.70, 0.35), "platform"),
+        ((0.20, 0.20, 0.22), "actuators (cylinders) and passive joints (spheres)"),
+        ((0.55, 0.57, 0.60), "base"),
         ((0.84, 0.15, 0.16), "loop closures"),
     ],
     "stick": [
@@ -164,12 +166,12 @@ class MachineScene(Scene):
         self.closure_frames = [first for first, _ in self.closures.sidecar.closed_loop]
         self.platform_frame = PLATFORM_FRAME
         self.marker_radius = 0.017
-        first, second, constraining, platform, closures = _LEGENDS["machine"]
+        first, second, constraining, platform, joints, base, closures = _LEGENDS["machine"]
         if chain:
             first = (first[0], "legs (joints at their ends and midpoints)")
         self.legend = [first, *([] if chain else [second])]
         self.legend += [constraining] if design.constrained else []
-        self.legend += [platform, closures]
+        self.legend += [platform, *([] if chain else [joints]), base, closures]
 
     def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:
         _no_joints(self.design, joints)
