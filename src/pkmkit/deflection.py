@@ -22,11 +22,11 @@ from typing import Literal
 import numpy as np
 
 from .design.chain import ChainDesign
-from .design.inertia import platform_mass_of
+from .design.inertia import GRAVITY, platform_mass_of
 from .errors import InvalidParameter, PkmError
 from .kinematics.platform import PoseInput
 from .loaded import LoadedEquilibrium, loaded_equilibrium
-from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log
+from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log, rotation_rpy
 from .result import BatchResult, StiffnessResult
 from .routes import Method, stiffness
 from .validate import check_option
@@ -221,14 +221,17 @@ def tool_deflections(
     point, world axes) or, for None, the platform's weight; NaN where the batch has
     none. The linear model, as :func:`deflection_of`, pose by pose."""
     check_option("at", at, AT_POINTS)
-    poses = [Pose.from_xyz_rpy(*row) for row in _xyz_rpy(design, batch.tasks)]
+    full = _xyz_rpy(design, batch.tasks)
+    rotations = rotation_rpy(full[:, 3], full[:, 4], full[:, 5]).reshape(-1, 3, 3)
     local = np.asarray(tool_point(design) if at == "tool" else (0.0, 0.0, 0.0), dtype=float)
-    offsets = np.array([pose.rotation @ local for pose in poses]).reshape(-1, 3)
-    if wrench is None:
+    offsets = rotations @ local
+    if wrench is None:  # m g along -z at the centre of mass, about the point
         mass = platform_mass_of(design)
-        loads = np.array([mass.weight_at(p, p.position + r) for p, r in zip(poses, offsets)])
+        force = np.array([0.0, 0.0, -mass.mass * GRAVITY])
+        arms = rotations @ np.asarray(mass.centre, dtype=float) - offsets
+        loads = np.concatenate([np.broadcast_to(force, arms.shape), np.cross(arms, force)], axis=1)
     else:
-        loads = np.broadcast_to(np.asarray(wrench, dtype=float), (len(poses), 6))
+        loads = np.broadcast_to(np.asarray(wrench, dtype=float), (len(full), 6))
     book = np.concatenate([loads[:, 3:], loads[:, :3]], axis=1)  # [m; f] at the point
     at_centre = book.copy()
     at_centre[:, :3] += np.cross(offsets, book[:, 3:])

@@ -12,6 +12,7 @@ from typing import Any
 __all__ = [
     "InvalidDesign",
     "InvalidParameter",
+    "InvalidStudy",
     "ModelFileError",
     "NumericalFailure",
     "OutputError",
@@ -43,6 +44,24 @@ class InvalidDesign(PkmError):
         self.source = source
         where = f"{source}: " if source else ""
         super().__init__(f"{where}invalid design key '{key}' = {value!r}: {reason}")
+
+
+class InvalidStudy(PkmError):
+    """A design-study file (:mod:`pkmkit.study`) is malformed.
+
+    Attributes:
+        key: Dotted path of the offending key (``"sampling.method"``).
+        value: The offending value (``None`` when the key is missing).
+        source: File the study came from, when known.
+    """
+
+    def __init__(self, key: str, value: Any, reason: str, source: str | None = None) -> None:
+        self.key = key
+        self.value = value
+        self.reason = reason
+        self.source = source
+        where = f"{source}: " if source else ""
+        super().__init__(f"{where}invalid study key '{key}' = {value!r}: {reason}")
 
 
 class UnknownMechanism(PkmError):

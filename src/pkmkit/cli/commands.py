@@ -8,6 +8,7 @@ import json
 import math
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -17,8 +18,8 @@ from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from ..indices import stiffness_indices
 from ..kinematics.task_space import TASK_UNITS, task_text
-from ..outputs.maps import MAX_RESOLUTION
 from ..pose import CARTESIAN_AXES
+from ..routes import MAX_RESOLUTION
 from ..validate import check_stiffness
 
 if TYPE_CHECKING:
@@ -525,3 +526,87 @@ def cmd_fk(args: argparse.Namespace) -> None:
         f"{design.name}: platform pose x={x:.6g} y={y:.6g} z={z:.6g} m, roll={math.degrees(roll):.6g} pitch={math.degrees(pitch):.6g} yaw={math.degrees(yaw):.6g} deg"
     )
     print(f"closure residual {residual:.3g} (m and rad)")
+
+
+def _study_figures(study, folder: Path, table: dict, base: dict, pareto) -> list[Path]:
+    import matplotlib.pyplot as plt
+
+    from ..outputs.study_figures import pareto_figure, sensitivity_figure
+
+    indices = list(study.indices)
+    x, y = pareto or ("worst_translational_stiffness", "workspace_share")
+    for name in (x, y):
+        if name not in indices:
+            raise InvalidParameter(
+                "--pareto", name, f"not an index of the study ({' '.join(indices)})"
+            )
+    paths = []
+    for name, figure in (
+        ("pareto.png", pareto_figure(table, x, y, base, study.name)),
+        (
+            "sensitivity.png",
+            sensitivity_figure(table, [p.key for p in study.parameters], indices, study.name),
+        ),
+    ):
+        figure.savefig(folder / name, dpi=110)
+        plt.close(figure)
+        paths.append(folder / name)
+    return paths
+
+
+def cmd_sweep(args: argparse.Namespace) -> None:
+    """Evaluate every design of a study on Dask; write its table and figures."""
+    from ..study import evaluate_design, load_study, read_results, run_sweep
+
+    study = load_study(args.study)
+    if args.pareto:  # checked before any work
+        for name in args.pareto:
+            if name not in study.indices:
+                raise InvalidParameter(
+                    "--pareto", name, f"not an index of the study ({' '.join(study.indices)})"
+                )
+    result = run_sweep(study, args.out, args.scheduler, args.workers, args.resume, args.force)
+    table = read_results(result.table)
+    base = evaluate_design(study, -1, study.base_values)
+    figures = _study_figures(study, Path(args.out), table, base, args.pareto)
+    counts = {
+        s: int(np.sum(table["status"] == s)) for s in ("ok", "invalid", "unreachable", "error")
+    }
+    feasible = int(np.sum(table["feasible"]))
+    rate = result.computed / result.seconds if result.seconds > 0 else float("nan")
+    print(
+        f"{study.name}: {result.designs} designs ({', '.join(f'{n} {s}' for s, n in counts.items())}); "
+        f"{feasible} meet the constraints; {result.computed} computed now, "
+        f"{rate:.3g} designs/s ({rate * study.resolution**2:.3g} design-poses/s)"
+    )
+    for path in (result.table, result.csv, *figures):
+        print(f"  {path}")
+
+
+def cmd_optimise(args: argparse.Namespace) -> None:
+    """Search a study's ranges for the best design; write it as a design file."""
+    from ..errors import OutputError
+    from ..files import write_text
+    from ..study import load_study, run_optimise
+    from ..study.cluster import dask_client
+    from ..study.optimise import design_text
+
+    study = load_study(args.study)
+    out = Path(args.out or f"{study.name}_best.toml")
+    if out.exists() and not args.force:  # said before the search, not after it
+        raise OutputError(str(out), "exists: --force replaces it")
+    with dask_client(args.scheduler, args.workers) as client:
+        found = run_optimise(study, client)
+    settings = study.optimise
+    if found.best is None:
+        raise InvalidParameter(
+            "study", study.name, f"no feasible design in {found.evaluations} evaluations"
+        )
+    write_text(out, design_text(study, found.values, found.best), force=True)
+    print(
+        f"{study.name}: best {settings.objective} = {found.best[settings.objective]:.6g} "
+        f"({settings.goal}, {found.evaluations} designs evaluated)"
+    )
+    for parameter, value in zip(study.parameters, found.values):
+        print(f"  {parameter.key} = {value:.6g}")
+    print(f"best design written to {out} (pkmkit report {out})")

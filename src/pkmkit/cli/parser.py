@@ -17,8 +17,8 @@ from typing import NoReturn
 import numpy as np
 
 from ..errors import PkmError, SingularConfiguration, UnreachablePose
-from ..outputs.maps import MAX_RESOLUTION
 from ..outputs.report import DEFAULT_RESOLUTION
+from ..routes import MAX_RESOLUTION
 from . import commands
 
 __all__ = ["build_parser", "cli_reference", "main"]
@@ -247,6 +247,48 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_force(report, "files")
     report.set_defaults(run=commands.cmd_report)
+
+    def add_cluster(p: argparse.ArgumentParser) -> None:
+        p.add_argument("study", metavar="STUDY", help="design-study TOML file")
+        p.add_argument(
+            "--scheduler",
+            metavar="ADDRESS",
+            help="address of a running dask.distributed scheduler (tcp://host:8786); "
+            "default: a local cluster started for the run",
+        )
+        p.add_argument(
+            "--workers",
+            type=int,
+            default=2,
+            help="worker processes of the local cluster (default: %(default)s)",
+        )
+
+    sweep = sub.add_parser(
+        "sweep", help="evaluate every design of a study on Dask: one table, figures"
+    )
+    add_cluster(sweep)
+    sweep.add_argument("--out", required=True, help="output folder of the study")
+    sweep.add_argument("--resume", action="store_true", help="continue a stopped study in --out")
+    sweep.add_argument("--force", action="store_true", help="restart a study already in --out")
+    sweep.add_argument(
+        "--pareto",
+        nargs=2,
+        metavar=("X", "Y"),
+        help="the two indices of the Pareto figure (default: worst translational "
+        "stiffness and workspace share)",
+    )
+    sweep.set_defaults(run=commands.cmd_sweep)
+
+    optimise = sub.add_parser(
+        "optimise", help="search a study's ranges for its best design (CMA-ES on Dask)"
+    )
+    add_cluster(optimise)
+    optimise.add_argument(
+        "--out",
+        help="the best design's file (default: <study name>_best.toml here)",
+    )
+    add_force(optimise, "a file")
+    optimise.set_defaults(run=commands.cmd_optimise)
 
     fk = sub.add_parser("fk", help="closed-loop forward kinematics: actuated joints → pose")
     add_mechanism(fk)

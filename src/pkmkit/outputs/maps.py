@@ -13,16 +13,13 @@ Maps are data; :mod:`pkmkit.outputs.figures` draws them and :func:`save_map` wri
 from __future__ import annotations
 
 import json
-import numbers
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..batch.analytic import iter_batches
-from ..design.arm import ArmDesign
-from ..design.machine import MachineDesign, require_design
-from ..errors import InvalidDesign, InvalidParameter
+from ..design.machine import MachineDesign
 from ..indices import stiffness_indices_batch
 from ..kinematics.task_space import TASK_UNITS
 from ..result import (
@@ -33,7 +30,7 @@ from ..result import (
     diagonal_in,
     reported_quantity,
 )
-from ..routes import reference_task, workspace_ranges
+from ..routes import workspace_grid
 
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
@@ -102,38 +99,6 @@ class WorkspaceMap:
         return np.array([values[n] for n in design.task_coordinates])
 
 
-MAX_RESOLUTION = 1001
-"""Largest map grid: 1001 points a side (10⁶ poses)."""
-
-
-def _grid(design: MachineDesign, resolution: int):
-    if not isinstance(design, ArmDesign):
-        require_design(design, chains=True)
-    if isinstance(resolution, bool) or not isinstance(resolution, numbers.Integral):
-        raise InvalidParameter("resolution", resolution, "must be an integer")
-    if not 2 <= resolution <= MAX_RESOLUTION:
-        raise InvalidParameter("resolution", resolution, f"need 2 … {MAX_RESOLUTION} points a side")
-    resolution = int(resolution)
-    ranges = workspace_ranges(design)
-    if len(ranges) != 2:
-        raise InvalidDesign("workspace", sorted(ranges), "a map needs exactly two ranges")
-    reference = dict(zip(design.task_coordinates, reference_task(design)))
-    unknown = set(ranges) | set(design.workspace.fixed)
-    unknown -= set(design.task_coordinates)
-    if unknown:
-        raise InvalidDesign(
-            f"workspace.{sorted(unknown)[0]}", None, f"not a task coordinate of {design.name}"
-        )
-    fixed = {
-        n: design.workspace.fixed.get(n, reference[n])
-        for n in design.task_coordinates
-        if n not in ranges
-    }
-    names = tuple(n for n in design.task_coordinates if n in ranges)
-    u, v = (np.linspace(*ranges[n], resolution) for n in names)
-    return names, u, v, fixed, tuple(reference[n] for n in names)
-
-
 def map_values(
     design: MachineDesign,
     tasks: np.ndarray,
@@ -194,15 +159,7 @@ def compute_map(
     show_progress: bool = True,
 ) -> WorkspaceMap:
     """Evaluate the model over the design's workspace grid by the batched route."""
-    names, u, v, fixed, reference = _grid(design, resolution)
-    grid = {names[0]: np.tile(u, len(v)), names[1]: np.repeat(v, len(u))}
-    tasks = np.stack(
-        [
-            grid[n] if n in grid else np.full(len(u) * len(v), fixed[n])
-            for n in design.task_coordinates
-        ],
-        axis=1,
-    )
+    names, u, v, fixed, reference, tasks = workspace_grid(design, resolution)
     values = map_values(design, tasks, k_link, flag_limit=flag_limit, show_progress=show_progress)
     shape = (len(v), len(u))
     status = values["status"].reshape(shape)
