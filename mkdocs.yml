@@ -10,6 +10,7 @@ nav:
   - Home: index.md
   - Getting started: getting-started.md
   - Design files: design-format.md
+  - Design studies: study-format.md
   - Models and equations: models.md
   - Routes: routes.md
   - Command line: cli.md

@@ -2,7 +2,9 @@
 
 All in one process and one run: (a) a per-pose loop over the analytic model, (b) the
 batched analytic route, (c) the Pinocchio route (batched over poses), on the same random
-reachable poses; then a 10⁶-pose workspace map in chunks, with its peak memory. Each
+reachable poses; then a 10⁶-pose workspace map in chunks, with its peak memory; then the Stewart
+platform's compiled chain kernel; then a design study's sweep on a local Dask cluster of
+one and of two workers. Each
 route's results are checked against the single-pose analytic results first.
 
 Usage: python scripts/benchmark.py [--poses 10000] [--map-poses 1000000] [--json FILE]
@@ -16,6 +18,7 @@ import platform
 import resource
 import time
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 
@@ -58,12 +61,46 @@ def worst_gap(stacks: np.ndarray, reference: list[np.ndarray]) -> float:
     return max(float(np.abs(s - r).max() / np.abs(r).max()) for s, r in zip(stacks, reference))
 
 
+def study_rates(path: str, quick: bool) -> dict:
+    """Design-poses per second of a study's sweep on a local Dask cluster of one and of
+    two workers (wall time, cluster start included), the two tables checked equal."""
+    import dataclasses
+    import tempfile
+
+    from pkmkit.study import load_study, read_results, run_sweep
+
+    study = load_study(path)
+    if quick:
+        study = dataclasses.replace(study, sampling="sobol", samples=64)
+    rates, tables = {}, []
+    with tempfile.TemporaryDirectory() as folder:
+        for workers in (1, 2):
+            result = run_sweep(study, f"{folder}/{workers}", workers=workers, show_progress=False)
+            rates[workers] = result.designs * study.resolution**2 / result.seconds
+            tables.append(read_results(result.table))
+    for key in tables[0]:
+        if not np.array_equal(tables[0][key], tables[1][key]):
+            raise SystemExit(f"the study's {key} differs between 1 and 2 workers")
+    return {
+        "name": study.name,
+        "designs": len(tables[0]["design"]),
+        "poses_per_design": study.resolution**2,
+        "design_poses_per_s_1_worker": rates[1],
+        "design_poses_per_s_2_workers": rates[2],
+    }
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--poses", type=int, default=10_000)
     parser.add_argument("--map-poses", type=int, default=1_000_000)
     parser.add_argument("--json", help="write the figures to this file")
     parser.add_argument("--quick", action="store_true", help="no repeats (smoke test)")
+    parser.add_argument(
+        "--study",
+        default=str(Path(__file__).resolve().parents[1] / "studies" / "rus6-radii.toml"),
+        help="the design study whose sweep is timed with one and two workers",
+    )
     args = parser.parse_args()
     design = pkmkit.load_design("rus6")
     tasks = reachable_tasks(design, args.poses, seed=2026)
@@ -145,6 +182,13 @@ def main() -> None:
         f"{figures['chains']['stewart']['kernel_poses_per_s']:,.0f} poses/s, NumPy screw route "
         f"{figures['chains']['stewart']['numpy_poses_per_s']:,.0f} poses/s "
         f"(worst gap to the single-pose screw route: {gaps['chain kernel']:.1e})"
+    )
+    figures["study"] = study_rates(args.study, args.quick)
+    print(
+        f"  design study {figures['study']['name']} ({figures['study']['designs']} designs × "
+        f"{figures['study']['poses_per_design']} poses, local Dask cluster, wall time with "
+        f"its start): 1 worker {figures['study']['design_poses_per_s_1_worker']:,.0f}, "
+        f"2 workers {figures['study']['design_poses_per_s_2_workers']:,.0f} design-poses/s"
     )
     if max(gaps.values()) > 1e-12:
         raise SystemExit(f"routes disagree: {gaps}")

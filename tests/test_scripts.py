@@ -16,6 +16,7 @@ ARGUMENTS = {
     "benchmark.py": ["--poses", "200", "--map-poses", "2000", "--quick"],
     "design_format.py": ["--out", "{tmp}/design-format.md"],
     "cli_reference.py": ["--out", "{tmp}/cli.md"],
+    "study_format.py": ["--out", "{tmp}/study-format.md"],
     "chain_models.py": ["--out", "{tmp}"],
     "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
 }

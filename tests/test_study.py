@@ -304,3 +304,15 @@ def test_local_cluster_is_on_loopback_and_stops():
         assert all(a.startswith("tcp://127.0.0.1:") for a in addresses), addresses
         cluster = client.cluster
     assert client.status == "closed" and cluster.status.name == "closed"
+
+
+def test_study_format_doc_is_generated_from_the_schema():
+    """docs/study-format.md is what the schema says (regenerate with
+    scripts/study_format.py), and the bundled study loads."""
+    from pkmkit.study.schema import format_study_reference
+
+    root = Path(__file__).resolve().parents[1]
+    doc = (root / "docs" / "study-format.md").read_text(encoding="utf-8")
+    assert doc == format_study_reference() and "worst_tool_deflection" in doc
+    study = load_study(root / "studies" / "rus6-radii.toml")
+    assert len(sample_parameters(study)) == 1024 and study.resolution == 21

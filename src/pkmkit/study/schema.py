@@ -168,9 +168,8 @@ def format_study_reference() -> str:
             "|---|---|---|---|",
         ]
         for name, key in keys.items():
-            default = (
-                "required" if key.required else "" if key.default is None else f"`{key.default}`"
-            )
+            shown = f'"{key.default}"' if isinstance(key.default, str) else key.default
+            default = "required" if key.required else "" if key.default is None else f"`{shown}`"
             options = f" One of: {', '.join(f'`{o}`' for o in key.options)}." if key.options else ""
             lines.append(f"| `{name}` | {key.kind} | {default} | {key.doc}.{options} |")
     lines += ["", "## Indices", "", "| index | unit | meaning |", "|---|---|---|"]
