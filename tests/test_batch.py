@@ -17,7 +17,7 @@ ENGINES = ["numpy", "kernel"]
 
 
 def _engines(design):
-    return ENGINES if design.passive_leg is None else ["numpy"]
+    return ENGINES
 
 
 def _rel(a, b):
@@ -116,6 +116,40 @@ def test_engine_options_are_checked(design_n):
     tasks = platform_pose(design_n)[1][None, :]
     with pytest.raises(InvalidParameter, match="engine"):
         batch_stiffness(design_n, tasks, engine="fortran")
-    if kernel_available():
-        with pytest.raises(InvalidParameter, match="six legs, no passive leg"):
-            batch_stiffness(design_n, tasks, engine="kernel")
+    tricept = load_design("tricept")
+    with pytest.raises(InvalidParameter, match="not a design the chain kernel handles"):
+        batch_stiffness(tricept, platform_pose(tricept)[1][None, :], engine="kernel")
+    assert batch_stiffness(design_n, tasks, engine="kernel").valid.all()
+
+
+@pytest.mark.parametrize("k_link", [None, 1e5])
+def test_kernel_codes_equal_the_numpy_routes(design, k_link):
+    """On poses around and beyond the workspace (unreachable, singular, NaN rows), the
+    compiled kernel gives the NumPy route's status codes and condition numbers, and
+    its matrices to 1e-12."""
+    rng = np.random.default_rng(21)
+    reference = platform_pose(design)[1]
+    spread = np.array([0.2 if n in "xyz" else 0.6 for n in design.task_coordinates])
+    tasks = reference + rng.uniform(-1, 1, (400, design.dof)) * spread
+    tasks[7] = np.nan
+    tasks[8, 0] = np.inf
+    numpy = batch_stiffness(design, tasks, k_link, engine="numpy")
+    assert numpy.valid.sum() > 100  # most poses are computed and compared
+    kernel = batch_stiffness(design, tasks, k_link, engine="kernel")
+    assert len(set(numpy.status.tolist())) >= 2  # the poses are not all alike
+    np.testing.assert_array_equal(kernel.status, numpy.status)
+    ok = numpy.valid
+    for name in ("condition", "condition_B"):
+        a, b = getattr(kernel, name), getattr(numpy, name)
+        assert np.array_equal(np.isnan(a), np.isnan(b)) and np.array_equal(np.isinf(a), np.isinf(b))
+        finite = np.isfinite(b)
+        np.testing.assert_allclose(a[finite], b[finite], rtol=1e-9)
+    for i in np.flatnonzero(ok):
+        # Two roundings of an inverse differ by up to (condition number) × ε, and the
+        # passive leg's Newton stops anywhere below 1e-15 of task residual: near a
+        # singularity both grow with the condition number.
+        tolerance = 1e-12 + 1e-14 * max(numpy.condition[i], numpy.condition_B[i])
+        assert _rel(kernel.compliance[i], numpy.compliance[i]) < tolerance
+        if numpy.stiffness is not None:
+            assert _rel(kernel.stiffness[i], numpy.stiffness[i]) < tolerance
+    assert np.isnan(kernel.compliance[~ok]).all()

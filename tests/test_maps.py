@@ -30,7 +30,12 @@ def test_map_values_equal_single_pose_results(design, maps):
     for row, column in [(0, 0), (4, 4), (8, 2), (3, 7)]:
         result = analytic_stiffness(design, m.task_at(row, column, design))
         matrix = result.matrix_in(m.quantity, DISPLAY_AXES[m.quantity])
-        np.testing.assert_allclose(m.diagonal[row, column], np.diag(matrix), rtol=1e-13)
+        np.testing.assert_allclose(
+            m.diagonal[row, column],
+            np.diag(matrix),
+            rtol=1e-12,
+            atol=1e-15 * np.abs(matrix).max(),  # a held direction: 0 against its rounding
+        )
         np.testing.assert_allclose(
             m.eigenvalues[row, column],
             np.linalg.eigvalsh(matrix),

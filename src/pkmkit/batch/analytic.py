@@ -143,6 +143,11 @@ def iter_batches(
 
         compiled = engine == "kernel" or (engine != "numpy" and chain_kernel_applies(design))
         evaluate = chain_kernel_evaluate if compiled else screw_evaluate
+    elif engine != "numpy" and design.passive_leg is not None:
+        from .passive_kernel import passive_kernel_applies, passive_kernel_evaluate
+
+        if engine == "kernel" or passive_kernel_applies(design):
+            evaluate, compiled = passive_kernel_evaluate, True
     elif engine != "numpy":
         from .kernel import kernel_applies, kernel_evaluate
 
@@ -153,8 +158,13 @@ def iter_batches(
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
         raise InvalidParameter("chunk_size", chunk_size, "must be a positive whole number")
     starts = range(0, len(tasks), chunk_size)
+    checks_itself = getattr(evaluate, "checks_itself", False)
     for start in progress(starts, f"{design.name} batches", show_progress):
         chunk = tasks[start : start + chunk_size]
+        if checks_itself:  # a kernel that marks bad rows and results as below, itself
+            K, C, status, condition, cond_B = evaluate(design, chunk, k_link, limit)
+            yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)
+            continue
         finite = np.all(np.isfinite(chunk), axis=1)
         K, C, status, condition, cond_B = evaluate(
             design, np.where(finite[:, None], chunk, 0.0), k_link, limit

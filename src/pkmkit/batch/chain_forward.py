@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import math
 
-from .compiled import jit
+from .compiled import inlined, jit
 
 __all__ = ["chain_forward", "rotation_error", "sincos_step"]
 
 
-@jit
+@inlined
 def sincos_step(q, sine, cosine, k, step):  # pragma: no cover - compiled by numba
     """q[k] += step, with its sine and cosine kept by the angle-sum formulas: a short
     Taylor series for a small step (truncation below 1e-21 for |step| ≤ 1e-2), the
@@ -31,12 +31,13 @@ def sincos_step(q, sine, cosine, k, step):  # pragma: no cover - compiled by num
 
 @jit
 def chain_forward(
-    screws, n, q, sine, cosine, ref_p, ref_R, J, Rt, pt, e, end, D
+    screws, n, q, sine, cosine, ref_p, ref_R, J, Rt, pt, e, end, D, rotation=True
 ):  # pragma: no cover
     """Fill J (6×n, book order, at the platform centre) and the error e = [δθ; δp] that
     moves the chain's end at ``q`` (revolutes' sines and cosines given) onto the target
-    (Rt, pt). Each joint's world twist (w, v) at the current configuration moves the
-    frames after it by exp([w, v] q). ``end`` and D (3×3) are scratch space."""
+    (Rt, pt); the end's rotation is left in ``end`` (3×3). Each joint's world twist
+    (w, v) at the current configuration moves the frames after it by exp([w, v] q).
+    Without ``rotation`` the rotation error e[:3] is not computed. D (3×3) is scratch."""
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
     px, py, pz = 0.0, 0.0, 0.0
     for k in range(n):
@@ -89,7 +90,8 @@ def chain_forward(
         J[4, k] += wz * ox - wx * oz
         J[5, k] += wx * oy - wy * ox
     e[3], e[4], e[5] = pt[0] - ox, pt[1] - oy, pt[2] - oz
-    rotation_error(Rt, end, e, D)
+    if rotation:
+        rotation_error(Rt, end, e, D)
 
 
 @jit

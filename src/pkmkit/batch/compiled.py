@@ -41,6 +41,15 @@ def jit(function):
     return numba.njit(cache=True, error_model="numpy")(function)
 
 
+def inlined(function):
+    """As :func:`jit`, and inlined into the kernels that call it: for small functions
+    called per leg and per pose, whose call overhead (and reference counting of their
+    array arguments) would cost more than their arithmetic."""
+    if numba is None:  # pragma: no cover
+        return function
+    return numba.njit(cache=True, error_model="numpy", inline="always")(function)
+
+
 @jit
 def lu_factor6(A, piv):  # pragma: no cover - compiled by numba
     """LU with partial pivoting of a 6×6 A in place (row order in ``piv``); False if A
@@ -121,3 +130,44 @@ def frobenius_inverse6(M, A, piv, out):  # pragma: no cover - compiled by numba
             b += out[r, c] * out[r, c]
     value = math.sqrt(a * b)
     return value if value == value else np.inf
+
+
+@jit
+def inverse_n(M, n, A, piv, out):  # pragma: no cover - compiled by numba
+    """out[:n, :n] = M[:n, :n]⁻¹ by LU with partial pivoting, False if singular (M is
+    kept; A and piv are scratch space of at least n)."""
+    for r in range(n):
+        piv[r] = r
+        for c in range(n):
+            A[r, c] = M[r, c]
+    for k in range(n):
+        pivot, best = k, abs(A[k, k])
+        for r in range(k + 1, n):
+            if abs(A[r, k]) > best:
+                pivot, best = r, abs(A[r, k])
+        if best == 0.0:
+            return False
+        if pivot != k:
+            for c in range(n):
+                A[k, c], A[pivot, c] = A[pivot, c], A[k, c]
+            piv[k], piv[pivot] = piv[pivot], piv[k]
+        inverse = 1.0 / A[k, k]
+        for r in range(k + 1, n):
+            factor = A[r, k] * inverse
+            A[r, k] = factor
+            for c in range(k + 1, n):
+                A[r, c] -= factor * A[k, c]
+    for r in range(n):
+        for c in range(n):
+            out[r, c] = 1.0 if piv[r] == c else 0.0
+        for k in range(r):
+            for c in range(n):
+                out[r, c] -= A[r, k] * out[k, c]
+    for r in range(n - 1, -1, -1):
+        for k in range(r + 1, n):
+            for c in range(n):
+                out[r, c] -= A[r, k] * out[k, c]
+        inverse = 1.0 / A[r, r]
+        for c in range(n):
+            out[r, c] *= inverse
+    return True

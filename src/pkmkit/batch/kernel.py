@@ -21,6 +21,7 @@ from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from .compiled import inverse6, numba
 from .compiled import numba_available as kernel_available
+from .rus_legs import leg_row
 
 __all__ = ["kernel_applies", "kernel_available", "kernel_evaluate"]
 
@@ -48,94 +49,89 @@ def _kernel(
     status,
     condition,
     condition_B,
-    scratch,
+    n_chunks,
 ):  # pragma: no cover - compiled by numba
-    n = base.shape[0]
-    for p in numba.prange(tasks.shape[0]):
-        work = scratch[numba.get_thread_id()]
-        R, A, LU, X = work[0, :3, :3], work[1], work[2], work[3]
-        legs, o = work[4, 0], work[4, 2, :3]
-        x, y, z = tasks[p, 0], tasks[p, 1], tasks[p, 2]
-        roll, pitch, yaw = tasks[p, 3], tasks[p, 4], tasks[p, 5]
-        cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
-        cy, sy = math.cos(yaw), math.sin(yaw)
-        R[0, 0], R[0, 1], R[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
-        R[1, 0], R[1, 1], R[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
-        R[2, 0], R[2, 1], R[2, 2] = -sp, cp * sr, cp * cr
-        state = 0
-        worst_B = 0.0
-        for i in range(n):
-            for r in range(3):
-                o[r] = R[r, 0] * local[i, 0] + R[r, 1] * local[i, 1] + R[r, 2] * local[i, 2]
-            rx, ry, rz = x + o[0] - base[i, 0], y + o[1] - base[i, 1], z + o[2] - base[i, 2]
-            E = rx * swing[i, 0] + ry * swing[i, 1]
-            F = rz
-            G = (rx * rx + ry * ry + rz * rz + l1[i] ** 2 - l2[i] ** 2) / (2 * l1[i])
-            denom = E * E + F * F
-            H = denom - G * G
-            if not (H >= 0.0 and denom > 1e-24):
-                state = 1
-                break
-            root = math.sqrt(H)
-            s1 = (F * G + branch[i] * E * root) / denom
-            c1 = (E * G - branch[i] * F * root) / denom
-            # L = p_i − b'_i, with b'_i = b_i + l1 (c1 u + s1 e_z) of (6.37).
-            Lx = rx - l1[i] * c1 * swing[i, 0]
-            Ly = ry - l1[i] * c1 * swing[i, 1]
-            Lz = rz - l1[i] * s1
-            b1 = l1[i] * (-s1 * (Lx * swing[i, 0] + Ly * swing[i, 1]) + c1 * Lz)
-            b2 = l1[i] * (Lx * axes[i, 0] + Ly * axes[i, 1] + Lz * axes[i, 2])
-            transmission = (l1[i] * l2[i] / b1) ** 2 if b1 != 0.0 else np.inf
-            worst_B = max(worst_B, transmission)
-            if not transmission <= limit:
-                state = 2
-            A[i, 0] = o[1] * Lz - o[2] * Ly
-            A[i, 1] = o[2] * Lx - o[0] * Lz
-            A[i, 2] = o[0] * Ly - o[1] * Lx
-            A[i, 3], A[i, 4], A[i, 5] = Lx, Ly, Lz
-            legs[i] = b1 * b1 * (c_act[i] + link) + b2 * b2 * link
-        status[p] = state
-        condition_B[p] = worst_B
-        if state == 1:
-            condition[p] = np.nan
-            condition_B[p] = np.nan
-            K[p, :, :] = np.nan
-            C[p, :, :] = np.nan
-            continue
-        singular = not inverse6(A, LU, work[4, 3], X)  # X = A⁻¹, by LU
-        if state == 2 or singular:
-            status[p], condition[p] = 2, np.inf
-            K[p, :, :] = np.nan
-            C[p, :, :] = np.nan
-            continue
-        # Frobenius condition of the dimensionless A: angular columns / R_p, rows unit.
-        total = 0.0
-        for k in range(6):
-            row = 0.0
-            for c in range(6):
-                scale = 1.0 / radius if c < 3 else 1.0
-                row += (A[k, c] * scale) ** 2
-            row = math.sqrt(row)
-            for j in range(6):
-                scale = radius if j < 3 else 1.0
-                total += (X[j, k] * scale * row) ** 2
-        cond = math.sqrt(6.0 * total)
-        condition[p] = cond
-        if not cond <= limit:
-            state = 2
-        status[p] = state
-        if state != 0:
-            K[p, :, :] = np.nan
-            C[p, :, :] = np.nan
-            continue
-        for r in range(6):
-            for c in range(r, 6):
-                k_rc, c_rc = 0.0, 0.0
-                for i in range(6):
-                    k_rc += A[i, r] * A[i, c] / legs[i]
-                    c_rc += X[r, i] * X[c, i] * legs[i]
-                K[p, r, c] = K[p, c, r] = k_rc
-                C[p, r, c] = C[p, c, r] = c_rc
+    n, N = base.shape[0], tasks.shape[0]
+    for chunk in numba.prange(n_chunks):
+        # scratch space, once per chunk of poses
+        R, A, LU, X = np.empty((3, 3)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+        WA, XW = np.empty((6, 6)), np.empty((6, 6))
+        legs, piv = np.empty(6), np.empty(6, np.int64)
+        for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
+            x, y, z = tasks[p, 0], tasks[p, 1], tasks[p, 2]
+            cr, sr = math.cos(tasks[p, 3]), math.sin(tasks[p, 3])
+            cp, sp = math.cos(tasks[p, 4]), math.sin(tasks[p, 4])
+            cy, sy = math.cos(tasks[p, 5]), math.sin(tasks[p, 5])
+            R[0, 0], R[0, 1], R[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
+            R[1, 0], R[1, 1], R[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
+            R[2, 0], R[2, 1], R[2, 2] = -sp, cp * sr, cp * cr
+            state, worst_B = 0, 0.0
+            for k in range(6):
+                if not math.isfinite(tasks[p, k]):
+                    state = 1
+            for i in range(n if state == 0 else 0):
+                reached, transmission = leg_row(
+                    i, R, x, y, z, base, local, swing, axes, l1, l2, branch, c_act, link, A, legs
+                )
+                if not reached:
+                    state = 1
+                    break
+                worst_B = max(worst_B, transmission)
+                if not transmission <= limit:
+                    state = 2
+            status[p] = state
+            condition_B[p] = worst_B
+            if state == 1:
+                condition[p], condition_B[p] = np.nan, np.nan
+                K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+                continue
+            singular = not inverse6(A, LU, piv, X)  # X = A⁻¹, by LU
+            if state == 2 or singular:
+                status[p], condition[p] = 2, np.inf
+                K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+                continue
+            # Frobenius condition of the dimensionless A: angular columns / R_p, rows unit.
+            total = 0.0
+            for k in range(6):
+                row = 0.0
+                for c in range(6):
+                    scale = 1.0 / radius if c < 3 else 1.0
+                    row += (A[k, c] * scale) ** 2
+                row = math.sqrt(row)
+                for j in range(6):
+                    scale = radius if j < 3 else 1.0
+                    total += (X[j, k] * scale * row) ** 2
+            cond = math.sqrt(6.0 * total)
+            condition[p] = cond
+            if not cond <= limit:
+                status[p] = 2
+                K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+                continue
+            # K = Aᵀ diag(1/c) A and C = X diag(c) Xᵀ, from the weighted rows and columns.
+            for i in range(6):
+                weight = 1.0 / legs[i]
+                for c in range(6):
+                    WA[i, c] = A[i, c] * weight
+                    XW[c, i] = X[c, i] * legs[i]
+            finite = True
+            for r in range(6):
+                for c in range(r, 6):
+                    k_rc, c_rc = 0.0, 0.0
+                    for i in range(6):
+                        k_rc += WA[i, r] * A[i, c]
+                        c_rc += XW[r, i] * X[c, i]
+                    K[p, r, c] = k_rc
+                    K[p, c, r] = k_rc
+                    C[p, r, c] = c_rc
+                    C[p, c, r] = c_rc
+                    finite = finite and math.isfinite(k_rc) and math.isfinite(c_rc)
+            if not finite:  # NOT_FINITE, as the NumPy route marks it
+                status[p] = 3
+                K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
 
 
 _compiled = None
@@ -161,7 +157,6 @@ def kernel_evaluate(
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, condition_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    scratch = np.zeros((numba.config.NUMBA_NUM_THREADS, 5, 6, 6))
     arrays = [
         np.array(a, dtype=float)
         for a in (
@@ -186,6 +181,10 @@ def kernel_evaluate(
         status,
         condition,
         condition_B,
-        scratch,
+        min(N, 64 * numba.get_num_threads()),
     )
     return K, C, status, condition, condition_B
+
+
+kernel_evaluate.checks_itself = True
+"""It marks non-finite task rows and results itself (see iter_batches)."""

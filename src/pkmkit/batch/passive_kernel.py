@@ -1,0 +1,396 @@
+"""A compiled kernel (numba) of the batched route for R-U-S machines with a passive
+constraining leg (§6.3): rus5p, rus4p, rus3p and designs like them.
+
+Pose by pose and in parallel it does what :mod:`pkmkit.batch.analytic` does with NumPy
+stacks: the passive leg's inverse kinematics by Newton on its real joints from the
+reference (:func:`pkmkit.kinematics.platform.solve_constraining_leg`: the product of
+exponentials of its screws, the tool-axis task coordinates and their Jacobian of
+:mod:`pkmkit.kinematics.task_space`), each actuated leg's closed form
+(:mod:`pkmkit.batch.rus_legs`), the checks of :mod:`pkmkit.linalg` (transmission of B,
+Frobenius condition of the equilibrated A·J_{n+1}), G = J_{n+1} (A J_{n+1})⁻¹, the
+compliance (6.78) and, for flexible links, its exact closed form with the virtual
+joints and the stiffness (6.97) (:mod:`pkmkit.analytic.ndof`). It is a deliberate
+second copy of those formulas; the tests hold it to the single-pose analytic route to
+1e-12, with the same status and condition codes as the NumPy route.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..design.machine import MachineDesign
+from ..errors import InvalidParameter
+from ..kinematics.platform import NEWTON_ITERATIONS, NEWTON_TOLERANCE
+from .chain_forward import chain_forward, sincos_step
+from .compiled import inverse_n, lu_factor6, lu_solve6, numba
+from .rus_legs import leg_row
+
+__all__ = ["passive_kernel_applies", "passive_kernel_evaluate"]
+
+_TASKS = {"x": 0, "y": 1, "z": 2, "roll": 3, "pitch": 4}
+_compiled = None
+
+
+def passive_kernel_applies(design: MachineDesign) -> bool:
+    """True for an R-U-S design with a passive leg of six joints, with numba."""
+    leg = design.passive_leg
+    return numba is not None and leg is not None and len(leg.joints) == 6
+
+
+def _kernel(
+    tasks,
+    names,
+    screws,
+    real,
+    virtual,
+    lengths,
+    ref_p,
+    ref_R,
+    base,
+    local,
+    swing,
+    axes,
+    l1,
+    l2,
+    branch,
+    c_act,
+    link,
+    k_link,
+    limit,
+    first_step,
+    reference_task,
+    iterations,
+    tolerance,
+    n_chunks,
+    K,
+    C,
+    status,
+    condition,
+    condition_B,
+):  # pragma: no cover - compiled by numba
+    n, nv, N = real.shape[0], virtual.shape[0], tasks.shape[0]
+    flexible = k_link > 0.0
+    for chunk in numba.prange(n_chunks):
+        # scratch space, once per chunk of poses
+        J, T, S, S_inv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+        LU, A, G, Nv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+        J_inv, Rt, end3, D3 = np.empty((6, 6)), np.eye(3), np.empty((3, 3)), np.empty((3, 3))
+        q, sin_q, cos_q = np.empty(6), np.empty(6), np.empty(6)
+        e, error, step, legs = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+        values, pt, piv = np.empty(5), np.zeros(3), np.empty(6, np.int64)
+        T_inv, rows, columns, unit = np.empty((6, 6)), np.empty(6), np.empty(6), np.empty(6)
+        for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
+            state = 0
+            for k in range(n):
+                if not math.isfinite(tasks[p, k]) or (names[k] == 2 and tasks[p, k] <= 0.0):
+                    state = 1
+            # The passive leg: Newton on its real joints, the others held at 0.
+            q[:] = 0.0
+            sin_q[:] = 0.0
+            cos_q[:] = 1.0
+            residual, fresh = np.inf, False
+            if state == 0:  # at q = 0 the leg is at the reference: its first step is known
+                for k in range(n):
+                    value = 0.0
+                    for c in range(n):
+                        value += first_step[k, c] * (tasks[p, c] - reference_task[c])
+                    step[k] = value
+                for k in range(n):
+                    sincos_step(q, sin_q, cos_q, real[k], step[k])
+            for _ in range(iterations - 1 if state == 0 else 0):
+                chain_forward(
+                    screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
+                )
+                fresh = True
+                ax, ay, az = end3[0, 2], end3[1, 2], end3[2, 2]
+                rho = math.hypot(ax, az)
+                values[0], values[1], values[2] = -e[3], -e[4], -e[5]
+                values[3], values[4] = math.atan2(-ay, rho), math.atan2(ax, az)
+                residual = 0.0
+                for k in range(n):
+                    error[k] = tasks[p, k] - values[names[k]]
+                    residual = max(residual, abs(error[k]))
+                if residual <= 1e-15:
+                    break
+                # d(task)/dt (rows of T), with ȧ = ω × a for the tool axis a.
+                for k in range(n):
+                    for c in range(6):
+                        T[k, c] = 0.0
+                    name = names[k]
+                    if name < 3:
+                        T[k, 3 + name] = 1.0
+                    else:
+                        if name == 3:
+                            g0, g1, g2 = ay * ax / rho, -rho, ay * az / rho
+                        else:
+                            r2 = rho * rho
+                            g0, g1, g2 = az / r2, 0.0, -ax / r2
+                        T[k, 0] = -g1 * az + g2 * ay
+                        T[k, 1] = g0 * az - g2 * ax
+                        T[k, 2] = -g0 * ay + g1 * ax
+                for k in range(n):
+                    for c in range(n):
+                        value = 0.0
+                        for r in range(6):
+                            value += T[k, r] * J[r, real[c]]
+                        S[k, c] = value
+                if not inverse_n(S, n, LU, piv, S_inv):
+                    break
+                finite = True
+                for k in range(n):
+                    value = 0.0
+                    for c in range(n):
+                        value += S_inv[k, c] * error[c]
+                    step[k] = value
+                    finite = finite and math.isfinite(value)
+                if not finite:
+                    break
+                for k in range(n):
+                    sincos_step(q, sin_q, cos_q, real[k], step[k])
+                fresh = False
+            if state == 0 and not residual <= tolerance:
+                state = 1
+            if state == 0:
+                for j in range(6):
+                    if lengths[j] + q[j] <= 0.0:
+                        state = 1
+            if state == 0 and not fresh:  # J' and the pose at the final q
+                chain_forward(
+                    screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
+                )
+            # The actuated legs at the pose the passive leg reached.
+            worst_B = 0.0
+            for i in range(n if state == 0 else 0):
+                reached, transmission = leg_row(
+                    i,
+                    end3,
+                    -e[3],
+                    -e[4],
+                    -e[5],
+                    base,
+                    local,
+                    swing,
+                    axes,
+                    l1,
+                    l2,
+                    branch,
+                    c_act,
+                    link,
+                    A,
+                    legs,
+                )
+                if not reached:
+                    state = 1
+                    break
+                worst_B = max(worst_B, transmission)
+            if state == 1:
+                status[p], condition[p], condition_B[p] = 1, np.nan, np.nan
+                if flexible:
+                    K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+                continue
+            condition_B[p] = worst_B
+            if not worst_B <= limit:
+                status[p], condition[p] = 2, np.inf
+                if flexible:
+                    K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+                continue
+            # A·J_{n+1} (n×n) in S; its condition with rows, then columns, of unit length.
+            for k in range(n):
+                for c in range(n):
+                    value = 0.0
+                    for r in range(6):
+                        value += A[k, r] * J[r, real[c]]
+                    S[k, c] = value
+            for k in range(n):  # T = diag(1/rows) S diag(1/columns)
+                norm = 0.0
+                for c in range(n):
+                    norm += S[k, c] * S[k, c]
+                rows[k] = math.sqrt(norm) if norm > 0.0 else 1.0
+                for c in range(n):
+                    T[k, c] = S[k, c] / rows[k]
+            for c in range(n):
+                norm = 0.0
+                for k in range(n):
+                    norm += T[k, c] * T[k, c]
+                columns[c] = math.sqrt(norm) if norm > 0.0 else 1.0
+                for k in range(n):
+                    T[k, c] /= columns[c]
+            cond, invertible = np.inf, inverse_n(T, n, LU, piv, T_inv)
+            if invertible:
+                a, b = 0.0, 0.0
+                for k in range(n):
+                    for c in range(n):
+                        a += T[k, c] * T[k, c]
+                        b += T_inv[k, c] * T_inv[k, c]
+                cond = math.sqrt(a * b)
+                if cond != cond:
+                    cond = np.inf
+            condition[p] = cond
+            if invertible:  # S⁻¹ = diag(1/columns) T⁻¹ diag(1/rows)
+                for k in range(n):
+                    for c in range(n):
+                        S_inv[k, c] = T_inv[k, c] / (columns[k] * rows[c])
+            if not cond <= limit:
+                status[p] = 2
+                if flexible:
+                    K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+                continue
+            status[p] = 0
+            # G = J_{n+1} (A J_{n+1})⁻¹, 6×n; C = G diag(c) Gᵀ (6.78).
+            for r in range(6):
+                for c in range(n):
+                    value = 0.0
+                    for k in range(n):
+                        value += J[r, real[k]] * S_inv[k, c]
+                    G[r, c] = value
+            if flexible:  # N = J_v − G A J_v, 6×(6−n); C += N Nᵀ / k_link
+                for v in range(nv):
+                    for k in range(n):
+                        value = 0.0
+                        for r in range(6):
+                            value += A[k, r] * J[r, virtual[v]]
+                        T[k, v] = value  # A J_v
+                    for r in range(6):
+                        value = J[r, virtual[v]]
+                        for k in range(n):
+                            value -= G[r, k] * T[k, v]
+                        Nv[r, v] = value
+            for r in range(6):
+                for k in range(n):
+                    T[r, k] = G[r, k] * legs[k]  # G diag(c)
+                for v in range(nv):
+                    S[r, v] = Nv[r, v] * link  # N / k_link
+            finite = True
+            for r in range(6):
+                for c in range(r, 6):
+                    value = 0.0
+                    for k in range(n):
+                        value += T[r, k] * G[c, k]
+                    if flexible:
+                        for v in range(nv):
+                            value += S[r, v] * Nv[c, v]
+                    C[p, r, c] = value
+                    C[p, c, r] = value
+                    finite = finite and math.isfinite(value)
+            if not flexible:
+                if not finite:  # NOT_FINITE, as the NumPy route marks it
+                    status[p] = 3
+                    C[p, :, :] = np.nan
+                continue
+            # K of (6.97): J'⁻ᵀ diag(k at virtual joints) J'⁻¹ + Aᵀ diag(1/c) A.
+            # Rows v of J'⁻¹ for the virtual joints only: J'ᵀ x = e_v, by one LU of J'ᵀ.
+            for r in range(6):
+                for c in range(6):
+                    LU[r, c] = J[c, r]
+            if not lu_factor6(LU, piv):  # J' singular: K is not finite
+                status[p] = 3
+                K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+                continue
+            for v in range(nv):
+                for r in range(6):
+                    unit[r] = 1.0 if r == virtual[v] else 0.0
+                lu_solve6(LU, piv, unit, step)
+                for r in range(6):
+                    J_inv[v, r] = step[r]
+            for k in range(n):
+                weight = 1.0 / legs[k]
+                for r in range(6):
+                    T[k, r] = A[k, r] * weight  # diag(1/c) A
+            for r in range(6):
+                for c in range(r, 6):
+                    value = 0.0
+                    for v in range(nv):
+                        value += J_inv[v, r] * J_inv[v, c]
+                    value *= k_link
+                    for k in range(n):
+                        value += T[k, r] * A[k, c]
+                    K[p, r, c] = value
+                    K[p, c, r] = value
+                    finite = finite and math.isfinite(value)
+            if not finite:
+                status[p] = 3
+                K[p, :, :] = np.nan
+                C[p, :, :] = np.nan
+
+
+def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray]:
+    """The passive leg's Newton matrix inverted at q = 0 (the reference pose), and the
+    reference's task coordinates: the first step from q = 0 is their product with the
+    task error."""
+    from ..kinematics.screws import chain_forward_batch
+    from ..kinematics.task_space import task_jacobian_batch, task_values_batch
+
+    leg, names = design.passive_leg, design.task_coordinates
+    position, rotation, J = chain_forward_batch(leg, np.zeros(6), design.reference_pose)
+    matrix = task_jacobian_batch(rotation, names) @ J[:, list(leg.real)]
+    return np.linalg.inv(matrix), task_values_batch(position, rotation, names)
+
+
+def passive_kernel_evaluate(
+    design: MachineDesign, tasks: np.ndarray, k_link: float | None, limit: float
+) -> tuple[np.ndarray | None, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """K (None for rigid links), C, status, condition of A·J_{n+1} and of B of a chunk
+    of task rows (the design's task coordinates, SI).
+
+    Raises:
+        InvalidParameter: without numba, or for a design the kernel does not handle.
+    """
+    global _compiled
+    if not passive_kernel_applies(design):
+        raise InvalidParameter(
+            "engine", "kernel", f"'{design.name}': not an R-U-S design with a passive leg"
+        )
+    if _compiled is None:
+        _compiled = numba.njit(parallel=True, cache=True, error_model="numpy")(_kernel)
+    leg = design.passive_leg
+    N = len(tasks)
+    K = None if k_link is None else np.empty((N, 6, 6))
+    C = np.empty((N, 6, 6))
+    status, condition, condition_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
+    arrays = [
+        np.array(a, dtype=float)
+        for a in (
+            design.base_points,
+            design.platform_points_local,
+            design.swing_axes,
+            design.actuator_axes,
+            design.link1_lengths,
+            design.link2_lengths,
+            design.branches,
+            1.0 / design.actuator_stiffnesses,
+        )
+    ]
+    _compiled(
+        np.ascontiguousarray(tasks, dtype=float),
+        np.array([_TASKS[name] for name in design.task_coordinates], dtype=np.int64),
+        np.array(leg.screws, dtype=float),
+        np.array(leg.real, dtype=np.int64),
+        np.array(leg.virtual, dtype=np.int64),
+        np.array([j.length if j.type == "prismatic" else np.inf for j in leg.joints]),
+        np.array(design.reference_pose.position, dtype=float),
+        np.array(design.reference_pose.rotation, dtype=float),
+        *arrays,
+        0.0 if k_link is None else 1.0 / k_link,
+        0.0 if k_link is None else float(k_link),
+        float(limit),
+        *_first_step(design),
+        NEWTON_ITERATIONS,
+        NEWTON_TOLERANCE,
+        min(N, 64 * numba.get_num_threads()),
+        np.empty((0, 6, 6)) if K is None else K,
+        C,
+        status,
+        condition,
+        condition_B,
+    )
+    return K, C, status, condition, condition_B
+
+
+passive_kernel_evaluate.checks_itself = True
+"""It marks non-finite task rows and results itself (see iter_batches)."""
