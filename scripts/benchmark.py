@@ -4,7 +4,7 @@ All in one process and one run: (a) a per-pose loop over the analytic model, (b)
 batched analytic route, (c) the Pinocchio route (batched over poses), on the same random
 reachable poses; then a 10⁶-pose workspace map in chunks, with its peak memory; then the Stewart
 platform's compiled chain kernel; then a design study's sweep on a local Dask cluster of
-one and of two workers. Each
+one and of two workers; then every bundled machine (scripts/benchmark_machines.py). Each
 route's results are checked against the single-pose analytic results first.
 
 Usage: python scripts/benchmark.py [--poses 10000] [--map-poses 1000000] [--json FILE]
@@ -122,7 +122,7 @@ def main() -> None:
     map_tasks[:, :2] += rng.uniform(-0.03, 0.03, (args.map_poses, 2))
     tracemalloc.start()
     start = time.perf_counter()
-    values = map_values(design, map_tasks, K_LINK, show_progress=not args.quick)
+    values = map_values(design, map_tasks, K_LINK, eigenvalues=False, show_progress=not args.quick)
     map_seconds = time.perf_counter() - start
     peak_mb = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
@@ -156,7 +156,7 @@ def main() -> None:
         f"b/c = {figures['batched_poses_per_s'] / figures['pinocchio_poses_per_s']:,.0f}"
     )
     print(
-        f"  map of {args.map_poses:,} poses (diagonal and eigenvalues of K): "
+        f"  map of {args.map_poses:,} poses (diagonal of K, stiffness indices): "
         f"{map_seconds:.2f} s, peak {peak_mb:.0f} MB allocated "
         f"(process peak RSS {rss_mb:.0f} MB), {int(np.sum(values['status'] != 0))} gaps"
     )
@@ -183,6 +183,15 @@ def main() -> None:
         f"{figures['chains']['stewart']['numpy_poses_per_s']:,.0f} poses/s "
         f"(worst gap to the single-pose screw route: {gaps['chain kernel']:.1e})"
     )
+    from benchmark_machines import all_machines
+
+    figures["machines"] = all_machines(args.quick)
+    for name, rows in figures["machines"].items():
+        print(
+            f"  {name}: batched {rows['rigid']['batched_poses_per_s']:,.0f} (rigid), "
+            f"{rows['flexible']['batched_poses_per_s']:,.0f} (flexible) poses/s"
+        )
+        gaps[f"{name} batched"] = max(rows[k]["batched_gap"] for k in ("rigid", "flexible"))
     figures["study"] = study_rates(args.study, args.quick)
     print(
         f"  design study {figures['study']['name']} ({figures['study']['designs']} designs × "
@@ -192,6 +201,20 @@ def main() -> None:
     )
     if max(gaps.values()) > 1e-12:
         raise SystemExit(f"routes disagree: {gaps}")
+    import datetime
+
+    import numba
+    import pinocchio as pin
+
+    figures["platform"] = {
+        "date": datetime.date.today().isoformat(),
+        "machine": platform.machine(),
+        "cores": __import__("os").cpu_count(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "numba": numba.__version__,
+        "pin": pin.__version__,
+    }
     if args.json:
         with open(args.json, "w", encoding="utf-8") as out:
             json.dump(figures, out, indent=1)

@@ -19,7 +19,7 @@ def maps():
     from pkmkit import load_design
 
     return {
-        name: compute_map(load_design(name), resolution=9, show_progress=False)
+        name: compute_map(load_design(name), resolution=9, show_progress=False, eigenvalues=True)
         for name in ("rus6", "rus5p", "rus4p", "rus3p")
     }
 
@@ -72,6 +72,9 @@ def test_unreachable_points_are_gaps(tmp_path):
     assert len(rows) == 1 + m.valid.size
     gap_row = next(r for r in rows[1:] if r.split(",")[2] == "0")
     assert gap_row.split(",")[5] == ""  # a gap is empty, never 0
+    assert "weakest translational stiffness (N/m)" in rows[0]
+    np.testing.assert_array_equal(data["translational"], m.translational)
+    assert np.isnan(m.eigenvalues).all()  # not asked for: they mix N/m and N·m/rad
 
 
 def test_flags_mark_near_singular_points(maps):

@@ -17,6 +17,8 @@ ARGUMENTS = {
     "design_format.py": ["--out", "{tmp}/design-format.md"],
     "cli_reference.py": ["--out", "{tmp}/cli.md"],
     "study_format.py": ["--out", "{tmp}/study-format.md"],
+    "benchmark_machines.py": ["--quick", "--json", "{tmp}/machines.json"],
+    "performance_table.py": [],
     "chain_models.py": ["--out", "{tmp}"],
     "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
 }
@@ -63,3 +65,19 @@ def test_every_subpackage_is_packaged():
     }
     found = {name.rstrip(".") for name in found}
     assert found <= listed, sorted(found - listed)
+
+
+def test_readme_performance_table_is_the_benchmarks():
+    """The README's performance block is what scripts/performance_table.py makes of the
+    benchmark's JSON in docs/ (regenerate both with scripts/benchmark.py --json
+    docs/benchmark.json, then scripts/performance_table.py --readme README.md)."""
+    import json
+
+    sys.path.insert(0, str(SCRIPTS))
+    from performance_table import replaced
+
+    root = SCRIPTS.parent
+    readme = (root / "README.md").read_text(encoding="utf-8")
+    figures = json.loads((root / "docs" / "benchmark.json").read_text(encoding="utf-8"))
+    assert replaced(readme, figures) == readme
+    assert set(figures["machines"]) >= {"rus6", "rus5p", "rus4p", "rus3p", "stewart"}

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .linalg import symmetric_eigenvalues3
+
 __all__ = ["StiffnessIndices", "stiffness_indices", "stiffness_indices_batch"]
 
 
@@ -55,9 +57,9 @@ def stiffness_indices_batch(compliance: np.ndarray) -> dict[str, np.ndarray]:
     C = np.asarray(compliance, dtype=float)
     out = {}
     for name, block in (("rotational", C[..., :3, :3]), ("translational", C[..., 3:, 3:])):
-        good = np.all(np.isfinite(block), axis=(-2, -1))
-        values = np.linalg.eigvalsh(np.where(good[..., None, None], block, 0.0))
-        scale = np.abs(values).max(axis=-1, keepdims=True)
+        values = symmetric_eigenvalues3(block)
+        good = np.all(np.isfinite(values), axis=-1)
+        scale = np.abs(np.where(good[..., None], values, 0.0)).max(axis=-1, keepdims=True)
         k = _stiffnesses(values, scale)
         pair = np.stack([k[..., -1], k[..., 0]], axis=-1)  # weakest (largest λ) first
         out[name] = np.where(good[..., None], pair, np.nan)

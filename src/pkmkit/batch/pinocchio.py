@@ -4,8 +4,9 @@ The same route as :class:`~pkmkit.pinocchio.legs.PinocchioMachine`, arranged for
 
 * the seeds (:func:`~pkmkit.pinocchio.seeds.seed_joints`) are computed for all poses at
   once;
-* the only per-pose work is Pinocchio's: one ``computeFrameJacobian`` and one closure
-  check per leg (Newton runs only if the seed does not already close to 1e-12);
+* the only per-pose work is Pinocchio's: one ``computeFrameJacobian`` per leg, whose
+  joint and frame placements are read back; whether every seed closes its leg to 1e-12
+  is then checked for all poses at once (Newton runs only where one does not);
 * the rest is stacked NumPy over poses × legs, by the functions the single-pose route
   calls: the free wrench (:func:`~pkmkit.vjm.free_wrench`), b_i1 and b_i2,
   the checks of :mod:`pkmkit.linalg`, and the rank-1 virtual-joint stiffness of each
@@ -71,40 +72,48 @@ class PinocchioBatch:
             status[~np.all(kin.H >= 0, axis=1)] = UNREACHABLE
             seeds = self.seeds(rotations, kin.theta1, kin.platform_points)
         jacobians = np.zeros((N, n, 6, 8))
-        link2 = np.zeros((N, n, 3))
-        frame, tolerance = pin.LOCAL_WORLD_ALIGNED, CLOSURE_TOLERANCE**2
-        jacobian, placement, log6, se3 = (
-            pin.computeFrameJacobian,
-            pin.updateFramePlacement,
-            pin.log6,
-            pin.SE3,
-        )
+        spheres_at, hookes_at = np.zeros((N, n, 3)), np.zeros((N, n, 3))
+        ends = np.zeros((N, n, 4, 4))
+        frame, jacobian = pin.LOCAL_WORLD_ALIGNED, pin.computeFrameJacobian
         chains = [
             (
-                leg,
                 leg.model,
                 leg.data,
                 leg.frame_id,
                 leg.data.oMi,
+                leg.data.oMf,
                 leg.sphere_joint,
                 leg.hooke_joint,
             )
             for leg in machine.legs
         ]
-        for p in np.flatnonzero(status == OK):
-            target = se3(rotations[p], positions[p])
-            for i, (leg, model, data, frame_id, oMi, sphere, hooke) in enumerate(chains):
-                q = seeds[p, i]
-                J = jacobian(model, data, q, frame_id, frame)
-                error = log6(placement(model, data, frame_id).actInv(target)).vector
-                if not error @ error <= tolerance:  # the seed does not close: Newton
-                    try:
-                        q, _, J = machine.close_leg(leg, target, q)
-                    except PkmError:
-                        status[p] = UNREACHABLE
-                        break
-                jacobians[p, i] = J
-                link2[p, i] = oMi[sphere].translation - oMi[hooke].translation
+        # Per pose and leg, only Pinocchio's work: the frame Jacobian at the seed (which
+        # also places the joints and the end frame), and the placements read back.
+        rows = np.flatnonzero(status == OK)
+        for p in rows:
+            for i, (model, data, frame_id, oMi, oMf, sphere, hooke) in enumerate(chains):
+                jacobians[p, i] = jacobian(model, data, seeds[p, i], frame_id, frame)
+                ends[p, i] = oMf[frame_id].homogeneous
+                spheres_at[p, i] = oMi[sphere].translation
+                hookes_at[p, i] = oMi[hooke].translation
+        # Does each seed close its leg on the platform? Checked for all at once: the end
+        # frame's placement against the pose, to the closure tolerance; Newton where not.
+        gap_p = np.linalg.norm(ends[rows, :, :3, 3] - positions[rows, None, :], axis=-1)
+        gap_R = np.linalg.norm(ends[rows, :, :3, :3] - rotations[rows, None], axis=(-2, -1))
+        for p, i in zip(
+            *np.nonzero(~((gap_p <= CLOSURE_TOLERANCE) & (gap_R <= CLOSURE_TOLERANCE)))
+        ):
+            p = rows[p]
+            leg = machine.legs[i]
+            try:
+                _, _, J = machine.close_leg(leg, pin.SE3(rotations[p], positions[p]), seeds[p, i])
+            except PkmError:
+                status[p] = UNREACHABLE
+                continue
+            jacobians[p, i] = J
+            spheres_at[p, i] = leg.data.oMi[leg.sphere_joint].translation
+            hookes_at[p, i] = leg.data.oMi[leg.hooke_joint].translation
+        link2 = spheres_at - hookes_at
         J = jacobians[:, :, BOOK_FROM_PINOCCHIO]
         legs = machine.legs
         with np.errstate(invalid="ignore", divide="ignore"):

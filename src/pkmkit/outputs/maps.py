@@ -157,10 +157,14 @@ def compute_map(
     resolution: int = 31,
     flag_limit: float = DEFAULT_FLAG_LIMIT,
     show_progress: bool = True,
+    eigenvalues: bool = False,
 ) -> WorkspaceMap:
-    """Evaluate the model over the design's workspace grid by the batched route."""
+    """Evaluate the model over the design's workspace grid by the batched route (with
+    ``eigenvalues``, also those of K or C, which mix units: NaN otherwise)."""
     names, u, v, fixed, reference, tasks = workspace_grid(design, resolution)
-    values = map_values(design, tasks, k_link, flag_limit=flag_limit, show_progress=show_progress)
+    values = map_values(
+        design, tasks, k_link, eigenvalues, flag_limit=flag_limit, show_progress=show_progress
+    )
     shape = (len(v), len(u))
     status = values["status"].reshape(shape)
     gaps = {
@@ -218,6 +222,9 @@ def save_map(workspace_map: WorkspaceMap, stem: str | Path) -> list[Path]:
         condition=m.condition,
         valid=m.valid,
         flagged=m.flagged,
+        status=m.status,
+        translational=m.translational,
+        rotational=m.rotational,
         metadata=json.dumps(meta),
     )
     csv = stem.with_suffix(".csv")
@@ -230,7 +237,12 @@ def save_map(workspace_map: WorkspaceMap, stem: str | Path) -> list[Path]:
     ]
     letter = "K" if m.quantity == "stiffness" else "C"
     header += [f"{letter}_{a} ({units[a]})" for a in m.axes]
-    header += [f"eigenvalue_{i + 1}" for i in range(6)]
+    header += [
+        "weakest translational stiffness (N/m)",
+        "stiffest translational stiffness (N/m)",
+        "weakest rotational stiffness (N·m/rad)",
+        "stiffest rotational stiffness (N·m/rad)",
+    ]
     lines = [",".join(header)]
     for row in range(len(m.v)):
         for column in range(len(m.u)):
@@ -241,7 +253,8 @@ def save_map(workspace_map: WorkspaceMap, stem: str | Path) -> list[Path]:
                 int(m.flagged[row, column]),
                 m.condition[row, column],
                 *m.diagonal[row, column],
-                *m.eigenvalues[row, column],
+                *m.translational[row, column],
+                *m.rotational[row, column],
             ]
             lines.append(
                 ",".join(

@@ -15,7 +15,7 @@ from collections.abc import Iterator
 
 from ..errors import InvalidParameter
 
-__all__ = ["dask_client"]
+__all__ = ["dask_client", "on_worker"]
 
 CONNECT_SECONDS = 20
 
@@ -49,10 +49,23 @@ def dask_client(scheduler: str | None = None, workers: int = 2) -> Iterator:
         host="127.0.0.1",
         dashboard_address="127.0.0.1:0",  # its status pages, on loopback too
         silence_logs=logging.ERROR,
-        env={"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"},
     )
     try:
         with Client(cluster) as client:
             yield client
     finally:
         cluster.close()
+
+
+def on_worker(function, *args):
+    """``function(*args)`` with pkmkit's compiled kernels on one thread: on a cluster
+    each worker thread is already a unit of parallelism, and kernels spreading over
+    every core from every worker would fight for them. (numba reads its thread count
+    before a worker's environment is set, so it is set here, for the calling thread.)"""
+    try:
+        import numba
+
+        numba.set_num_threads(1)
+    except ImportError:  # pragma: no cover - numba is a dependency
+        pass
+    return function(*args)

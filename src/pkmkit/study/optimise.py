@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InvalidStudy
+from .cluster import on_worker
 from .evaluate import evaluate_design
 from .spec import Study
 from .toml_text import toml_text
@@ -99,8 +100,9 @@ def run_optimise(study: Study, client=None, show_progress: bool = True) -> Optim
             if client is None:
                 rows = [evaluate_design(study, n, v) for n, v in zip(numbers, values)]
             else:
+                functions = [evaluate_design] * len(values)
                 futures = client.map(
-                    evaluate_design, [study] * len(values), numbers, values, pure=False
+                    on_worker, functions, [study] * len(values), numbers, values, pure=False
                 )
                 rows = client.gather(futures)
             scores = [fitness(study, row) for row in rows]

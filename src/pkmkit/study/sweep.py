@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import OutputError
-from .cluster import dask_client
+from .cluster import dask_client, on_worker
 from .evaluate import columns, evaluate_chunk
 from .sampling import sample_parameters
 from .spec import Study
@@ -136,6 +136,7 @@ def run_sweep(
     with dask_client(scheduler, workers) as client:
         futures = {
             client.submit(
+                on_worker,
                 evaluate_chunk,
                 study,
                 starts[k],

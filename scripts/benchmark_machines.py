@@ -1,0 +1,142 @@
+"""Benchmark every bundled machine of the chapter's family and the chain designs.
+
+For each machine, rigid and with flexible links (k_link = 10⁵ N·m/rad), in one process
+and one run: the per-pose loop of its single-pose route, the batched route
+(:func:`pkmkit.batch.batch_stiffness`) and the Pinocchio route, on the same random
+reachable poses, each checked against the single-pose results; for the chapter's family,
+a 10⁶-pose map (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) with its
+peak memory, and the batched route's throughput at 10⁴, 10⁵ and 10⁶ poses.
+
+Usage: python scripts/benchmark_machines.py [--json FILE] [--quick]
+(scripts/benchmark.py runs it too and puts its figures under "machines".)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+import tracemalloc
+
+import numpy as np
+
+import pkmkit
+from pkmkit.batch import batch_stiffness
+from pkmkit.outputs.maps import map_values
+from pkmkit.routes import reference_task, stiffness
+
+FAMILY = ("rus6", "rus5p", "rus4p", "rus3p")
+CHAINS = ("stewart", "hexaglide", "tricept")
+K_LINK = 1e5
+
+
+def _tasks(design, count: int, seed: int) -> np.ndarray:
+    """Random task rows around the reference pose that the batched route computes."""
+    rng = np.random.default_rng(seed)
+    spread = np.array([0.03 if n in "xyz" else np.radians(5) for n in design.task_coordinates])
+    found = np.zeros((0, design.dof))
+    while len(found) < count:
+        draw = reference_task(design) + rng.uniform(-1, 1, (2 * count, design.dof)) * spread
+        found = np.concatenate([found, draw[batch_stiffness(design, draw, K_LINK).valid]])
+    return found[:count]
+
+
+def _best(function, repeat: int):
+    best, result = np.inf, None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        result = function()
+        best = min(best, time.perf_counter() - start)
+    return best, result
+
+
+def _gap(batch, singles) -> float:
+    return max(float(np.abs(batch[i] - s).max() / np.abs(s).max()) for i, s in enumerate(singles))
+
+
+def _pinocchio(design):
+    """A per-pose Pinocchio stiffness function, batched where pkmkit has it (6 legs)."""
+    if isinstance(design, pkmkit.MachineDesign):
+        machine = pkmkit.PinocchioMachine(design)
+        if design.passive_leg is None:
+            from pkmkit.batch.pinocchio import PinocchioBatch
+
+            batch = PinocchioBatch(machine)
+            return lambda tasks, k: list(batch.stiffness(tasks, k).compliance)
+        return lambda tasks, k: [machine.stiffness(t, k).compliance for t in tasks]
+    from pkmkit.pinocchio import PinocchioChains
+
+    chains = PinocchioChains(design)
+    return lambda tasks, k: [chains.stiffness(t, k).compliance for t in tasks]
+
+
+def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict:
+    """The figures of one machine (module docstring)."""
+    design = pkmkit.load_design(name)
+    tasks = _tasks(design, poses, seed=2026)
+    few = tasks[:single_poses]
+    repeat = 1 if quick else 3
+    pinocchio = _pinocchio(design)
+    figures = {}
+    for label, k in (("rigid", None), ("flexible", K_LINK)):
+        batch_stiffness(design, tasks[:64], k)  # compiled before timing
+        loop_time, singles = _best(lambda k=k: [stiffness(design, t, k) for t in few], 1)
+        batch_time, batch = _best(lambda k=k: batch_stiffness(design, tasks, k), repeat)
+        pin_time, by_pinocchio = _best(lambda k=k: pinocchio(few, k), 1)
+        reference = [s.compliance for s in singles]
+        figures[label] = {
+            "loop_poses_per_s": len(few) / loop_time,
+            "batched_poses_per_s": len(tasks) / batch_time,
+            "pinocchio_poses_per_s": len(few) / pin_time,
+            "batched_gap": _gap(batch.compliance, reference),
+            "pinocchio_gap": _gap(np.array(by_pinocchio), reference),
+        }
+    if name in FAMILY:
+        sizes = (10_000, 100_000) if quick else (10_000, 100_000, 1_000_000)
+        rng = np.random.default_rng(7)
+        scaling = {}
+        for size in sizes:
+            rows = tasks[rng.integers(0, len(tasks), size)]
+            tracemalloc.start()
+            start = time.perf_counter()
+            map_values(design, rows, K_LINK, eigenvalues=False, show_progress=False)
+            seconds = time.perf_counter() - start
+            peak = tracemalloc.get_traced_memory()[1] / 2**20
+            tracemalloc.stop()
+            scaling[str(size)] = {
+                "poses_per_s": size / seconds,
+                "seconds": seconds,
+                "peak_mb": peak,
+            }
+        figures["map"] = scaling
+    return figures
+
+
+def all_machines(quick: bool) -> dict:
+    """Every machine's figures, keyed by name."""
+    poses, single = (2_000, 50) if quick else (10_000, 300)
+    return {name: machine_rates(name, poses, single, quick) for name in FAMILY + CHAINS}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", help="write the figures to this file")
+    parser.add_argument("--quick", action="store_true", help="fewer poses (smoke test)")
+    args = parser.parse_args()
+    figures = all_machines(args.quick)
+    for name, rows in figures.items():
+        for label in ("rigid", "flexible"):
+            row = rows[label]
+            print(
+                f"{name:10s} {label:8s} loop {row['loop_poses_per_s']:>10,.0f}  batched "
+                f"{row['batched_poses_per_s']:>12,.0f}  Pinocchio {row['pinocchio_poses_per_s']:>9,.0f}"
+                f" poses/s  (gaps {row['batched_gap']:.0e}, {row['pinocchio_gap']:.0e})"
+            )
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as out:
+            json.dump(figures, out, indent=1)
+            out.write("\n")
+
+
+if __name__ == "__main__":
+    main()

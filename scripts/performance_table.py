@@ -1,0 +1,101 @@
+"""Write the README's performance tables from a benchmark's JSON (scripts/benchmark.py
+--json), so that the README and the measurement cannot disagree.
+
+Usage: python scripts/performance_table.py [--json docs/benchmark.json] [--readme README.md]
+Without --readme it prints the tables.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+BEGIN, END = "<!-- performance-table -->", "<!-- /performance-table -->"
+
+
+def _n(value: float) -> str:
+    return f"{value:,.0f}"
+
+
+def tables(figures: dict) -> str:
+    """The Markdown tables of ``figures`` (the benchmark's JSON)."""
+    info = figures.get("platform", {})
+    lines = [
+        f"Measured in one run ({info.get('date', '?')}) on {info.get('machine', '?')} with "
+        f"{info.get('cores', '?')} cores (Python {info.get('python', '?')}, NumPy "
+        f"{info.get('numpy', '?')}, numba {info.get('numba', '?')}, pin {info.get('pin', '?')}); "
+        f"k_link = 10⁵ N·m/rad for flexible links. Poses per second:",
+        "",
+        "| machine | links | per-pose loop | batched | batched / loop | Pinocchio | worst gap |",
+        "|---|---|---:|---:|---:|---:|---:|",
+    ]
+    for name, rows in figures["machines"].items():
+        for label in ("rigid", "flexible"):
+            row = rows[label]
+            gap = max(row["batched_gap"], row["pinocchio_gap"])
+            lines.append(
+                f"| {name} | {label} | {_n(row['loop_poses_per_s'])} | "
+                f"{_n(row['batched_poses_per_s'])} | "
+                f"{row['batched_poses_per_s'] / row['loop_poses_per_s']:,.0f} | "
+                f"{_n(row['pinocchio_poses_per_s'])} | {gap:.0e} |"
+            )
+    lines += [
+        "",
+        "Maps streamed in chunks (`map_values`, flexible links): seconds and peak memory "
+        "allocated, by size:",
+        "",
+        "| machine | 10⁴ poses | 10⁵ poses | 10⁶ poses | 10⁶ / 10⁴ throughput |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for name, rows in figures["machines"].items():
+        sizes = rows.get("map")
+        if not sizes:
+            continue
+        cells = [
+            f"{sizes[s]['seconds']:.3g} s, {sizes[s]['peak_mb']:.0f} MB" if s in sizes else "—"
+            for s in ("10000", "100000", "1000000")
+        ]
+        ratio = (
+            f"{sizes['1000000']['poses_per_s'] / sizes['10000']['poses_per_s']:.2f}"
+            if "1000000" in sizes
+            else "—"
+        )
+        lines.append(f"| {name} | {' | '.join(cells)} | {ratio} |")
+    study = figures.get("study")
+    if study:
+        lines += [
+            "",
+            f"Design study `{study['name']}` ({study['designs']} designs × "
+            f"{study['poses_per_design']} poses, wall time with the local cluster's start): "
+            f"{_n(study['design_poses_per_s_1_worker'])} design-poses/s with 1 worker, "
+            f"{_n(study['design_poses_per_s_2_workers'])} with 2.",
+        ]
+    return "\n".join(lines) + "\n"
+
+
+def replaced(readme: str, figures: dict) -> str:
+    """``readme`` with its performance block replaced by :func:`tables`."""
+    head, rest = readme.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    return f"{head}{BEGIN}\n{tables(figures)}{END}{tail}"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", type=Path, default=ROOT / "docs" / "benchmark.json")
+    parser.add_argument("--readme", type=Path, help="rewrite this README's block in place")
+    args = parser.parse_args()
+    figures = json.loads(args.json.read_text(encoding="utf-8"))
+    if args.readme is None:
+        print(tables(figures))
+        return
+    args.readme.write_text(
+        replaced(args.readme.read_text(encoding="utf-8"), figures), encoding="utf-8"
+    )
+    print(args.readme)
+
+
+if __name__ == "__main__":
+    main()
