@@ -55,15 +55,13 @@ def _gap(batch, singles) -> float:
 
 
 def _pinocchio(design):
-    """A per-pose Pinocchio stiffness function, batched where pkmkit has it (6 legs)."""
+    """The Pinocchio route over rows of tasks: batched for R-U-S machines, per pose for
+    chain designs."""
     if isinstance(design, pkmkit.MachineDesign):
-        machine = pkmkit.PinocchioMachine(design)
-        if design.passive_leg is None:
-            from pkmkit.batch.pinocchio import PinocchioBatch
+        from pkmkit.batch.pinocchio import PinocchioBatch
 
-            batch = PinocchioBatch(machine)
-            return lambda tasks, k: list(batch.stiffness(tasks, k).compliance)
-        return lambda tasks, k: [machine.stiffness(t, k).compliance for t in tasks]
+        batch = PinocchioBatch(pkmkit.PinocchioMachine(design))
+        return lambda tasks, k: list(batch.stiffness(tasks, k).compliance)
     from pkmkit.pinocchio import PinocchioChains
 
     chains = PinocchioChains(design)
@@ -77,19 +75,21 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     few = tasks[:single_poses]
     repeat = 1 if quick else 3
     pinocchio = _pinocchio(design)
+    batched = isinstance(design, pkmkit.MachineDesign)  # its Pinocchio route is batched
+    more = tasks[: 10 * len(few)] if batched else few
     figures = {}
     for label, k in (("rigid", None), ("flexible", K_LINK)):
         batch_stiffness(design, tasks[:64], k)  # compiled before timing
         loop_time, singles = _best(lambda k=k: [stiffness(design, t, k) for t in few], 1)
         batch_time, batch = _best(lambda k=k: batch_stiffness(design, tasks, k), repeat)
-        pin_time, by_pinocchio = _best(lambda k=k: pinocchio(few, k), 1)
+        pin_time, by_pinocchio = _best(lambda k=k: pinocchio(more, k), 1)
         reference = [s.compliance for s in singles]
         figures[label] = {
             "loop_poses_per_s": len(few) / loop_time,
             "batched_poses_per_s": len(tasks) / batch_time,
-            "pinocchio_poses_per_s": len(few) / pin_time,
+            "pinocchio_poses_per_s": len(more) / pin_time,
             "batched_gap": _gap(batch.compliance, reference),
-            "pinocchio_gap": _gap(np.array(by_pinocchio), reference),
+            "pinocchio_gap": _gap(np.array(by_pinocchio[: len(few)]), reference),
         }
     if name in FAMILY:
         sizes = (10_000, 100_000) if quick else (10_000, 100_000, 1_000_000)

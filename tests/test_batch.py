@@ -81,18 +81,23 @@ def test_pinocchio_route_on_benchmark_poses():
 
 
 @pytest.mark.parametrize("k_link", [None, 1e5])
-def test_batched_pinocchio_route(k_link):
-    """The batched Pinocchio route (exact seeds, rank-1 VJM) equals the analytic route."""
+def test_batched_pinocchio_route(design, k_link):
+    """The batched Pinocchio route (exact seeds, rank-1 VJM, the passive leg closed on
+    its URDF model for all poses at once) equals the analytic route, and masks a pose
+    that a leg cannot reach."""
     from pkmkit.batch.pinocchio import PinocchioBatch
 
-    design = load_design("rus6")
     tasks = np.array(random_reachable_tasks(design, 30, seed=12))
-    tasks[5] = [0, 0, 1.5, 0, 0, 0]
+    tasks[5, design.task_coordinates.index("z")] = 1.5
     result = PinocchioBatch(PinocchioMachine(design)).stiffness(tasks, k_link)
     assert result.status[5] == UNREACHABLE and result.valid.sum() == 29
     for i in np.flatnonzero(result.valid):
         single = analytic_stiffness(design, tasks[i], k_link)
-        assert _rel(result.stiffness[i], single.stiffness) < 1e-12
+        assert _rel(result.compliance[i], single.compliance) < 1e-12
+        if single.stiffness is None:
+            assert result.stiffness is None
+        else:
+            assert _rel(result.stiffness[i], single.stiffness) < 1e-12
         assert _rel(result.compliance[i], single.compliance) < 1e-12
 
 

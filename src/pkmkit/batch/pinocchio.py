@@ -1,4 +1,4 @@
-"""The Pinocchio route for many poses of a machine without a passive leg.
+"""The Pinocchio route for many poses of an R-U-S machine, with or without a passive leg.
 
 The same route as :class:`~pkmkit.pinocchio.legs.PinocchioMachine`, arranged for speed:
 
@@ -20,9 +20,10 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from ..errors import InvalidParameter, PkmError
+from ..errors import PkmError
 from ..kinematics.legs import solve_legs
-from ..linalg import condition_A, safe_inverse, symmetric, transmission_condition
+from ..kinematics.platform import solve_passive_leg
+from ..linalg import condition_A, condition_AJ, safe_inverse, symmetric, transmission_condition
 from ..pinocchio import CLOSURE_TOLERANCE, PinocchioMachine, seed_joints
 from ..pose import BOOK_FROM_PINOCCHIO, rotation_rpy
 from ..result import OK, SINGULAR, UNREACHABLE, BatchResult
@@ -32,16 +33,30 @@ __all__ = ["PinocchioBatch"]
 
 
 class PinocchioBatch:
-    """Stiffness of many poses by the Pinocchio route (6-leg machines)."""
+    """Stiffness of many poses by the Pinocchio route (R-U-S machines, with or without a
+    passive leg)."""
 
     def __init__(self, machine: PinocchioMachine) -> None:
-        if machine.design.passive_leg is not None:
-            raise InvalidParameter(
-                "machine",
-                machine.design.name,
-                "the batched Pinocchio route needs a machine without passive leg",
-            )
         self.machine = machine
+
+    def passive_forward(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The passive leg's URDF model at rows of joint values (N, 6): platform
+        positions (N, 3), rotations (N, 3, 3) and J'_{n+1} (N, 6, 6; book order), as
+        :func:`pkmkit.kinematics.platform.solve_passive_leg` takes them. One Pinocchio
+        frame Jacobian per row (it places the end frame too), read back in place."""
+        m = self.machine.passive.model
+        model, data, frame_id, joints = m.model, m.data, m.frame_id, m.joints
+        q = np.asarray(q, dtype=float).reshape(-1, 6)
+        positions, rotations = np.empty((len(q), 3)), np.empty((len(q), 3, 3))
+        jacobians = np.empty((len(q), 6, model.nv))
+        q_model = np.zeros(model.nq)
+        frame, jacobian, oMf = pin.LOCAL_WORLD_ALIGNED, pin.computeFrameJacobian, data.oMf
+        for row in range(len(q)):
+            q_model[joints] = q[row]
+            jacobians[row] = jacobian(model, data, q_model, frame_id, frame)
+            placement = oMf[frame_id]
+            positions[row], rotations[row] = placement.translation, placement.rotation
+        return positions, rotations, jacobians[:, BOOK_FROM_PINOCCHIO][..., joints]
 
     def seeds(self, rotations: np.ndarray, theta1: np.ndarray, spheres: np.ndarray) -> np.ndarray:
         """Joint values (N, legs, 8) putting every leg on the analytic IK."""
@@ -59,14 +74,25 @@ class PinocchioBatch:
     def stiffness(
         self, tasks: np.ndarray, k_link: float | None = None, limit: float | None = None
     ) -> BatchResult:
-        """K and C (book order) for task rows x y z roll pitch yaw (m, rad)."""
+        """K (None for rigid links with a passive leg) and C (book order) for rows of
+        the design's task coordinates (m, rad)."""
         machine, design = self.machine, self.machine.design
         limit = machine.limit if limit is None else limit
-        tasks = np.asarray(tasks, dtype=float)
+        tasks = np.asarray(tasks, dtype=float).reshape(-1, design.dof)
         N, n = len(tasks), design.n_legs
-        positions = tasks[:, :3]
-        rotations = rotation_rpy(tasks[:, 3], tasks[:, 4], tasks[:, 5])
         status = np.zeros(N, np.int8)
+        constraining = design.passive_leg
+        if constraining is None:
+            positions = tasks[:, :3]
+            rotations = rotation_rpy(tasks[:, 3], tasks[:, 4], tasks[:, 5])
+        else:  # the passive leg closed by Newton on its URDF model, all poses at once
+            solution = solve_passive_leg(design, tasks, self.passive_forward)
+            status[~solution.reached] = UNREACHABLE
+            positions, rotations, J_prime = (
+                solution.positions,
+                solution.rotations,
+                solution.jacobian,
+            )
         with np.errstate(invalid="ignore", divide="ignore"):
             kin = solve_legs(design, positions, rotations)
             status[~np.all(kin.H >= 0, axis=1)] = UNREACHABLE
@@ -130,13 +156,48 @@ class PinocchioBatch:
                 [1.0 / design.actuator_stiffnesses, np.full(n, link), np.full(n, link)], axis=1
             )
             K = rank_one_stiffness(wrench, springs, c).sum(axis=1)
-            condition = condition_A(wrench, design.platform_radius, status == OK)
+            if constraining is None:
+                condition = condition_A(wrench, design.platform_radius, status == OK)
+            else:
+                J_real = J_prime[..., constraining.real]
+                J_virtual = J_prime[..., constraining.virtual]
+                condition = condition_AJ(wrench, J_real, status == OK)
             status[(status == OK) & ~(condition <= limit)] = SINGULAR
             ok = status == OK
-            C, _ = safe_inverse(K, ok)
-        K[~ok], C[~ok] = np.nan, np.nan
+            if constraining is None:
+                C, _ = safe_inverse(K, ok)
+            else:
+                K, C = _constrained(K, J_prime, J_real, J_virtual, constraining, k_link, ok)
+        if K is not None:
+            K[~ok] = np.nan
+        C[~ok] = np.nan
         unreachable = status == UNREACHABLE
         condition[unreachable], cond_B[unreachable] = np.nan, np.nan
         return BatchResult(
-            design.name, k_link, tasks, symmetric(K), symmetric(C), status, condition, cond_B
+            design.name,
+            k_link,
+            tasks,
+            None if K is None else symmetric(K),
+            symmetric(C),
+            status,
+            condition,
+            cond_B,
         )
+
+
+def _constrained(K_legs, J_prime, J_real, J_virtual, passive, k_link, ok):
+    """K and C of legs K_legs (N, 6, 6) constrained by the passive leg, stacked:
+    :func:`pkmkit.vjm.constrained_compliance` (C = J_r K_rr⁻¹ J_rᵀ + N C_v Nᵀ) and, with
+    flexible links, K_legs plus the passive leg's J'⁻ᵀ diag(k at virtual joints) J'⁻¹."""
+    T = np.swapaxes
+    K_rr = T(J_real, -1, -2) @ K_legs @ J_real
+    inverse, _ = safe_inverse(K_rr, ok)
+    G = J_real @ inverse  # J_r K_rr⁻¹
+    C = G @ T(J_real, -1, -2)
+    if k_link is None:
+        return None, C
+    N_v = J_virtual - G @ (T(J_real, -1, -2) @ K_legs @ J_virtual)
+    C = C + (N_v / k_link) @ T(N_v, -1, -2)
+    J_inv, _ = safe_inverse(J_prime, ok)
+    stiffness = np.array([0.0 if j.role == "real" else k_link for j in passive.joints])
+    return K_legs + (T(J_inv, -1, -2) * stiffness) @ J_inv, C
