@@ -94,6 +94,10 @@ def test_batched_pinocchio_route(design, k_link):
     for i in np.flatnonzero(result.valid):
         single = analytic_stiffness(design, tasks[i], k_link)
         assert _rel(result.compliance[i], single.compliance) < 1e-12
+        # The checks see the same machine: B's transmission (through link 2, found
+        # where the joints' axes meet) and the condition of A (or A·J_{n+1}).
+        assert result.condition_B[i] == pytest.approx(single.condition_B, rel=1e-9)
+        assert result.condition[i] == pytest.approx(single.condition_A, rel=1e-9)
         if single.stiffness is None:
             assert result.stiffness is None
         else:

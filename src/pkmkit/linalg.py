@@ -163,7 +163,46 @@ def left_null_vector(P: np.ndarray) -> np.ndarray:
     w_j = (−1)^j det(P without row j). Exact, without an SVD; |w| is the 5-volume
     spanned by the columns, 0 when they lose rank.
     """
-    return _SIGNS * np.linalg.det(P[..., _MINOR_ROWS, :])
+    P = np.asarray(P, dtype=float)
+    if _null3 is None or P.ndim < 3:
+        return _SIGNS * np.linalg.det(P[..., _MINOR_ROWS, :])
+    flat = np.ascontiguousarray(P.reshape(-1, 6, 5))
+    out = np.empty((len(flat), 6))
+    _null3(flat, out)
+    return out.reshape(*P.shape[:-2], 6)
+
+
+def _left_null_vectors(P, out):  # pragma: no cover - compiled by numba
+    """:func:`left_null_vector` of each 6×5 matrix of a stack: the six signed 5×5 minors,
+    each by elimination with partial pivoting."""
+    for k in _prange(P.shape[0]):
+        M = np.empty((5, 5))
+        for j in range(6):
+            r = 0
+            for row in range(6):
+                if row != j:
+                    for c in range(5):
+                        M[r, c] = P[k, row, c]
+                    r += 1
+            det = 1.0
+            for c in range(5):
+                pivot, best = c, abs(M[c, c])
+                for row in range(c + 1, 5):
+                    if abs(M[row, c]) > best:
+                        pivot, best = row, abs(M[row, c])
+                if best == 0.0:
+                    det = 0.0
+                    break
+                if pivot != c:
+                    for cc in range(5):
+                        M[c, cc], M[pivot, cc] = M[pivot, cc], M[c, cc]
+                    det = -det
+                det *= M[c, c]
+                for row in range(c + 1, 5):
+                    factor = M[row, c] / M[c, c]
+                    for cc in range(c + 1, 5):
+                        M[row, cc] -= factor * M[c, cc]
+            out[k, j] = det if j % 2 == 0 else -det
 
 
 def passive_condition(
@@ -269,8 +308,9 @@ try:
 
     _prange = _numba.prange
     _jacobi3 = _numba.njit(parallel=True, cache=True, error_model="numpy")(_jacobi_eigenvalues3)
+    _null3 = _numba.njit(parallel=True, cache=True, error_model="numpy")(_left_null_vectors)
 except ImportError:  # pragma: no cover - numba is a dependency
-    _prange, _jacobi3 = range, None
+    _prange, _jacobi3, _null3 = range, None, None
 
 
 def symmetric_eigenvalues3(blocks: np.ndarray) -> np.ndarray:

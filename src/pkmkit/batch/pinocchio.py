@@ -4,9 +4,11 @@ The same route as :class:`~pkmkit.pinocchio.legs.PinocchioMachine`, arranged for
 
 * the seeds (:func:`~pkmkit.pinocchio.seeds.seed_joints`) are computed for all poses at
   once;
-* the only per-pose work is Pinocchio's: one ``computeFrameJacobian`` per leg, whose
-  joint and frame placements are read back; whether every seed closes its leg to 1e-12
-  is then checked for all poses at once (Newton runs only where one does not);
+* the only per-pose work is Pinocchio's: one ``computeFrameJacobian`` per leg, and its
+  end frame's placement read back; whether every seed closes its leg to 1e-12 is then
+  checked for all poses at once (Newton runs only where one does not);
+* link 2 (Hooke centre to sphere centre), which scales the leg's row of A, is where
+  the axes of those joints' Jacobian columns meet;
 * the rest is stacked NumPy over poses × legs, by the functions the single-pose route
   calls: the free wrench (:func:`~pkmkit.vjm.free_wrench`), b_i1 and b_i2,
   the checks of :mod:`pkmkit.linalg`, and the rank-1 virtual-joint stiffness of each
@@ -98,37 +100,24 @@ class PinocchioBatch:
             status[~np.all(kin.H >= 0, axis=1)] = UNREACHABLE
             seeds = self.seeds(rotations, kin.theta1, kin.platform_points)
         jacobians = np.zeros((N, n, 6, 8))
-        spheres_at, hookes_at = np.zeros((N, n, 3)), np.zeros((N, n, 3))
         ends = np.zeros((N, n, 4, 4))
         frame, jacobian = pin.LOCAL_WORLD_ALIGNED, pin.computeFrameJacobian
-        chains = [
-            (
-                leg.model,
-                leg.data,
-                leg.frame_id,
-                leg.data.oMi,
-                leg.data.oMf,
-                leg.sphere_joint,
-                leg.hooke_joint,
-            )
-            for leg in machine.legs
-        ]
+        chains = [(leg.model, leg.data, leg.frame_id, leg.data.oMf) for leg in machine.legs]
         # Per pose and leg, only Pinocchio's work: the frame Jacobian at the seed (which
         # also places the joints and the end frame), and the placements read back.
         rows = np.flatnonzero(status == OK)
-        for p in rows:
-            for i, (model, data, frame_id, oMi, oMf, sphere, hooke) in enumerate(chains):
-                jacobians[p, i] = jacobian(model, data, seeds[p, i], frame_id, frame)
-                ends[p, i] = oMf[frame_id].homogeneous
-                spheres_at[p, i] = oMi[sphere].translation
-                hookes_at[p, i] = oMi[hooke].translation
+        for i, (model, data, frame_id, oMf) in enumerate(chains):
+            J_leg, end_leg, seeds_leg = jacobians[:, i], ends[:, i], seeds[:, i]
+            for p in rows:
+                J_leg[p] = jacobian(model, data, seeds_leg[p], frame_id, frame)
+                end_leg[p] = oMf[frame_id].homogeneous
         # Does each seed close its leg on the platform? Checked for all at once: the end
         # frame's placement against the pose, to the closure tolerance; Newton where not.
         gap_p = np.linalg.norm(ends[rows, :, :3, 3] - positions[rows, None, :], axis=-1)
         gap_R = np.linalg.norm(ends[rows, :, :3, :3] - rotations[rows, None], axis=(-2, -1))
-        for p, i in zip(
-            *np.nonzero(~((gap_p <= CLOSURE_TOLERANCE) & (gap_R <= CLOSURE_TOLERANCE)))
-        ):
+        # |log6| of the small gap: the translation and the angle, ‖ΔR‖_F / √2.
+        closed = gap_p**2 + 0.5 * gap_R**2 <= CLOSURE_TOLERANCE**2
+        for p, i in zip(*np.nonzero(~closed)):
             p = rows[p]
             leg = machine.legs[i]
             try:
@@ -137,10 +126,14 @@ class PinocchioBatch:
                 status[p] = UNREACHABLE
                 continue
             jacobians[p, i] = J
-            spheres_at[p, i] = leg.data.oMi[leg.sphere_joint].translation
-            hookes_at[p, i] = leg.data.oMi[leg.hooke_joint].translation
-        link2 = spheres_at - hookes_at
         J = jacobians[:, :, BOOK_FROM_PINOCCHIO]
+        # Link 2 runs from the Hooke centre to the sphere's: each is where the axes of
+        # its joint's columns meet, read off Pinocchio's Jacobian (module docstring).
+        first = machine.legs[0]
+        hooke, sphere = first.passive[0], first.passive[2]
+        link2 = _axes_meet(J[..., hooke], J[..., hooke + 1]) - _axes_meet(
+            J[..., sphere], J[..., sphere + 1]
+        )
         legs = machine.legs
         with np.errstate(invalid="ignore", divide="ignore"):
             # Same joint indices in every leg: (N, n, 6, 5) passive, (N, n, 6, 3) springs.
@@ -183,6 +176,19 @@ class PinocchioBatch:
             condition,
             cond_B,
         )
+
+
+def _axes_meet(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """P − o for two revolute columns a, b (..., 6; [ω; v] at the frame origin P) whose
+    axes meet at o: the r with ω × r = v for both (v = ω × (P − o))."""
+    wa, va, wb, vb = a[..., :3], a[..., 3:], b[..., :3], b[..., 3:]
+    with np.errstate(invalid="ignore", divide="ignore"):  # poses not computed: NaN
+        r0 = np.cross(va, wa) / np.einsum("...i,...i->...", wa, wa)[..., None]  # ⟂ ω_a
+        normal = np.cross(wb, wa)
+        alpha = np.einsum("...i,...i->...", vb - np.cross(wb, r0), normal) / np.einsum(
+            "...i,...i->...", normal, normal
+        )
+    return r0 + alpha[..., None] * wa
 
 
 def _constrained(K_legs, J_prime, J_real, J_virtual, passive, k_link, ok):
