@@ -192,6 +192,9 @@ def main() -> None:
             f"{rows['flexible']['batched_poses_per_s']:,.0f} (flexible) poses/s"
         )
         gaps[f"{name} batched"] = max(rows[k]["batched_gap"] for k in ("rigid", "flexible"))
+    from profile_kernel import profile
+
+    figures["rus6_profile"] = profile(20_000 if args.quick else 200_000)
     figures["study"] = study_rates(args.study, args.quick)
     print(
         f"  design study {figures['study']['name']} ({figures['study']['designs']} designs × "

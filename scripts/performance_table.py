@@ -63,6 +63,21 @@ def tables(figures: dict) -> str:
             else "—"
         )
         lines.append(f"| {name} | {' | '.join(cells)} | {ratio} |")
+    profile = figures.get("rus6_profile")
+    if profile and "fraction_of_limit" in profile:
+        lines += [
+            "",
+            f"The rus6 kernel (`scripts/profile_kernel.py`, {profile['poses']:,} poses on "
+            f"{profile['threads']} threads): {profile['flops_per_pose']:,} flops a pose, "
+            f"{_n(profile['poses_per_s'])} poses/s = {profile['gflops']:.1f} GFlop/s, writing "
+            f"{profile['write_gb_per_s']:.1f} GB/s (K and C). Alone, its 6×6 inverses take "
+            f"{100 * profile['share_inverse']:.0f} % of its time and building K and C "
+            f"{100 * profile['share_results']:.0f} %. Scalar code sustains at most 2 flops "
+            f"per cycle and core: at {profile['clock_ghz']:.2f} GHz the limit is "
+            f"{_n(profile['scalar_limit_poses_per_s'])} poses/s, of which the kernel reaches "
+            f"{100 * profile['fraction_of_limit']:.0f} %. Memory is not the bound; going "
+            "further needs the poses vectorised across SIMD lanes.",
+        ]
     study = figures.get("study")
     if study:
         lines += [

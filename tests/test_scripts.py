@@ -19,6 +19,7 @@ ARGUMENTS = {
     "study_format.py": ["--out", "{tmp}/study-format.md"],
     "benchmark_machines.py": ["--quick", "--json", "{tmp}/machines.json"],
     "performance_table.py": [],
+    "profile_kernel.py": ["--poses", "2000"],
     "chain_models.py": ["--out", "{tmp}"],
     "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
 }

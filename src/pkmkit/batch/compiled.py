@@ -50,7 +50,7 @@ def inlined(function):
     return numba.njit(cache=True, error_model="numpy", inline="always")(function)
 
 
-@jit
+@inlined
 def lu_factor6(A, piv):  # pragma: no cover - compiled by numba
     """LU with partial pivoting of a 6×6 A in place (row order in ``piv``); False if A
     is singular."""
@@ -76,7 +76,7 @@ def lu_factor6(A, piv):  # pragma: no cover - compiled by numba
     return True
 
 
-@jit
+@inlined
 def lu_solve6(A, piv, b, x):  # pragma: no cover - compiled by numba
     """x with (the factored 6×6) A x = b."""
     for r in range(6):
@@ -132,7 +132,7 @@ def frobenius_inverse6(M, A, piv, out):  # pragma: no cover - compiled by numba
     return value if value == value else np.inf
 
 
-@jit
+@inlined
 def inverse_n(M, n, A, piv, out):  # pragma: no cover - compiled by numba
     """out[:n, :n] = M[:n, :n]⁻¹ by LU with partial pivoting, False if singular (M is
     kept; A and piv are scratch space of at least n)."""

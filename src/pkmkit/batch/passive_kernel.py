@@ -210,15 +210,17 @@ def _kernel(
                 for c in range(n):
                     norm += S[k, c] * S[k, c]
                 rows[k] = math.sqrt(norm) if norm > 0.0 else 1.0
+                scale = 1.0 / rows[k]
                 for c in range(n):
-                    T[k, c] = S[k, c] / rows[k]
+                    T[k, c] = S[k, c] * scale
             for c in range(n):
                 norm = 0.0
                 for k in range(n):
                     norm += T[k, c] * T[k, c]
                 columns[c] = math.sqrt(norm) if norm > 0.0 else 1.0
+                scale = 1.0 / columns[c]
                 for k in range(n):
-                    T[k, c] /= columns[c]
+                    T[k, c] *= scale
             cond, invertible = np.inf, inverse_n(T, n, LU, piv, T_inv)
             if invertible:
                 a, b = 0.0, 0.0
@@ -232,8 +234,9 @@ def _kernel(
             condition[p] = cond
             if invertible:  # S⁻¹ = diag(1/columns) T⁻¹ diag(1/rows)
                 for k in range(n):
+                    scale = 1.0 / columns[k]
                     for c in range(n):
-                        S_inv[k, c] = T_inv[k, c] / (columns[k] * rows[c])
+                        S_inv[k, c] = T_inv[k, c] * scale / rows[c]
             if not cond <= limit:
                 status[p] = 2
                 if flexible:

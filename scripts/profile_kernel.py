@@ -1,0 +1,154 @@
+"""Profile the compiled rus6 kernel: its arithmetic per pose, the time of its parts, and
+how far it is from the machine's limit.
+
+It times, in one run on the same reachable poses: the whole kernel
+(:func:`pkmkit.batch.kernel.kernel_evaluate`); the 6×6 inverse alone
+(:func:`pkmkit.batch.compiled.inverse6`, on the poses' A matrices); and the building
+of K and C from A, A⁻¹ and the legs' compliances alone. The flop counts are those of the
+kernel's loops, counted by hand in :data:`FLOPS`.
+
+Usage: python scripts/profile_kernel.py [--poses 200000] [--json FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numba
+import numpy as np
+
+import pkmkit
+from pkmkit.analytic import jacobian_A, leg_b1, leg_b2, leg_compliances
+from pkmkit.batch.compiled import inverse6
+from pkmkit.batch.kernel import kernel_evaluate
+from pkmkit.kinematics.legs import solve_legs
+from pkmkit.pose import rotation_rpy
+
+FLOPS = {
+    "rotation (6 sin/cos)": 20,
+    "legs: IK, row of A, b1, b2, compliance (× 6)": 6 * 80,
+    "6×6 inverse by LU (factor and 6 columns)": 432,
+    "condition of the dimensionless A": 200,
+    "K and C from the weighted rows (21 entries × 2)": 72 + 504,
+}
+"""Floating-point operations per pose, by part (sqrt, division and trig count once)."""
+
+
+@numba.njit(parallel=True, cache=True)
+def _inverses(A, out):  # pragma: no cover - compiled by numba
+    for p in numba.prange(A.shape[0]):
+        LU, piv = np.empty((6, 6)), np.empty(6, np.int64)
+        inverse6(A[p], LU, piv, out[p])
+
+
+@numba.njit(parallel=True, cache=True)
+def _results(A, X, legs, K, C):  # pragma: no cover - compiled by numba
+    for p in numba.prange(A.shape[0]):
+        for r in range(6):
+            for c in range(r, 6):
+                k_rc, c_rc = 0.0, 0.0
+                for i in range(6):
+                    k_rc += A[p, i, r] * A[p, i, c] / legs[p, i]
+                    c_rc += X[p, r, i] * X[p, c, i] * legs[p, i]
+                K[p, r, c] = K[p, c, r] = k_rc
+                C[p, r, c] = C[p, c, r] = c_rc
+
+
+def _best(function, repeat: int = 5) -> float:
+    function()
+    best = np.inf
+    for _ in range(repeat):
+        start = time.perf_counter()
+        function()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+SCALAR_FLOPS_PER_CYCLE = 2.0
+"""What scalar (not vectorised) code sustains per core and cycle at best: one fused
+multiply-add issue, i.e. 2 flops; the kernel's loops are scalar."""
+
+
+def profile(poses: int = 200_000) -> dict:
+    """The figures of the module docstring, and the scalar limit (poses/s) of this
+    machine: its cores × clock × :data:`SCALAR_FLOPS_PER_CYCLE` / flops per pose."""
+    design = pkmkit.load_design("rus6")
+    rng = np.random.default_rng(5)
+    tasks = np.zeros((poses, 6))
+    tasks[:, 2] = 0.68
+    tasks[:, :2] += rng.uniform(-0.03, 0.03, (poses, 2))
+    tasks[:, 3:] += rng.uniform(-0.05, 0.05, (poses, 3))
+    kin = solve_legs(design, tasks[:, :3], rotation_rpy(tasks[:, 3], tasks[:, 4], tasks[:, 5]))
+    A = np.ascontiguousarray(jacobian_A(kin))
+    legs = leg_compliances(leg_b1(kin), leg_b2(kin), design.actuator_stiffnesses, 1e5)
+    X, K, C = np.empty_like(A), np.empty_like(A), np.empty_like(A)
+    whole = _best(lambda: kernel_evaluate(design, tasks, 1e5, 1e6))
+    inverse = _best(lambda: _inverses(A, X))
+    results = _best(lambda: _results(A, X, legs, K, C))
+    flops = sum(FLOPS.values())
+    per_pose = whole / poses
+    figures = {
+        "poses": poses,
+        "threads": numba.get_num_threads(),
+        "poses_per_s": poses / whole,
+        "flops_per_pose": flops,
+        "gflops": flops / per_pose / 1e9,
+        "bytes_written_per_pose": 2 * 36 * 8 + 8 * 2 + 1,
+        "write_gb_per_s": (2 * 36 * 8 + 17) / per_pose / 1e9,
+        "share_inverse": inverse / whole,
+        "share_results": results / whole,
+    }
+    clock = _clock_hz()
+    if clock:
+        limit = figures["threads"] * clock * SCALAR_FLOPS_PER_CYCLE / flops
+        figures.update(clock_ghz=clock / 1e9, scalar_limit_poses_per_s=limit)
+        figures["fraction_of_limit"] = figures["poses_per_s"] / limit
+    return figures
+
+
+def _clock_hz() -> float | None:
+    """The CPU clock from /proc/cpuinfo (Linux), or None."""
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as info:
+            for line in info:
+                if line.startswith("cpu MHz"):
+                    return float(line.split(":")[1]) * 1e6
+    except OSError:
+        return None
+    return None
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--poses", type=int, default=200_000)
+    parser.add_argument("--json", help="write the figures to this file")
+    args = parser.parse_args()
+    figures = profile(args.poses)
+    flops = figures["flops_per_pose"]
+    print(
+        f"rus6 kernel, {args.poses:,} poses on {figures['threads']} threads: "
+        f"{figures['poses_per_s']:,.0f} poses/s, {flops} flops a pose "
+        f"= {figures['gflops']:.2f} GFlop/s, {figures['write_gb_per_s']:.2f} GB/s written"
+    )
+    for part, count in FLOPS.items():
+        print(f"  {part}: {count} flops")
+    print(
+        f"  measured alone: the 6×6 inverses {100 * figures['share_inverse']:.0f} % of the "
+        f"kernel's time, building K and C {100 * figures['share_results']:.0f} %"
+    )
+    if "fraction_of_limit" in figures:
+        print(
+            f"  scalar limit at {figures['clock_ghz']:.2f} GHz: "
+            f"{figures['scalar_limit_poses_per_s']:,.0f} poses/s; measured "
+            f"{100 * figures['fraction_of_limit']:.0f} % of it"
+        )
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as out:
+            json.dump(figures, out, indent=1)
+            out.write("\n")
+
+
+if __name__ == "__main__":
+    main()
