@@ -13,7 +13,6 @@ Usage: python scripts/benchmark.py [--poses 10000] [--map-poses 1000000] [--json
 from __future__ import annotations
 
 import argparse
-import json
 import platform
 import resource
 import time
@@ -218,10 +217,9 @@ def main() -> None:
         "numba": numba.__version__,
         "pin": pin.__version__,
     }
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as out:
-            json.dump(figures, out, indent=1)
-            out.write("\n")
+    from benchmark_machines import write_json
+
+    write_json(args.json, figures)
 
 
 if __name__ == "__main__":

@@ -112,6 +112,14 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     return figures
 
 
+def write_json(path: str | None, figures: dict) -> None:
+    """Write ``figures`` to ``path`` (if any) as indented JSON."""
+    if path:
+        with open(path, "w", encoding="utf-8") as out:
+            json.dump(figures, out, indent=1)
+            out.write("\n")
+
+
 def all_machines(quick: bool) -> dict:
     """Every machine's figures, keyed by name."""
     poses, single = (2_000, 50) if quick else (10_000, 300)
@@ -132,10 +140,7 @@ def main() -> None:
                 f"{row['batched_poses_per_s']:>12,.0f}  Pinocchio {row['pinocchio_poses_per_s']:>9,.0f}"
                 f" poses/s  (gaps {row['batched_gap']:.0e}, {row['pinocchio_gap']:.0e})"
             )
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as out:
-            json.dump(figures, out, indent=1)
-            out.write("\n")
+    write_json(args.json, figures)
 
 
 if __name__ == "__main__":

@@ -13,7 +13,6 @@ Usage: python scripts/profile_kernel.py [--poses 200000] [--json FILE]
 from __future__ import annotations
 
 import argparse
-import json
 import time
 
 import numba
@@ -144,10 +143,9 @@ def main() -> None:
             f"{figures['scalar_limit_poses_per_s']:,.0f} poses/s; measured "
             f"{100 * figures['fraction_of_limit']:.0f} % of it"
         )
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as out:
-            json.dump(figures, out, indent=1)
-            out.write("\n")
+    from benchmark_machines import write_json
+
+    write_json(args.json, figures)
 
 
 if __name__ == "__main__":

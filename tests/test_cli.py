@@ -186,7 +186,7 @@ def test_every_option_has_help():
 
 
 def test_cli_reference_is_generated_from_the_parser():
-    """docs/cli.md is what the parser prints (regenerate with scripts/cli_reference.py)."""
+    """docs/cli.md is what the parser prints (regenerate with scripts/generated_docs.py)."""
     from pathlib import Path
 
     from pkmkit.cli.parser import cli_reference

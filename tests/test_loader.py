@@ -41,7 +41,7 @@ def test_load_by_path(tmp_path):
 
 def test_design_format_doc_is_generated_from_the_schema():
     """docs/design-format.md is what the schema says (regenerate with
-    scripts/design_format.py)."""
+    scripts/generated_docs.py)."""
     from pkmkit.design.reference import format_reference
     from pkmkit.design.schema import SCHEMA
 

@@ -308,7 +308,7 @@ def test_local_cluster_is_on_loopback_and_stops():
 
 def test_study_format_doc_is_generated_from_the_schema():
     """docs/study-format.md is what the schema says (regenerate with
-    scripts/study_format.py), and the bundled study loads."""
+    scripts/generated_docs.py), and the bundled study loads."""
     from pkmkit.study.schema import format_study_reference
 
     root = Path(__file__).resolve().parents[1]

@@ -28,14 +28,17 @@ class PkmError(Exception):
     """Base class of every error raised by pkmkit on bad input."""
 
 
-class InvalidDesign(PkmError):
-    """A design file or design object is malformed.
+class _InvalidKey(PkmError):
+    """A key of an input file or object is malformed (its subclasses name the kind).
 
     Attributes:
-        key: Dotted path of the offending key in the design (``"legs.branch"``).
+        key: Dotted path of the offending key (``"legs.branch"``).
         value: The offending value (``None`` when the key is missing).
-        source: File the design came from, when known.
+        reason: What is wrong with it.
+        source: File it came from, when known.
     """
+
+    kind = "input"
 
     def __init__(self, key: str, value: Any, reason: str, source: str | None = None) -> None:
         self.key = key
@@ -43,25 +46,20 @@ class InvalidDesign(PkmError):
         self.reason = reason
         self.source = source
         where = f"{source}: " if source else ""
-        super().__init__(f"{where}invalid design key '{key}' = {value!r}: {reason}")
+        super().__init__(f"{where}invalid {self.kind} key '{key}' = {value!r}: {reason}")
 
 
-class InvalidStudy(PkmError):
-    """A design-study file (:mod:`pkmkit.study`) is malformed.
+class InvalidDesign(_InvalidKey):
+    """A design file or design object is malformed (``key``, ``value``, ``source``)."""
 
-    Attributes:
-        key: Dotted path of the offending key (``"sampling.method"``).
-        value: The offending value (``None`` when the key is missing).
-        source: File the study came from, when known.
-    """
+    kind = "design"
 
-    def __init__(self, key: str, value: Any, reason: str, source: str | None = None) -> None:
-        self.key = key
-        self.value = value
-        self.reason = reason
-        self.source = source
-        where = f"{source}: " if source else ""
-        super().__init__(f"{where}invalid study key '{key}' = {value!r}: {reason}")
+
+class InvalidStudy(_InvalidKey):
+    """A design-study file (:mod:`pkmkit.study`) is malformed (``key``, ``value``,
+    ``source``)."""
+
+    kind = "study"
 
 
 class UnknownMechanism(PkmError):

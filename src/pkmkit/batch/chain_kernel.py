@@ -28,7 +28,7 @@ import numpy as np
 from ..design.chain import ChainDesign
 from ..errors import InvalidParameter
 from .chain_forward import chain_forward, rotation_error, sincos_step
-from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba
+from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
 
 __all__ = ["chain_kernel_applies", "chain_kernel_evaluate"]
 
@@ -79,12 +79,7 @@ def _kernel(
         end3, D3, J = np.empty((3, 3)), np.empty((3, 3)), np.empty((6, width))
         q, sin_q, cos_q = np.empty(width), np.empty(width), np.empty(width)
         for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
-            cr, sr = math.cos(tasks[p, 3]), math.sin(tasks[p, 3])
-            cp, sp = math.cos(tasks[p, 4]), math.sin(tasks[p, 4])
-            cy, sy = math.cos(tasks[p, 5]), math.sin(tasks[p, 5])
-            Rt[0, 0], Rt[0, 1], Rt[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
-            Rt[1, 0], Rt[1, 1], Rt[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
-            Rt[2, 0], Rt[2, 1], Rt[2, 2] = -sp, cp * sr, cp * cr
+            rotation_rpy_into(Rt, tasks[p, 3], tasks[p, 4], tasks[p, 5])
             for i in range(3):
                 pt[i] = tasks[p, i]
             Kp[:, :] = 0.0

@@ -19,9 +19,9 @@ import numpy as np
 
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
-from .compiled import inverse6, numba
+from .compiled import inverse6, numba, rotation_rpy_into
 from .compiled import numba_available as kernel_available
-from .rus_legs import leg_row
+from .rus_legs import leg_arrays, leg_row
 
 __all__ = ["kernel_applies", "kernel_available", "kernel_evaluate"]
 
@@ -33,14 +33,7 @@ def kernel_applies(design: MachineDesign) -> bool:
 
 def _kernel(
     tasks,
-    base,
-    local,
-    swing,
-    axes,
-    l1,
-    l2,
-    branch,
-    c_act,
+    geometry,
     link,
     radius,
     limit,
@@ -51,7 +44,7 @@ def _kernel(
     condition_B,
     n_chunks,
 ):  # pragma: no cover - compiled by numba
-    n, N = base.shape[0], tasks.shape[0]
+    n, N = geometry[0].shape[0], tasks.shape[0]
     for chunk in numba.prange(n_chunks):
         # scratch space, once per chunk of poses
         R, A, LU, X = np.empty((3, 3)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
@@ -59,20 +52,13 @@ def _kernel(
         legs, piv = np.empty(6), np.empty(6, np.int64)
         for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
             x, y, z = tasks[p, 0], tasks[p, 1], tasks[p, 2]
-            cr, sr = math.cos(tasks[p, 3]), math.sin(tasks[p, 3])
-            cp, sp = math.cos(tasks[p, 4]), math.sin(tasks[p, 4])
-            cy, sy = math.cos(tasks[p, 5]), math.sin(tasks[p, 5])
-            R[0, 0], R[0, 1], R[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
-            R[1, 0], R[1, 1], R[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
-            R[2, 0], R[2, 1], R[2, 2] = -sp, cp * sr, cp * cr
+            rotation_rpy_into(R, tasks[p, 3], tasks[p, 4], tasks[p, 5])
             state, worst_B = 0, 0.0
             for k in range(6):
                 if not math.isfinite(tasks[p, k]):
                     state = 1
             for i in range(n if state == 0 else 0):
-                reached, transmission = leg_row(
-                    i, R, x, y, z, base, local, swing, axes, l1, l2, branch, c_act, link, A, legs
-                )
+                reached, transmission = leg_row(i, R, x, y, z, geometry, link, A, legs)
                 if not reached:
                     state = 1
                     break
@@ -157,22 +143,9 @@ def kernel_evaluate(
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, condition_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    arrays = [
-        np.array(a, dtype=float)
-        for a in (
-            design.base_points,
-            design.platform_points_local,
-            design.swing_axes,
-            design.actuator_axes,
-            design.link1_lengths,
-            design.link2_lengths,
-            design.branches,
-            1.0 / design.actuator_stiffnesses,
-        )
-    ]
     _compiled(
         np.array(tasks, dtype=float),
-        *arrays,
+        leg_arrays(design),
         0.0 if k_link is None else 1.0 / k_link,
         float(design.platform_radius),
         float(limit),

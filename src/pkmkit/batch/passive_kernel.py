@@ -25,7 +25,7 @@ from ..errors import InvalidParameter
 from ..kinematics.platform import NEWTON_ITERATIONS, NEWTON_TOLERANCE
 from .chain_forward import chain_forward, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_solve6, numba
-from .rus_legs import leg_row
+from .rus_legs import leg_arrays, leg_row
 
 __all__ = ["passive_kernel_applies", "passive_kernel_evaluate"]
 
@@ -48,14 +48,7 @@ def _kernel(
     lengths,
     ref_p,
     ref_R,
-    base,
-    local,
-    swing,
-    axes,
-    l1,
-    l2,
-    branch,
-    c_act,
+    geometry,
     link,
     k_link,
     limit,
@@ -164,22 +157,7 @@ def _kernel(
             worst_B = 0.0
             for i in range(n if state == 0 else 0):
                 reached, transmission = leg_row(
-                    i,
-                    end3,
-                    -e[3],
-                    -e[4],
-                    -e[5],
-                    base,
-                    local,
-                    swing,
-                    axes,
-                    l1,
-                    l2,
-                    branch,
-                    c_act,
-                    link,
-                    A,
-                    legs,
+                    i, end3, -e[3], -e[4], -e[5], geometry, link, A, legs
                 )
                 if not reached:
                     state = 1
@@ -356,19 +334,6 @@ def passive_kernel_evaluate(
     K = None if k_link is None else np.empty((N, 6, 6))
     C = np.empty((N, 6, 6))
     status, condition, condition_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    arrays = [
-        np.array(a, dtype=float)
-        for a in (
-            design.base_points,
-            design.platform_points_local,
-            design.swing_axes,
-            design.actuator_axes,
-            design.link1_lengths,
-            design.link2_lengths,
-            design.branches,
-            1.0 / design.actuator_stiffnesses,
-        )
-    ]
     _compiled(
         np.ascontiguousarray(tasks, dtype=float),
         np.array([_TASKS[name] for name in design.task_coordinates], dtype=np.int64),
@@ -378,7 +343,7 @@ def passive_kernel_evaluate(
         np.array([j.length if j.type == "prismatic" else np.inf for j in leg.joints]),
         np.array(design.reference_pose.position, dtype=float),
         np.array(design.reference_pose.rotation, dtype=float),
-        *arrays,
+        leg_arrays(design),
         0.0 if k_link is None else 1.0 / k_link,
         0.0 if k_link is None else float(k_link),
         float(limit),

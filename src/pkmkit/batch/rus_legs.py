@@ -12,15 +12,15 @@ import numpy as np
 
 from .compiled import inlined
 
-__all__ = ["leg_row"]
+__all__ = ["leg_arrays", "leg_row"]
 
 
 @inlined
-def leg_row(
-    i, R, x, y, z, base, local, swing, axes, l1, l2, branch, c_act, link, A, legs
-):  # pragma: no cover - compiled by numba
+def leg_row(i, R, x, y, z, geometry, link, A, legs):  # pragma: no cover - compiled by numba
     """Row i of A and legs[i] = b_i1² (1/k_act + 1/k_link) + b_i2² / k_link for the
-    platform at (x, y, z) with rotation R; returns (reached, κ_B)."""
+    platform at (x, y, z) with rotation R, the legs' ``geometry`` being
+    :func:`leg_arrays`; returns (reached, κ_B)."""
+    base, local, swing, axes, l1, l2, branch, c_act = geometry
     ox = R[0, 0] * local[i, 0] + R[0, 1] * local[i, 1] + R[0, 2] * local[i, 2]
     oy = R[1, 0] * local[i, 0] + R[1, 1] * local[i, 1] + R[1, 2] * local[i, 2]
     oz = R[2, 0] * local[i, 0] + R[2, 1] * local[i, 1] + R[2, 2] * local[i, 2]
@@ -48,3 +48,21 @@ def leg_row(
     legs[i] = b1 * b1 * (c_act[i] + link) + b2 * b2 * link
     transmission = (l1[i] * l2[i] / b1) ** 2 if b1 != 0.0 else np.inf
     return True, transmission
+
+
+def leg_arrays(design) -> tuple[np.ndarray, ...]:
+    """The design's leg data as :func:`leg_row` takes them: base points, platform points
+    (platform axes), swing and actuator axes, link lengths, branches, 1/k_act."""
+    return tuple(
+        np.array(a, dtype=float)
+        for a in (
+            design.base_points,
+            design.platform_points_local,
+            design.swing_axes,
+            design.actuator_axes,
+            design.link1_lengths,
+            design.link2_lengths,
+            design.branches,
+            1.0 / design.actuator_stiffnesses,
+        )
+    )

@@ -331,7 +331,7 @@ def cli_reference(width: int = 88) -> str:
         " bad number) prints one line on stderr and exits with status 2; output files are"
         " written whole or not at all.",
         "",
-        "This page is generated from the parser (`scripts/cli_reference.py`).",
+        "This page is generated from the parser (`scripts/generated_docs.py`).",
         "",
         "```text",
         text(parser),

@@ -46,7 +46,7 @@ def format_reference() -> str:
     lines = [
         "# The design file format",
         "",
-        "<!-- Generated from pkmkit.design.schema by scripts/design_format.py; do not edit. -->",
+        "<!-- Generated from pkmkit.design.schema by scripts/generated_docs.py; do not edit. -->",
         "",
         "A design is a TOML file, in one of two forms: the R-U-S family of the chapter",
         "(`[geometry]`, `[layout]`, `[legs]`, an optional `[passive_leg]`), or legs as joint",
