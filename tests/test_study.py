@@ -316,3 +316,31 @@ def test_study_format_doc_is_generated_from_the_schema():
     assert doc == format_study_reference() and "worst_tool_deflection" in doc
     study = load_study(root / "studies" / "rus6-radii.toml")
     assert len(sample_parameters(study)) == 1024 and study.resolution == 21
+
+
+CHAIN = """
+name = "tool_length"
+design = "stewart_beams"
+
+[parameters]
+"tool.point[2]" = { range = [-0.3, -0.05] }
+"platform_mass.mass" = { values = [40.0, 80.0] }
+
+[evaluation]
+resolution = 3
+wrench = [200.0, 0.0, -500.0, 0.0, 0.0, 0.0]
+"""
+
+
+def test_parameters_reach_into_lists_of_any_design(tmp_path):
+    """A parameter is any numeric value of the design file, list items included: the
+    tool point's z of a chain design. A longer tool deflects more under the same load."""
+    study = load_study(_study(tmp_path, CHAIN))
+    short = evaluate_design(study, 0, [-0.05, 40.0])
+    long = evaluate_design(study, 1, [-0.3, 40.0])
+    assert short["status"] == long["status"] == "ok"
+    assert long["worst_tool_deflection"] > short["worst_tool_deflection"]
+    assert study.design_for([-0.3, 80.0]).tool.point[2] == -0.3
+    for key in ('"tool.point[5]"', '"tool.pint[2]"', '"tool.point[2]x"'):
+        with pytest.raises(InvalidStudy, match="not a key of the base design"):
+            load_study(_study(tmp_path, CHAIN.replace('"tool.point[2]"', key), "bad.toml"))

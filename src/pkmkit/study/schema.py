@@ -75,8 +75,10 @@ STUDY_TABLES: dict[str, dict[str, StudyKey]] = {
     "parameters": {
         "<design key>": StudyKey(
             "table",
-            'a dotted key of the base design (for example "geometry.base_radius", in the '
-            "design file's units: m, degrees) with `range = [low, high]` or `values = [...]`",
+            "a dotted key of the base design, with list indices where it has lists (for "
+            'example "geometry.base_radius", "legs.link1_length[2]" or '
+            '"leg[0].joints[1].location[2]"), in the design file\'s units (m, degrees), '
+            "whose value there is a number; with `range = [low, high]` or `values = [...]`",
             required=True,
         ),
     },

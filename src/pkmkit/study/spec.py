@@ -12,6 +12,7 @@ import copy
 import math
 import numbers
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -135,18 +136,39 @@ class Study:
         return tuple(float(_get(self.document, p.key)) for p in self.parameters)
 
 
+_STEP = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
+
+
+def _steps(key: str) -> list[str | int]:
+    """A dotted key with list indices (``"leg[2].joints[0].location[2]"``) as the table
+    names and indices that lead to its value."""
+    steps, end = [], 0
+    for match in _STEP.finditer(key):
+        if match.start() != end and key[end : match.start()] != ".":
+            raise KeyError(key)
+        name, index = match.groups()
+        steps.append(name if name is not None else int(index))
+        end = match.end()
+    if end != len(key) or not steps or not isinstance(steps[0], str):
+        raise KeyError(key)
+    return steps
+
+
 def _get(document: dict, key: str):
+    """The value at ``key`` (see :func:`_steps`); KeyError, IndexError or TypeError if
+    the document has none."""
     node = document
-    for part in key.split("."):
-        node = node[part]
+    for step in _steps(key):
+        node = node[step]
     return node
 
 
 def _set(document: dict, key: str, value: float) -> None:
-    *path, last = key.split(".")
+    """Set the value at ``key``, which :func:`_get` found in the base document."""
+    *path, last = _steps(key)
     node = document
-    for part in path:
-        node = node.setdefault(part, {})
+    for step in path:
+        node = node[step]
     node[last] = value
 
 
@@ -226,7 +248,7 @@ def _parameters(check: _Checker, table: Any, document: dict) -> tuple[Parameter,
             )
         try:
             current = _get(document, key)
-        except (KeyError, TypeError) as err:
+        except (KeyError, IndexError, TypeError) as err:
             raise check.fail(where, None, "not a key of the base design") from err
         if isinstance(current, bool) or not isinstance(current, numbers.Real):
             raise check.fail(where, current, "the design's value is not a single number")
