@@ -38,15 +38,17 @@ def test_script_runs(script, tmp_path):
     assert proc.stdout.strip()
 
 
-def test_readme_python_example_runs():
-    """The README's Python API examples, as written, in order (later blocks build on
-    the names of earlier ones, as a reader's session would)."""
-    readme = (SCRIPTS.parent / "README.md").read_text(encoding="utf-8")
-    blocks = readme.split("```python\n")[1:]
-    assert len(blocks) >= 2
+@pytest.mark.parametrize("page", ["README.md", "docs/getting-started.md"])
+def test_python_examples_run(page):
+    """The Python examples of the README and of the site's getting-started page, as
+    written, in order (later blocks build on the names of earlier ones, as a reader's
+    session would)."""
+    text = (SCRIPTS.parent / page).read_text(encoding="utf-8")
+    blocks = text.split("```python\n")[1:]
+    assert blocks
     namespace: dict = {}
     for block in blocks:
-        exec(compile(block.split("```")[0], "README.md", "exec"), namespace)
+        exec(compile(block.split("```")[0], page, "exec"), namespace)
     assert namespace["batch"].status.tolist() == [0, 0]
 
 
