@@ -533,13 +533,8 @@ def _study_figures(study, folder: Path, table: dict, base: dict, pareto) -> list
 
     from ..outputs.study_figures import pareto_figure, sensitivity_figure
 
-    indices = list(study.indices)
+    indices = list(study.indices)  # --pareto was checked against them before the sweep
     x, y = pareto or ("worst_translational_stiffness", "workspace_share")
-    for name in (x, y):
-        if name not in indices:
-            raise InvalidParameter(
-                "--pareto", name, f"not an index of the study ({' '.join(indices)})"
-            )
     paths = []
     for name, figure in (
         ("pareto.png", pareto_figure(table, x, y, base, study.name)),

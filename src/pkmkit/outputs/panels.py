@@ -59,10 +59,15 @@ def colour_scale(values: np.ndarray):
     return Normalize(low, high), "2–98th percentile", extend
 
 
+def _status(m: WorkspaceMap) -> np.ndarray:
+    """The map's status codes (maps built without them: valid or unreachable)."""
+    return m.status if m.status is not None else np.where(m.valid, 0, UNREACHABLE)
+
+
 def _gaps(ax, m: WorkspaceMap) -> None:
     from matplotlib.colors import ListedColormap
 
-    status = m.status if m.status is not None else np.where(m.valid, 0, UNREACHABLE)
+    status = _status(m)
     for code, (_, colour, hatch) in _GAP_STYLES.items():
         mask = status == code
         if not mask.any():
@@ -145,7 +150,7 @@ def legend_handles(m: WorkspaceMap) -> list:
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    status = m.status if m.status is not None else np.where(m.valid, 0, UNREACHABLE)
+    status = _status(m)
     handles = [
         Patch(
             facecolor=colour,

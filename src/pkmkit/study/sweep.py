@@ -81,10 +81,11 @@ def _write_atomic(table, path: Path, kind: str) -> None:
     os.replace(temporary, path)
 
 
-def _prepare(out: Path, study: Study, resume: bool, force: bool) -> set[int]:
-    """Check the folder and return the chunks already done."""
+def _prepare(out: Path, study: Study, mark: str, resume: bool, force: bool) -> set[int]:
+    """Check the folder (``mark``: the study's fingerprint) and return the chunks
+    already done."""
     record = out / "study.json"
-    mine = {"study": study.name, "fingerprint": fingerprint(study)}
+    mine = {"study": study.name, "fingerprint": mark}
     if out.exists() and not out.is_dir():
         raise OutputError(str(out), "exists and is not a folder")
     if out.exists() and any(out.iterdir()):
@@ -128,9 +129,11 @@ def run_sweep(
     out = Path(out)
     samples = sample_parameters(study)
     starts = range(0, len(samples), study.chunk)
-    done = _prepare(out, study, resume, force)
+    chunks = [samples[start : start + study.chunk] for start in starts]
+    mark = fingerprint(study)
+    done = _prepare(out, study, mark, resume, force)
     schema = table_schema(study)
-    todo = [k for k, _ in enumerate(starts) if k not in done]
+    todo = [k for k in range(len(chunks)) if k not in done]
     started = time.perf_counter()
     computed = 0
     with dask_client(scheduler, workers) as client:
@@ -140,15 +143,13 @@ def run_sweep(
                 evaluate_chunk,
                 study,
                 starts[k],
-                samples[starts[k] : starts[k] + study.chunk],
-                key=f"pkmkit-{study.name}-{fingerprint(study)[:12]}-{k}",
+                chunks[k],
+                key=f"pkmkit-{study.name}-{mark[:12]}-{k}",
                 pure=False,
             ): k
             for k in todo
         }
-        finished = min(
-            len(samples), sum(len(samples[starts[k] : starts[k] + study.chunk]) for k in done)
-        )
+        finished = sum(len(chunks[k]) for k in done if k < len(chunks))
         with tqdm(
             total=len(samples),
             initial=finished,
