@@ -119,10 +119,11 @@ def main() -> None:
     map_tasks = reachable_tasks(design, 1, 1).repeat(args.map_poses, axis=0)
     rng = np.random.default_rng(7)
     map_tasks[:, :2] += rng.uniform(-0.03, 0.03, (args.map_poses, 2))
-    tracemalloc.start()
     start = time.perf_counter()
-    values = map_values(design, map_tasks, K_LINK, eigenvalues=False, show_progress=not args.quick)
+    values = map_values(design, map_tasks, K_LINK, eigenvalues=False, show_progress=False)
     map_seconds = time.perf_counter() - start
+    tracemalloc.start()  # in a pass of its own: it slows every allocation down
+    map_values(design, map_tasks, K_LINK, eigenvalues=False, show_progress=False)
     peak_mb = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
 

@@ -4,8 +4,11 @@ For each machine, rigid and with flexible links (k_link = 10⁵ N·m/rad), in on
 and one run: the per-pose loop of its single-pose route, the batched route
 (:func:`pkmkit.batch.batch_stiffness`) and the Pinocchio route, on the same random
 reachable poses, each checked against the single-pose results; for the chapter's family,
-a 10⁶-pose map (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) with its
-peak memory, and the batched route's throughput at 10⁴, 10⁵ and 10⁶ poses.
+maps (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) of 10⁴, 10⁵ and 10⁶
+poses, each timed (best of three below 10⁶) and then run once more under tracemalloc
+for its peak memory, which tracemalloc would otherwise slow down. The batched route is
+timed best of 15 (3 with --quick): this VM's timings vary by up to 2× from one second
+to the next, and the best of several is the machine's, not its neighbours'.
 
 Usage: python scripts/benchmark_machines.py [--json FILE] [--quick]
 (scripts/benchmark.py runs it too and puts its figures under "machines".)
@@ -68,6 +71,10 @@ def _pinocchio(design):
     return lambda tasks, k: [chains.stiffness(t, k).compliance for t in tasks]
 
 
+def _map(design, rows: np.ndarray) -> None:
+    map_values(design, rows, K_LINK, eigenvalues=False, show_progress=False)
+
+
 def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict:
     """The figures of one machine (module docstring)."""
     design = pkmkit.load_design(name)
@@ -81,7 +88,7 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     for label, k in (("rigid", None), ("flexible", K_LINK)):
         batch_stiffness(design, tasks[:64], k)  # compiled before timing
         loop_time, singles = _best(lambda k=k: [stiffness(design, t, k) for t in few], 1)
-        batch_time, batch = _best(lambda k=k: batch_stiffness(design, tasks, k), repeat)
+        batch_time, batch = _best(lambda k=k: batch_stiffness(design, tasks, k), 5 * repeat)
         pin_time, by_pinocchio = _best(lambda k=k: pinocchio(more, k), 1)
         reference = [s.compliance for s in singles]
         figures[label] = {
@@ -97,10 +104,11 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
         scaling = {}
         for size in sizes:
             rows = tasks[rng.integers(0, len(tasks), size)]
+            seconds, _ = _best(lambda rows=rows: _map(design, rows), 3 if size < 10**6 else 1)
+            # tracemalloc slows every allocation down: the peak is taken in a pass of
+            # its own, not in the timed ones
             tracemalloc.start()
-            start = time.perf_counter()
-            map_values(design, rows, K_LINK, eigenvalues=False, show_progress=False)
-            seconds = time.perf_counter() - start
+            _map(design, rows)
             peak = tracemalloc.get_traced_memory()[1] / 2**20
             tracemalloc.stop()
             scaling[str(size)] = {

@@ -82,3 +82,31 @@ def test_batched_and_map_indices_equal_the_single_pose_ones(name):
         np.testing.assert_allclose(mapped["translational"][row], single.translational, rtol=1e-9)
     nan = stiffness_indices_batch(np.full((2, 6, 6), np.nan))
     assert np.all(np.isnan(nan["translational"]))
+
+
+def test_block_eigenvalue_extremes_against_lapack():
+    """The compiled Jacobi extremes of both diagonal blocks equal LAPACK's on random
+    symmetric matrices; a rank-2 block gives 0 at rounding level (a held direction); a
+    block with a NaN is NaN and leaves the other block alone; stack shapes are kept."""
+    from pkmkit.eigen3 import block_eigenvalue_extremes
+
+    rng = np.random.default_rng(3)
+    M = rng.normal(size=(4, 50, 6, 6))
+    M = M @ np.swapaxes(M, -1, -2)
+    found = block_eigenvalue_extremes(M)
+    assert found.shape == (4, 50, 2, 2)
+    for b, block in enumerate((M[..., :3, :3], M[..., 3:, 3:])):
+        values = np.linalg.eigvalsh(block)
+        scale = np.abs(values).max(axis=-1)
+        for k, column in enumerate((0, 2)):
+            assert np.all(np.abs(found[..., b, k] - values[..., column]) <= 1e-14 * scale)
+    u = rng.normal(size=(3, 2))
+    held = np.zeros((2, 6, 6))
+    held[:, 3:, 3:] = u @ u.T
+    held[:, :3, :3] = np.eye(3)
+    held[1, 0, 1] = np.nan
+    found = block_eigenvalue_extremes(held)
+    top = np.linalg.eigvalsh(u @ u.T)[-1]
+    assert abs(found[0, 1, 0]) <= 1e-15 * top and abs(found[0, 1, 1] - top) <= 1e-14 * top
+    assert np.all(np.isnan(found[1, 0])) and np.allclose(found[1, 1], found[0, 1])
+    np.testing.assert_array_equal(found[0, 0], [1.0, 1.0])

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .linalg import symmetric_eigenvalues3
+from .eigen3 import block_eigenvalue_extremes
 
 __all__ = ["StiffnessIndices", "stiffness_indices", "stiffness_indices_batch"]
 
@@ -54,16 +54,13 @@ def _stiffnesses(values: np.ndarray, scale: np.ndarray) -> np.ndarray:
 def stiffness_indices_batch(compliance: np.ndarray) -> dict[str, np.ndarray]:
     """The indices of a stack of compliances (..., 6, 6): arrays ``translational`` and
     ``rotational`` (..., 2), weakest then stiffest; NaN where C is NaN."""
-    C = np.asarray(compliance, dtype=float)
-    out = {}
-    for name, block in (("rotational", C[..., :3, :3]), ("translational", C[..., 3:, 3:])):
-        values = symmetric_eigenvalues3(block)
-        good = np.all(np.isfinite(values), axis=-1)
-        scale = np.abs(np.where(good[..., None], values, 0.0)).max(axis=-1, keepdims=True)
-        k = _stiffnesses(values, scale)
-        pair = np.stack([k[..., -1], k[..., 0]], axis=-1)  # weakest (largest λ) first
-        out[name] = np.where(good[..., None], pair, np.nan)
-    return out
+    extremes = block_eigenvalue_extremes(compliance)  # (..., block, [λ_min, λ_max])
+    lowest, highest = extremes[..., 0], extremes[..., 1]
+    scale = np.maximum(np.abs(lowest), np.abs(highest))  # NaN where the block is
+    k = np.empty(extremes.shape)
+    k[..., 0], k[..., 1] = _stiffnesses(highest, scale), _stiffnesses(lowest, scale)
+    k[np.isnan(scale)] = np.nan  # weakest (1/λ_max) first
+    return {"rotational": k[..., 0, :], "translational": k[..., 1, :]}
 
 
 def stiffness_indices(compliance: np.ndarray) -> StiffnessIndices:

@@ -42,7 +42,6 @@ __all__ = [
     "passive_condition",
     "safe_inverse",
     "symmetric",
-    "symmetric_eigenvalues3",
     "transmission_condition",
 ]
 
@@ -244,85 +243,10 @@ def closure_null_space(G: np.ndarray, n_free: int, limit: float) -> np.ndarray:
     return vt[rank:].T
 
 
-def _jacobi_eigenvalues3(blocks, out):  # pragma: no cover - compiled by numba
-    """Eigenvalues (ascending) of each symmetric 3×3 block, by cyclic Jacobi rotations
-    (high relative accuracy, also for the tiny eigenvalues of nearly held directions)."""
-    for p in _prange(blocks.shape[0]):
-        a00, a01, a02 = (
-            blocks[p, 0, 0],
-            0.5 * (blocks[p, 0, 1] + blocks[p, 1, 0]),
-            0.5 * (blocks[p, 0, 2] + blocks[p, 2, 0]),
-        )
-        a11, a12, a22 = blocks[p, 1, 1], 0.5 * (blocks[p, 1, 2] + blocks[p, 2, 1]), blocks[p, 2, 2]
-        if not (
-            np.isfinite(a00)
-            and np.isfinite(a01)
-            and np.isfinite(a02)
-            and np.isfinite(a11)
-            and np.isfinite(a12)
-            and np.isfinite(a22)
-        ):
-            out[p, 0] = out[p, 1] = out[p, 2] = np.nan
-            continue
-        for _ in range(30):
-            off = abs(a01) + abs(a02) + abs(a12)
-            if off == 0.0 or off <= 1e-18 * (abs(a00) + abs(a11) + abs(a22)):
-                break
-            for pair in range(3):
-                if pair == 0:
-                    app, aqq, apq = a00, a11, a01
-                elif pair == 1:
-                    app, aqq, apq = a00, a22, a02
-                else:
-                    app, aqq, apq = a11, a22, a12
-                if apq == 0.0:
-                    continue
-                tau = (aqq - app) / (2.0 * apq)
-                t = (1.0 if tau >= 0.0 else -1.0) / (abs(tau) + np.sqrt(1.0 + tau * tau))
-                c = 1.0 / np.sqrt(1.0 + t * t)
-                s = t * c
-                if pair == 0:  # rotate rows and columns 0, 1
-                    a00, a11 = app - t * apq, aqq + t * apq
-                    a01 = 0.0
-                    a02, a12 = c * a02 - s * a12, s * a02 + c * a12
-                elif pair == 1:  # 0, 2
-                    a00, a22 = app - t * apq, aqq + t * apq
-                    a02 = 0.0
-                    a01, a12 = c * a01 - s * a12, s * a01 + c * a12
-                else:  # 1, 2
-                    a11, a22 = app - t * apq, aqq + t * apq
-                    a12 = 0.0
-                    a01, a02 = c * a01 - s * a02, s * a01 + c * a02
-        lo, mid, hi = a00, a11, a22
-        if lo > mid:
-            lo, mid = mid, lo
-        if mid > hi:
-            mid, hi = hi, mid
-        if lo > mid:
-            lo, mid = mid, lo
-        out[p, 0], out[p, 1], out[p, 2] = lo, mid, hi
-
-
 try:
     import numba as _numba
 
     _prange = _numba.prange
-    _jacobi3 = _numba.njit(parallel=True, cache=True, error_model="numpy")(_jacobi_eigenvalues3)
     _null3 = _numba.njit(parallel=True, cache=True, error_model="numpy")(_left_null_vectors)
 except ImportError:  # pragma: no cover - numba is a dependency
-    _prange, _jacobi3, _null3 = range, None, None
-
-
-def symmetric_eigenvalues3(blocks: np.ndarray) -> np.ndarray:
-    """Eigenvalues, ascending, of a stack of symmetric 3×3 matrices (..., 3, 3): NaN
-    where a block is not finite. Compiled (Jacobi rotations) with numba, else LAPACK."""
-    blocks = np.asarray(blocks, dtype=float)
-    flat = blocks if blocks.ndim == 3 else blocks.reshape(-1, 3, 3)  # views stay views
-    if _jacobi3 is None:  # pragma: no cover
-        good = np.all(np.isfinite(flat), axis=(-2, -1))
-        values = np.linalg.eigvalsh(np.where(good[:, None, None], flat, 0.0))
-        values[~good] = np.nan
-    else:
-        values = np.empty((len(flat), 3))
-        _jacobi3(flat, values)
-    return values.reshape(*blocks.shape[:-2], 3)
+    _prange, _null3 = range, None

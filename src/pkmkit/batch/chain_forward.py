@@ -51,6 +51,8 @@ def chain_forward(
         vz = r20 * b0 + r21 * b1 + r22 * b2 + px * wy - py * wx
         J[0, k], J[1, k], J[2, k], J[3, k], J[4, k], J[5, k] = wx, wy, wz, vx, vy, vz
         angle = q[k]
+        if angle == 0.0:  # the frames after it stay where they are
+            continue
         if a0 != 0.0 or a1 != 0.0 or a2 != 0.0:  # a revolute: Rodrigues about w
             s, c = sine[k], cosine[k]
             t = 1.0 - c

@@ -21,9 +21,12 @@ except ImportError:  # pragma: no cover - exercised only without numba
 __all__ = [
     "frobenius_inverse6",
     "inverse6",
+    "inverse_n",
     "jit",
     "lu_factor6",
+    "lu_factor_n",
     "lu_solve6",
+    "lu_solve_n",
     "numba",
     "numba_available",
 ]
@@ -133,13 +136,11 @@ def frobenius_inverse6(M, A, piv, out):  # pragma: no cover - compiled by numba
 
 
 @inlined
-def inverse_n(M, n, A, piv, out):  # pragma: no cover - compiled by numba
-    """out[:n, :n] = M[:n, :n]⁻¹ by LU with partial pivoting, False if singular (M is
-    kept; A and piv are scratch space of at least n)."""
+def lu_factor_n(A, n, piv):  # pragma: no cover - compiled by numba
+    """LU with partial pivoting of A[:n, :n] in place (row order in ``piv``); False if
+    it is singular."""
     for r in range(n):
         piv[r] = r
-        for c in range(n):
-            A[r, c] = M[r, c]
     for k in range(n):
         pivot, best = k, abs(A[k, k])
         for r in range(k + 1, n):
@@ -157,6 +158,33 @@ def inverse_n(M, n, A, piv, out):  # pragma: no cover - compiled by numba
             A[r, k] = factor
             for c in range(k + 1, n):
                 A[r, c] -= factor * A[k, c]
+    return True
+
+
+@inlined
+def lu_solve_n(A, n, piv, b, x):  # pragma: no cover - compiled by numba
+    """x[:n] with (the n×n factored by :func:`lu_factor_n`) A x = b."""
+    for r in range(n):
+        value = b[piv[r]]
+        for c in range(r):
+            value -= A[r, c] * x[c]
+        x[r] = value
+    for r in range(n - 1, -1, -1):
+        value = x[r]
+        for c in range(r + 1, n):
+            value -= A[r, c] * x[c]
+        x[r] = value / A[r, r]
+
+
+@inlined
+def inverse_n(M, n, A, piv, out):  # pragma: no cover - compiled by numba
+    """out[:n, :n] = M[:n, :n]⁻¹ by LU with partial pivoting, False if singular (M is
+    kept; A and piv are scratch space of at least n)."""
+    for r in range(n):
+        for c in range(n):
+            A[r, c] = M[r, c]
+    if not lu_factor_n(A, n, piv):
+        return False
     for r in range(n):
         for c in range(n):
             out[r, c] = 1.0 if piv[r] == c else 0.0

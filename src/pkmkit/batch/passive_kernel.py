@@ -16,7 +16,9 @@ second copy of those formulas; the tests hold it to the single-pose analytic rou
 
 from __future__ import annotations
 
+import functools
 import math
+import weakref
 
 import numpy as np
 
@@ -24,13 +26,12 @@ from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
 from ..kinematics.platform import NEWTON_ITERATIONS, NEWTON_TOLERANCE
 from .chain_forward import chain_forward, sincos_step
-from .compiled import inverse_n, lu_factor6, lu_solve6, numba
+from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba
 from .rus_legs import leg_arrays, leg_row
 
 __all__ = ["passive_kernel_applies", "passive_kernel_evaluate"]
 
 _TASKS = {"x": 0, "y": 1, "z": 2, "roll": 3, "pitch": 4}
-_compiled = None
 
 
 def passive_kernel_applies(design: MachineDesign) -> bool:
@@ -39,278 +40,337 @@ def passive_kernel_applies(design: MachineDesign) -> bool:
     return numba is not None and leg is not None and len(leg.joints) == 6
 
 
-def _kernel(
-    tasks,
-    names,
-    screws,
-    real,
-    virtual,
-    lengths,
-    ref_p,
-    ref_R,
-    geometry,
-    link,
-    k_link,
-    limit,
-    first_step,
-    reference_task,
-    iterations,
-    tolerance,
-    n_chunks,
-    K,
-    C,
-    status,
-    condition,
-    condition_B,
-):  # pragma: no cover - compiled by numba
-    n, nv, N = real.shape[0], virtual.shape[0], tasks.shape[0]
-    flexible = k_link > 0.0
-    for chunk in numba.prange(n_chunks):
-        # scratch space, once per chunk of poses
-        J, T, S, S_inv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
-        LU, A, G, Nv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
-        J_inv, Rt, end3, D3 = np.empty((6, 6)), np.eye(3), np.empty((3, 3)), np.empty((3, 3))
-        q, sin_q, cos_q = np.empty(6), np.empty(6), np.empty(6)
-        e, error, step, legs = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
-        values, pt, piv = np.empty(5), np.zeros(3), np.empty(6, np.int64)
-        T_inv, rows, columns, unit = np.empty((6, 6)), np.empty(6), np.empty(6), np.empty(6)
-        for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
-            state = 0
-            for k in range(n):
-                if not math.isfinite(tasks[p, k]) or (names[k] == 2 and tasks[p, k] <= 0.0):
-                    state = 1
-            # The passive leg: Newton on its real joints, the others held at 0.
-            q[:] = 0.0
-            sin_q[:] = 0.0
-            cos_q[:] = 1.0
-            residual, fresh = np.inf, False
-            if state == 0:  # at q = 0 the leg is at the reference: its first step is known
+def _make_kernel(n, nv, names, real, virtual):
+    """The kernel for one structure of passive leg: ``n`` task coordinates (their codes
+    ``names``), the indices of its ``real`` and ``virtual`` joints, all compile-time
+    constants of the compiled code (numba keys its cache on them), so that the loops
+    over them unroll."""
+
+    def kernel(
+        tasks,
+        screws,
+        lengths,
+        ref_p,
+        ref_R,
+        geometry,
+        link,
+        k_link,
+        limit,
+        first_step,
+        curvature,
+        reference_task,
+        iterations,
+        tolerance,
+        n_chunks,
+        K,
+        C,
+        status,
+        condition,
+        condition_B,
+    ):  # pragma: no cover - compiled by numba
+        N = tasks.shape[0]
+        flexible = k_link > 0.0
+        for chunk in numba.prange(n_chunks):
+            # scratch space, once per chunk of poses
+            J, T, S, S_inv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+            LU, A, G, Nv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+            J_inv, Rt, end3, D3 = np.empty((6, 6)), np.eye(3), np.empty((3, 3)), np.empty((3, 3))
+            q, sin_q, cos_q = np.empty(6), np.empty(6), np.empty(6)
+            e, error, step, legs = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+            values, pt, piv = np.empty(5), np.zeros(3), np.empty(6, np.int64)
+            T_inv, rows, columns, unit = np.empty((6, 6)), np.empty(6), np.empty(6), np.empty(6)
+            for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
+                state = 0
                 for k in range(n):
-                    value = 0.0
-                    for c in range(n):
-                        value += first_step[k, c] * (tasks[p, c] - reference_task[c])
-                    step[k] = value
-                for k in range(n):
-                    sincos_step(q, sin_q, cos_q, real[k], step[k])
-            for _ in range(iterations - 1 if state == 0 else 0):
-                chain_forward(
-                    screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
-                )
-                fresh = True
-                ax, ay, az = end3[0, 2], end3[1, 2], end3[2, 2]
-                rho = math.hypot(ax, az)
-                values[0], values[1], values[2] = -e[3], -e[4], -e[5]
-                values[3], values[4] = math.atan2(-ay, rho), math.atan2(ax, az)
-                residual = 0.0
-                for k in range(n):
-                    error[k] = tasks[p, k] - values[names[k]]
-                    residual = max(residual, abs(error[k]))
-                if residual <= 1e-15:
-                    break
-                # d(task)/dt (rows of T), with ȧ = ω × a for the tool axis a.
-                for k in range(n):
-                    for c in range(6):
-                        T[k, c] = 0.0
-                    name = names[k]
-                    if name < 3:
-                        T[k, 3 + name] = 1.0
-                    else:
-                        if name == 3:
-                            g0, g1, g2 = ay * ax / rho, -rho, ay * az / rho
-                        else:
-                            r2 = rho * rho
-                            g0, g1, g2 = az / r2, 0.0, -ax / r2
-                        T[k, 0] = -g1 * az + g2 * ay
-                        T[k, 1] = g0 * az - g2 * ax
-                        T[k, 2] = -g0 * ay + g1 * ax
-                for k in range(n):
-                    for c in range(n):
-                        value = 0.0
-                        for r in range(6):
-                            value += T[k, r] * J[r, real[c]]
-                        S[k, c] = value
-                if not inverse_n(S, n, LU, piv, S_inv):
-                    break
-                finite = True
-                for k in range(n):
-                    value = 0.0
-                    for c in range(n):
-                        value += S_inv[k, c] * error[c]
-                    step[k] = value
-                    finite = finite and math.isfinite(value)
-                if not finite:
-                    break
-                for k in range(n):
-                    sincos_step(q, sin_q, cos_q, real[k], step[k])
-                fresh = False
-            if state == 0 and not residual <= tolerance:
-                state = 1
-            if state == 0:
-                for j in range(6):
-                    if lengths[j] + q[j] <= 0.0:
+                    if not math.isfinite(tasks[p, k]) or (names[k] == 2 and tasks[p, k] <= 0.0):
                         state = 1
-            if state == 0 and not fresh:  # J' and the pose at the final q
-                chain_forward(
-                    screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
-                )
-            # The actuated legs at the pose the passive leg reached.
-            worst_B = 0.0
-            for i in range(n if state == 0 else 0):
-                reached, transmission = leg_row(
-                    i, end3, -e[3], -e[4], -e[5], geometry, link, A, legs
-                )
-                if not reached:
-                    state = 1
-                    break
-                worst_B = max(worst_B, transmission)
-            if state == 1:
-                status[p], condition[p], condition_B[p] = 1, np.nan, np.nan
-                if flexible:
-                    K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
-                continue
-            condition_B[p] = worst_B
-            if not worst_B <= limit:
-                status[p], condition[p] = 2, np.inf
-                if flexible:
-                    K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
-                continue
-            # A·J_{n+1} (n×n) in S; its condition with rows, then columns, of unit length.
-            for k in range(n):
-                for c in range(n):
-                    value = 0.0
-                    for r in range(6):
-                        value += A[k, r] * J[r, real[c]]
-                    S[k, c] = value
-            for k in range(n):  # T = diag(1/rows) S diag(1/columns)
-                norm = 0.0
-                for c in range(n):
-                    norm += S[k, c] * S[k, c]
-                rows[k] = math.sqrt(norm) if norm > 0.0 else 1.0
-                scale = 1.0 / rows[k]
-                for c in range(n):
-                    T[k, c] = S[k, c] * scale
-            for c in range(n):
-                norm = 0.0
-                for k in range(n):
-                    norm += T[k, c] * T[k, c]
-                columns[c] = math.sqrt(norm) if norm > 0.0 else 1.0
-                scale = 1.0 / columns[c]
-                for k in range(n):
-                    T[k, c] *= scale
-            cond, invertible = np.inf, inverse_n(T, n, LU, piv, T_inv)
-            if invertible:
-                a, b = 0.0, 0.0
-                for k in range(n):
-                    for c in range(n):
-                        a += T[k, c] * T[k, c]
-                        b += T_inv[k, c] * T_inv[k, c]
-                cond = math.sqrt(a * b)
-                if cond != cond:
-                    cond = np.inf
-            condition[p] = cond
-            if invertible:  # S⁻¹ = diag(1/columns) T⁻¹ diag(1/rows)
-                for k in range(n):
-                    scale = 1.0 / columns[k]
-                    for c in range(n):
-                        S_inv[k, c] = T_inv[k, c] * scale / rows[c]
-            if not cond <= limit:
-                status[p] = 2
-                if flexible:
-                    K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
-                continue
-            status[p] = 0
-            # G = J_{n+1} (A J_{n+1})⁻¹, 6×n; C = G diag(c) Gᵀ (6.78).
-            for r in range(6):
-                for c in range(n):
-                    value = 0.0
+                # The passive leg: Newton on its real joints, the others held at 0.
+                q[:] = 0.0
+                sin_q[:] = 0.0
+                cos_q[:] = 1.0
+                residual, fresh = np.inf, False
+                if state == 0:  # at q = 0 the leg is at the reference: its first step is known
                     for k in range(n):
-                        value += J[r, real[k]] * S_inv[k, c]
-                    G[r, c] = value
-            if flexible:  # N = J_v − G A J_v, 6×(6−n); C += N Nᵀ / k_link
-                for v in range(nv):
+                        error[k] = tasks[p, k] - reference_task[k]
+                    linear, bend = 0.0, 0.0
                     for k in range(n):
                         value = 0.0
-                        for r in range(6):
-                            value += A[k, r] * J[r, virtual[v]]
-                        T[k, v] = value  # A J_v
-                    for r in range(6):
-                        value = J[r, virtual[v]]
-                        for k in range(n):
-                            value -= G[r, k] * T[k, v]
-                        Nv[r, v] = value
-            for r in range(6):
-                for k in range(n):
-                    T[r, k] = G[r, k] * legs[k]  # G diag(c)
-                for v in range(nv):
-                    S[r, v] = Nv[r, v] * link  # N / k_link
-            finite = True
-            for r in range(6):
-                for c in range(r, 6):
-                    value = 0.0
+                        for c in range(n):
+                            value += first_step[k, c] * error[c]
+                        unit[k] = value
+                        linear += value * value
+                    for k in range(n):  # second order: q = M⁻¹δ − ½ M⁻¹ H(q, q)
+                        value = 0.0
+                        for a in range(n):
+                            for b in range(n):
+                                value += curvature[k, a, b] * unit[a] * unit[b]
+                        step[k] = value
+                        bend += value * value
+                    keep = 1.0 if bend <= 0.25 * linear else 0.0  # only where it is small
                     for k in range(n):
-                        value += T[r, k] * G[c, k]
+                        step[k] = unit[k] - keep * step[k]
+                    for k in range(n):
+                        sincos_step(q, sin_q, cos_q, real[k], step[k])
+                for _ in range(iterations - 1 if state == 0 else 0):
+                    chain_forward(
+                        screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
+                    )
+                    fresh = True
+                    ax, ay, az = end3[0, 2], end3[1, 2], end3[2, 2]
+                    rho = math.hypot(ax, az)
+                    values[0], values[1], values[2] = -e[3], -e[4], -e[5]
+                    values[3], values[4] = math.atan2(-ay, rho), math.atan2(ax, az)
+                    residual = 0.0
+                    for k in range(n):
+                        error[k] = tasks[p, k] - values[names[k]]
+                        residual = max(residual, abs(error[k]))
+                    if residual <= 1e-15:
+                        break
+                    # d(task)/dt (rows of T), with ȧ = ω × a for the tool axis a: for
+                    # an angle its ω part T[k, :3]; a position's row is a unit one.
+                    for k in range(n):
+                        name = names[k]
+                        if name >= 3:
+                            if name == 3:
+                                g0, g1, g2 = ay * ax / rho, -rho, ay * az / rho
+                            else:
+                                r2 = rho * rho
+                                g0, g1, g2 = az / r2, 0.0, -ax / r2
+                            T[k, 0] = -g1 * az + g2 * ay
+                            T[k, 1] = g0 * az - g2 * ax
+                            T[k, 2] = -g0 * ay + g1 * ax
+                    for k in range(n):  # S = T J_real; a position's row of T is a unit one
+                        for c in range(n):
+                            if names[k] < 3:
+                                S[k, c] = J[3 + names[k], real[c]]
+                            else:
+                                S[k, c] = T[k, 0] * J[0, real[c]] + T[k, 1] * J[1, real[c]]
+                                S[k, c] += T[k, 2] * J[2, real[c]]
+                    if not lu_factor_n(S, n, piv):
+                        break
+                    lu_solve_n(S, n, piv, error, step)
+                    finite = True
+                    for k in range(n):
+                        finite = finite and math.isfinite(step[k])
+                    if not finite:
+                        break
+                    for k in range(n):
+                        sincos_step(q, sin_q, cos_q, real[k], step[k])
+                    fresh = False
+                if state == 0 and not residual <= tolerance:
+                    state = 1
+                if state == 0:
+                    for j in range(6):
+                        if lengths[j] + q[j] <= 0.0:
+                            state = 1
+                if state == 0 and not fresh:  # J' and the pose at the final q
+                    chain_forward(
+                        screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
+                    )
+                # The actuated legs at the pose the passive leg reached.
+                worst_B = 0.0
+                for i in range(n if state == 0 else 0):
+                    reached, transmission = leg_row(
+                        i, end3, -e[3], -e[4], -e[5], geometry, link, A, legs
+                    )
+                    if not reached:
+                        state = 1
+                        break
+                    worst_B = max(worst_B, transmission)
+                if state == 1:
+                    status[p], condition[p], condition_B[p] = 1, np.nan, np.nan
                     if flexible:
-                        for v in range(nv):
-                            value += S[r, v] * Nv[c, v]
-                    C[p, r, c] = value
-                    C[p, c, r] = value
-                    finite = finite and math.isfinite(value)
-            if not flexible:
-                if not finite:  # NOT_FINITE, as the NumPy route marks it
-                    status[p] = 3
+                        K[p, :, :] = np.nan
                     C[p, :, :] = np.nan
-                continue
-            # K of (6.97): J'⁻ᵀ diag(k at virtual joints) J'⁻¹ + Aᵀ diag(1/c) A.
-            # Rows v of J'⁻¹ for the virtual joints only: J'ᵀ x = e_v, by one LU of J'ᵀ.
-            for r in range(6):
-                for c in range(6):
-                    LU[r, c] = J[c, r]
-            if not lu_factor6(LU, piv):  # J' singular: K is not finite
-                status[p] = 3
-                K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
-                continue
-            for v in range(nv):
-                for r in range(6):
-                    unit[r] = 1.0 if r == virtual[v] else 0.0
-                lu_solve6(LU, piv, unit, step)
-                for r in range(6):
-                    J_inv[v, r] = step[r]
-            for k in range(n):
-                weight = 1.0 / legs[k]
-                for r in range(6):
-                    T[k, r] = A[k, r] * weight  # diag(1/c) A
-            for r in range(6):
-                for c in range(r, 6):
-                    value = 0.0
-                    for v in range(nv):
-                        value += J_inv[v, r] * J_inv[v, c]
-                    value *= k_link
+                    continue
+                condition_B[p] = worst_B
+                if not worst_B <= limit:
+                    status[p], condition[p] = 2, np.inf
+                    if flexible:
+                        K[p, :, :] = np.nan
+                    C[p, :, :] = np.nan
+                    continue
+                # A·J_{n+1} (n×n) in S; its condition with rows, then columns, of unit length.
+                for k in range(n):
+                    for c in range(n):
+                        value = 0.0
+                        for r in range(6):
+                            value += A[k, r] * J[r, real[c]]
+                        S[k, c] = value
+                for k in range(n):  # T = diag(1/rows) S diag(1/columns)
+                    norm = 0.0
+                    for c in range(n):
+                        norm += S[k, c] * S[k, c]
+                    rows[k] = math.sqrt(norm) if norm > 0.0 else 1.0
+                    scale = 1.0 / rows[k]
+                    for c in range(n):
+                        T[k, c] = S[k, c] * scale
+                for c in range(n):
+                    norm = 0.0
                     for k in range(n):
-                        value += T[k, r] * A[k, c]
-                    K[p, r, c] = value
-                    K[p, c, r] = value
-                    finite = finite and math.isfinite(value)
-            if not finite:
-                status[p] = 3
-                K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
+                        norm += T[k, c] * T[k, c]
+                    columns[c] = math.sqrt(norm) if norm > 0.0 else 1.0
+                    scale = 1.0 / columns[c]
+                    for k in range(n):
+                        T[k, c] *= scale
+                cond, invertible = np.inf, inverse_n(T, n, LU, piv, T_inv)
+                if invertible:
+                    a, b = 0.0, 0.0
+                    for k in range(n):
+                        for c in range(n):
+                            a += T[k, c] * T[k, c]
+                            b += T_inv[k, c] * T_inv[k, c]
+                    cond = math.sqrt(a * b)
+                    if cond != cond:
+                        cond = np.inf
+                condition[p] = cond
+                if invertible:  # S⁻¹ = diag(1/columns) T⁻¹ diag(1/rows)
+                    for k in range(n):
+                        scale = 1.0 / columns[k]
+                        for c in range(n):
+                            S_inv[k, c] = T_inv[k, c] * scale / rows[c]
+                if not cond <= limit:
+                    status[p] = 2
+                    if flexible:
+                        K[p, :, :] = np.nan
+                    C[p, :, :] = np.nan
+                    continue
+                status[p] = 0
+                # G = J_{n+1} (A J_{n+1})⁻¹, 6×n; C = G diag(c) Gᵀ (6.78).
+                for r in range(6):
+                    for c in range(n):
+                        value = 0.0
+                        for k in range(n):
+                            value += J[r, real[k]] * S_inv[k, c]
+                        G[r, c] = value
+                if flexible:  # N = J_v − G A J_v, 6×(6−n); C += N Nᵀ / k_link
+                    for v in range(nv):
+                        for k in range(n):
+                            value = 0.0
+                            for r in range(6):
+                                value += A[k, r] * J[r, virtual[v]]
+                            T[k, v] = value  # A J_v
+                        for r in range(6):
+                            value = J[r, virtual[v]]
+                            for k in range(n):
+                                value -= G[r, k] * T[k, v]
+                            Nv[r, v] = value
+                for r in range(6):
+                    for k in range(n):
+                        T[r, k] = G[r, k] * legs[k]  # G diag(c)
+                    for v in range(nv):
+                        S[r, v] = Nv[r, v] * link  # N / k_link
+                finite = True
+                for r in range(6):
+                    for c in range(r, 6):
+                        value = 0.0
+                        for k in range(n):
+                            value += T[r, k] * G[c, k]
+                        if flexible:
+                            for v in range(nv):
+                                value += S[r, v] * Nv[c, v]
+                        C[p, r, c] = value
+                        C[p, c, r] = value
+                        finite = finite and math.isfinite(value)
+                if not flexible:
+                    if not finite:  # NOT_FINITE, as the NumPy route marks it
+                        status[p] = 3
+                        C[p, :, :] = np.nan
+                    continue
+                # K of (6.97): J'⁻ᵀ diag(k at virtual joints) J'⁻¹ + Aᵀ diag(1/c) A.
+                # Rows v of J'⁻¹ for the virtual joints only: J'ᵀ x = e_v, by one LU of J'ᵀ.
+                for r in range(6):
+                    for c in range(6):
+                        LU[r, c] = J[c, r]
+                if not lu_factor6(LU, piv):  # J' singular: K is not finite
+                    status[p] = 3
+                    K[p, :, :] = np.nan
+                    C[p, :, :] = np.nan
+                    continue
+                for v in range(nv):
+                    for r in range(6):
+                        unit[r] = 1.0 if r == virtual[v] else 0.0
+                    lu_solve6(LU, piv, unit, step)
+                    for r in range(6):
+                        J_inv[v, r] = step[r]
+                for k in range(n):
+                    weight = 1.0 / legs[k]
+                    for r in range(6):
+                        T[k, r] = A[k, r] * weight  # diag(1/c) A
+                for r in range(6):
+                    for c in range(r, 6):
+                        value = 0.0
+                        for v in range(nv):
+                            value += J_inv[v, r] * J_inv[v, c]
+                        value *= k_link
+                        for k in range(n):
+                            value += T[k, r] * A[k, c]
+                        K[p, r, c] = value
+                        K[p, c, r] = value
+                        finite = finite and math.isfinite(value)
+                if not finite:
+                    status[p] = 3
+                    K[p, :, :] = np.nan
+                    C[p, :, :] = np.nan
+
+    return numba.njit(parallel=True, cache=True, error_model="numpy", fastmath={"contract"})(kernel)
 
 
-def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray]:
-    """The passive leg's Newton matrix inverted at q = 0 (the reference pose), and the
-    reference's task coordinates: the first step from q = 0 is their product with the
-    task error."""
+@functools.cache
+def _kernel_for(n, nv, names, real, virtual):
+    return _make_kernel(n, nv, names, real, virtual)
+
+
+_CURVATURE_STEP = 1e-4
+"""Joint step (rad or m) of the central differences of the Newton matrix at q = 0: their
+error, O(step²), only shifts the first Newton iterate by ~1e-8 of the second-order
+term, which Newton then removes."""
+
+
+_FIRST_STEPS: dict[int, tuple[weakref.ref, tuple[np.ndarray, np.ndarray, np.ndarray]]] = {}
+""":func:`_first_step` of the designs in use, by identity (designs are frozen)."""
+
+
+def _first_step_of(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_first_step`, computed once per design object (a map calls the kernel once
+    per chunk)."""
+    known = _FIRST_STEPS.get(id(design))
+    if known is not None and known[0]() is design:
+        return known[1]
+    key, value = id(design), _first_step(design)
+    _FIRST_STEPS[key] = (weakref.ref(design, lambda _: _FIRST_STEPS.pop(key, None)), value)
+    return value
+
+
+def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The passive leg's first Newton step from q = 0 (the reference pose) to order two
+    in the task error δ: M⁻¹ (M the Newton matrix at q = 0, n×n), ½ M⁻¹ H (n×n×n, H
+    the second derivatives of the task coordinates by the real joints, by central
+    differences of M) and the reference's task coordinates; the step is
+    q = M⁻¹δ − ½ M⁻¹ H(M⁻¹δ, M⁻¹δ). The second-order term halves the error of the first
+    iterate near the reference and saves one of Newton's iterations there."""
     from ..kinematics.screws import chain_forward_batch
     from ..kinematics.task_space import task_jacobian_batch, task_values_batch
 
     leg, names = design.passive_leg, design.task_coordinates
-    position, rotation, J = chain_forward_batch(leg, np.zeros(6), design.reference_pose)
-    matrix = task_jacobian_batch(rotation, names) @ J[:, list(leg.real)]
-    return np.linalg.inv(matrix), task_values_batch(position, rotation, names)
+    real = list(leg.real)
+    joints = np.zeros((1 + 2 * len(real), 6))
+    for b, joint in enumerate(real):
+        joints[1 + 2 * b, joint], joints[2 + 2 * b, joint] = _CURVATURE_STEP, -_CURVATURE_STEP
+    position, rotation, J = chain_forward_batch(leg, joints, design.reference_pose)
+    matrices = task_jacobian_batch(rotation, names) @ J[:, :, real]
+    inverse = np.linalg.inv(matrices[0])
+    # H[k, a, b] = ∂M[k, a]/∂q_b
+    H = np.stack(
+        [
+            (matrices[1 + 2 * b] - matrices[2 + 2 * b]) / (2 * _CURVATURE_STEP)
+            for b in range(len(real))
+        ],
+        axis=-1,
+    )
+    H = 0.5 * (H + np.swapaxes(H, 1, 2))
+    curvature = 0.5 * np.einsum("kj,jab->kab", inverse, H)
+    return inverse, curvature, task_values_batch(position[0], rotation[0], names)
 
 
 def passive_kernel_evaluate(
@@ -322,24 +382,20 @@ def passive_kernel_evaluate(
     Raises:
         InvalidParameter: without numba, or for a design the kernel does not handle.
     """
-    global _compiled
     if not passive_kernel_applies(design):
         raise InvalidParameter(
             "engine", "kernel", f"'{design.name}': not an R-U-S design with a passive leg"
         )
-    if _compiled is None:
-        _compiled = numba.njit(parallel=True, cache=True, error_model="numpy")(_kernel)
     leg = design.passive_leg
+    names = tuple(_TASKS[name] for name in design.task_coordinates)
+    compiled = _kernel_for(len(names), len(leg.virtual), names, tuple(leg.real), tuple(leg.virtual))
     N = len(tasks)
     K = None if k_link is None else np.empty((N, 6, 6))
     C = np.empty((N, 6, 6))
     status, condition, condition_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    _compiled(
+    compiled(
         np.ascontiguousarray(tasks, dtype=float),
-        np.array([_TASKS[name] for name in design.task_coordinates], dtype=np.int64),
         np.array(leg.screws, dtype=float),
-        np.array(leg.real, dtype=np.int64),
-        np.array(leg.virtual, dtype=np.int64),
         np.array([j.length if j.type == "prismatic" else np.inf for j in leg.joints]),
         np.array(design.reference_pose.position, dtype=float),
         np.array(design.reference_pose.rotation, dtype=float),
@@ -347,7 +403,7 @@ def passive_kernel_evaluate(
         0.0 if k_link is None else 1.0 / k_link,
         0.0 if k_link is None else float(k_link),
         float(limit),
-        *_first_step(design),
+        *_first_step_of(design),
         NEWTON_ITERATIONS,
         NEWTON_TOLERANCE,
         min(N, 64 * numba.get_num_threads()),

@@ -105,7 +105,7 @@ def map_values(
     k_link: float | None = None,
     eigenvalues: bool = True,
     flag_limit: float = DEFAULT_FLAG_LIMIT,
-    chunk_size: int = 65536,
+    chunk_size: int = 16384,
     show_progress: bool = True,
 ) -> dict[str, np.ndarray]:
     """Diagonal terms (display order) and eigenvalues of K or C at every task row.
@@ -122,7 +122,10 @@ def map_values(
     N = len(tasks)
     out = {
         "diagonal": np.full((N, 6), np.nan),
-        "eigenvalues": np.full((N, 6), np.nan),
+        # not asked for: one NaN seen N × 6 times (read-only), not 48 MB of them at 10⁶
+        "eigenvalues": np.full((N, 6), np.nan)
+        if eigenvalues
+        else np.broadcast_to(np.full((1, 6), np.nan), (N, 6)),
         "translational": np.full((N, 2), np.nan),
         "rotational": np.full((N, 2), np.nan),
         "condition": np.full(N, np.nan),
