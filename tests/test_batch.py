@@ -162,3 +162,79 @@ def test_kernel_codes_equal_the_numpy_routes(design, k_link):
         if numpy.stiffness is not None:
             assert _rel(kernel.stiffness[i], numpy.stiffness[i]) < tolerance
     assert np.isnan(kernel.compliance[~ok]).all()
+
+
+def _pose_coordinates(rotation, position, reference):
+    from pkmkit.pose import rotation_log
+
+    return np.concatenate(
+        [rotation_log(rotation @ reference.rotation.T), position - reference.position]
+    )
+
+
+@pytest.mark.parametrize("name", ["stewart", "hexaglide"])
+def test_chain_kernel_second_order_first_step(name):
+    """The chain kernel's first Newton step J⁻¹ψ − ½ J⁻¹ H(·,·) is of order two: for a
+    pose offset halved, each leg's miss shrinks about 8 times (order three), where the
+    linear step's shrinks 4 times; and it misses less than the linear step does."""
+    from pkmkit.batch.chain_kernel import _first_steps
+    from pkmkit.kinematics.screws import chain_forward_batch
+    from pkmkit.pose import rotation_rpy
+
+    design = load_design(name)
+    reference = design.reference_pose
+    first, curvature = _first_steps(design)
+    assert _first_steps(design) is _first_steps(design)  # once per design object
+    pairs = [(a, b) for a in range(6) for b in range(a, 6)]
+    start = platform_pose(design)[1]
+
+    def misses(task, i, leg):
+        target = _pose_coordinates(rotation_rpy(*task[3:]), np.asarray(task[:3]), reference)
+        linear = first[i] @ target
+        bend = sum(curvature[i, k] * linear[a] * linear[b] for k, (a, b) in enumerate(pairs))
+        found = []
+        for step in (linear, linear - bend):
+            q = np.zeros(len(leg.joints))
+            q[list(leg.closing)] = step
+            position, rotation, _ = chain_forward_batch(leg, q, reference)
+            found.append(np.abs(_pose_coordinates(rotation, position, reference) - target).max())
+        return np.array(found)
+
+    for task in random_reachable_tasks(design, 4, seed=12):
+        half = start + 0.5 * (np.asarray(task) - start)
+        for i, leg in enumerate(design.legs):
+            (linear, quadratic), (linear_half, quadratic_half) = (
+                misses(task, i, leg),
+                misses(half, i, leg),
+            )
+            assert quadratic < linear / 3
+            assert 3 < linear / linear_half < 5.5 and quadratic / quadratic_half > 6
+
+
+@pytest.mark.parametrize("name", ["rus5p", "rus4p", "rus3p"])
+def test_passive_kernel_second_order_first_step(name):
+    """The passive leg's second-order first step is of order two in the task offset
+    (its miss shrinks about 8 times for an offset halved) and misses less than the
+    linear step."""
+    from pkmkit.batch.passive_kernel import _first_step
+    from pkmkit.kinematics.screws import chain_forward_batch
+    from pkmkit.kinematics.task_space import task_values_batch
+
+    design = load_design(name)
+    leg, names = design.passive_leg, design.task_coordinates
+    inverse, curvature, reference = _first_step(design)
+
+    def misses(task):
+        linear = inverse @ (task - reference)
+        found = []
+        for step in (linear, linear - np.einsum("kab,a,b->k", curvature, linear, linear)):
+            q = np.zeros(6)
+            q[list(leg.real)] = step
+            position, rotation, _ = chain_forward_batch(leg, q, design.reference_pose)
+            found.append(np.abs(task_values_batch(position, rotation, names) - task).max())
+        return np.array(found)
+
+    for task in random_reachable_tasks(design, 4, seed=13):
+        task = np.asarray(task)
+        (linear, quadratic), (_, quadratic_half) = misses(task), misses(0.5 * (task + reference))
+        assert quadratic < linear / 3 and quadratic / quadratic_half > 6

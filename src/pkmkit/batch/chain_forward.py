@@ -106,11 +106,11 @@ def rotation_error(Rt, R, e, D):  # pragma: no cover - compiled by numba
     # the rotation log, as pkmkit.pose.rotation_log
     trace = D[0, 0] + D[1, 1] + D[2, 2]
     vx, vy, vz = D[2, 1] - D[1, 2], D[0, 2] - D[2, 0], D[1, 0] - D[0, 1]
-    sine = 0.5 * math.sqrt(vx * vx + vy * vy + vz * vz)
-    angle = math.atan2(sine, 0.5 * (trace - 1.0))
-    if angle < 1e-6:
+    twice_sine2 = vx * vx + vy * vy + vz * vz  # (2 sin θ)²
+    if twice_sine2 < 4e-12 and trace > 1.0:  # θ < 1e-6: first order, as rotation_log
         e[0], e[1], e[2] = 0.5 * vx, 0.5 * vy, 0.5 * vz
     else:
+        angle = math.atan2(0.5 * math.sqrt(twice_sine2), 0.5 * (trace - 1.0))
         ax, ay, az = vx, vy, vz
         if trace < -0.9:
             k = 0

@@ -13,10 +13,12 @@ formulas; the tests hold it to the single-pose screw route to 1e-12.
 
 What makes it fast (about 9 µs per pose and core for the Gough–Stewart platform, against
 22 µs for a plain transcription): every chain ends on the platform's reference frame at
-q = 0, so each leg's first Newton step is a precomputed J⁻¹ (at the reference) applied
-to one pose error shared by all legs; the joints' sines and cosines follow the Newton
-steps by the angle-sum formulas; scratch space is allocated once per chunk of poses; the
-6×6 inverses solve all columns in one row-oriented pass.
+q = 0, so each leg's first Newton step is precomputed to second order (J⁻¹ and the
+curvature of the leg's kinematics at the reference, applied to one pose error shared by
+all legs), which leaves three forward passes a leg instead of four; the joints' sines
+and cosines follow the Newton steps by the angle-sum formulas; scratch space is
+allocated once per chunk of poses; the 6×6 inverses solve all columns in one
+row-oriented pass; scales are applied as multiplications by reciprocals.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from ..design.chain import ChainDesign
 from ..errors import InvalidParameter
 from .chain_forward import chain_forward, rotation_error, sincos_step
 from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
+from .memo import per_design
 
 __all__ = ["chain_kernel_applies", "chain_kernel_evaluate"]
 
@@ -59,6 +62,7 @@ def _kernel(
     ref_p,
     ref_R,
     first_step,
+    curvature,
     n_chunks,
     scale,
     limit,
@@ -69,6 +73,7 @@ def _kernel(
     cond_B,
 ):  # pragma: no cover
     n_legs, width = screws.shape[0], screws.shape[1]
+    inverse_scale = 1.0 / scale
     N = tasks.shape[0]
     for chunk in numba.prange(n_chunks):
         # scratch space, once per chunk of poses
@@ -94,11 +99,28 @@ def _kernel(
                 q[:] = 0.0
                 sin_q[:] = 0.0
                 cos_q[:] = 1.0
+                linear, bend = 0.0, 0.0
                 for c in range(6):
                     value = 0.0
                     for r in range(6):
                         value += first_step[leg, c, r] * e0[r]
-                    sincos_step(q, sin_q, cos_q, closing[leg, c], value)
+                    w[c] = value
+                    linear += value * value
+                # second order: q = J⁻¹ψ − ½ J⁻¹ H(q, q), over the 21 pairs a ≤ b
+                for c in range(6):
+                    step[c] = 0.0
+                pair = 0
+                for a in range(6):
+                    for b in range(a, 6):
+                        product = w[a] * w[b]
+                        for c in range(6):
+                            step[c] += curvature[leg, pair, c] * product
+                        pair += 1
+                for c in range(6):
+                    bend += step[c] * step[c]
+                keep = 1.0 if bend <= 0.25 * linear else 0.0  # only where it is small
+                for c in range(6):
+                    sincos_step(q, sin_q, cos_q, closing[leg, c], w[c] - keep * step[c])
                 residual = np.inf
                 for _ in range(40):
                     chain_forward(
@@ -127,11 +149,12 @@ def _kernel(
                 for c in range(6):  # closing joints as rows [ω; v/L] of unit length
                     norm = 0.0
                     for r in range(6):
-                        value = J[r, closing[leg, c]] / (scale if r >= 3 else 1.0)
+                        value = J[r, closing[leg, c]] * (inverse_scale if r >= 3 else 1.0)
                         M[c, r] = value
                         norm += value * value
+                    inverse_norm = 1.0 / math.sqrt(norm)
                     for r in range(6):
-                        M[c, r] /= math.sqrt(norm)
+                        M[c, r] *= inverse_norm
                 value = frobenius_inverse6(M, A6, piv6, inv6)
                 if not value <= limit:
                     state, first = 2, value
@@ -140,10 +163,10 @@ def _kernel(
                 # joint's column of M⁻¹ (rows [ω; v/L] of the closing joints), back in
                 # [m; f] units. Its scale and sign drop out of everything below.
                 for r in range(6):
-                    w[r] = inv6[r, actuated[leg]] / (scale if r >= 3 else 1.0)
+                    w[r] = inv6[r, actuated[leg]] * (inverse_scale if r >= 3 else 1.0)
                 wn, an, dot = 0.0, 0.0, 0.0
                 for r in range(6):  # transmission: [m/L; f] against the actuator's [ω; v/L]
-                    wr = w[r] / scale if r < 3 else w[r]
+                    wr = w[r] * inverse_scale if r < 3 else w[r]
                     ar = M[actuated[leg], r]
                     wn += wr * wr
                     an += ar * ar
@@ -163,15 +186,17 @@ def _kernel(
                 if not energy > 0:
                     state, first = 2, np.inf
                     break
+                weight = 1.0 / energy
                 for r in range(6):
                     for c in range(6):
-                        Kp[r, c] += w[r] * w[c] / energy
+                        Kp[r, c] += w[r] * w[c] * weight
                 norm = 0.0
                 for r in range(6):
-                    Wm[leg, r] = w[r] / scale if r < 3 else w[r]
+                    Wm[leg, r] = w[r] * inverse_scale if r < 3 else w[r]
                     norm += Wm[leg, r] * Wm[leg, r]
+                inverse_norm = 1.0 / math.sqrt(norm)
                 for r in range(6):
-                    Wm[leg, r] /= math.sqrt(norm)
+                    Wm[leg, r] *= inverse_norm
             status[p] = state
             cond_B[p] = np.nan if state == 1 else worst_B
             condition[p] = np.nan if state == 1 else first
@@ -195,8 +220,61 @@ def _kernel(
 def _compile():
     global _compiled
     if _compiled is None:
-        _compiled = numba.njit(parallel=True, cache=True, error_model="numpy")(_kernel)
+        _compiled = numba.njit(
+            parallel=True, cache=True, error_model="numpy", fastmath={"contract"}
+        )(_kernel)
     return _compiled
+
+
+_CURVATURE_STEP = 1e-3
+"""Joint step (rad or m) of the second differences of the legs' pose coordinates at
+q = 0: truncation O(step²) ≈ 1e-6 and rounding ≈ ε/step² ≈ 1e-10 of the second-order
+term, which only shifts the first Newton iterate."""
+
+
+_PAIRS = [(a, b) for a in range(6) for b in range(a, 6)]
+
+
+@per_design
+def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
+    """Each leg's first Newton step from q = 0 (where its end is on the platform's
+    reference frame) to order two, in the pose coordinates ψ(q) = [log(R R_refᵀ);
+    o − o_ref] of its end: J⁻¹ (J the closing joints' twists at the platform centre,
+    6×6) and ½ J⁻¹ H (6×6×6, H the second derivatives of ψ by the closing joints, by
+    central second differences; packed as (21 pairs a ≤ b, 6)); the step to the pose
+    coordinates ψ* of a target is q = J⁻¹ψ* − ½ J⁻¹ H(J⁻¹ψ*, J⁻¹ψ*)."""
+    from ..kinematics.screws import chain_forward_batch
+    from ..pose import rotation_log
+
+    reference, h = design.reference_pose, _CURVATURE_STEP
+    first_step = np.empty((len(design.legs), 6, 6))
+    curvature = np.empty((len(design.legs), len(_PAIRS), 6))
+    signs = np.array([[1, 1], [1, -1], [-1, 1], [-1, -1]], dtype=float)
+    weights = np.array([1.0, -1.0, -1.0, 1.0])
+    for i, leg in enumerate(design.legs):
+        twists = np.array(leg.screws)[list(leg.closing)]
+        at_centre = np.hstack(
+            [twists[:, :3], twists[:, 3:] + np.cross(twists[:, :3], reference.position)]
+        )
+        first_step[i] = np.linalg.inv(at_centre.T)
+        q = np.zeros((6, 6, 4, len(leg.joints)))  # (a, b, corner, joint)
+        for a, joint_a in enumerate(leg.closing):
+            for b, joint_b in enumerate(leg.closing):
+                q[a, b, :, joint_a] += h * signs[:, 0]
+                q[a, b, :, joint_b] += h * signs[:, 1]
+        position, rotation, _ = chain_forward_batch(leg, q, reference)
+        psi = np.concatenate(
+            [
+                rotation_log(rotation @ reference.rotation.T),
+                position - reference.position,
+            ],
+            axis=-1,
+        )
+        H = np.einsum("abck,c->kab", psi, weights) / (4 * h * h)
+        half = 0.5 * np.einsum("kj,jab->abk", first_step[i], H)
+        # the pairs a ≤ b, each of a ≠ b standing for (a, b) and (b, a)
+        curvature[i] = [half[a, b] + (half[b, a] if a != b else 0.0) for a, b in _PAIRS]
+    return first_step, curvature
 
 
 def chain_kernel_evaluate(
@@ -220,12 +298,7 @@ def chain_kernel_evaluate(
         screws[i, : len(leg.joints)] = np.array(leg.screws)
         springs[i, : n_springs[i]] = design.springs(leg)
         c_springs[i, : n_springs[i]] = design.joint_stiffness(leg, k_link)
-    reference = np.array(design.reference_pose.position)
-    first_step = np.empty((len(legs), 6, 6))  # closing joints' J⁻¹ at the reference
-    for i, leg in enumerate(legs):
-        twists = screws[i, leg.closing]
-        at_centre = np.hstack([twists[:, :3], twists[:, 3:] + np.cross(twists[:, :3], reference)])
-        first_step[i] = np.linalg.inv(at_centre.T)
+    first_step, curvature = _first_steps(design)
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, cond_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
@@ -241,6 +314,7 @@ def chain_kernel_evaluate(
         np.array(design.reference_pose.position),
         np.array(design.reference_pose.rotation),
         first_step,
+        curvature,
         min(N, 64 * numba.get_num_threads()),
         float(design.length_scale),
         float(limit),

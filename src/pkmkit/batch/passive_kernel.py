@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import functools
 import math
-import weakref
 
 import numpy as np
 
@@ -27,6 +26,7 @@ from ..errors import InvalidParameter
 from ..kinematics.platform import NEWTON_ITERATIONS, NEWTON_TOLERANCE
 from .chain_forward import chain_forward, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba
+from .memo import per_design
 from .rus_legs import leg_arrays, leg_row
 
 __all__ = ["passive_kernel_applies", "passive_kernel_evaluate"]
@@ -197,22 +197,20 @@ def _make_kernel(n, nv, names, real, virtual):
                         for r in range(6):
                             value += A[k, r] * J[r, real[c]]
                         S[k, c] = value
-                for k in range(n):  # T = diag(1/rows) S diag(1/columns)
+                for k in range(n):  # T = diag(rows) S diag(columns), 1/norms
                     norm = 0.0
                     for c in range(n):
                         norm += S[k, c] * S[k, c]
-                    rows[k] = math.sqrt(norm) if norm > 0.0 else 1.0
-                    scale = 1.0 / rows[k]
+                    rows[k] = 1.0 / math.sqrt(norm) if norm > 0.0 else 1.0
                     for c in range(n):
-                        T[k, c] = S[k, c] * scale
+                        T[k, c] = S[k, c] * rows[k]
                 for c in range(n):
                     norm = 0.0
                     for k in range(n):
                         norm += T[k, c] * T[k, c]
-                    columns[c] = math.sqrt(norm) if norm > 0.0 else 1.0
-                    scale = 1.0 / columns[c]
+                    columns[c] = 1.0 / math.sqrt(norm) if norm > 0.0 else 1.0
                     for k in range(n):
-                        T[k, c] *= scale
+                        T[k, c] *= columns[c]
                 cond, invertible = np.inf, inverse_n(T, n, LU, piv, T_inv)
                 if invertible:
                     a, b = 0.0, 0.0
@@ -224,11 +222,10 @@ def _make_kernel(n, nv, names, real, virtual):
                     if cond != cond:
                         cond = np.inf
                 condition[p] = cond
-                if invertible:  # S⁻¹ = diag(1/columns) T⁻¹ diag(1/rows)
+                if invertible:  # S⁻¹ = diag(columns) T⁻¹ diag(rows), the scales applied
                     for k in range(n):
-                        scale = 1.0 / columns[k]
                         for c in range(n):
-                            S_inv[k, c] = T_inv[k, c] * scale / rows[c]
+                            S_inv[k, c] = T_inv[k, c] * columns[k] * rows[c]
                 if not cond <= limit:
                     status[p] = 2
                     if flexible:
@@ -327,21 +324,7 @@ error, O(step²), only shifts the first Newton iterate by ~1e-8 of the second-or
 term, which Newton then removes."""
 
 
-_FIRST_STEPS: dict[int, tuple[weakref.ref, tuple[np.ndarray, np.ndarray, np.ndarray]]] = {}
-""":func:`_first_step` of the designs in use, by identity (designs are frozen)."""
-
-
-def _first_step_of(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """:func:`_first_step`, computed once per design object (a map calls the kernel once
-    per chunk)."""
-    known = _FIRST_STEPS.get(id(design))
-    if known is not None and known[0]() is design:
-        return known[1]
-    key, value = id(design), _first_step(design)
-    _FIRST_STEPS[key] = (weakref.ref(design, lambda _: _FIRST_STEPS.pop(key, None)), value)
-    return value
-
-
+@per_design
 def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The passive leg's first Newton step from q = 0 (the reference pose) to order two
     in the task error δ: M⁻¹ (M the Newton matrix at q = 0, n×n), ½ M⁻¹ H (n×n×n, H
@@ -403,7 +386,7 @@ def passive_kernel_evaluate(
         0.0 if k_link is None else 1.0 / k_link,
         0.0 if k_link is None else float(k_link),
         float(limit),
-        *_first_step_of(design),
+        *_first_step(design),
         NEWTON_ITERATIONS,
         NEWTON_TOLERANCE,
         min(N, 64 * numba.get_num_threads()),
