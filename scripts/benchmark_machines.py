@@ -7,8 +7,9 @@ reachable poses, each checked against the single-pose results; for the chapter's
 maps (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) of 10⁴, 10⁵ and 10⁶
 poses, each timed (best of three below 10⁶) and then run once more under tracemalloc
 for its peak memory, which tracemalloc would otherwise slow down. The batched route is
-timed best of 15 (3 with --quick): this VM's timings vary by up to 2× from one second
-to the next, and the best of several is the machine's, not its neighbours'.
+timed best of 15 and the Pinocchio route best of 3 (3 and 1 with --quick): this VM's
+timings vary by up to 2× from one second to the next, and the best of several runs is
+the machine's speed, not its neighbours'.
 
 Usage: python scripts/benchmark_machines.py [--json FILE] [--quick]
 (scripts/benchmark.py runs it too and puts its figures under "machines".)
@@ -89,7 +90,7 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
         batch_stiffness(design, tasks[:64], k)  # compiled before timing
         loop_time, singles = _best(lambda k=k: [stiffness(design, t, k) for t in few], 1)
         batch_time, batch = _best(lambda k=k: batch_stiffness(design, tasks, k), 5 * repeat)
-        pin_time, by_pinocchio = _best(lambda k=k: pinocchio(more, k), 1)
+        pin_time, by_pinocchio = _best(lambda k=k: pinocchio(more, k), repeat)
         reference = [s.compliance for s in singles]
         figures[label] = {
             "loop_poses_per_s": len(few) / loop_time,

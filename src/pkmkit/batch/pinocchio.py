@@ -52,11 +52,11 @@ class PinocchioBatch:
         positions, rotations = np.empty((len(q), 3)), np.empty((len(q), 3, 3))
         jacobians = np.empty((len(q), 6, model.nv))
         q_model = np.zeros(model.nq)
-        frame, jacobian, oMf = pin.LOCAL_WORLD_ALIGNED, pin.computeFrameJacobian, data.oMf
+        frame, jacobian = pin.LOCAL_WORLD_ALIGNED, pin.computeFrameJacobian
+        placement = data.oMf[frame_id]  # a reference into Data, which each call updates
         for row in range(len(q)):
             q_model[joints] = q[row]
             jacobians[row] = jacobian(model, data, q_model, frame_id, frame)
-            placement = oMf[frame_id]
             positions[row], rotations[row] = placement.translation, placement.rotation
         return positions, rotations, jacobians[:, BOOK_FROM_PINOCCHIO][..., joints]
 
@@ -102,15 +102,19 @@ class PinocchioBatch:
         jacobians = np.zeros((N, n, 6, 8))
         ends = np.zeros((N, n, 4, 4))
         frame, jacobian = pin.LOCAL_WORLD_ALIGNED, pin.computeFrameJacobian
-        chains = [(leg.model, leg.data, leg.frame_id, leg.data.oMf) for leg in machine.legs]
+        # the end frames' placements: references into each leg's Data, which every
+        # frame Jacobian updates (a look-up into oMf per pose would cost more)
+        chains = [
+            (leg.model, leg.data, leg.frame_id, leg.data.oMf[leg.frame_id]) for leg in machine.legs
+        ]
         # Per pose and leg, only Pinocchio's work: the frame Jacobian at the seed (which
         # also places the joints and the end frame), and the placements read back.
         rows = np.flatnonzero(status == OK)
-        for i, (model, data, frame_id, oMf) in enumerate(chains):
+        for i, (model, data, frame_id, placement) in enumerate(chains):
             J_leg, end_leg, seeds_leg = jacobians[:, i], ends[:, i], seeds[:, i]
             for p in rows:
                 J_leg[p] = jacobian(model, data, seeds_leg[p], frame_id, frame)
-                end_leg[p] = oMf[frame_id].homogeneous
+                end_leg[p] = placement.homogeneous
         # Does each seed close its leg on the platform? Checked for all at once: the end
         # frame's placement against the pose, to the closure tolerance; Newton where not.
         gap_p = np.linalg.norm(ends[rows, :, :3, 3] - positions[rows, None, :], axis=-1)
