@@ -15,13 +15,13 @@ from __future__ import annotations
 import argparse
 import platform
 import resource
-import time
 import tracemalloc
 from pathlib import Path
 
 import numpy as np
 
 import pkmkit
+from benchmark_machines import timed
 from pkmkit.batch import batch_stiffness
 from pkmkit.batch.pinocchio import PinocchioBatch
 from pkmkit.kinematics import platform_pose
@@ -42,18 +42,6 @@ def reachable_tasks(design, count: int, seed: int) -> np.ndarray:
         ok = batch_stiffness(design, draw, K_LINK).valid
         tasks = np.concatenate([tasks, draw[ok]])
     return tasks[:count]
-
-
-def timed(function, minimum_seconds: float = 0.0):
-    """Run ``function`` (again until ``minimum_seconds`` have passed); best time, result."""
-    best, result, spent = np.inf, None, 0.0
-    while True:
-        start = time.perf_counter()
-        result = function()
-        elapsed = time.perf_counter() - start
-        best, spent = min(best, elapsed), spent + elapsed
-        if spent >= minimum_seconds:
-            return best, result
 
 
 def worst_gap(stacks: np.ndarray, reference: list[np.ndarray]) -> float:
@@ -103,13 +91,13 @@ def main() -> None:
     args = parser.parse_args()
     design = pkmkit.load_design("rus6")
     tasks = reachable_tasks(design, args.poses, seed=2026)
-    repeat = 0.0 if args.quick else 1.0
+    repeat = 0.0 if args.quick else 3.0
 
     batch_stiffness(design, tasks[:64], K_LINK)  # compile the kernel before timing
     loop_time, loop = timed(lambda: [pkmkit.analytic_stiffness(design, t, K_LINK) for t in tasks])
     batch_time, batch = timed(lambda: batch_stiffness(design, tasks, K_LINK), repeat)
     pinocchio = PinocchioBatch(pkmkit.PinocchioMachine(design))
-    pin_time, by_pinocchio = timed(lambda: pinocchio.stiffness(tasks, K_LINK))
+    pin_time, by_pinocchio = timed(lambda: pinocchio.stiffness(tasks, K_LINK), repeat)
     single = [r.stiffness for r in loop]
     gaps = {
         "batched": worst_gap(batch.stiffness, single),
@@ -119,9 +107,10 @@ def main() -> None:
     map_tasks = reachable_tasks(design, 1, 1).repeat(args.map_poses, axis=0)
     rng = np.random.default_rng(7)
     map_tasks[:, :2] += rng.uniform(-0.03, 0.03, (args.map_poses, 2))
-    start = time.perf_counter()
-    values = map_values(design, map_tasks, K_LINK, eigenvalues=False, show_progress=False)
-    map_seconds = time.perf_counter() - start
+    map_seconds, values = timed(
+        lambda: map_values(design, map_tasks, K_LINK, eigenvalues=False, show_progress=False),
+        repeat,
+    )
     tracemalloc.start()  # in a pass of its own: it slows every allocation down
     map_values(design, map_tasks, K_LINK, eigenvalues=False, show_progress=False)
     peak_mb = tracemalloc.get_traced_memory()[1] / 2**20

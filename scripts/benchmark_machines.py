@@ -5,11 +5,9 @@ and one run: the per-pose loop of its single-pose route, the batched route
 (:func:`pkmkit.batch.batch_stiffness`) and the Pinocchio route, on the same random
 reachable poses, each checked against the single-pose results; for the chapter's family,
 maps (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) of 10⁴, 10⁵ and 10⁶
-poses, each timed (best of three below 10⁶) and then run once more under tracemalloc
-for its peak memory, which tracemalloc would otherwise slow down. The batched route is
-timed best of 15 and the Pinocchio route best of 3 (3 and 1 with --quick): this VM's
-timings vary by up to 2× from one second to the next, and the best of several runs is
-the machine's speed, not its neighbours'.
+poses, each timed and then run once more under tracemalloc for its peak memory (which
+tracemalloc would otherwise slow down). The batched routes and maps are timed as the
+best of runs repeated for at least three seconds (once with --quick); see :func:`timed`.
 
 Usage: python scripts/benchmark_machines.py [--json FILE] [--quick]
 (scripts/benchmark.py runs it too and puts its figures under "machines".)
@@ -45,13 +43,20 @@ def _tasks(design, count: int, seed: int) -> np.ndarray:
     return found[:count]
 
 
-def _best(function, repeat: int):
-    best, result = np.inf, None
-    for _ in range(repeat):
+def timed(function, minimum_seconds: float = 0.0):
+    """Run ``function`` (again until ``minimum_seconds`` have passed); best time, result.
+
+    This VM's speed varies by up to 2× (other tenants), in slow phases of one or two
+    seconds: the best of runs spread over three seconds is the machine's, where a few
+    runs in a row may all fall into a slow phase."""
+    best, result, spent = np.inf, None, 0.0
+    while True:
         start = time.perf_counter()
         result = function()
-        best = min(best, time.perf_counter() - start)
-    return best, result
+        elapsed = time.perf_counter() - start
+        best, spent = min(best, elapsed), spent + elapsed
+        if spent >= minimum_seconds:
+            return best, result
 
 
 def _gap(batch, singles) -> float:
@@ -81,16 +86,16 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     design = pkmkit.load_design(name)
     tasks = _tasks(design, poses, seed=2026)
     few = tasks[:single_poses]
-    repeat = 1 if quick else 3
+    seconds = 0.0 if quick else 3.0
     pinocchio = _pinocchio(design)
     batched = isinstance(design, pkmkit.MachineDesign)  # its Pinocchio route is batched
     more = tasks[: 10 * len(few)] if batched else few
     figures = {}
     for label, k in (("rigid", None), ("flexible", K_LINK)):
         batch_stiffness(design, tasks[:64], k)  # compiled before timing
-        loop_time, singles = _best(lambda k=k: [stiffness(design, t, k) for t in few], 1)
-        batch_time, batch = _best(lambda k=k: batch_stiffness(design, tasks, k), 5 * repeat)
-        pin_time, by_pinocchio = _best(lambda k=k: pinocchio(more, k), repeat)
+        loop_time, singles = timed(lambda k=k: [stiffness(design, t, k) for t in few])
+        batch_time, batch = timed(lambda k=k: batch_stiffness(design, tasks, k), seconds)
+        pin_time, by_pinocchio = timed(lambda k=k: pinocchio(more, k), seconds if batched else 0)
         reference = [s.compliance for s in singles]
         figures[label] = {
             "loop_poses_per_s": len(few) / loop_time,
@@ -105,7 +110,7 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
         scaling = {}
         for size in sizes:
             rows = tasks[rng.integers(0, len(tasks), size)]
-            seconds, _ = _best(lambda rows=rows: _map(design, rows), 3 if size < 10**6 else 1)
+            took, _ = timed(lambda rows=rows: _map(design, rows), seconds)
             # tracemalloc slows every allocation down: the peak is taken in a pass of
             # its own, not in the timed ones
             tracemalloc.start()
@@ -113,8 +118,8 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
             peak = tracemalloc.get_traced_memory()[1] / 2**20
             tracemalloc.stop()
             scaling[str(size)] = {
-                "poses_per_s": size / seconds,
-                "seconds": seconds,
+                "poses_per_s": size / took,
+                "seconds": took,
                 "peak_mb": peak,
             }
         figures["map"] = scaling
