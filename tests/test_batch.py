@@ -238,3 +238,17 @@ def test_passive_kernel_second_order_first_step(name):
         task = np.asarray(task)
         (linear, quadratic), (_, quadratic_half) = misses(task), misses(0.5 * (task + reference))
         assert quadratic < linear / 3 and quadratic / quadratic_half > 6
+
+
+def test_pinocchio_batch_in_chunks_equals_one_chunk(monkeypatch):
+    """The Pinocchio route split into chunks gives the same rows as in one go."""
+    import pkmkit.batch.pinocchio as module
+
+    design = load_design("rus5p")
+    tasks = np.array(random_reachable_tasks(design, 7, seed=14))
+    batch = module.PinocchioBatch(PinocchioMachine(design))
+    whole = batch.stiffness(tasks, 1e5)
+    monkeypatch.setattr(module, "CHUNK", 3)
+    parts = batch.stiffness(tasks, 1e5)
+    for name in ("stiffness", "compliance", "status", "condition", "condition_B", "tasks"):
+        np.testing.assert_array_equal(getattr(parts, name), getattr(whole, name))

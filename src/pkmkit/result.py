@@ -195,6 +195,19 @@ class BatchResult:
         """Computed poses closer to singular than ``limit`` (see :func:`near_singular`)."""
         return self.valid & near_singular(self.condition, self.condition_B, limit)
 
+    @classmethod
+    def joined(cls, parts: Sequence[BatchResult]) -> BatchResult:
+        """The results of consecutive chunks of poses as one (at least one part)."""
+        if len(parts) == 1:
+            return parts[0]
+
+        def field(name: str) -> np.ndarray | None:
+            arrays = [getattr(part, name) for part in parts]
+            return None if arrays[0] is None else np.concatenate(arrays)
+
+        names = ("tasks", "stiffness", "compliance", "status", "condition", "condition_B")
+        return cls(parts[0].mechanism, parts[0].k_link, *(field(n) for n in names))
+
     def failures(self) -> dict[str, int]:
         """Count of masked poses by reason."""
         return {

@@ -205,19 +205,4 @@ def batch_stiffness(
             np.zeros(0),
             np.zeros(0),
         )
-
-    if len(parts) == 1:
-        return parts[0]
-
-    def joined(field: str) -> np.ndarray | None:
-        arrays = [getattr(part, field) for part in parts]
-        return None if arrays[0] is None else np.concatenate(arrays)
-
-    return BatchResult(
-        design.name,
-        k_link,
-        *(
-            joined(f)
-            for f in ("tasks", "stiffness", "compliance", "status", "condition", "condition_B")
-        ),
-    )
+    return BatchResult.joined(parts)

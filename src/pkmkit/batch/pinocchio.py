@@ -31,7 +31,10 @@ from ..pose import BOOK_FROM_PINOCCHIO, rotation_rpy
 from ..result import OK, SINGULAR, UNREACHABLE, BatchResult
 from ..vjm import free_wrench, rank_one_stiffness
 
-__all__ = ["PinocchioBatch"]
+__all__ = ["CHUNK", "PinocchioBatch"]
+
+CHUNK = 2048
+"""Poses evaluated together by :meth:`PinocchioBatch.stiffness`."""
 
 
 class PinocchioBatch:
@@ -77,10 +80,19 @@ class PinocchioBatch:
         self, tasks: np.ndarray, k_link: float | None = None, limit: float | None = None
     ) -> BatchResult:
         """K (None for rigid links with a passive leg) and C (book order) for rows of
-        the design's task coordinates (m, rad)."""
+        the design's task coordinates (m, rad), :data:`CHUNK` rows at a time (the
+        stacks of a chunk, some 10 MB, stay in memory that the allocator reuses)."""
+        design = self.machine.design
+        tasks = np.asarray(tasks, dtype=float).reshape(-1, design.dof)
+        if len(tasks) <= CHUNK:
+            return self._chunk(tasks, k_link, limit)
+        return BatchResult.joined(
+            [self._chunk(tasks[i : i + CHUNK], k_link, limit) for i in range(0, len(tasks), CHUNK)]
+        )
+
+    def _chunk(self, tasks: np.ndarray, k_link: float | None, limit: float | None) -> BatchResult:
         machine, design = self.machine, self.machine.design
         limit = machine.limit if limit is None else limit
-        tasks = np.asarray(tasks, dtype=float).reshape(-1, design.dof)
         N, n = len(tasks), design.n_legs
         status = np.zeros(N, np.int8)
         constraining = design.passive_leg
