@@ -183,7 +183,7 @@ def main() -> None:
         gaps[f"{name} batched"] = max(rows[k]["batched_gap"] for k in ("rigid", "flexible"))
     from profile_kernel import profile
 
-    figures["rus6_profile"] = profile(20_000 if args.quick else 200_000)
+    figures["rus6_profile"] = profile(20_000 if args.quick else 200_000, repeat)
     figures["study"] = study_rates(args.study, args.quick)
     print(
         f"  design study {figures['study']['name']} ({figures['study']['designs']} designs × "

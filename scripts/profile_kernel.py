@@ -13,12 +13,12 @@ Usage: python scripts/profile_kernel.py [--poses 200000] [--json FILE]
 from __future__ import annotations
 
 import argparse
-import time
 
 import numba
 import numpy as np
 
 import pkmkit
+from benchmark_machines import timed
 from pkmkit.analytic import jacobian_A, leg_b1, leg_b2, leg_compliances
 from pkmkit.batch.compiled import inverse6
 from pkmkit.batch.kernel import kernel_evaluate
@@ -55,14 +55,11 @@ def _results(A, X, legs, K, C):  # pragma: no cover - compiled by numba
                 C[p, r, c] = C[p, c, r] = c_rc
 
 
-def _best(function, repeat: int = 5) -> float:
+def _best(function, seconds: float = 3.0) -> float:
+    """The best time of ``function`` over runs for at least ``seconds``, after one
+    warm-up run (see benchmark_machines.timed on this VM's slow phases)."""
     function()
-    best = np.inf
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        best = min(best, time.perf_counter() - start)
-    return best
+    return timed(function, seconds)[0]
 
 
 SCALAR_FLOPS_PER_CYCLE = 2.0
@@ -70,7 +67,7 @@ SCALAR_FLOPS_PER_CYCLE = 2.0
 multiply-add issue, i.e. 2 flops; the kernel's loops are scalar."""
 
 
-def profile(poses: int = 200_000) -> dict:
+def profile(poses: int = 200_000, seconds: float = 3.0) -> dict:
     """The figures of the module docstring, and the scalar limit (poses/s) of this
     machine: its cores × clock × :data:`SCALAR_FLOPS_PER_CYCLE` / flops per pose."""
     design = pkmkit.load_design("rus6")
@@ -83,9 +80,9 @@ def profile(poses: int = 200_000) -> dict:
     A = np.ascontiguousarray(jacobian_A(kin))
     legs = leg_compliances(leg_b1(kin), leg_b2(kin), design.actuator_stiffnesses, 1e5)
     X, K, C = np.empty_like(A), np.empty_like(A), np.empty_like(A)
-    whole = _best(lambda: kernel_evaluate(design, tasks, 1e5, 1e6))
-    inverse = _best(lambda: _inverses(A, X))
-    results = _best(lambda: _results(A, X, legs, K, C))
+    whole = _best(lambda: kernel_evaluate(design, tasks, 1e5, 1e6), seconds)
+    inverse = _best(lambda: _inverses(A, X), seconds)
+    results = _best(lambda: _results(A, X, legs, K, C), seconds)
     flops = sum(FLOPS.values())
     per_pose = whole / poses
     figures = {
