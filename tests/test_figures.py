@@ -14,7 +14,7 @@ from pkmkit import load_design
 from pkmkit.outputs.figures import index_panels, indices_figure, k_link_figure, map_figure
 from pkmkit.outputs.maps import compute_map
 from pkmkit.outputs.panels import colour_scale
-from pkmkit.outputs.report import k_link_sweep, map_batch, tool_deflection_grid
+from pkmkit.outputs.report import k_link_sweep, tool_deflection_grid
 from pkmkit.result import DISPLAY_AXES, QUANTITY_UNITS, reported_quantity
 
 
@@ -127,9 +127,9 @@ def test_deflection_grid_equals_single_pose_deflections():
     from pkmkit.deflection import deflection
 
     design = load_design("stewart_beams")
-    m = compute_map(design, resolution=3, show_progress=False)
     wrench = np.array([200.0, -100.0, -500.0, 5.0, 0.0, 0.0])
-    grid = tool_deflection_grid(design, m, map_batch(design, m, None), wrench, linear_only=True)
+    m = compute_map(design, resolution=3, show_progress=False, loads={"cutting": wrench})
+    grid = tool_deflection_grid(m, "cutting", linear_only=True)
     for row, column in [(0, 0), (1, 2), (2, 1)]:
         task = m.task_at(row, column, design)
         single = deflection(design, task, wrench, at="tool")
@@ -138,8 +138,8 @@ def test_deflection_grid_equals_single_pose_deflections():
             np.linalg.norm(single.translation) * 1e6, rel=1e-9
         )
     soft = load_design("rus6")
-    m = compute_map(soft, resolution=3, show_progress=False)
-    grid = tool_deflection_grid(soft, m, map_batch(soft, m, None), wrench, linear_only=True)
+    m = compute_map(soft, resolution=3, show_progress=False, loads={"cutting": wrench})
+    grid = tool_deflection_grid(m, "cutting", linear_only=True)
     assert np.isnan(grid).all()  # the book's drives: 0.1 m under 500 N, beyond 1e-3
     figure = indices_figure(m, grid, "500 N")
     assert not _maps(figure)[3].axison  # replaced by the sentence saying why
@@ -177,3 +177,29 @@ def test_k_link_figure_shows_the_rigid_asymptote(name):
     sign = 1.0 if quantity == "stiffness" else -1.0
     moving = np.ptp(diagonals, axis=0) > 1e-9 * np.abs(diagonals).max(axis=0)
     assert np.all(sign * np.diff(diagonals[:, moving], axis=0) > 0)
+
+
+@pytest.mark.parametrize("name", ["rus5p", "stewart_beams"])
+def test_streamed_map_deflections_equal_the_whole_batch(name):
+    """A map's tool deflections, computed chunk by chunk as the map streams, equal
+    :func:`pkmkit.deflection.tool_deflections` over the whole grid's batch; the
+    platform's weight (None) and a wrench side by side."""
+    from pkmkit.batch import batch_stiffness
+    from pkmkit.deflection import tool_deflections
+    from pkmkit.outputs.maps import map_values
+    from pkmkit.routes import workspace_grid
+
+    design = load_design(name)
+    tasks = workspace_grid(design, 7)[-1]
+    wrench = [0.0, 300.0, -800.0, 0.0, 4.0, 0.0]
+    loads = {"cutting": wrench}
+    if design.platform_mass is not None:
+        loads["weight"] = None
+    values = map_values(design, tasks, 1e5, show_progress=False, chunk_size=5, loads=loads)
+    batch = batch_stiffness(design, tasks, 1e5)
+    for label, load in loads.items():
+        translations, _ = tool_deflections(design, batch, load)
+        expected = np.linalg.norm(translations, axis=1) * 1e6
+        np.testing.assert_array_equal(np.isnan(values[f"deflection:{label}"]), np.isnan(expected))
+        np.testing.assert_allclose(values[f"deflection:{label}"], expected, rtol=1e-12)
+        assert np.nanmin(values[f"nonlinearity:{label}"]) > 0

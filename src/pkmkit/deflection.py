@@ -23,10 +23,18 @@ import numpy as np
 
 from .design.chain import ChainDesign
 from .design.inertia import GRAVITY, platform_mass_of
-from .errors import InvalidParameter, PkmError
+from .errors import InvalidParameter
 from .kinematics.platform import PoseInput
 from .loaded import LoadedEquilibrium, loaded_equilibrium
-from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log, rotation_rpy
+from .pose import (
+    BOOK_AXES,
+    CARTESIAN_AXES,
+    Pose,
+    reorder,
+    rotation_log,
+    rotation_rpy,
+    rpy_from_rotation,
+)
 from .result import BatchResult, StiffnessResult
 from .routes import Method, stiffness
 from .validate import check_option
@@ -242,18 +250,26 @@ def tool_deflections(
 
 def _xyz_rpy(design, tasks: np.ndarray) -> np.ndarray:
     """Full poses (N, 6) of task rows: the rows themselves for 6-dof designs; for the
-    others, completed by the platform pose the kinematics give."""
+    others, completed by the constraining (passive) leg's batched Newton, which sets the
+    platform pose; NaN where it cannot reach the row."""
     tasks = np.asarray(tasks, dtype=float)
     if tasks.shape[1] == 6:
         return tasks
-    from .kinematics.chains import chain_pose
-    from .kinematics.platform import platform_pose
+    from .kinematics.platform import solve_constraining_leg, solve_passive_leg
 
-    solve = chain_pose if isinstance(design, ChainDesign) else platform_pose
-    rows = []
-    for row in tasks:
-        try:
-            rows.append(solve(design, row)[0].xyz_rpy())
-        except PkmError:
-            rows.append(np.full(6, np.nan))
-    return np.array(rows)
+    with np.errstate(invalid="ignore"):
+        if isinstance(design, ChainDesign):
+            leg = design.constraining_leg
+            solution = solve_constraining_leg(
+                leg,
+                leg.closing,
+                design.task_coordinates,
+                design.reference_pose,
+                tasks,
+                label=leg.name,
+            )
+        else:
+            solution = solve_passive_leg(design, tasks)
+    full = np.concatenate([solution.positions, rpy_from_rotation(solution.rotations)], axis=1)
+    full[~solution.reached] = np.nan
+    return full

@@ -13,6 +13,7 @@ Maps are data; :mod:`pkmkit.outputs.figures` draws them and :func:`save_map` wri
 from __future__ import annotations
 
 import json
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -68,6 +69,12 @@ class WorkspaceMap:
         dependent: Pose coordinates that are not task coordinates (set by the passive
             leg), for titles.
         flag_limit: The condition number above which points are flagged.
+        tool_deflection_um: For each load of :func:`compute_map`, |tool displacement|
+            (µm) under it, shape (nv, nu); NaN at gaps.
+        tool_nonlinearity: For each load, the larger of the platform's rotation (rad)
+            and the tool's displacement per metre of machine
+            (:func:`pkmkit.deflection.machine_size`) under it: above
+            :data:`pkmkit.deflection.LINEAR_LIMIT` the linear model does not hold.
     """
 
     mechanism: str
@@ -90,6 +97,8 @@ class WorkspaceMap:
     reference: tuple[float, float] | None = None
     dependent: tuple[str, ...] = ()
     flag_limit: float = DEFAULT_FLAG_LIMIT
+    tool_deflection_um: dict[str, np.ndarray] = field(default_factory=dict)
+    tool_nonlinearity: dict[str, np.ndarray] = field(default_factory=dict)
 
     def task_at(self, row: int, column: int, design: MachineDesign) -> np.ndarray:
         """Task coordinates of grid point (row, column), in the design's order."""
@@ -107,6 +116,7 @@ def map_values(
     flag_limit: float = DEFAULT_FLAG_LIMIT,
     chunk_size: int = 16384,
     show_progress: bool = True,
+    loads: Mapping[str, Sequence[float] | None] | None = None,
 ) -> dict[str, np.ndarray]:
     """Diagonal terms (display order) and eigenvalues of K or C at every task row.
 
@@ -115,8 +125,15 @@ def map_values(
     Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), the weakest and
     stiffest ``translational`` (N/m) and ``rotational`` (N·m/rad) stiffness at the
     platform centre (N, 2; :mod:`pkmkit.indices`), ``condition``,
-    ``status`` and ``flagged`` (N,), and the ``quantity`` and ``axes`` used.
+    ``status`` and ``flagged`` (N,), and the ``quantity`` and ``axes`` used. For each
+    named wrench of ``loads`` (``fx fy fz mx my mz`` at the tool, N and N·m, world axes;
+    None: the platform's weight), ``deflection:NAME`` (|tool displacement|, µm) and
+    ``nonlinearity:NAME`` (N,), by :func:`pkmkit.deflection.tool_deflections` chunk by
+    chunk.
     """
+    from ..deflection import machine_size, tool_deflections
+
+    loads = dict(loads or {})
     quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]
     N = len(tasks)
@@ -132,6 +149,12 @@ def map_values(
         "status": np.zeros(N, np.int8),
         "flagged": np.zeros(N, bool),
     }
+    for name in loads:
+        out[f"deflection:{name}"], out[f"nonlinearity:{name}"] = (
+            np.full(N, np.nan),
+            np.full(N, np.nan),
+        )
+    size = machine_size(design) if loads else 1.0
     start = 0
     for part in iter_batches(
         design, tasks, k_link, chunk_size=chunk_size, show_progress=show_progress
@@ -149,6 +172,13 @@ def map_values(
         out["condition"][rows] = part.condition
         out["status"][rows] = part.status
         out["flagged"][rows] = part.flagged(flag_limit)
+        for name, wrench in loads.items():
+            translations, rotations = tool_deflections(design, part, wrench)
+            moved = np.linalg.norm(translations, axis=1)
+            out[f"deflection:{name}"][rows] = moved * 1e6
+            out[f"nonlinearity:{name}"][rows] = np.maximum(
+                np.linalg.norm(rotations, axis=1), moved / size
+            )
         start += len(part.tasks)
     out["quantity"], out["axes"] = quantity, axes
     return out
@@ -161,12 +191,20 @@ def compute_map(
     flag_limit: float = DEFAULT_FLAG_LIMIT,
     show_progress: bool = True,
     eigenvalues: bool = False,
+    loads: Mapping[str, Sequence[float] | None] | None = None,
 ) -> WorkspaceMap:
     """Evaluate the model over the design's workspace grid by the batched route (with
-    ``eigenvalues``, also those of K or C, which mix units: NaN otherwise)."""
+    ``eigenvalues``, also those of K or C, which mix units: NaN otherwise), and the
+    tool's deflection under each named wrench of ``loads`` (:func:`map_values`)."""
     names, u, v, fixed, reference, tasks = workspace_grid(design, resolution)
     values = map_values(
-        design, tasks, k_link, eigenvalues, flag_limit=flag_limit, show_progress=show_progress
+        design,
+        tasks,
+        k_link,
+        eigenvalues,
+        flag_limit=flag_limit,
+        show_progress=show_progress,
+        loads=loads,
     )
     shape = (len(v), len(u))
     status = values["status"].reshape(shape)
@@ -196,6 +234,8 @@ def compute_map(
         reference,
         tuple(n for n in TASK_UNITS if n not in design.task_coordinates),
         flag_limit,
+        {name: values[f"deflection:{name}"].reshape(shape) for name in loads or {}},
+        {name: values[f"nonlinearity:{name}"].reshape(shape) for name in loads or {}},
     )
 
 

@@ -18,7 +18,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..batch import batch_stiffness
 from ..design.loader import load_design
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
@@ -35,7 +34,6 @@ __all__ = [
     "REPORT_MACHINES",
     "ReportSettings",
     "k_link_sweep",
-    "map_batch",
     "tool_deflection_grid",
     "write_report",
 ]
@@ -186,8 +184,13 @@ def _write_into(
             section.add(folder / "table.md", render_markdown(table))
             section.add(folder / "table.json", json.dumps(table_json(table), indent=1) + "\n")
         with step(design.name, "map"):
+            loads = {}
+            if settings.wrench is not None:
+                loads["cutting"] = settings.wrench
+            if getattr(design, "platform_mass", None) is not None:
+                loads["weight"] = None
             workspace_map = compute_map(
-                design, settings.k_link, settings.resolution, show_progress=False
+                design, settings.k_link, settings.resolution, show_progress=False, loads=loads
             )
             section.files += save_map(workspace_map, folder / f"map_{workspace_map.quantity}")
         with step(design.name, "map figures"):
@@ -226,12 +229,9 @@ def _map_figures(section, folder: Path, design, workspace_map, settings) -> None
         folder / f"map_{quantity}_diagonal.png",
         f"{quantity} diagonal terms over the workspace",
     )
-    loaded = settings.wrench is not None or getattr(design, "platform_mass", None) is not None
-    batch = map_batch(design, m, settings.k_link) if loaded else None
-
     cutting, text = None, ""
     if settings.wrench is not None:
-        cutting = tool_deflection_grid(design, m, batch, settings.wrench, linear_only=True)
+        cutting = tool_deflection_grid(m, "cutting", linear_only=True)
         text = "fx fy fz mx my mz = " + " ".join(f"{v:g}" for v in settings.wrench) + " N, N·m"
     _save(
         section,
@@ -244,39 +244,23 @@ def _map_figures(section, folder: Path, design, workspace_map, settings) -> None
         weight = f"its {design.platform_mass.mass:g} kg platform's weight"
         _save(
             section,
-            deflection_figure(m, tool_deflection_grid(design, m, batch, None), weight),
+            deflection_figure(m, tool_deflection_grid(m, "weight"), weight),
             folder / "map_tool_self_weight_um.png",
             f"the tool's sag under {weight} (µm)",
         )
 
 
-def map_batch(design, workspace_map, k_link: float | None):
-    """The stiffness results (:func:`pkmkit.batch.batch_stiffness`) at every point of
-    the map's grid, row by row."""
-    m = workspace_map
-    rows = [m.task_at(r, c, design) for r in range(len(m.v)) for c in range(len(m.u))]
-    return batch_stiffness(design, np.array(rows), k_link)
+def tool_deflection_grid(workspace_map, load: str, linear_only: bool = False) -> np.ndarray:
+    """|tool displacement| (µm) over the map's grid (nv, nu) under its named ``load``
+    (:func:`pkmkit.outputs.maps.compute_map`); NaN at gaps and, with ``linear_only``,
+    where the linear model does not hold (rotation or displacement per metre of
+    machine above :data:`pkmkit.deflection.LINEAR_LIMIT`)."""
+    from ..deflection import LINEAR_LIMIT
 
-
-def tool_deflection_grid(
-    design, workspace_map, batch, wrench, linear_only: bool = False
-) -> np.ndarray:
-    """|tool displacement| (µm) over the map's grid (nv, nu) under ``wrench`` at the tool
-    (N, N·m, world axes; None: the platform's weight), from :func:`map_batch`; NaN at
-    gaps and, with ``linear_only``, where the linear model does not hold (rotation or
-    displacement per metre of machine above :data:`pkmkit.deflection.LINEAR_LIMIT`)."""
-    from ..deflection import LINEAR_LIMIT, machine_size, tool_deflections
-
-    m = workspace_map
-    translations, rotations = tool_deflections(design, batch, wrench)
-    beyond = np.maximum(
-        np.linalg.norm(rotations, axis=1),
-        np.linalg.norm(translations, axis=1) / machine_size(design),
-    )
-    values = np.linalg.norm(translations, axis=1) * 1e6
+    values = workspace_map.tool_deflection_um[load]
     if linear_only:
-        values = np.where(beyond > LINEAR_LIMIT, np.nan, values)
-    return values.reshape(len(m.v), len(m.u))
+        values = np.where(workspace_map.tool_nonlinearity[load] > LINEAR_LIMIT, np.nan, values)
+    return values
 
 
 def _sweep(section, folder: Path, design) -> None:
