@@ -7,7 +7,8 @@ reachable poses, each checked against the single-pose results; for the chapter's
 maps (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) of 10⁴, 10⁵ and 10⁶
 poses, each timed and then run once more under tracemalloc for its peak memory (which
 tracemalloc would otherwise slow down). The batched routes and maps are timed as the
-best of runs repeated for at least three seconds (once with --quick); see :func:`timed`.
+best of runs repeated for at least three seconds, and at least five runs of a 10⁶-pose
+map (once with --quick); see :func:`timed`.
 
 Usage: python scripts/benchmark_machines.py [--json FILE] [--quick]
 (scripts/benchmark.py runs it too and puts its figures under "machines".)
@@ -43,19 +44,20 @@ def _tasks(design, count: int, seed: int) -> np.ndarray:
     return found[:count]
 
 
-def timed(function, minimum_seconds: float = 0.0):
-    """Run ``function`` (again until ``minimum_seconds`` have passed); best time, result.
+def timed(function, minimum_seconds: float = 0.0, minimum_runs: int = 1):
+    """Run ``function`` (again until ``minimum_seconds`` have passed and it has run
+    ``minimum_runs`` times); best time, result.
 
     This VM's speed varies by up to 2× (other tenants), in slow phases of one or two
     seconds: the best of runs spread over three seconds is the machine's, where a few
     runs in a row may all fall into a slow phase."""
-    best, result, spent = np.inf, None, 0.0
+    best, result, spent, runs = np.inf, None, 0.0, 0
     while True:
         start = time.perf_counter()
         result = function()
         elapsed = time.perf_counter() - start
-        best, spent = min(best, elapsed), spent + elapsed
-        if spent >= minimum_seconds:
+        best, spent, runs = min(best, elapsed), spent + elapsed, runs + 1
+        if spent >= minimum_seconds and runs >= minimum_runs:
             return best, result
 
 
@@ -110,7 +112,9 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
         scaling = {}
         for size in sizes:
             rows = tasks[rng.integers(0, len(tasks), size)]
-            took, _ = timed(lambda rows=rows: _map(design, rows), seconds)
+            # a 10⁶-pose map takes about a second: five of them, to get past a slow phase
+            runs = 5 if seconds and size >= 10**6 else 1
+            took, _ = timed(lambda rows=rows: _map(design, rows), seconds, runs)
             # tracemalloc slows every allocation down: the peak is taken in a pass of
             # its own, not in the timed ones
             tracemalloc.start()
