@@ -91,7 +91,7 @@ def main() -> None:
     args = parser.parse_args()
     design = pkmkit.load_design("rus6")
     tasks = reachable_tasks(design, args.poses, seed=2026)
-    repeat = 0.0 if args.quick else 3.0
+    repeat = 0.0 if args.quick else 5.0
 
     batch_stiffness(design, tasks[:64], K_LINK)  # compile the kernel before timing
     loop_time, loop = timed(lambda: [pkmkit.analytic_stiffness(design, t, K_LINK) for t in tasks])

@@ -7,7 +7,7 @@ reachable poses, each checked against the single-pose results; for the chapter's
 maps (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) of 10⁴, 10⁵ and 10⁶
 poses, each timed and then run once more under tracemalloc for its peak memory (which
 tracemalloc would otherwise slow down). The batched routes and maps are timed as the
-best of runs repeated for at least three seconds, and at least five runs of a 10⁶-pose
+best of runs repeated for at least five seconds, and at least five runs of a 10⁶-pose
 map (once with --quick); see :func:`timed`.
 
 Usage: python scripts/benchmark_machines.py [--json FILE] [--quick]
@@ -48,9 +48,9 @@ def timed(function, minimum_seconds: float = 0.0, minimum_runs: int = 1):
     """Run ``function`` (again until ``minimum_seconds`` have passed and it has run
     ``minimum_runs`` times); best time, result.
 
-    This VM's speed varies by up to 2× (other tenants), in slow phases of one or two
-    seconds: the best of runs spread over three seconds is the machine's, where a few
-    runs in a row may all fall into a slow phase."""
+    This VM's speed varies by up to 2× (other tenants), in slow phases of a few
+    seconds: the best of runs spread over five seconds is the machine's,
+    where a few runs in a row may all fall into a slow phase."""
     best, result, spent, runs = np.inf, None, 0.0, 0
     while True:
         start = time.perf_counter()
@@ -88,7 +88,7 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     design = pkmkit.load_design(name)
     tasks = _tasks(design, poses, seed=2026)
     few = tasks[:single_poses]
-    seconds = 0.0 if quick else 3.0
+    seconds = 0.0 if quick else 5.0
     pinocchio = _pinocchio(design)
     batched = isinstance(design, pkmkit.MachineDesign)  # its Pinocchio route is batched
     more = tasks[: 10 * len(few)] if batched else few

@@ -55,7 +55,7 @@ def _results(A, X, legs, K, C):  # pragma: no cover - compiled by numba
                 C[p, r, c] = C[p, c, r] = c_rc
 
 
-def _best(function, seconds: float = 3.0) -> float:
+def _best(function, seconds: float = 5.0) -> float:
     """The best time of ``function`` over runs for at least ``seconds``, after one
     warm-up run (see benchmark_machines.timed on this VM's slow phases)."""
     function()
@@ -67,7 +67,7 @@ SCALAR_FLOPS_PER_CYCLE = 2.0
 multiply-add issue, i.e. 2 flops; the kernel's loops are scalar."""
 
 
-def profile(poses: int = 200_000, seconds: float = 3.0) -> dict:
+def profile(poses: int = 200_000, seconds: float = 5.0) -> dict:
     """The figures of the module docstring, and the scalar limit (poses/s) of this
     machine: its cores × clock × :data:`SCALAR_FLOPS_PER_CYCLE` / flops per pose."""
     design = pkmkit.load_design("rus6")
