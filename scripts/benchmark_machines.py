@@ -7,8 +7,11 @@ reachable poses, each checked against the single-pose results; for the chapter's
 maps (:func:`pkmkit.outputs.maps.map_values`, streamed in chunks) of 10⁴, 10⁵ and 10⁶
 poses, each timed and then run once more under tracemalloc for its peak memory (which
 tracemalloc would otherwise slow down). The batched routes and maps are timed as the
-best of runs repeated for at least five seconds, and at least five runs of a 10⁶-pose
-map (once with --quick); see :func:`timed`.
+best of runs repeated for at least two seconds, and at least five runs of a 10⁶-pose
+map (once with --quick); see :func:`timed`. All of it is done in three rounds, minutes
+apart, and each figure is the best of the rounds (each round's is kept in the JSON
+beside it): this VM has slow phases of several seconds, which a single window of a
+few seconds does not always escape.
 
 Usage: python scripts/benchmark_machines.py [--json FILE] [--quick]
 (scripts/benchmark.py runs it too and puts its figures under "machines".)
@@ -49,8 +52,9 @@ def timed(function, minimum_seconds: float = 0.0, minimum_runs: int = 1):
     ``minimum_runs`` times); best time, result.
 
     This VM's speed varies by up to 2× (other tenants), in slow phases of a few
-    seconds: the best of runs spread over five seconds is the machine's,
-    where a few runs in a row may all fall into a slow phase."""
+    seconds: the best of runs spread over seconds is the machine's, where a few runs in
+    a row may all fall into a slow phase (and :func:`all_machines` adds rounds minutes
+    apart)."""
     best, result, spent, runs = np.inf, None, 0.0, 0
     while True:
         start = time.perf_counter()
@@ -88,7 +92,7 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     design = pkmkit.load_design(name)
     tasks = _tasks(design, poses, seed=2026)
     few = tasks[:single_poses]
-    seconds = 0.0 if quick else 5.0
+    seconds = 0.0 if quick else 2.0
     pinocchio = _pinocchio(design)
     batched = isinstance(design, pkmkit.MachineDesign)  # its Pinocchio route is batched
     more = tasks[: 10 * len(few)] if batched else few
@@ -138,10 +142,36 @@ def write_json(path: str | None, figures: dict) -> None:
             out.write("\n")
 
 
+ROUNDS = 3
+"""Rounds over all machines (module docstring)."""
+
+
+def _merged(rounds: list[dict]) -> dict:
+    """One machine's figures over rounds: the best rate and the worst gap and peak of
+    each figure, with every round's rate kept beside it (``..._rounds``)."""
+    merged: dict = {}
+    for key, value in rounds[0].items():
+        values = [r[key] for r in rounds]
+        if isinstance(value, dict):
+            merged[key] = _merged(values)
+        elif key.endswith("_per_s"):
+            merged[key], merged[f"{key}_rounds"] = max(values), values
+        elif key == "seconds":
+            merged[key] = min(values)
+        else:  # gaps and peak memory: the worst
+            merged[key] = max(values)
+    return merged
+
+
 def all_machines(quick: bool) -> dict:
-    """Every machine's figures, keyed by name."""
+    """Every machine's figures, keyed by name: :data:`ROUNDS` rounds over all machines
+    (one with ``quick``), merged by :func:`_merged`."""
     poses, single = (2_000, 50) if quick else (10_000, 300)
-    return {name: machine_rates(name, poses, single, quick) for name in FAMILY + CHAINS}
+    rounds = [
+        {name: machine_rates(name, poses, single, quick) for name in FAMILY + CHAINS}
+        for _ in range(1 if quick else ROUNDS)
+    ]
+    return {name: _merged([r[name] for r in rounds]) for name in FAMILY + CHAINS}
 
 
 def main() -> None:
