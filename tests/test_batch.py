@@ -227,7 +227,9 @@ def test_passive_kernel_second_order_first_step(name):
     def misses(task):
         linear = inverse @ (task - reference)
         found = []
-        for step in (linear, linear - np.einsum("kab,a,b->k", curvature, linear, linear)):
+        pairs = [(a, b) for a in range(len(linear)) for b in range(a, len(linear))]
+        bend = sum(curvature[k] * linear[a] * linear[b] for k, (a, b) in enumerate(pairs))
+        for step in (linear, linear - bend):
             q = np.zeros(6)
             q[list(leg.real)] = step
             position, rotation, _ = chain_forward_batch(leg, q, design.reference_pose)
@@ -252,3 +254,23 @@ def test_pinocchio_batch_in_chunks_equals_one_chunk(monkeypatch):
     parts = batch.stiffness(tasks, 1e5)
     for name in ("stiffness", "compliance", "status", "condition", "condition_B", "tasks"):
         np.testing.assert_array_equal(getattr(parts, name), getattr(whole, name))
+
+
+def test_second_order_step_applies_the_packed_curvature():
+    """The compiled first step is M⁻¹δ − ½ M⁻¹ H(M⁻¹δ, M⁻¹δ) from the packed curvature,
+    and the linear step alone where the correction exceeds half of it."""
+    from pkmkit.batch.first_step import packed_curvature, second_order_step
+
+    rng = np.random.default_rng(15)
+    n = 5
+    inverse, H = rng.normal(size=(n, n)), rng.normal(size=(n, n, n))
+    H = 0.5 * (H + np.swapaxes(H, 1, 2))
+    curvature = packed_curvature(inverse, H)
+    assert curvature.shape == (15, n)
+    for scale, expect_bend in ((1e-2, True), (1e2, False)):
+        delta = scale * rng.normal(size=n)
+        linear = inverse @ delta
+        expected = linear - 0.5 * inverse @ np.einsum("kab,a,b->k", H, linear, linear)
+        out = np.empty(n)
+        second_order_step(inverse, curvature, delta, n, np.empty(n), out)
+        np.testing.assert_allclose(out, expected if expect_bend else linear, rtol=1e-12)

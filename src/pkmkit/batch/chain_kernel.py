@@ -31,6 +31,7 @@ from ..design.chain import ChainDesign
 from ..errors import InvalidParameter
 from .chain_forward import chain_forward, rotation_error, sincos_step
 from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
+from .first_step import packed_curvature, second_order_step
 from .memo import per_design
 
 __all__ = ["chain_kernel_applies", "chain_kernel_evaluate"]
@@ -99,28 +100,9 @@ def _kernel(
                 q[:] = 0.0
                 sin_q[:] = 0.0
                 cos_q[:] = 1.0
-                linear, bend = 0.0, 0.0
+                second_order_step(first_step[leg], curvature[leg], e0, 6, w, step)
                 for c in range(6):
-                    value = 0.0
-                    for r in range(6):
-                        value += first_step[leg, c, r] * e0[r]
-                    w[c] = value
-                    linear += value * value
-                # second order: q = J⁻¹ψ − ½ J⁻¹ H(q, q), over the 21 pairs a ≤ b
-                for c in range(6):
-                    step[c] = 0.0
-                pair = 0
-                for a in range(6):
-                    for b in range(a, 6):
-                        product = w[a] * w[b]
-                        for c in range(6):
-                            step[c] += curvature[leg, pair, c] * product
-                        pair += 1
-                for c in range(6):
-                    bend += step[c] * step[c]
-                keep = 1.0 if bend <= 0.25 * linear else 0.0  # only where it is small
-                for c in range(6):
-                    sincos_step(q, sin_q, cos_q, closing[leg, c], w[c] - keep * step[c])
+                    sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
                 residual = np.inf
                 for _ in range(40):
                     chain_forward(
@@ -232,23 +214,19 @@ q = 0: truncation O(step²) ≈ 1e-6 and rounding ≈ ε/step² ≈ 1e-10 of the
 term, which only shifts the first Newton iterate."""
 
 
-_PAIRS = [(a, b) for a in range(6) for b in range(a, 6)]
-
-
 @per_design
 def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
     """Each leg's first Newton step from q = 0 (where its end is on the platform's
     reference frame) to order two, in the pose coordinates ψ(q) = [log(R R_refᵀ);
     o − o_ref] of its end: J⁻¹ (J the closing joints' twists at the platform centre,
-    6×6) and ½ J⁻¹ H (6×6×6, H the second derivatives of ψ by the closing joints, by
-    central second differences; packed as (21 pairs a ≤ b, 6)); the step to the pose
-    coordinates ψ* of a target is q = J⁻¹ψ* − ½ J⁻¹ H(J⁻¹ψ*, J⁻¹ψ*)."""
+    6×6) and ½ J⁻¹ H (H the second derivatives of ψ by the closing joints, by central
+    second differences), packed as :func:`pkmkit.batch.first_step.packed_curvature`."""
     from ..kinematics.screws import chain_forward_batch
     from ..pose import rotation_log
 
     reference, h = design.reference_pose, _CURVATURE_STEP
     first_step = np.empty((len(design.legs), 6, 6))
-    curvature = np.empty((len(design.legs), len(_PAIRS), 6))
+    curvature = np.empty((len(design.legs), 21, 6))  # the 21 pairs a ≤ b
     signs = np.array([[1, 1], [1, -1], [-1, 1], [-1, -1]], dtype=float)
     weights = np.array([1.0, -1.0, -1.0, 1.0])
     for i, leg in enumerate(design.legs):
@@ -271,9 +249,7 @@ def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
             axis=-1,
         )
         H = np.einsum("abck,c->kab", psi, weights) / (4 * h * h)
-        half = 0.5 * np.einsum("kj,jab->abk", first_step[i], H)
-        # the pairs a ≤ b, each of a ≠ b standing for (a, b) and (b, a)
-        curvature[i] = [half[a, b] + (half[b, a] if a != b else 0.0) for a, b in _PAIRS]
+        curvature[i] = packed_curvature(first_step[i], H)
     return first_step, curvature
 
 

@@ -26,6 +26,7 @@ from ..errors import InvalidParameter
 from ..kinematics.platform import NEWTON_ITERATIONS, NEWTON_TOLERANCE
 from .chain_forward import chain_forward, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba
+from .first_step import packed_curvature, second_order_step
 from .memo import per_design
 from .rus_legs import leg_arrays, leg_row
 
@@ -40,6 +41,7 @@ def passive_kernel_applies(design: MachineDesign) -> bool:
     return numba is not None and leg is not None and len(leg.joints) == 6
 
 
+@functools.cache
 def _make_kernel(n, nv, names, real, virtual):
     """The kernel for one structure of passive leg: ``n`` task coordinates (their codes
     ``names``), the indices of its ``real`` and ``virtual`` joints, all compile-time
@@ -92,23 +94,7 @@ def _make_kernel(n, nv, names, real, virtual):
                 if state == 0:  # at q = 0 the leg is at the reference: its first step is known
                     for k in range(n):
                         error[k] = tasks[p, k] - reference_task[k]
-                    linear, bend = 0.0, 0.0
-                    for k in range(n):
-                        value = 0.0
-                        for c in range(n):
-                            value += first_step[k, c] * error[c]
-                        unit[k] = value
-                        linear += value * value
-                    for k in range(n):  # second order: q = M⁻¹δ − ½ M⁻¹ H(q, q)
-                        value = 0.0
-                        for a in range(n):
-                            for b in range(n):
-                                value += curvature[k, a, b] * unit[a] * unit[b]
-                        step[k] = value
-                        bend += value * value
-                    keep = 1.0 if bend <= 0.25 * linear else 0.0  # only where it is small
-                    for k in range(n):
-                        step[k] = unit[k] - keep * step[k]
+                    second_order_step(first_step, curvature, error, n, unit, step)
                     for k in range(n):
                         sincos_step(q, sin_q, cos_q, real[k], step[k])
                 for _ in range(iterations - 1 if state == 0 else 0):
@@ -313,11 +299,6 @@ def _make_kernel(n, nv, names, real, virtual):
     return numba.njit(parallel=True, cache=True, error_model="numpy", fastmath={"contract"})(kernel)
 
 
-@functools.cache
-def _kernel_for(n, nv, names, real, virtual):
-    return _make_kernel(n, nv, names, real, virtual)
-
-
 _CURVATURE_STEP = 1e-4
 """Joint step (rad or m) of the central differences of the Newton matrix at q = 0: their
 error, O(step²), only shifts the first Newton iterate by ~1e-8 of the second-order
@@ -327,11 +308,10 @@ term, which Newton then removes."""
 @per_design
 def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The passive leg's first Newton step from q = 0 (the reference pose) to order two
-    in the task error δ: M⁻¹ (M the Newton matrix at q = 0, n×n), ½ M⁻¹ H (n×n×n, H
-    the second derivatives of the task coordinates by the real joints, by central
-    differences of M) and the reference's task coordinates; the step is
-    q = M⁻¹δ − ½ M⁻¹ H(M⁻¹δ, M⁻¹δ). The second-order term halves the error of the first
-    iterate near the reference and saves one of Newton's iterations there."""
+    in the task error δ (:mod:`pkmkit.batch.first_step`): M⁻¹ (M the Newton matrix at
+    q = 0, n×n), ½ M⁻¹ H packed (H the second derivatives of the task coordinates by
+    the real joints, by central differences of M) and the reference's task
+    coordinates."""
     from ..kinematics.screws import chain_forward_batch
     from ..kinematics.task_space import task_jacobian_batch, task_values_batch
 
@@ -352,7 +332,7 @@ def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarr
         axis=-1,
     )
     H = 0.5 * (H + np.swapaxes(H, 1, 2))
-    curvature = 0.5 * np.einsum("kj,jab->kab", inverse, H)
+    curvature = packed_curvature(inverse, H)
     return inverse, curvature, task_values_batch(position[0], rotation[0], names)
 
 
@@ -371,7 +351,9 @@ def passive_kernel_evaluate(
         )
     leg = design.passive_leg
     names = tuple(_TASKS[name] for name in design.task_coordinates)
-    compiled = _kernel_for(len(names), len(leg.virtual), names, tuple(leg.real), tuple(leg.virtual))
+    compiled = _make_kernel(
+        len(names), len(leg.virtual), names, tuple(leg.real), tuple(leg.virtual)
+    )
     N = len(tasks)
     K = None if k_link is None else np.empty((N, 6, 6))
     C = np.empty((N, 6, 6))
