@@ -1,9 +1,9 @@
 """How much a cutting load changes a machine's stiffness: rus6 (as a chain design, with a
 machine-tool actuator stiffness) under a growing load at its tool.
 
-For each load level the loaded equilibrium is solved (pkmkit.loaded) and the weakest
+For each load level the loaded equilibrium is solved (pkmkit.analysis.loaded) and the weakest
 and stiffest translational and rotational stiffness are read from the loaded stiffness
-there (pkmkit.indices), relative to the unloaded ones. Writes a PNG figure and prints
+there (pkmkit.analysis.indices), relative to the unloaded ones. Writes a PNG figure and prints
 the table.
 
 Usage: python scripts/loaded_stiffness.py [--out loaded-stiffness.png] [--levels 9]
@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 import pkmkit
-from pkmkit.indices import stiffness_indices
-from pkmkit.loaded import loaded_equilibrium
+from pkmkit.analysis.indices import stiffness_indices
+from pkmkit.analysis.loaded import loaded_equilibrium
 
 K_ACT = 1.0e7  # N·m/rad: a stiff geared servo on each crank
 K_LINK = 1.0e7  # N·m/rad

@@ -23,7 +23,7 @@ from pkmkit.analytic import jacobian_A, leg_b1, leg_b2, leg_compliances
 from pkmkit.batch.compiled import inverse6
 from pkmkit.batch.kernel import kernel_evaluate
 from pkmkit.kinematics.legs import solve_legs
-from pkmkit.pose import rotation_rpy
+from pkmkit.spatial.pose import rotation_rpy
 
 FLOPS = {
     "rotation (6 sin/cos)": 20,

@@ -10,7 +10,7 @@ from pkmkit import PinocchioMachine, analytic_stiffness, load_design
 from pkmkit.batch import batch_stiffness
 from pkmkit.batch.kernel import kernel_available
 from pkmkit.kinematics import platform_pose
-from pkmkit.result import SINGULAR, UNREACHABLE
+from pkmkit.statics.result import SINGULAR, UNREACHABLE
 from singular_poses import rus6_singular_yaw
 
 ENGINES = ["numpy", "kernel"]
@@ -107,7 +107,7 @@ def test_batched_pinocchio_route(design, k_link):
 
 def test_vjm_closed_form_equals_block_form():
     """With five passive columns, K = w wᵀ / (wᵀ S w) is the block method's answer."""
-    from pkmkit.vjm import virtual_joint_stiffness
+    from pkmkit.statics.vjm import virtual_joint_stiffness
 
     rng = np.random.default_rng(1)
     springs, passive = rng.normal(size=(6, 3)), rng.normal(size=(6, 5))
@@ -165,7 +165,7 @@ def test_kernel_codes_equal_the_numpy_routes(design, k_link):
 
 
 def _pose_coordinates(rotation, position, reference):
-    from pkmkit.pose import rotation_log
+    from pkmkit.spatial.pose import rotation_log
 
     return np.concatenate(
         [rotation_log(rotation @ reference.rotation.T), position - reference.position]
@@ -179,7 +179,7 @@ def test_chain_kernel_second_order_first_step(name):
     linear step's shrinks 4 times; and it misses less than the linear step does."""
     from pkmkit.batch.chain_kernel import _first_steps
     from pkmkit.kinematics.screws import chain_forward_batch
-    from pkmkit.pose import rotation_rpy
+    from pkmkit.spatial.pose import rotation_rpy
 
     design = load_design(name)
     reference = design.reference_pose

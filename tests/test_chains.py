@@ -16,8 +16,8 @@ from conftest import assert_same_text_but_rounding, random_reachable_tasks
 from pkmkit import Pose, load_design
 from pkmkit.design.chain import ChainDesign
 from pkmkit.kinematics.chains import chain_pose, close_chains, forward_kinematics
-from pkmkit.pose import rodrigues, rotation_log
 from pkmkit.screw import screw_stiffness
+from pkmkit.spatial.pose import rodrigues, rotation_log
 
 ROOT = Path(__file__).resolve().parents[1]
 CHAPTER = ["rus6", "rus5p", "rus4p", "rus3p"]

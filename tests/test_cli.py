@@ -13,7 +13,7 @@ from conftest import STIFFNESS_JSON_KEYS
 from pkmkit import analytic_stiffness, load_design
 from pkmkit.cli import main
 from pkmkit.design import models_dir
-from pkmkit.pose import CARTESIAN_AXES
+from pkmkit.spatial.pose import CARTESIAN_AXES
 
 
 def run(capsys, *argv):

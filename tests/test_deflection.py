@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 
 import pkmkit
+from pkmkit.analysis.deflection import LINEAR_LIMIT, deflection
 from pkmkit.cli import main
-from pkmkit.deflection import LINEAR_LIMIT, deflection
 from pkmkit.design.loader import models_dir
 from pkmkit.errors import InvalidDesign, InvalidParameter
-from pkmkit.reference_point import compliance_at, stiffness_at
 from pkmkit.routes import reference_task, stiffness
+from pkmkit.spatial.reference_point import compliance_at, stiffness_at
 
 MACHINES = ["rus6", "rus3p", "stewart", "tricept"]
 
@@ -72,7 +72,7 @@ def test_tool_deflection_from_a_design_file(name, tmp_path):
     r = moved.pose.rotation @ np.array(tool)
     np.testing.assert_allclose(moved.point, moved.pose.position + r, atol=1e-15)
     result = stiffness(design, task, 1e5)
-    from pkmkit.pose import BOOK_AXES, CARTESIAN_AXES, reorder
+    from pkmkit.spatial.pose import BOOK_AXES, CARTESIAN_AXES, reorder
 
     book = reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
     twist = result.compliance @ np.concatenate([book[:3] + np.cross(r, book[3:]), book[3:]])
@@ -134,7 +134,7 @@ def test_beyond_the_linear_model_the_loaded_equilibrium_is_reported(capsys):
     """A soft Stewart platform under a large load at its tool: flagged, and the reported
     displacement is the tool's at the loaded equilibrium; the linear and loaded answers
     agree to the order of the nonlinearity for a load at the limit."""
-    from pkmkit.loaded import loaded_equilibrium
+    from pkmkit.analysis.loaded import loaded_equilibrium
 
     design = pkmkit.load_design("stewart_beams").with_actuator_stiffness(1e6)
     task = [0.0, 0.0, 0.7, 0.0, 0.0, 0.0]
@@ -148,7 +148,7 @@ def test_beyond_the_linear_model_the_loaded_equilibrium_is_reported(capsys):
     small = deflection(design, task, wrench * 1e-3, "tool")
     assert small.linear and small.equilibrium is None
     edge = deflection(design, task, wrench * 1e-2, "tool")  # nonlinearity about 1e-3
-    from pkmkit.deflection import with_equilibrium
+    from pkmkit.analysis.deflection import with_equilibrium
 
     forced = with_equilibrium(replace(edge, linear=False), design, None, design.tool.point)
     gap = np.linalg.norm(forced.translation - edge.translation) / np.linalg.norm(edge.translation)
@@ -166,7 +166,7 @@ def test_beyond_the_linear_model_the_loaded_equilibrium_is_reported(capsys):
 def test_batched_tool_deflection_and_self_weight(name, tmp_path):
     """Over a batch of poses the tool deflections equal the single-pose ones, under a
     cutting wrench and under the platform's weight (m g at its centre of mass)."""
-    from pkmkit.deflection import self_weight, tool_deflections
+    from pkmkit.analysis.deflection import self_weight, tool_deflections
 
     design = pkmkit.load_design(name)
     if design.platform_mass is None:

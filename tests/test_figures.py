@@ -15,7 +15,7 @@ from pkmkit.outputs.figures import index_panels, indices_figure, k_link_figure, 
 from pkmkit.outputs.maps import compute_map
 from pkmkit.outputs.panels import colour_scale
 from pkmkit.outputs.report import k_link_sweep, tool_deflection_grid
-from pkmkit.result import DISPLAY_AXES, QUANTITY_UNITS, reported_quantity
+from pkmkit.statics.result import DISPLAY_AXES, QUANTITY_UNITS, reported_quantity
 
 
 def _maps(figure):
@@ -124,7 +124,7 @@ def test_indices_are_the_machines_quantity(design):
 def test_deflection_grid_equals_single_pose_deflections():
     """The cutting-load map is the single-pose deflection at each grid point; points
     beyond the linear model are blank, not plotted."""
-    from pkmkit.deflection import deflection
+    from pkmkit.analysis.deflection import deflection
 
     design = load_design("stewart_beams")
     wrench = np.array([200.0, -100.0, -500.0, 5.0, 0.0, 0.0])
@@ -182,10 +182,10 @@ def test_k_link_figure_shows_the_rigid_asymptote(name):
 @pytest.mark.parametrize("name", ["rus5p", "stewart_beams"])
 def test_streamed_map_deflections_equal_the_whole_batch(name):
     """A map's tool deflections, computed chunk by chunk as the map streams, equal
-    :func:`pkmkit.deflection.tool_deflections` over the whole grid's batch; the
+    :func:`pkmkit.analysis.deflection.tool_deflections` over the whole grid's batch; the
     platform's weight (None) and a wrench side by side."""
+    from pkmkit.analysis.deflection import tool_deflections
     from pkmkit.batch import batch_stiffness
-    from pkmkit.deflection import tool_deflections
     from pkmkit.outputs.maps import map_values
     from pkmkit.routes import workspace_grid
 

@@ -14,8 +14,8 @@ import pkmkit
 from imported_models import five_bar, imported_models
 from pkmkit.cli import main
 from pkmkit.pinocchio import ImportedMachine
-from pkmkit.pose import rotation_log
 from pkmkit.screw import screw_stiffness
+from pkmkit.spatial.pose import rotation_log
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 import pkmkit
+from pkmkit.analysis.deflection import deflection
+from pkmkit.analysis.indices import stiffness_indices, stiffness_indices_batch
 from pkmkit.cli import main
-from pkmkit.deflection import deflection
-from pkmkit.indices import stiffness_indices, stiffness_indices_batch
 from pkmkit.routes import reference_task, stiffness
 
 MACHINES = ["rus6", "rus5p", "rus4p", "rus3p", "stewart_beams", "tricept"]
@@ -88,7 +88,7 @@ def test_block_eigenvalue_extremes_against_lapack():
     """The compiled Jacobi extremes of both diagonal blocks equal LAPACK's on random
     symmetric matrices; a rank-2 block gives 0 at rounding level (a held direction); a
     block with a NaN is NaN and leaves the other block alone; stack shapes are kept."""
-    from pkmkit.eigen3 import block_eigenvalue_extremes
+    from pkmkit.numerics.eigen3 import block_eigenvalue_extremes
 
     rng = np.random.default_rng(3)
     M = rng.normal(size=(4, 50, 6, 6))

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 import pkmkit
-from pkmkit.loaded import _Leg, loaded_equilibrium
-from pkmkit.pose import BOOK_AXES, CARTESIAN_AXES, Pose, rotation_log
+from pkmkit.analysis.loaded import _Leg, loaded_equilibrium
 from pkmkit.screw import screw_stiffness
+from pkmkit.spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose, rotation_log
 
 CASES = [("stewart", None), ("stewart_beams", None), ("hexaglide", None), ("tricept", 1e6)]
 LOAD = np.array([300.0, -150.0, -4000.0, 30.0, -20.0, 10.0])  # N, N·m at the centre

@@ -11,7 +11,7 @@ import pytest
 from pkmkit import analytic_stiffness
 from pkmkit.design import Workspace
 from pkmkit.outputs.maps import compute_map, save_map
-from pkmkit.result import DISPLAY_AXES
+from pkmkit.statics.result import DISPLAY_AXES
 
 
 @pytest.fixture(scope="module")

@@ -9,13 +9,13 @@ import pytest
 import scipy.linalg
 
 import pkmkit
+from pkmkit.analysis.modes import modes_of, natural_modes
 from pkmkit.cli import main
 from pkmkit.design.inertia import PlatformMass
 from pkmkit.design.loader import models_dir
 from pkmkit.errors import InvalidDesign
-from pkmkit.modes import modes_of, natural_modes
-from pkmkit.pose import rotation_log
 from pkmkit.routes import stiffness
+from pkmkit.spatial.pose import rotation_log
 
 MASS = "\n[platform_mass]\nmass = 40.0\ncentre = [0.01, -0.02, -0.05]\ninertia = [0.9, 1.1, 1.4, 0.05, -0.02, 0.03]\n"
 

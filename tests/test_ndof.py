@@ -17,7 +17,7 @@ from pkmkit.analytic import jacobian_A, jacobian_B1
 from pkmkit.cli import main
 from pkmkit.kinematics import chain_forward, passive_jacobian, platform_pose
 from pkmkit.outputs.tables import stiffness_table, table_json
-from pkmkit.pose import BOOK_AXES
+from pkmkit.spatial.pose import BOOK_AXES
 
 CONSTRAINED = {"rus5p": ["rz"], "rus4p": ["rz", "y"], "rus3p": ["rz"]}
 K_LINKS = [1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10]

@@ -7,7 +7,7 @@ import pinocchio as pin
 import pytest
 
 from pkmkit import BOOK_AXES, CARTESIAN_AXES, InvalidParameter, Pose
-from pkmkit.pose import reorder, rotation_rpy
+from pkmkit.spatial.pose import reorder, rotation_rpy
 
 
 @pytest.mark.parametrize("angles", [(0.1, -0.2, 0.3), (1.2, 0.4, -2.5), (0.0, 0.0, 0.0)])

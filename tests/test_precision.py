@@ -17,12 +17,12 @@ from pkmkit import (
     inverse_kinematics,
     load_design,
 )
+from pkmkit.core.validate import STIFFNESS_RANGE
 from pkmkit.kinematics import passive_jacobian, platform_pose
-from pkmkit.validate import STIFFNESS_RANGE
 from singular_poses import rus6_singular_yaw
 
 K_LINKS = [1e-3, 1e0, 1e3, 1e6, 1e9, 1e12, 1e16, None]
-K_ACTS = [1e-3, 10.0, 1e3, 1e8, 1e16]  # the ends of the accepted range (pkmkit.validate)
+K_ACTS = [1e-3, 10.0, 1e3, 1e8, 1e16]  # the ends of the accepted range (pkmkit.core.validate)
 
 
 def _rel(a, b):

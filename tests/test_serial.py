@@ -16,8 +16,8 @@ from pkmkit import Pose, load_design
 from pkmkit.cli import main
 from pkmkit.design.arm import ARMS, ArmDesign
 from pkmkit.pinocchio import SerialArm
-from pkmkit.pose import CARTESIAN_AXES, reorder
 from pkmkit.routes import stiffness
+from pkmkit.spatial.pose import CARTESIAN_AXES, reorder
 
 
 def _reference_stiffness(name: str, q: np.ndarray, k: float) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Every route refuses and flags the same singular poses: the checks of pkmkit.linalg
+"""Every route refuses and flags the same singular poses: the checks of pkmkit.numerics.linalg
 are the only ones, whichever route (single-pose, batched, compiled) calls them."""
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ from pkmkit import PinocchioMachine, SingularConfiguration, analytic_stiffness, 
 from pkmkit.batch import batch_stiffness
 from pkmkit.batch.kernel import kernel_available
 from pkmkit.batch.pinocchio import PinocchioBatch
-from pkmkit.result import DEFAULT_FLAG_LIMIT, SINGULAR
+from pkmkit.statics.result import DEFAULT_FLAG_LIMIT, SINGULAR
 from singular_poses import rus6_boundary_height, rus6_singular_yaw
 
 K_LINK = 1e5

@@ -13,7 +13,7 @@ import yourdfpy
 
 from pkmkit import ModelFileError
 from pkmkit.cli import main
-from pkmkit.files import MANIFEST
+from pkmkit.core.files import MANIFEST
 from pkmkit.pinocchio import compare_parsers, load_sidecar
 from pkmkit.urdf import assembled_urdf, leg_joint_names, leg_urdf, model_files
 

@@ -295,9 +295,9 @@ def test_show_animates_a_mode(tmp_path, capsys):
     """`show --mode N` animates natural mode N about the pose: its frames follow the mode
     shape with the largest excursion the amplitude asked for."""
     import pkmkit
-    from pkmkit.modes import natural_modes
+    from pkmkit.analysis.modes import natural_modes
     from pkmkit.outputs.scenes import mode_path
-    from pkmkit.pose import Pose, rotation_log
+    from pkmkit.spatial.pose import Pose, rotation_log
 
     page = tmp_path / "mode.html"
     assert main(["show", "stewart_beams", "--mode", "2", "--html", str(page)]) == 0

@@ -8,7 +8,7 @@ import pytest
 
 from pkmkit import InvalidParameter, load_design
 from pkmkit.pinocchio import SerialArm
-from pkmkit.vjm import virtual_joint_stiffness
+from pkmkit.statics.vjm import virtual_joint_stiffness
 
 
 @pytest.fixture(scope="module")

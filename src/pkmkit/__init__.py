@@ -26,9 +26,9 @@ from .errors import (
 )
 from .kinematics import LegKinematics, inverse_kinematics, platform_pose
 from .pinocchio import ConstraintMachine, PinocchioMachine, pinocchio_stiffness
-from .pose import BOOK_AXES, CARTESIAN_AXES, Pose
-from .result import BatchResult, StiffnessResult
-from .vjm import virtual_joint_stiffness
+from .spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose
+from .statics.result import BatchResult, StiffnessResult
+from .statics.vjm import virtual_joint_stiffness
 
 __version__ = "0.1.0"
 

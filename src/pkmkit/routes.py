@@ -16,15 +16,15 @@ from typing import Literal
 import numpy as np
 
 from .analytic import analytic_stiffness
+from .core.validate import check_option
 from .design.arm import ArmDesign
 from .design.chain import ChainDesign
 from .design.imported import ImportedDesign
 from .design.machine import MachineDesign, require_design
 from .errors import InvalidDesign, InvalidParameter
 from .kinematics.platform import PoseInput, platform_pose
-from .result import StiffnessResult
 from .screw import screw_stiffness
-from .validate import check_option
+from .statics.result import StiffnessResult
 
 __all__ = [
     "MAX_RESOLUTION",

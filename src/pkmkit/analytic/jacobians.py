@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..kinematics.legs import LegKinematics
-from ..linalg import (
+from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     check_transmission,
@@ -79,7 +79,7 @@ def check_actuation(kin: LegKinematics, limit: float = DEFAULT_CONDITION_LIMIT) 
     """Refuse a leg whose b_i1 vanishes (B singular); return the condition number of B.
 
     Each leg's transmission condition (l_i1 l_i2 / b_i1)² is the squared inverse cosine
-    of its transmission angle (:func:`pkmkit.linalg.transmission_condition`).
+    of its transmission angle (:func:`pkmkit.numerics.linalg.transmission_condition`).
     """
     design = kin.design
     numbers = [leg.number for leg in design.legs]
@@ -98,7 +98,7 @@ def checked_velocity_jacobian(
     Raises:
         SingularConfiguration: if B is singular (see :func:`check_actuation`) or if A
             is square and the condition number of the dimensionless A
-            (:func:`pkmkit.linalg.condition_A`) exceeds ``limit``.
+            (:func:`pkmkit.numerics.linalg.condition_A`) exceeds ``limit``.
     """
     cond_B = check_actuation(kin, limit)
     A = jacobian_A(kin)

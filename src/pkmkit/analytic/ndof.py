@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..linalg import (
+from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     condition_AJ,

@@ -16,17 +16,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core.validate import check_stiffness
 from ..design.machine import MachineDesign
 from ..kinematics.legs import inverse_kinematics
 from ..kinematics.platform import PoseInput, passive_jacobian, platform_pose
-from ..linalg import (
+from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     condition_A,
     condition_AJ,
 )
-from ..result import StiffnessResult
-from ..validate import check_stiffness
+from ..statics.result import StiffnessResult
 from .jacobians import check_actuation, jacobian_A, leg_b1, leg_b2
 from .ndof import compliance_ndof, mobility_map, stiffness_flexible, virtual_residual
 from .stiffness import compliance_from_legs, leg_compliances, stiffness_from_legs

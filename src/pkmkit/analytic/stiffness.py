@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..linalg import symmetric
+from ..numerics.linalg import symmetric
 
 __all__ = [
     "compliance_from_legs",

@@ -6,7 +6,7 @@ No Python loop runs over poses: the inverse kinematics
 stiffness formulas of :mod:`pkmkit.analytic` all act on stacks. Poses are processed in
 chunks, so that 10⁶ of them fit in bounded memory; a pose that is unreachable or
 singular is masked (``status``) and never spoils the others. The checks are those of
-:mod:`pkmkit.linalg`, so a pose refused here is refused by the single-pose routes.
+:mod:`pkmkit.numerics.linalg`, so a pose refused here is refused by the single-pose routes.
 
 For machines of six legs without a passive leg a compiled kernel
 (:mod:`pkmkit.batch.kernel`, numba) does the same arithmetic pose by pose, many times
@@ -33,23 +33,23 @@ from ..analytic import (
     stiffness_from_legs,
     virtual_residual,
 )
+from ..core.progress import progress
+from ..core.validate import check_option, check_stiffness
 from ..design.arm import ArmDesign
 from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter
 from ..kinematics.legs import solve_legs
 from ..kinematics.platform import solve_passive_leg
-from ..linalg import (
+from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     condition_A,
     condition_AJ,
     safe_inverse,
     transmission_condition,
 )
-from ..pose import rotation_rpy
-from ..progress import progress
-from ..result import NOT_FINITE, OK, SINGULAR, UNREACHABLE, BatchResult
-from ..validate import check_option, check_stiffness
+from ..spatial.pose import rotation_rpy
+from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE, BatchResult
 
 __all__ = ["Engine", "batch_stiffness", "iter_batches"]
 

@@ -1,7 +1,7 @@
 """One serial chain's forward pass for the compiled chain kernel (numba): the end frame's
 error to a target and the chain's Jacobian at the platform centre, by the product of
 exponentials of :mod:`pkmkit.kinematics.screws`, with scalars in registers; the
-rotation log of :func:`pkmkit.pose.rotation_log`; and a joint step that keeps the
+rotation log of :func:`pkmkit.spatial.pose.rotation_log`; and a joint step that keeps the
 joint's sine and cosine without calling them again.
 """
 
@@ -103,7 +103,7 @@ def rotation_error(Rt, R, e, D):  # pragma: no cover - compiled by numba
     for i in range(3):
         for j in range(3):
             D[i, j] = Rt[i, 0] * R[j, 0] + Rt[i, 1] * R[j, 1] + Rt[i, 2] * R[j, 2]
-    # the rotation log, as pkmkit.pose.rotation_log
+    # the rotation log, as pkmkit.spatial.pose.rotation_log
     trace = D[0, 0] + D[1, 1] + D[2, 2]
     vx, vy, vz = D[2, 1] - D[1, 2], D[0, 2] - D[2, 0], D[1, 0] - D[0, 1]
     twice_sine2 = vx * vx + vy * vy + vz * vz  # (2 sin θ)²

@@ -6,7 +6,7 @@ Pose by pose and in parallel it does what :mod:`pkmkit.batch.screw` does: each l
 closed by Newton on SE(3) from the reference (the product of exponentials of
 :mod:`pkmkit.kinematics.screws`), its free wrench (reciprocal to the passive
 columns: a column of the inverse of the closing joints' matrix, which the condition
-check inverts anyway), the checks of :mod:`pkmkit.kinetostatics` (Frobenius conditions of the
+check inverts anyway), the checks of :mod:`pkmkit.statics.kinetostatics` (Frobenius conditions of the
 dimensionless closing joints and of the legs' wrenches, each leg's transmission) and
 K = Σ w wᵀ / (wᵀ J_θ C_θ J_θᵀ w), C = K⁻¹. It is a deliberate second copy of those
 formulas; the tests hold it to the single-pose screw route to 1e-12.
@@ -222,7 +222,7 @@ def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
     6×6) and ½ J⁻¹ H (H the second derivatives of ψ by the closing joints, by central
     second differences), packed as :func:`pkmkit.batch.first_step.packed_curvature`."""
     from ..kinematics.screws import chain_forward_batch
-    from ..pose import rotation_log
+    from ..spatial.pose import rotation_log
 
     reference, h = design.reference_pose, _CURVATURE_STEP
     first_step = np.empty((len(design.legs), 6, 6))

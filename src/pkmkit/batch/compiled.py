@@ -203,7 +203,7 @@ def inverse_n(M, n, A, piv, out):  # pragma: no cover - compiled by numba
 
 @inlined
 def rotation_rpy_into(R, roll, pitch, yaw):  # pragma: no cover - compiled by numba
-    """R = Rz(yaw) Ry(pitch) Rx(roll), as :func:`pkmkit.pose.rotation_rpy`, in place."""
+    """R = Rz(yaw) Ry(pitch) Rx(roll), as :func:`pkmkit.spatial.pose.rotation_rpy`, in place."""
     cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
     cy, sy = math.cos(yaw), math.sin(yaw)
     R[0, 0], R[0, 1], R[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr

@@ -3,7 +3,7 @@ passive leg.
 
 It does, pose by pose and in parallel, what :mod:`pkmkit.batch.analytic` does with
 NumPy stacks: the inverse kinematics (6.29)–(6.37), the rows of A (6.6), b_i1 and b_i2
-(6.11), the checks of :mod:`pkmkit.linalg` (transmission of B, Frobenius condition of
+(6.11), the checks of :mod:`pkmkit.numerics.linalg` (transmission of B, Frobenius condition of
 the dimensionless A), K = Aᵀ diag(1/c) A and C = A⁻¹ diag(c) A⁻ᵀ (6.22)–(6.23), with A
 inverted by LU with partial pivoting (:mod:`pkmkit.batch.compiled`). It is the one deliberate second copy of those
 formulas; the tests hold it to the NumPy route and to the single-pose route to 1e-12.

@@ -6,7 +6,7 @@ stacks: the passive leg's inverse kinematics by Newton on its real joints from t
 reference (:func:`pkmkit.kinematics.platform.solve_constraining_leg`: the product of
 exponentials of its screws, the tool-axis task coordinates and their Jacobian of
 :mod:`pkmkit.kinematics.task_space`), each actuated leg's closed form
-(:mod:`pkmkit.batch.rus_legs`), the checks of :mod:`pkmkit.linalg` (transmission of B,
+(:mod:`pkmkit.batch.rus_legs`), the checks of :mod:`pkmkit.numerics.linalg` (transmission of B,
 Frobenius condition of the equilibrated A·J_{n+1}), G = J_{n+1} (A J_{n+1})⁻¹, the
 compliance (6.78) and, for flexible links, its exact closed form with the virtual
 joints and the stiffness (6.97) (:mod:`pkmkit.analytic.ndof`). It is a deliberate

@@ -10,9 +10,9 @@ The same route as :class:`~pkmkit.pinocchio.legs.PinocchioMachine`, arranged for
 * link 2 (Hooke centre to sphere centre), which scales the leg's row of A, is where
   the axes of those joints' Jacobian columns meet;
 * the rest is stacked NumPy over poses × legs, by the functions the single-pose route
-  calls: the free wrench (:func:`~pkmkit.vjm.free_wrench`), b_i1 and b_i2,
-  the checks of :mod:`pkmkit.linalg`, and the rank-1 virtual-joint stiffness of each
-  leg (:func:`~pkmkit.vjm.rank_one_stiffness`).
+  calls: the free wrench (:func:`~pkmkit.statics.vjm.free_wrench`), b_i1 and b_i2,
+  the checks of :mod:`pkmkit.numerics.linalg`, and the rank-1 virtual-joint stiffness of each
+  leg (:func:`~pkmkit.statics.vjm.rank_one_stiffness`).
 
 Model and Data objects are those of the machine, reused for every pose.
 """
@@ -25,11 +25,17 @@ import pinocchio as pin
 from ..errors import PkmError
 from ..kinematics.legs import solve_legs
 from ..kinematics.platform import solve_passive_leg
-from ..linalg import condition_A, condition_AJ, safe_inverse, symmetric, transmission_condition
+from ..numerics.linalg import (
+    condition_A,
+    condition_AJ,
+    safe_inverse,
+    symmetric,
+    transmission_condition,
+)
 from ..pinocchio import CLOSURE_TOLERANCE, PinocchioMachine, seed_joints
-from ..pose import BOOK_FROM_PINOCCHIO, rotation_rpy
-from ..result import OK, SINGULAR, UNREACHABLE, BatchResult
-from ..vjm import free_wrench, rank_one_stiffness
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, rotation_rpy
+from ..statics.result import OK, SINGULAR, UNREACHABLE, BatchResult
+from ..statics.vjm import free_wrench, rank_one_stiffness
 
 __all__ = ["CHUNK", "PinocchioBatch"]
 
@@ -209,7 +215,7 @@ def _axes_meet(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _constrained(K_legs, J_prime, J_real, J_virtual, passive, k_link, ok):
     """K and C of legs K_legs (N, 6, 6) constrained by the passive leg, stacked:
-    :func:`pkmkit.vjm.constrained_compliance` (C = J_r K_rr⁻¹ J_rᵀ + N C_v Nᵀ) and, with
+    :func:`pkmkit.statics.vjm.constrained_compliance` (C = J_r K_rr⁻¹ J_rᵀ + N C_v Nᵀ) and, with
     flexible links, K_legs plus the passive leg's J'⁻ᵀ diag(k at virtual joints) J'⁻¹."""
     T = np.swapaxes
     K_rr = T(J_real, -1, -2) @ K_legs @ J_real

@@ -1,7 +1,7 @@
 """One R-U-S leg at one platform pose, for the compiled kernels (numba): the closed-form
 inverse kinematics (6.29)–(6.37), the leg's row m_i of A (6.6), b_i1 and b_i2 (6.11),
 its compliance along m_i (:func:`pkmkit.analytic.stiffness.leg_compliances`) and the
-transmission κ_B = (l_i1 l_i2 / b_i1)² of :func:`pkmkit.linalg.transmission_condition`.
+transmission κ_B = (l_i1 l_i2 / b_i1)² of :func:`pkmkit.numerics.linalg.transmission_condition`.
 """
 
 from __future__ import annotations

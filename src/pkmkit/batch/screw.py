@@ -2,8 +2,8 @@
 
 The legs are closed for all poses at once (:func:`~pkmkit.kinematics.chains.
 close_chains`, stacked Newton); the stiffness of each pose is then the screw route's
-(:func:`~pkmkit.kinetostatics.machine_stiffness`). Unreachable and singular poses are masked
-with the status codes of :mod:`pkmkit.result`.
+(:func:`~pkmkit.statics.kinetostatics.machine_stiffness`). Unreachable and singular poses are masked
+with the status codes of :mod:`pkmkit.statics.result`.
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ import numpy as np
 from ..design.chain import ChainDesign
 from ..errors import SingularConfiguration
 from ..kinematics.chains import close_chains
-from ..kinetostatics import leg_terms, machine_stiffness
-from ..result import SINGULAR, UNREACHABLE
+from ..statics.kinetostatics import leg_terms, machine_stiffness
+from ..statics.result import SINGULAR, UNREACHABLE
 
 __all__ = ["screw_evaluate"]
 

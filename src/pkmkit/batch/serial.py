@@ -8,8 +8,8 @@ import numpy as np
 from ..design.arm import ArmDesign
 from ..errors import SingularConfiguration, UnreachablePose
 from ..pinocchio import SerialArm
-from ..pose import Pose
-from ..result import SINGULAR, UNREACHABLE
+from ..spatial.pose import Pose
+from ..statics.result import SINGULAR, UNREACHABLE
 
 __all__ = ["arm_evaluate"]
 

@@ -13,14 +13,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..analysis.indices import stiffness_indices
+from ..core.validate import check_stiffness
 from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
-from ..indices import stiffness_indices
 from ..kinematics.task_space import TASK_UNITS, task_text
-from ..pose import CARTESIAN_AXES
 from ..routes import MAX_RESOLUTION
-from ..validate import check_stiffness
+from ..spatial.pose import CARTESIAN_AXES
 
 if TYPE_CHECKING:
     from ..design.arm import ArmDesign
@@ -162,7 +162,7 @@ def _stiffness_from_args(args: argparse.Namespace, design):
 
 
 def cmd_deflection(args: argparse.Namespace) -> None:
-    from ..deflection import (
+    from ..analysis.deflection import (
         LINEAR_LIMIT,
         deflection_of,
         machine_size,
@@ -229,8 +229,8 @@ def cmd_deflection(args: argparse.Namespace) -> None:
 
 
 def cmd_modes(args: argparse.Namespace) -> None:
-    from ..modes import natural_modes
-    from ..pose import BOOK_AXES
+    from ..analysis.modes import natural_modes
+    from ..spatial.pose import BOOK_AXES
 
     design = design_from_args(args)
     found = natural_modes(design, result=_stiffness_from_args(args, design), legs=args.with_legs)
@@ -375,7 +375,7 @@ def _show(viewer, task, k_link: float | None, args) -> None:
         frames = viewer.animate(viewer.scene.path(), fps=args.fps)
         print(f"animation: {frames} frames along the workspace")
     if args.mode is not None:
-        from ..modes import natural_modes
+        from ..analysis.modes import natural_modes
         from ..outputs.scenes import mode_path
 
         modes = natural_modes(viewer.design, task, k_link)
@@ -580,8 +580,8 @@ def cmd_sweep(args: argparse.Namespace) -> None:
 
 def cmd_optimise(args: argparse.Namespace) -> None:
     """Search a study's ranges for the best design; write it as a design file."""
+    from ..core.files import write_text
     from ..errors import OutputError
-    from ..files import write_text
     from ..study import load_study, run_optimise
     from ..study.cluster import dask_client
     from ..study.optimise import design_text

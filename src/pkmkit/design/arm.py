@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.validate import STIFFNESS_RANGE, in_range, is_real_number
 from ..errors import UnknownMechanism
-from ..validate import STIFFNESS_RANGE, in_range, is_real_number
 from .machine import Workspace
 
 __all__ = ["ARMS", "ArmDesign", "arm_design", "robots_dir"]

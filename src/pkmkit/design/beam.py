@@ -27,8 +27,8 @@ from typing import Literal
 
 import numpy as np
 
+from ..core.validate import finite_vector3
 from ..errors import InvalidDesign
-from ..validate import finite_vector3
 
 __all__ = ["SECTIONS", "SPRING_SUFFIXES", "Beam", "cantilever_compliance"]
 

@@ -18,9 +18,9 @@ from typing import Literal
 
 import numpy as np
 
+from ..core.validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
 from ..errors import InvalidDesign
-from ..pose import Pose
-from ..validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
+from ..spatial.pose import Pose
 from .beam import Beam
 from .inertia import PlatformMass
 from .machine import Workspace

@@ -7,7 +7,7 @@ import math
 from typing import Any
 
 from ..errors import InvalidDesign
-from ..pose import Pose
+from ..spatial.pose import Pose
 from .beam import Beam
 from .chain import Chain, ChainDesign, ChainJoint
 from .checker import Checker

@@ -5,8 +5,8 @@ from __future__ import annotations
 import difflib
 from typing import Any
 
+from ..core.validate import NAME_PATTERN, in_range, is_real_number
 from ..errors import InvalidDesign
-from ..validate import NAME_PATTERN, in_range, is_real_number
 from .schema import SCHEMA, Key, Table
 
 __all__ = ["Checker", "unknown_key"]

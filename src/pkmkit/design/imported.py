@@ -16,8 +16,8 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..core.validate import NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
 from ..errors import InvalidDesign
-from ..validate import NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
 from .machine import Workspace
 
 if sys.version_info >= (3, 11):

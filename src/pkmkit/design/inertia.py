@@ -1,5 +1,5 @@
 """The moving platform's mass: what the natural frequencies of the machine are made of
-when its legs are light against it (the rigid-platform model of :mod:`pkmkit.modes`).
+when its legs are light against it (the rigid-platform model of :mod:`pkmkit.analysis.modes`).
 
 The platform with what it carries (spindle, tool, fixture) is a rigid body of mass m,
 centre of mass c in the platform frame, and inertia I_c about c in platform axes.
@@ -12,9 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.validate import finite_vector3
 from ..errors import InvalidDesign
-from ..pose import Pose, skew
-from ..validate import finite_vector3
+from ..spatial.pose import Pose, skew
 
 __all__ = ["GRAVITY", "PlatformMass", "platform_mass_of"]
 

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
-from ..pose import Pose
+from ..spatial.pose import Pose
 from .arm import ARMS, ArmDesign, arm_design
 from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict

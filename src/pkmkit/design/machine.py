@@ -14,9 +14,9 @@ from functools import cached_property
 
 import numpy as np
 
+from ..core.validate import LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
 from ..errors import InvalidDesign, InvalidParameter
-from ..pose import Pose
-from ..validate import LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
+from ..spatial.pose import Pose
 from .inertia import PlatformMass
 from .passive_leg import PassiveLeg
 from .tool import Tool

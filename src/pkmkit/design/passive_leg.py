@@ -16,8 +16,8 @@ from functools import cached_property
 
 import numpy as np
 
+from ..core.validate import finite_vector3
 from ..errors import InvalidDesign
-from ..validate import finite_vector3
 
 __all__ = ["JOINT_TYPES", "PASSIVE_TASK_COORDINATES", "ROLES", "PassiveJoint", "PassiveLeg"]
 

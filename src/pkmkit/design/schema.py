@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Literal
 
-from ..validate import ANGLE_LIMIT_DEG, LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE
+from ..core.validate import ANGLE_LIMIT_DEG, LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE
 
 __all__ = ["CHAIN_SCHEMA", "RUS_ONLY_TABLES", "SCHEMA", "TASK_NAMES", "Key", "Table"]
 

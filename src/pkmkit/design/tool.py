@@ -1,7 +1,7 @@
 """The tool of a machine: its centre point (TCP) and axis, fixed to the platform.
 
 Stiffness, compliance and deflection can be given at the tool point instead of the
-platform centre (:mod:`pkmkit.reference_point`). The default tool sits at the platform
+platform centre (:mod:`pkmkit.spatial.reference_point`). The default tool sits at the platform
 centre, along the platform's z' axis.
 """
 
@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.validate import finite_vector3
 from ..errors import InvalidDesign
-from ..validate import finite_vector3
 
 __all__ = ["Tool"]
 

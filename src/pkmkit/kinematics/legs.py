@@ -15,7 +15,7 @@ import numpy as np
 
 from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter, UnreachablePose
-from ..pose import Pose
+from ..spatial.pose import Pose
 
 __all__ = ["LegKinematics", "actuator_frames", "inverse_kinematics", "solve_legs"]
 

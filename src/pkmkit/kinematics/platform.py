@@ -19,8 +19,8 @@ import numpy as np
 
 from ..design.machine import MachineDesign, require_design
 from ..errors import InvalidParameter, UnreachablePose
-from ..linalg import safe_inverse
-from ..pose import Pose
+from ..numerics.linalg import safe_inverse
+from ..spatial.pose import Pose
 from .screws import ScrewChain, chain_forward_batch
 from .task_space import task_array, task_jacobian_batch, task_values, task_values_batch
 

@@ -13,7 +13,7 @@ from typing import Protocol
 
 import numpy as np
 
-from ..pose import Pose, rodrigues
+from ..spatial.pose import Pose, rodrigues
 
 __all__ = ["ScrewChain", "chain_forward", "chain_forward_batch"]
 

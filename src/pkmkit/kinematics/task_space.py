@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..errors import InvalidParameter
-from ..pose import Pose
+from ..spatial.pose import Pose
 
 __all__ = [
     "TASK_UNITS",

@@ -21,7 +21,7 @@ With Z a basis of the null space of the constraint rows (u = Z y), the platform'
 compliance is C = Z_p (Zᵀ K Z)⁻¹ Z_pᵀ, Z_p the platform rows of Z: exact, with no penalty
 springs; K = C⁻¹ where C has full rank (a machine with a rigid constraining leg has
 not). Neither the virtual-joint method nor the free wrenches are used, so the route is an
-independent check of :mod:`pkmkit.kinetostatics`; the beams are not their midpoint
+independent check of :mod:`pkmkit.statics.kinetostatics`; the beams are not their midpoint
 springs here but beam elements.
 """
 
@@ -29,16 +29,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core.validate import check_stiffness
 from ..design.chain import Chain, ChainDesign
 from ..errors import SingularConfiguration
 from ..kinematics.chains import chain_pose
 from ..kinematics.platform import PoseInput
 from ..kinematics.screws import chain_forward_batch
-from ..linalg import DEFAULT_CONDITION_LIMIT
-from ..pose import Pose
-from ..reference_point import twist_transfer
-from ..result import StiffnessResult
-from ..validate import check_stiffness
+from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
+from ..spatial.pose import Pose
+from ..spatial.reference_point import twist_transfer
+from ..statics.result import StiffnessResult
 from .elements import beam_element_stiffness
 
 __all__ = ["msa_stiffness"]

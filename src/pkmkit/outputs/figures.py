@@ -17,9 +17,9 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
+from ..core.validate import check_option
 from ..kinematics.task_space import task_text
-from ..result import QUANTITY_UNITS
-from ..validate import check_option
+from ..statics.result import QUANTITY_UNITS
 from .maps import WorkspaceMap
 from .panels import draw_panel, legend_handles
 

@@ -19,11 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..analysis.indices import stiffness_indices_batch
 from ..batch.analytic import iter_batches
 from ..design.machine import MachineDesign
-from ..indices import stiffness_indices_batch
 from ..kinematics.task_space import TASK_UNITS
-from ..result import (
+from ..routes import workspace_grid
+from ..statics.result import (
     DEFAULT_FLAG_LIMIT,
     DISPLAY_AXES,
     QUANTITY_UNITS,
@@ -31,7 +32,6 @@ from ..result import (
     diagonal_in,
     reported_quantity,
 )
-from ..routes import workspace_grid
 
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
@@ -61,10 +61,10 @@ class WorkspaceMap:
         valid: Shape (nv, nu): the model was evaluated there.
         flagged: Shape (nv, nu): valid, but closer to singular than ``flag_limit``.
         gaps: Why points are gaps: ``"unreachable"`` or ``"singular"`` → count.
-        status: Shape (nv, nu): :data:`pkmkit.result.STATUS_NAMES` code of each point.
+        status: Shape (nv, nu): :data:`pkmkit.statics.result.STATUS_NAMES` code of each point.
         translational, rotational: Shape (nv, nu, 2): weakest and stiffest
             translational (N/m) and rotational (N·m/rad) stiffness at the platform
-            centre (:mod:`pkmkit.indices`); ``inf`` where held rigidly, NaN at gaps.
+            centre (:mod:`pkmkit.analysis.indices`); ``inf`` where held rigidly, NaN at gaps.
         reference: The reference pose's values of the two grid coordinates (SI).
         dependent: Pose coordinates that are not task coordinates (set by the passive
             leg), for titles.
@@ -73,8 +73,8 @@ class WorkspaceMap:
             (µm) under it, shape (nv, nu); NaN at gaps.
         tool_nonlinearity: For each load, the larger of the platform's rotation (rad)
             and the tool's displacement per metre of machine
-            (:func:`pkmkit.deflection.machine_size`) under it: above
-            :data:`pkmkit.deflection.LINEAR_LIMIT` the linear model does not hold.
+            (:func:`pkmkit.analysis.deflection.machine_size`) under it: above
+            :data:`pkmkit.analysis.deflection.LINEAR_LIMIT` the linear model does not hold.
     """
 
     mechanism: str
@@ -124,14 +124,14 @@ def map_values(
     reductions, so that memory grows with N·12 numbers, not with N 6×6 matrices.
     Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), the weakest and
     stiffest ``translational`` (N/m) and ``rotational`` (N·m/rad) stiffness at the
-    platform centre (N, 2; :mod:`pkmkit.indices`), ``condition``,
+    platform centre (N, 2; :mod:`pkmkit.analysis.indices`), ``condition``,
     ``status`` and ``flagged`` (N,), and the ``quantity`` and ``axes`` used. For each
     named wrench of ``loads`` (``fx fy fz mx my mz`` at the tool, N and N·m, world axes;
     None: the platform's weight), ``deflection:NAME`` (|tool displacement|, µm) and
-    ``nonlinearity:NAME`` (N,), by :func:`pkmkit.deflection.tool_deflections` chunk by
+    ``nonlinearity:NAME`` (N,), by :func:`pkmkit.analysis.deflection.tool_deflections` chunk by
     chunk.
     """
-    from ..deflection import machine_size, tool_deflections
+    from ..analysis.deflection import machine_size, tool_deflections
 
     loads = dict(loads or {})
     quantity = reported_quantity(design.constrained)

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..result import SINGULAR, UNREACHABLE
+from ..statics.result import SINGULAR, UNREACHABLE
 from .maps import WorkspaceMap
 
 __all__ = ["LOG_SPAN", "colour_scale", "draw_panel", "legend_handles"]

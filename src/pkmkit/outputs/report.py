@@ -18,14 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.files import output_folder
+from ..core.validate import check_stiffness
 from ..design.loader import load_design
 from ..design.machine import MachineDesign
 from ..errors import InvalidParameter
-from ..files import output_folder
 from ..kinematics.task_space import task_text
-from ..result import DISPLAY_AXES, reported_quantity
 from ..routes import reference_task, stiffness
-from ..validate import check_stiffness
+from ..statics.result import DISPLAY_AXES, reported_quantity
 from .maps import compute_map, save_map
 from .report_page import MachineSection, index_html
 from .tables import render_html, render_markdown, stiffness_table, table_json
@@ -135,7 +135,7 @@ def write_report(
 
     ``machines`` are bundled names or design files. A progress bar on stderr follows
     the steps. The files are staged and moved into ``out`` at the end
-    (:func:`pkmkit.files.output_folder`), so that a failure leaves ``out`` as it was and
+    (:func:`pkmkit.core.files.output_folder`), so that a failure leaves ``out`` as it was and
     a user's files are never overwritten unless ``force``.
     """
     settings = settings or ReportSettings()
@@ -254,8 +254,8 @@ def tool_deflection_grid(workspace_map, load: str, linear_only: bool = False) ->
     """|tool displacement| (µm) over the map's grid (nv, nu) under its named ``load``
     (:func:`pkmkit.outputs.maps.compute_map`); NaN at gaps and, with ``linear_only``,
     where the linear model does not hold (rotation or displacement per metre of
-    machine above :data:`pkmkit.deflection.LINEAR_LIMIT`)."""
-    from ..deflection import LINEAR_LIMIT
+    machine above :data:`pkmkit.analysis.deflection.LINEAR_LIMIT`)."""
+    from ..analysis.deflection import LINEAR_LIMIT
 
     values = workspace_map.tool_deflection_um[load]
     if linear_only:
@@ -291,7 +291,7 @@ def _sweep(section, folder: Path, design) -> None:
 
 
 def _modes(section, folder: Path, design, k_link: float | None) -> None:
-    from ..modes import natural_modes
+    from ..analysis.modes import natural_modes
 
     modes = natural_modes(design, k_link=k_link)
     lines = [

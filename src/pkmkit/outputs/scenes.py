@@ -36,8 +36,8 @@ from ..pinocchio import (
     SerialArm,
 )
 from ..pinocchio.models import read_model_file
-from ..result import StiffnessResult
 from ..routes import reference_task, stiffness, workspace_ranges
+from ..statics.result import StiffnessResult
 from ..urdf import assembled_urdf
 from ..urdf.chains import chain_assembled_urdf
 from ..urdf.names import PLATFORM_FRAME
@@ -65,7 +65,7 @@ def animation_path(design: MachineDesign | ChainDesign | ArmDesign, frames: int 
 
 def mode_path(design, modes, number: int, amplitude: float = 0.03, frames: int = 40):
     """Poses (task coordinates) through one period of mode ``number`` (1 = lowest) of
-    ``modes`` (:func:`pkmkit.modes.natural_modes`), about its pose, scaled so that the
+    ``modes`` (:func:`pkmkit.analysis.modes.natural_modes`), about its pose, scaled so that the
     largest rotation is ``amplitude`` rad or the largest translation ``amplitude`` times
     the machine's size, whichever comes first.
 

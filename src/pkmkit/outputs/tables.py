@@ -13,8 +13,8 @@ import numpy as np
 
 from ..batch.analytic import batch_stiffness
 from ..design.machine import MachineDesign
-from ..result import DISPLAY_AXES, QUANTITY_UNITS, diagonal_in, reported_quantity
 from ..routes import reference_task, stiffness
+from ..statics.result import DISPLAY_AXES, QUANTITY_UNITS, diagonal_in, reported_quantity
 
 __all__ = [
     "TABLE_K_LINKS",

@@ -26,10 +26,10 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..deflection import At, deflection_of, machine_size, tool_point
+from ..analysis.deflection import At, deflection_of, machine_size, tool_point
+from ..core.files import write_text
 from ..design.imported import ImportedDesign
 from ..errors import InvalidParameter, PkmError
-from ..files import write_text
 from ..kinematics.platform import PoseInput
 from ..kinematics.task_space import task_text
 from ..routes import reference_task
@@ -307,7 +307,7 @@ class MachineViewer:
         ``wrench`` is ``fx fy fz mx my mz`` (N, N·m; world axes) applied at the platform
         centre or, with ``at="tool"``, at the design's tool point. The arrow (green, a
         fifth of the machine's size) points along the force to that point. The
-        displacement (:func:`pkmkit.deflection.deflection_of`, linear model) is drawn
+        displacement (:func:`pkmkit.analysis.deflection.deflection_of`, linear model) is drawn
         as a line magnified ``scale`` times (None: by the round factor 1, 2 or 5 × 10ⁿ
         that draws it about 15 % of the machine's size), the factor written on the
         page. Returns the small displacement ``dx dy dz dθx dθy dθz`` (m, rad) there.

@@ -6,7 +6,7 @@ platform pose of a machine with a constraining leg comes from that leg's own mod
 every other leg is seeded with the screw model's closure and closed by Pinocchio
 (:func:`~pkmkit.pinocchio.legs.close_chain`) to 1e-12, its frame Jacobian at the
 platform centre (LOCAL_WORLD_ALIGNED) going to
-:func:`pkmkit.kinetostatics.machine_stiffness`.
+:func:`pkmkit.statics.kinetostatics.machine_stiffness`.
 """
 
 from __future__ import annotations
@@ -16,17 +16,17 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from ..core.validate import check_stiffness
 from ..design.chain import Chain, ChainDesign
 from ..errors import ModelFileError
 from ..kinematics.chains import chain_task, close_leg
 from ..kinematics.platform import PoseInput, check_allowed, solve_constraining_leg
-from ..kinetostatics import leg_terms, machine_stiffness
-from ..linalg import DEFAULT_CONDITION_LIMIT
-from ..pose import BOOK_FROM_PINOCCHIO, Pose, rotation_rpy
-from ..result import StiffnessResult
+from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, rotation_rpy
+from ..statics.kinetostatics import leg_terms, machine_stiffness
+from ..statics.result import StiffnessResult
 from ..urdf.chains import chain_leg_urdf
 from ..urdf.names import chain_joint_name, chain_platform_frame
-from ..validate import check_stiffness
 from .legs import close_chain
 from .models import PRISMATIC_JOINTS, REVOLUTE_JOINTS, build_model, read_model_file
 from .second_parser import compare_parsers

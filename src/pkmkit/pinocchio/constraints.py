@@ -19,8 +19,13 @@ from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
 from ..errors import ModelFileError
 from ..kinematics.platform import PoseInput
-from ..linalg import DEFAULT_CONDITION_LIMIT, check_condition, closure_null_space, condition_2norm
-from ..pose import BOOK_FROM_PINOCCHIO
+from ..numerics.linalg import (
+    DEFAULT_CONDITION_LIMIT,
+    check_condition,
+    closure_null_space,
+    condition_2norm,
+)
+from ..spatial.pose import BOOK_FROM_PINOCCHIO
 from ..urdf.assembly import assembled_urdf, loop_closure_sidecar
 from ..urdf.chains import chain_assembled_urdf, chain_sidecar
 from ..urdf.names import PLATFORM_FRAME, assembled_files, chain_joint_name

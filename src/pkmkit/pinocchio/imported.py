@@ -18,18 +18,18 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
+from ..core.validate import check_stiffness
 from ..design.imported import ImportedDesign
 from ..errors import InvalidDesign, InvalidParameter, ModelFileError, UnreachablePose
-from ..linalg import (
+from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     closure_null_space,
     condition_2norm,
 )
-from ..pose import BOOK_FROM_PINOCCHIO, Pose, rotation_log
-from ..result import StiffnessResult
-from ..validate import check_stiffness
-from ..vjm import spring_compliance
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, rotation_log
+from ..statics.result import StiffnessResult
+from ..statics.vjm import spring_compliance
 from .models import PRISMATIC_JOINTS, REVOLUTE_JOINTS, build_model, read_model_file
 from .sidecar import parse_sidecar
 

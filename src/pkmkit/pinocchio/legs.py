@@ -9,7 +9,7 @@ columns. The wrench reciprocal to the passive columns (their generalised cross
 product) is the leg's row of A; its work on the actuated and out-of-plane virtual
 columns gives b_i1 and b_i2. The stiffness is the virtual-joint method applied to each
 leg, summed over the legs (plus the passive leg's, for an n-dof machine). Singular
-poses are refused by the checks of :mod:`pkmkit.linalg`, as on the analytic route.
+poses are refused by the checks of :mod:`pkmkit.numerics.linalg`, as on the analytic route.
 
 Apart from the seed, no closed-form leg geometry enters this route: points and
 directions come from Pinocchio's kinematics of the model.
@@ -23,11 +23,12 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from ..core.validate import check_stiffness
 from ..design.machine import MachineDesign, require_design
 from ..errors import SingularConfiguration, UnreachablePose
 from ..kinematics.legs import inverse_kinematics
 from ..kinematics.platform import PoseInput, platform_pose
-from ..linalg import (
+from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     check_transmission,
@@ -35,12 +36,11 @@ from ..linalg import (
     condition_AJ,
     symmetric,
 )
-from ..pose import BOOK_FROM_PINOCCHIO, Pose
-from ..result import StiffnessResult
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose
+from ..statics.result import StiffnessResult
+from ..statics.vjm import constrained_compliance, free_wrench, rank_one_stiffness
 from ..urdf.legs import leg_urdf
 from ..urdf.names import PASSIVE_LEG_FILE, leg_file
-from ..validate import check_stiffness
-from ..vjm import constrained_compliance, free_wrench, rank_one_stiffness
 from .models import LegModel, leg_model, read_model_file
 from .passive import PinocchioPassiveLeg
 from .second_parser import compare_parsers

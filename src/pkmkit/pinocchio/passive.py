@@ -3,7 +3,7 @@
 The passive leg's kinematics come from its URDF model (frame Jacobian at the platform
 centre, LOCAL_WORLD_ALIGNED). Its stiffness is the virtual-joint method with the
 virtual joints as springs and the real joints as passive joints; how it combines with
-the legs is :func:`pkmkit.vjm.constrained_compliance`.
+the legs is :func:`pkmkit.statics.vjm.constrained_compliance`.
 """
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ import numpy as np
 import pinocchio as pin
 
 from ..design.machine import MachineDesign
-from ..pose import BOOK_FROM_PINOCCHIO, Pose
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose
+from ..statics.vjm import virtual_joint_stiffness
 from ..urdf.legs import passive_leg_urdf
 from ..urdf.names import PASSIVE_LEG_FILE
-from ..vjm import virtual_joint_stiffness
 from .models import PassiveLegModel, passive_leg_model
 
 __all__ = ["PinocchioPassiveLeg"]

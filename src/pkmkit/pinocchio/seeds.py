@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import InvalidParameter
-from ..pose import rotation_about, rpy_from_rotation
+from ..spatial.pose import rotation_about, rpy_from_rotation
 from .models import LegModel
 
 __all__ = ["LegFrames", "leg_frames", "seed_joints"]

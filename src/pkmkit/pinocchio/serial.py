@@ -15,15 +15,15 @@ from ..design.arm import ArmDesign
 from ..errors import InvalidParameter, ModelFileError, UnreachablePose
 from ..kinematics.platform import PoseInput
 from ..kinematics.task_space import task_array
-from ..linalg import (
+from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     condition_2norm,
     equilibrate,
 )
-from ..pose import BOOK_FROM_PINOCCHIO, Pose
-from ..result import StiffnessResult
-from ..vjm import spring_compliance
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose
+from ..statics.result import StiffnessResult
+from ..statics.vjm import spring_compliance
 from .models import build_model, read_model_file
 
 __all__ = ["SerialArm"]

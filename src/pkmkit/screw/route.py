@@ -2,20 +2,20 @@
 
 For a platform pose every leg is closed (:func:`~pkmkit.kinematics.chains.chain_pose`)
 by the product of exponentials of its joint screws; its Jacobian at the platform
-centre goes to :func:`pkmkit.kinetostatics.machine_stiffness`, the virtual-joint method
+centre goes to :func:`pkmkit.statics.kinetostatics.machine_stiffness`, the virtual-joint method
 with exact elimination of passive joints that the Pinocchio route on chain designs
 shares. No Pinocchio, no formula of the book.
 """
 
 from __future__ import annotations
 
+from ..core.validate import check_stiffness
 from ..design.chain import ChainDesign
 from ..kinematics.chains import chain_pose
 from ..kinematics.platform import PoseInput
-from ..kinetostatics import leg_terms, machine_stiffness
-from ..linalg import DEFAULT_CONDITION_LIMIT
-from ..result import StiffnessResult
-from ..validate import check_stiffness
+from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
+from ..statics.kinetostatics import leg_terms, machine_stiffness
+from ..statics.result import StiffnessResult
 
 __all__ = ["screw_stiffness"]
 

@@ -13,12 +13,12 @@ import math
 
 import numpy as np
 
+from ..analysis.deflection import tool_deflections
+from ..analysis.indices import stiffness_indices_batch
 from ..batch.analytic import iter_batches
-from ..deflection import tool_deflections
 from ..errors import PkmError
-from ..indices import stiffness_indices_batch
-from ..result import DEFAULT_FLAG_LIMIT
 from ..routes import workspace_grid
+from ..statics.result import DEFAULT_FLAG_LIMIT
 from .spec import Study
 
 __all__ = ["STATUSES", "columns", "evaluate_chunk", "evaluate_design", "workspace_indices"]
@@ -42,7 +42,7 @@ def columns(study: Study) -> list[str]:
 
 def workspace_indices(design, tasks: np.ndarray, study: Study) -> tuple[dict[str, float], float]:
     """The indices of ``design`` over the task rows ``tasks`` that are reachable and not
-    near a singularity (condition number at most :data:`pkmkit.result.DEFAULT_FLAG_LIMIT`),
+    near a singularity (condition number at most :data:`pkmkit.statics.result.DEFAULT_FLAG_LIMIT`),
     NaN when there is none, and the share of such rows."""
     weakest_t, weakest_r, deflection, condition = math.inf, math.inf, 0.0, 0.0
     evaluated = 0

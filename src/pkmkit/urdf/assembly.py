@@ -15,9 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.files import output_folder
 from ..design.chain import ChainDesign
 from ..design.machine import MachineDesign
-from ..files import output_folder
 from .chains import chain_model_files
 from .legs import add_leg, add_passive_leg, leg_urdf, passive_leg_urdf
 from .names import (
@@ -112,7 +112,7 @@ def model_files(design: MachineDesign | ChainDesign) -> dict[str, str]:
 def write_models(design: MachineDesign, folder: str | Path, force: bool = False) -> list[Path]:
     """Write :func:`model_files` into ``folder`` (the folder that ``--models`` reads),
     whole or not at all; return the paths written. Files that pkmkit did not write are
-    not overwritten unless ``force`` (:func:`pkmkit.files.output_folder`)."""
+    not overwritten unless ``force`` (:func:`pkmkit.core.files.output_folder`)."""
     folder = Path(folder)
     files = model_files(design)
     with output_folder(folder, force) as staging:

@@ -30,7 +30,7 @@ import numpy as np
 
 from ..design.machine import LegDesign, MachineDesign
 from ..kinematics.legs import actuator_frames, inverse_kinematics
-from ..pose import rotation_about
+from ..spatial.pose import rotation_about
 from .names import (
     PASSIVE_PLATFORM_FRAME,
     leg_platform_frame,

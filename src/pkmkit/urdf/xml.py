@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..pose import rotation_rpy, rpy_from_rotation
+from ..spatial.pose import rotation_rpy, rpy_from_rotation
 
 __all__ = ["DENSITY", "UrdfBuilder", "cylinder_along", "inertia_of", "sphere"]
 

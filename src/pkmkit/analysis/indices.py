@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .eigen3 import block_eigenvalue_extremes
+from ..numerics.eigen3 import block_eigenvalue_extremes
 
 __all__ = ["StiffnessIndices", "stiffness_indices", "stiffness_indices_batch"]
 

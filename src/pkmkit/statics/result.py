@@ -11,10 +11,10 @@ from typing import Literal
 
 import numpy as np
 
-from .errors import NumericalFailure
-from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
-from .reference_point import compliance_at, stiffness_at
-from .validate import check_option
+from ..core.validate import check_option
+from ..errors import NumericalFailure
+from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
+from ..spatial.reference_point import compliance_at, stiffness_at
 
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
@@ -93,7 +93,7 @@ QUANTITY_UNITS = {
 class StiffnessResult:
     """Cartesian stiffness and compliance at the platform centre, in world axes.
 
-    Matrices are stored in the book order ``rx ry rz x y z`` (see :mod:`pkmkit.pose`);
+    Matrices are stored in the book order ``rx ry rz x y z`` (see :mod:`pkmkit.spatial.pose`);
     use :meth:`stiffness_in` / :meth:`compliance_in` for another order.
 
     Attributes:
@@ -107,7 +107,7 @@ class StiffnessResult:
         condition_A: Condition number of the dimensionless A (or of A·J_{n+1}); NaN
             where A is not square and there is no passive leg.
         condition_B: Worst transmission condition (l_i1 l_i2 / b_i1)² over the legs
-            (see :mod:`pkmkit.linalg`).
+            (see :mod:`pkmkit.numerics.linalg`).
     """
 
     mechanism: str
@@ -154,7 +154,7 @@ class StiffnessResult:
 
     def about(self, offset) -> tuple[np.ndarray | None, np.ndarray | None]:
         """K and C (book order) about the platform point ``offset`` (m, world axes, from
-        the platform centre), e.g. a tool centre point (:mod:`pkmkit.reference_point`)."""
+        the platform centre), e.g. a tool centre point (:mod:`pkmkit.spatial.reference_point`)."""
         compliance = None if self.compliance is None else compliance_at(self.compliance, offset)
         return stiffness_at(self.stiffness, offset), compliance
 

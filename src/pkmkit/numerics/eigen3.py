@@ -1,6 +1,6 @@
 """Extreme eigenvalues of the symmetric 3×3 diagonal blocks of stacks of 6×6 matrices,
 compiled (numba) where it is installed: the blocks of compliance matrices that the
-stiffness indices (:mod:`pkmkit.indices`) read, for the 10⁶ poses of a map.
+stiffness indices (:mod:`pkmkit.analysis.indices`) read, for the 10⁶ poses of a map.
 
 Cyclic Jacobi rotations, which keep a high relative accuracy also for the tiny
 eigenvalues of nearly held directions (a closed form by the characteristic polynomial

@@ -29,9 +29,9 @@ from typing import Literal
 
 import numpy as np
 
-from .errors import InvalidParameter, SingularConfiguration
-from .linalg import condition_2norm, left_null_vector, passive_condition, symmetric
-from .validate import check_option
+from ..core.validate import check_option
+from ..errors import InvalidParameter, SingularConfiguration
+from ..numerics.linalg import condition_2norm, left_null_vector, passive_condition, symmetric
 
 __all__ = [
     "VJMMethod",
@@ -50,7 +50,7 @@ VJMMethod = Literal["auto", "block"]
 def free_wrench(passive: np.ndarray, link2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The wrench [m; f] that a leg's passive columns (..., 6, 5) leave free, scaled so
     that its force is the link-2 vector ``link2`` (..., 3), i.e. the leg's row of A;
-    and the condition number of those columns (:func:`pkmkit.linalg.passive_condition`).
+    and the condition number of those columns (:func:`pkmkit.numerics.linalg.passive_condition`).
     """
     wrench = left_null_vector(passive)
     condition = passive_condition(passive, wrench, np.linalg.norm(link2, axis=-1))
@@ -91,7 +91,7 @@ def virtual_joint_stiffness(
         limit: Largest accepted condition number of the (equilibrated) block matrix.
         method: ``"block"`` solves the block system; ``"auto"`` uses, when the passive
             columns leave a 1-D space of wrenches (p = 5), its exact closed form
-            :func:`rank_one_stiffness` with w = :func:`pkmkit.linalg.left_null_vector`.
+            :func:`rank_one_stiffness` with w = :func:`pkmkit.numerics.linalg.left_null_vector`.
 
     Returns:
         K with ``K t`` the wrench for a small displacement ``t``; rank 6 − p when the

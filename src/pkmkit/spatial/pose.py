@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import InvalidParameter
+from ..errors import InvalidParameter
 
 __all__ = [
     "BOOK_AXES",

@@ -3,12 +3,12 @@ and the Pinocchio route on chain designs.
 
 Each leg's Jacobian at the platform centre (book order) is split into actuated,
 passive and virtual columns. Each leg's stiffness is the virtual-joint method with exact
-elimination of its passive joints (:func:`~pkmkit.vjm.leg_stiffness`, no penalty
+elimination of its passive joints (:func:`~pkmkit.statics.vjm.leg_stiffness`, no penalty
 springs); the legs add up, and a constraining leg restricts the machine to the motions
-it allows (:func:`~pkmkit.vjm.constrained_compliance`), so that a rigid machine of lower
+it allows (:func:`~pkmkit.statics.vjm.constrained_compliance`), so that a rigid machine of lower
 mobility gives its rank-deficient compliance.
 
-The checks are those of :mod:`pkmkit.linalg`, made dimensionless with the design's
+The checks are those of :mod:`pkmkit.numerics.linalg`, made dimensionless with the design's
 length scale L (:attr:`~pkmkit.design.chain.ChainDesign.length_scale`): each leg's
 closing joints, each leg's transmission (the squared inverse cosine between its free
 wrenches and its actuated joints), and the wrenches of the legs together (like A, or
@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .design.chain import Chain, ChainDesign
-from .linalg import (
+from ..design.chain import Chain, ChainDesign
+from ..numerics.linalg import (
     check_condition,
     condition_2norm,
     condition_A,

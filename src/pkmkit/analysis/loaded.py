@@ -34,13 +34,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .design.chain import Chain, ChainDesign
-from .errors import InvalidParameter, UnreachablePose
-from .kinematics.chains import chain_pose
-from .kinematics.platform import PoseInput
-from .kinematics.screws import chain_forward_batch
-from .pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log, skew
-from .validate import check_stiffness
+from ..core.validate import check_stiffness
+from ..design.chain import Chain, ChainDesign
+from ..errors import InvalidParameter, UnreachablePose
+from ..kinematics.chains import chain_pose
+from ..kinematics.platform import PoseInput
+from ..kinematics.screws import chain_forward_batch
+from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log, skew
 
 __all__ = ["LoadedEquilibrium", "loaded_equilibrium"]
 

@@ -23,12 +23,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .design.inertia import platform_mass_of
-from .errors import InvalidParameter
-from .kinematics.platform import PoseInput
-from .pose import Pose
-from .result import StiffnessResult
-from .routes import Method, stiffness
+from ..design.inertia import platform_mass_of
+from ..errors import InvalidParameter
+from ..kinematics.platform import PoseInput
+from ..routes import Method, stiffness
+from ..spatial.pose import Pose
+from ..statics.result import StiffnessResult
 
 __all__ = ["Modes", "modes_of", "natural_modes"]
 
@@ -96,7 +96,7 @@ def natural_modes(
         M = mass.spatial_inertia(result.pose)
         frequencies, shapes = modes_of(result.compliance, M)
         return Modes(design.name, result.task, result.pose, frequencies, shapes, M)
-    from .pinocchio import ConstraintMachine
+    from ..pinocchio import ConstraintMachine
 
     machine = ConstraintMachine(design)
     M_y, T = machine.closed_mass_matrix(machine.closed_configuration(result.pose))

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import SingularConfiguration
+from ..errors import SingularConfiguration
 
 __all__ = [
     "DEFAULT_CONDITION_LIMIT",

@@ -3,7 +3,7 @@ the tool centre point (or at the platform centre) from the compliance there.
 
 A wrench ``fx fy fz mx my mz`` (N, N·m, world axes) applied at the point P (the tool
 point or the platform centre) moves the platform by the twist C_P w, with C_P the
-compliance about P (:mod:`pkmkit.reference_point`): a translation of P (m) and a small
+compliance about P (:mod:`pkmkit.spatial.reference_point`): a translation of P (m) and a small
 rotation (rad, a rotation vector).
 
 This is the linear model about the unloaded pose. It holds while the displacement is
@@ -11,7 +11,7 @@ small against the machine: :data:`LINEAR_LIMIT` bounds the rotation (rad) and th
 translation over the machine's size (the distance of the platform centre from the base
 origin at the reference pose). Beyond it the result is flagged ``linear = False``, and
 for chain designs :func:`with_equilibrium` replaces it by the loaded equilibrium
-(:mod:`pkmkit.loaded`), with the geometric stiffness of the joint loads.
+(:mod:`pkmkit.analysis.loaded`), with the geometric stiffness of the joint loads.
 """
 
 from __future__ import annotations
@@ -21,12 +21,13 @@ from typing import Literal
 
 import numpy as np
 
-from .design.chain import ChainDesign
-from .design.inertia import GRAVITY, platform_mass_of
-from .errors import InvalidParameter
-from .kinematics.platform import PoseInput
-from .loaded import LoadedEquilibrium, loaded_equilibrium
-from .pose import (
+from ..core.validate import check_option
+from ..design.chain import ChainDesign
+from ..design.inertia import GRAVITY, platform_mass_of
+from ..errors import InvalidParameter
+from ..kinematics.platform import PoseInput
+from ..routes import Method, stiffness
+from ..spatial.pose import (
     BOOK_AXES,
     CARTESIAN_AXES,
     Pose,
@@ -35,9 +36,8 @@ from .pose import (
     rotation_rpy,
     rpy_from_rotation,
 )
-from .result import BatchResult, StiffnessResult
-from .routes import Method, stiffness
-from .validate import check_option
+from ..statics.result import BatchResult, StiffnessResult
+from .loaded import LoadedEquilibrium, loaded_equilibrium
 
 __all__ = [
     "AT_POINTS",
@@ -255,7 +255,7 @@ def _xyz_rpy(design, tasks: np.ndarray) -> np.ndarray:
     tasks = np.asarray(tasks, dtype=float)
     if tasks.shape[1] == 6:
         return tasks
-    from .kinematics.platform import solve_constraining_leg, solve_passive_leg
+    from ..kinematics.platform import solve_constraining_leg, solve_passive_leg
 
     with np.errstate(invalid="ignore"):
         if isinstance(design, ChainDesign):

@@ -1,0 +1,2 @@
+"""Analyses built on the routes: tool deflection, loaded equilibrium, natural
+frequencies and engineering indices of a stack of compliances."""
