@@ -22,9 +22,8 @@ import numpy as np
 
 import pkmkit
 from benchmark_machines import timed
-from pkmkit.batch import batch_stiffness
+from pkmkit import batch_stiffness
 from pkmkit.batch.pinocchio import PinocchioBatch
-from pkmkit.kinematics import platform_pose
 from pkmkit.outputs.maps import map_values
 from pkmkit.screw import screw_stiffness
 
@@ -34,7 +33,7 @@ K_LINK = 1e5
 def reachable_tasks(design, count: int, seed: int) -> np.ndarray:
     """Random task coordinates around the reference pose that every leg reaches."""
     rng = np.random.default_rng(seed)
-    reference = platform_pose(design)[1]
+    reference = pkmkit.platform_pose(design)[1]
     spread = np.array([0.03, 0.03, 0.03, *np.radians([5.0, 5.0, 5.0])])
     tasks = np.zeros((0, 6))
     while len(tasks) < count:

@@ -27,9 +27,9 @@ import tracemalloc
 import numpy as np
 
 import pkmkit
-from pkmkit.batch import batch_stiffness
+from pkmkit import batch_stiffness
 from pkmkit.outputs.maps import map_values
-from pkmkit.routes import reference_task, stiffness
+from pkmkit.registry import reference_task, stiffness
 
 FAMILY = ("rus6", "rus5p", "rus4p", "rus3p")
 CHAINS = ("stewart", "hexaglide", "tricept")
@@ -72,7 +72,7 @@ def _gap(batch, singles) -> float:
 def _pinocchio(design):
     """The Pinocchio route over rows of tasks: batched for R-U-S machines, per pose for
     chain designs."""
-    if isinstance(design, pkmkit.MachineDesign):
+    if isinstance(design, pkmkit.RusDesign):
         from pkmkit.batch.pinocchio import PinocchioBatch
 
         batch = PinocchioBatch(pkmkit.PinocchioMachine(design))
@@ -94,12 +94,12 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     few = tasks[:single_poses]
     seconds = 0.0 if quick else 2.0
     pinocchio = _pinocchio(design)
-    batched = isinstance(design, pkmkit.MachineDesign)  # its Pinocchio route is batched
+    batched = isinstance(design, pkmkit.RusDesign)  # its Pinocchio route is batched
     more = tasks[: 10 * len(few)] if batched else few
     figures = {}
     for label, k in (("rigid", None), ("flexible", K_LINK)):
         batch_stiffness(design, tasks[:64], k)  # compiled before timing
-        loop_time, singles = timed(lambda k=k: [stiffness(design, t, k) for t in few])
+        loop_time, singles = timed(lambda k=k: [stiffness(design, t, k_link=k) for t in few])
         batch_time, batch = timed(lambda k=k: batch_stiffness(design, tasks, k), seconds)
         pin_time, by_pinocchio = timed(lambda k=k: pinocchio(more, k), seconds if batched else 0)
         reference = [s.compliance for s in singles]

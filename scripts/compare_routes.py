@@ -11,7 +11,7 @@ import numpy as np
 
 import pkmkit
 from pkmkit.analytic import closed_loop_jacobian, jacobian_A, jacobian_B1
-from pkmkit.kinematics import passive_jacobian, platform_pose
+from pkmkit.kinematics import passive_jacobian, rus_pose
 from pkmkit.pinocchio import ConstraintMachine, PinocchioMachine
 
 
@@ -23,7 +23,7 @@ def main() -> None:
     args = parser.parse_args()
     design = pkmkit.load_design(args.machine)
     legs, closures = PinocchioMachine(design), ConstraintMachine(design)
-    reference = platform_pose(design)[1]
+    reference = rus_pose(design)[1]
     rng = np.random.default_rng(0)
     worst = {"stiffness": 0.0, "jacobian": 0.0}
     done = 0
@@ -36,7 +36,7 @@ def main() -> None:
         ours = legs.stiffness(task, args.k_link)
         gap = np.linalg.norm(ours.stiffness - book.stiffness) / np.linalg.norm(book.stiffness)
         worst["stiffness"] = max(worst["stiffness"], gap)
-        pose, _, q = platform_pose(design, task)
+        pose, _, q = rus_pose(design, task)
         kin = pkmkit.inverse_kinematics(design, pose)
         A, B = jacobian_A(kin), jacobian_B1(kin)
         if q is None:

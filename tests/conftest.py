@@ -88,7 +88,7 @@ def design_n(request):
 
 def task_sample(design, offsets: dict[str, float]) -> np.ndarray:
     """The reference task coordinates of ``design`` moved by ``offsets`` (SI)."""
-    from pkmkit.kinematics import platform_pose
+    from pkmkit import platform_pose
 
     task = platform_pose(design)[1].copy()
     for i, name in enumerate(design.task_coordinates):
@@ -105,7 +105,7 @@ def task_offsets(request) -> dict[str, float]:
 def random_reachable_tasks(design, count: int, seed: int) -> list[np.ndarray]:
     """Random task coordinates around the reference, kept if the machine reaches them."""
     from pkmkit import PkmError
-    from pkmkit.routes import stiffness
+    from pkmkit.registry import stiffness
 
     rng = np.random.default_rng(seed)
     tasks = []

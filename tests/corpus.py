@@ -10,9 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pkmkit import InvalidDesign, ModelFileError, analytic_stiffness, load_design
+from pkmkit import InvalidDesign, ModelFileError, analytic_stiffness, load_design, platform_pose
 from pkmkit.design import models_dir
-from pkmkit.kinematics import platform_pose
 from pkmkit.pinocchio import load_model_folder
 
 REPO_MODELS = Path(__file__).resolve().parents[1] / "models"

@@ -26,7 +26,7 @@ from pkmkit.design import models_dir
 from pkmkit.design.schema import SCHEMA
 from pkmkit.outputs.report import write_report
 from pkmkit.pinocchio import load_model_folder
-from pkmkit.routes import stiffness as pkmkit_stiffness
+from pkmkit.registry import stiffness as pkmkit_stiffness
 from pkmkit.urdf import write_models
 
 __all__ = ["MORE_CASES"]
@@ -406,8 +406,8 @@ CHAIN_CASES = [
     Case(
         "chain-method-analytic",
         InvalidParameter,
-        "chain designs run on the screw or msa route",
-        lambda t: pkmkit_stiffness(load_design("stewart"), None, None, "analytic"),
+        "chain designs run on the screw, msa or pinocchio route",
+        lambda t: pkmkit_stiffness(load_design("stewart"), None, k_link=None, method="analytic"),
         lambda t: [
             "stiffness",
             "stewart",

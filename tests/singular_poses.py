@@ -6,7 +6,7 @@ import numpy as np
 
 from pkmkit import Pose, UnreachablePose, inverse_kinematics, load_design
 from pkmkit.analytic import jacobian_A
-from pkmkit.kinematics import passive_jacobian, platform_pose
+from pkmkit.kinematics import passive_jacobian, rus_pose
 
 
 def _bisect(function, low, high, steps=100):
@@ -47,7 +47,7 @@ def rus4p_singular_height():
     design = load_design("rus4p")
 
     def det(z):
-        pose, _, q = platform_pose(design, [0.0, z, 0.0, 0.0])
+        pose, _, q = rus_pose(design, [0.0, z, 0.0, 0.0])
         A = jacobian_A(inverse_kinematics(design, pose))
         return np.linalg.det(A @ passive_jacobian(design, q)[:, design.passive_leg.real])
 

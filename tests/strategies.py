@@ -73,7 +73,7 @@ def designs(draw, names=("rus6", "rus5p", "rus4p", "rus3p")):
 @st.composite
 def poses(draw, design):
     """A reachable, non-singular platform pose of ``design`` near its reference pose."""
-    from pkmkit.kinematics import platform_pose
+    from pkmkit import platform_pose
 
     reference = design.reference_pose
     offsets = np.array([draw(st.floats(-0.06, 0.06)) for _ in range(3)])

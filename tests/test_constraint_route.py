@@ -23,13 +23,13 @@ def machine(design6):
 def test_constraint_jacobian_of_n_dof_machines(design_n, task_offsets):
     """J_c = J_{n+1} (A J_{n+1})⁻¹ B of the analytic model, from the constraints alone."""
     from pkmkit.analytic import closed_loop_jacobian, jacobian_A, jacobian_B1
-    from pkmkit.kinematics import passive_jacobian, platform_pose
+    from pkmkit.kinematics import passive_jacobian, rus_pose
 
     machine = ConstraintMachine.from_folder(design_n, REPO_MODELS / design_n.name)
     legs = PinocchioMachine(design_n)
     for task in [task_sample(design_n, task_offsets), *random_reachable_tasks(design_n, 2, 5)]:
         J_c = machine.closed_loop_jacobian(task, legs)
-        pose, _, q = platform_pose(design_n, task)
+        pose, _, q = rus_pose(design_n, task)
         kin = inverse_kinematics(design_n, pose)
         J_real = passive_jacobian(design_n, q)[:, design_n.passive_leg.real]
         expected = closed_loop_jacobian(jacobian_A(kin), jacobian_B1(kin), J_real, 1e6)

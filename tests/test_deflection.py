@@ -14,7 +14,7 @@ from pkmkit.analysis.deflection import LINEAR_LIMIT, deflection
 from pkmkit.cli import main
 from pkmkit.design.loader import models_dir
 from pkmkit.errors import InvalidDesign, InvalidParameter
-from pkmkit.routes import reference_task, stiffness
+from pkmkit.registry import reference_task, stiffness
 from pkmkit.spatial.reference_point import compliance_at, stiffness_at
 
 MACHINES = ["rus6", "rus3p", "stewart", "tricept"]
@@ -35,7 +35,7 @@ def test_change_of_reference_point_is_the_rigid_body_transfer(name):
     by C w; the tool then moves by v + ω × r. compliance_at gives the same, and
     stiffness_at is its inverse, for K from every route family."""
     design = pkmkit.load_design(name)
-    result = stiffness(design, None, 1e5)
+    result = stiffness(design, None, k_link=1e5)
     rng = np.random.default_rng(4)
     r = rng.uniform(-0.2, 0.2, 3)
     C_tool = compliance_at(result.compliance, r)
@@ -71,7 +71,7 @@ def test_tool_deflection_from_a_design_file(name, tmp_path):
     centre = deflection(design, task, wrench, "platform", 1e5)
     r = moved.pose.rotation @ np.array(tool)
     np.testing.assert_allclose(moved.point, moved.pose.position + r, atol=1e-15)
-    result = stiffness(design, task, 1e5)
+    result = stiffness(design, task, k_link=1e5)
     from pkmkit.spatial.pose import BOOK_AXES, CARTESIAN_AXES, reorder
 
     book = reorder(wrench, CARTESIAN_AXES, BOOK_AXES)

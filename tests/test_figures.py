@@ -184,10 +184,10 @@ def test_streamed_map_deflections_equal_the_whole_batch(name):
     """A map's tool deflections, computed chunk by chunk as the map streams, equal
     :func:`pkmkit.analysis.deflection.tool_deflections` over the whole grid's batch; the
     platform's weight (None) and a wrench side by side."""
+    from pkmkit import batch_stiffness
     from pkmkit.analysis.deflection import tool_deflections
-    from pkmkit.batch import batch_stiffness
+    from pkmkit.analysis.workspace import workspace_grid
     from pkmkit.outputs.maps import map_values
-    from pkmkit.routes import workspace_grid
 
     design = load_design(name)
     tasks = workspace_grid(design, 7)[-1]

@@ -12,7 +12,7 @@ import pkmkit
 from pkmkit.analysis.deflection import deflection
 from pkmkit.analysis.indices import stiffness_indices, stiffness_indices_batch
 from pkmkit.cli import main
-from pkmkit.routes import reference_task, stiffness
+from pkmkit.registry import reference_task, stiffness
 
 MACHINES = ["rus6", "rus5p", "rus4p", "rus3p", "stewart_beams", "tricept"]
 
@@ -24,7 +24,7 @@ def test_indices_are_the_extremes_of_directional_stiffness(name):
     weakest and the stiffest index, and the weakest direction realises it, under a real
     load through `deflection`."""
     design = pkmkit.load_design(name)
-    result = stiffness(design, None, 1e5)
+    result = stiffness(design, None, k_link=1e5)
     found = stiffness_indices(result.compliance)
     rng = np.random.default_rng(2)
     weak, stiff = found.translational
@@ -56,7 +56,9 @@ def test_a_rigidly_held_direction_is_infinitely_stiff(capsys):
     rigid = stiffness_indices(stiffness(design).compliance)
     assert np.isinf(rigid.translational[1]) and np.isfinite(rigid.translational[0])
     assert abs(rigid.translational_directions[1, -1]) > 1 - 1e-9  # the stiffest is y
-    assert np.isfinite(stiffness_indices(stiffness(design, None, 1e5).compliance).translational[1])
+    assert np.isfinite(
+        stiffness_indices(stiffness(design, None, k_link=1e5).compliance).translational[1]
+    )
     task = [str(v) for v in reference_task(design)]
     task[2:] = [str(np.degrees(float(v))) for v in task[2:]]
     assert main(["stiffness", "rus4p", "--pose", *task, "--json"]) == 0
@@ -76,7 +78,7 @@ def test_batched_and_map_indices_equal_the_single_pose_ones(name):
 
     mapped = map_values(design, tasks, 1e5, show_progress=False)
     for row, task in enumerate(tasks):
-        single = stiffness_indices(stiffness(design, task, 1e5).compliance)
+        single = stiffness_indices(stiffness(design, task, k_link=1e5).compliance)
         np.testing.assert_allclose(found["translational"][row], single.translational, rtol=1e-9)
         np.testing.assert_allclose(found["rotational"][row], single.rotational, rtol=1e-9)
         np.testing.assert_allclose(mapped["translational"][row], single.translational, rtol=1e-9)

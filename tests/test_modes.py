@@ -14,7 +14,7 @@ from pkmkit.cli import main
 from pkmkit.design.inertia import PlatformMass
 from pkmkit.design.loader import models_dir
 from pkmkit.errors import InvalidDesign
-from pkmkit.routes import stiffness
+from pkmkit.registry import stiffness
 from pkmkit.spatial.pose import rotation_log
 
 MASS = "\n[platform_mass]\nmass = 40.0\ncentre = [0.01, -0.02, -0.05]\ninertia = [0.9, 1.1, 1.4, 0.05, -0.02, 0.03]\n"
@@ -32,7 +32,7 @@ def test_frequencies_are_the_generalised_eigenvalues_of_K_and_M(name, tmp_path):
     against pkmkit's from C; shapes M-orthonormal, K φ = ω² M φ, and no trial motion has
     a Rayleigh quotient below the lowest ω²."""
     design = _with_mass(name, tmp_path)
-    result = stiffness(design, None, 1e5)
+    result = stiffness(design, None, k_link=1e5)
     found = natural_modes(design, None, 1e5)
     M = found.mass_matrix
     expected = np.sqrt(scipy.linalg.eigh(result.stiffness, M, eigvals_only=True)) / (2 * np.pi)

@@ -12,7 +12,7 @@ from pkmkit.design.beam import cantilever_compliance
 from pkmkit.errors import SingularConfiguration
 from pkmkit.msa import msa_stiffness
 from pkmkit.msa.elements import beam_element_stiffness
-from pkmkit.routes import stiffness
+from pkmkit.registry import stiffness
 from pkmkit.screw import screw_stiffness
 
 CHAIN_DESIGNS = [
@@ -73,14 +73,14 @@ def test_beam_element_fixed_at_one_end_is_the_cantilever(shear):
 
 def test_msa_is_a_route(capsys):
     design = pkmkit.load_design("stewart_beams")
-    assert stiffness(design, None, None, "msa").method == "msa"
+    assert stiffness(design, None, k_link=None, method="msa").method == "msa"
     from pkmkit.cli import main
 
     assert main(["stiffness", "stewart", "--pose", "0", "0", "0.7", "0", "0", "0",
                  "--method", "msa", "--json"]) == 0  # fmt: skip
     assert '"method": "msa"' in capsys.readouterr().out
     with pytest.raises(pkmkit.InvalidParameter, match="msa"):
-        stiffness(pkmkit.load_design("rus6"), None, None, "msa")
+        stiffness(pkmkit.load_design("rus6"), None, k_link=None, method="msa")
 
 
 def test_msa_refuses_a_mechanism():

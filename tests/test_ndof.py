@@ -15,7 +15,7 @@ from pkmkit import (
 )
 from pkmkit.analytic import jacobian_A, jacobian_B1
 from pkmkit.cli import main
-from pkmkit.kinematics import chain_forward, passive_jacobian, platform_pose
+from pkmkit.kinematics import chain_forward, passive_jacobian, rus_pose
 from pkmkit.outputs.tables import stiffness_table, table_json
 from pkmkit.spatial.pose import BOOK_AXES
 
@@ -82,7 +82,7 @@ def test_J_n1_matches_finite_differences_of_the_passive_leg(design_n, task_offse
     """Columns of J_{n+1} (6.48) are the platform twists of the real joints.
 
     h = 1e-6: truncation ~h² and rounding ~1e-16/h, so 1e-8 is safe."""
-    _, _, q = platform_pose(design_n, task_sample(design_n, task_offsets))
+    _, _, q = rus_pose(design_n, task_sample(design_n, task_offsets))
     J = passive_jacobian(design_n, q)
     h = 1e-6
     for k in range(6):
@@ -96,7 +96,7 @@ def test_J_n1_matches_finite_differences_of_the_passive_leg(design_n, task_offse
 def test_actuated_rates_match_finite_differences_of_the_ik(design_n, task_offsets):
     """θ̇ = B⁻¹ A J_{n+1} θ̇_{n+1}: each passive-leg rate, through both IKs."""
     task = task_sample(design_n, task_offsets)
-    pose, _, q = platform_pose(design_n, task)
+    pose, _, q = rus_pose(design_n, task)
     kin = inverse_kinematics(design_n, pose)
     real = design_n.passive_leg.real
     rates = np.linalg.solve(
@@ -109,7 +109,7 @@ def test_actuated_rates_match_finite_differences_of_the_ik(design_n, task_offset
         angles = []
         for sign in (1, -1):
             moved = chain_forward(design_n.passive_leg, q + sign * step, design_n.reference_pose)[0]
-            moved_q = platform_pose(design_n, moved)[2]
+            moved_q = rus_pose(design_n, moved)[2]
             np.testing.assert_allclose(moved_q, q + sign * step, atol=1e-10)
             angles.append(inverse_kinematics(design_n, moved).theta1)
         np.testing.assert_allclose((angles[0] - angles[1]) / (2 * h), rates[:, column], atol=1e-8)
@@ -117,11 +117,11 @@ def test_actuated_rates_match_finite_differences_of_the_ik(design_n, task_offset
 
 def test_passive_ik_round_trip(design_n, task_offsets):
     task = task_sample(design_n, task_offsets)
-    pose, solved_task, q = platform_pose(design_n, task)
+    pose, solved_task, q = rus_pose(design_n, task)
     np.testing.assert_allclose(solved_task, task, atol=1e-14)
     if "y" not in design_n.task_coordinates:
         assert abs(pose.position[1]) < 1e-14  # rus4p stays in the xz-plane
-    again = platform_pose(design_n, pose)
+    again = rus_pose(design_n, pose)
     np.testing.assert_allclose(again[2], q, atol=1e-10)
 
 

@@ -54,10 +54,10 @@ def test_one_newton_solver_for_one_and_many_poses(design_n):
     """The batched solver gives each row what it gives that row alone, and keeps for
     every failed row the quantity and the value that show why."""
     from pkmkit import UnreachablePose
-    from pkmkit.kinematics import platform_pose, solve_passive_leg
+    from pkmkit.kinematics import rus_pose, solve_passive_leg
 
     names = design_n.task_coordinates
-    reference = platform_pose(design_n)[1]
+    reference = rus_pose(design_n)[1]
     rng = np.random.default_rng(3)
     good = reference + rng.uniform(-0.01, 0.01, (5, len(names)))
     below = reference.copy()
@@ -69,7 +69,7 @@ def test_one_newton_solver_for_one_and_many_poses(design_n):
     for row in range(5):
         alone = solve_passive_leg(design_n, tasks[row][None])
         np.testing.assert_allclose(batch.q[row], alone.q[0], atol=1e-14)
-        pose, _, q = platform_pose(design_n, tasks[row])
+        pose, _, q = rus_pose(design_n, tasks[row])
         np.testing.assert_allclose(q, batch.q[row], atol=1e-14)
         np.testing.assert_allclose(task_values(pose, names), tasks[row], atol=1e-12)
     error = batch.error(5)
@@ -78,7 +78,7 @@ def test_one_newton_solver_for_one_and_many_poses(design_n):
     assert error.leg is None and error.quantity == "task residual"
     assert batch.error(0) is None
     with pytest.raises(UnreachablePose, match=r"the passive leg: z = -0\.2"):
-        platform_pose(design_n, below)
+        rus_pose(design_n, below)
 
 
 @pytest.mark.parametrize("axis", [["a", 1, 2], [1, 2], [0.0, float("nan"), 1.0], "xyz"])

@@ -47,10 +47,10 @@ def _rel(a, b):
 
 def test_A_B_B2_equal_analytic(any_machine, design, task_offsets):
     """Rounding level agreement; 1e-10 leaves room for the conditioning of the solves."""
-    from pkmkit.kinematics import platform_pose
+    from pkmkit.kinematics import rus_pose
 
     for task in _tasks(design, task_offsets):
-        p = platform_pose(design, task)[0]
+        p = rus_pose(design, task)[0]
         kin = inverse_kinematics(design, p)
         A, B1, B2 = any_machine.jacobians(any_machine.platform(task)[0])
         assert _rel(A, jacobian_A(kin)) < 1e-10

@@ -18,7 +18,7 @@ from pkmkit import (
     load_design,
 )
 from pkmkit.core.validate import STIFFNESS_RANGE
-from pkmkit.kinematics import passive_jacobian, platform_pose
+from pkmkit.kinematics import passive_jacobian, rus_pose
 from singular_poses import rus6_singular_yaw
 
 K_LINKS = [1e-3, 1e0, 1e3, 1e6, 1e9, 1e12, 1e16, None]
@@ -86,14 +86,14 @@ def test_stiffness_range_is_the_tested_one():
 
 def _stretch_height(design):
     """The height above the reference where the legs reach full stretch (H_i = 0)."""
-    names, reference = design.task_coordinates, platform_pose(design)[1]
+    names, reference = design.task_coordinates, rus_pose(design)[1]
     z = names.index("z")
 
     def reached(height):
         task = reference.copy()
         task[z] = height
         try:
-            pose = platform_pose(design, task)[0]
+            pose = rus_pose(design, task)[0]
             return inverse_kinematics(design, pose).H.min() >= 0
         except UnreachablePose:
             return False
@@ -120,7 +120,7 @@ def test_near_full_stretch_accurate_flagged_or_refused(design, k_link):
             assert err.matrix.startswith("B ") or err.matrix.startswith("A")
             verdicts.append("refused")
             continue
-        pose, _, q = platform_pose(design, task)
+        pose, _, q = rus_pose(design, task)
         J_prime = None if q is None else passive_jacobian(design, q)
         K, C = mp_reference.stiffness_at(design, pose, J_prime, k_link)
         assert _rel(result.compliance, C) < 1e-8, (distance, result.condition_B)

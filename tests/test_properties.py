@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from pkmkit import PinocchioMachine, Pose, analytic_stiffness, inverse_kinematics
 from pkmkit.design import design_from_dict
-from pkmkit.kinematics import platform_pose
+from pkmkit.kinematics import rus_pose
 from strategies import designs, poses, rotated_data
 
 K_LINKS = st.sampled_from([None, 1e2, 1e3, 1e4, 1e5, 1e6, 1e8])
@@ -135,7 +135,7 @@ def test_ik_then_forward_kinematics_returns_the_pose(data):
     if design.passive_leg is not None:
         from pkmkit.kinematics import chain_forward
 
-        q = platform_pose(design, pose)[2]
+        q = rus_pose(design, pose)[2]
         again = chain_forward(design.passive_leg, q, design.reference_pose)[0]
         np.testing.assert_allclose(again.position, pose.position, atol=1e-12)
         np.testing.assert_allclose(again.rotation, pose.rotation, atol=1e-12)

@@ -16,7 +16,7 @@ from pkmkit import Pose, load_design
 from pkmkit.cli import main
 from pkmkit.design.arm import ARMS, ArmDesign
 from pkmkit.pinocchio import SerialArm
-from pkmkit.routes import stiffness
+from pkmkit.registry import stiffness
 from pkmkit.spatial.pose import CARTESIAN_AXES, reorder
 
 
@@ -109,8 +109,9 @@ def test_fk_cli_on_chains(capsys):
 def test_arm_maps_are_around_the_ready_pose(name):
     """An arm's workspace ranges are offsets from its ready end-effector pose: the map's
     grid is centred there, and every pose of it is reached with a finite stiffness."""
+    from pkmkit.analysis.workspace import workspace_ranges
     from pkmkit.outputs.maps import compute_map
-    from pkmkit.routes import reference_task, workspace_ranges
+    from pkmkit.registry import reference_task
 
     design = load_design(name)
     reference = dict(zip(design.task_coordinates, reference_task(design)))

@@ -6,8 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pkmkit import PinocchioMachine, SingularConfiguration, analytic_stiffness, load_design
-from pkmkit.batch import batch_stiffness
+from pkmkit import (
+    PinocchioMachine,
+    SingularConfiguration,
+    analytic_stiffness,
+    batch_stiffness,
+    load_design,
+)
 from pkmkit.batch.kernel import kernel_available
 from pkmkit.batch.pinocchio import PinocchioBatch
 from pkmkit.statics.result import DEFAULT_FLAG_LIMIT, SINGULAR

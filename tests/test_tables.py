@@ -9,7 +9,7 @@ import pytest
 
 from pkmkit import load_design
 from pkmkit.outputs.tables import TABLE_K_LINKS, render_table, stiffness_table, table_json
-from pkmkit.routes import reference_task
+from pkmkit.registry import reference_task
 
 # Table 6.1 as printed (K_actuator = 1000 N·m/rad). Columns Kx Ky Kz (N/m), Kθx Kθy
 # (N·m/rad); rows K_link = 10^3 ... 10^10 and rigid. Typed in from the chapter.

@@ -232,7 +232,7 @@ def test_arm_pages_show_the_stick_figure(name, tmp_path, chromium):
     compliance ellipsoid."""
     from pkmkit import load_design
     from pkmkit.outputs.viewer import MachineViewer
-    from pkmkit.routes import reference_task
+    from pkmkit.registry import reference_task
 
     design = load_design(name)
     task = reference_task(design) + np.array([0.03, -0.02, 0.02, 0.0, 0.0, 0.0])

@@ -7,12 +7,18 @@ independent routes that agree to rounding: the book's closed forms
 (:mod:`pkmkit.analytic`), the product of exponentials of joint screws
 (:mod:`pkmkit.screw`), URDF models in Pinocchio with the virtual-joint method and with
 loop-closure constraints (:mod:`pkmkit.pinocchio`), and matrix structural analysis
-(:mod:`pkmkit.msa`); :mod:`pkmkit.batch` evaluates many poses at once.
+(:mod:`pkmkit.msa`); :mod:`pkmkit.registry` chooses the route of a design, and
+:func:`stiffness` and :func:`batch_stiffness` are the entry points for every design.
 """
 
+from __future__ import annotations
+
+import warnings
+from importlib.metadata import PackageNotFoundError, version
+from typing import Any
+
 from .analytic import analytic_stiffness
-from .batch import batch_stiffness
-from .design import LegDesign, MachineDesign, available_designs, load_design
+from .design import Design, LegDesign, RusDesign, available_designs, load_design
 from .errors import (
     InvalidDesign,
     InvalidParameter,
@@ -24,40 +30,71 @@ from .errors import (
     UnknownMechanism,
     UnreachablePose,
 )
-from .kinematics import LegKinematics, inverse_kinematics, platform_pose
+from .kinematics import LegKinematics, inverse_kinematics
 from .pinocchio import ConstraintMachine, PinocchioMachine, pinocchio_stiffness
+from .registry import (
+    Route,
+    batch_stiffness,
+    iter_batches,
+    platform_pose,
+    reference_task,
+    route,
+    stiffness,
+)
 from .spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose
 from .statics.result import BatchResult, StiffnessResult
 from .statics.vjm import virtual_joint_stiffness
 
-__version__ = "0.1.0"
+try:
+    __version__ = version("pkmkit")
+except PackageNotFoundError:  # pragma: no cover - a source tree that was never installed
+    __version__ = "0+unknown"
 
 __all__ = [
     "BOOK_AXES",
     "CARTESIAN_AXES",
     "BatchResult",
     "ConstraintMachine",
+    "Design",
     "InvalidDesign",
     "InvalidParameter",
     "LegDesign",
     "LegKinematics",
-    "MachineDesign",
     "ModelFileError",
     "NumericalFailure",
     "OutputError",
     "PinocchioMachine",
     "PkmError",
     "Pose",
+    "Route",
+    "RusDesign",
     "SingularConfiguration",
     "StiffnessResult",
     "UnknownMechanism",
     "UnreachablePose",
+    "__version__",
     "analytic_stiffness",
     "available_designs",
     "batch_stiffness",
     "inverse_kinematics",
+    "iter_batches",
     "load_design",
     "pinocchio_stiffness",
     "platform_pose",
+    "reference_task",
+    "route",
+    "stiffness",
     "virtual_joint_stiffness",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    """``MachineDesign``, the R-U-S design class's name before 0.2, with a warning."""
+    if name == "MachineDesign":
+        warnings.warn(
+            "pkmkit.MachineDesign is now pkmkit.RusDesign; the old name goes in 0.3",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return RusDesign
+    raise AttributeError(f"module 'pkmkit' has no attribute {name!r}")

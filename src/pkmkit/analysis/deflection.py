@@ -22,22 +22,21 @@ from typing import Literal
 import numpy as np
 
 from ..core.validate import check_option
-from ..design.chain import ChainDesign
 from ..design.inertia import GRAVITY, platform_mass_of
 from ..errors import InvalidParameter
-from ..kinematics.platform import PoseInput
-from ..routes import Method, stiffness
+from ..registry import Method, route, stiffness
 from ..spatial.pose import (
     BOOK_AXES,
     CARTESIAN_AXES,
     Pose,
+    PoseInput,
     reorder,
     rotation_log,
     rotation_rpy,
     rpy_from_rotation,
 )
 from ..statics.result import BatchResult, StiffnessResult
-from .loaded import LoadedEquilibrium, loaded_equilibrium
+from .loaded import EQUILIBRIUM_KINDS, LoadedEquilibrium, loaded_equilibrium
 
 __all__ = [
     "AT_POINTS",
@@ -99,7 +98,7 @@ def with_equilibrium(moved: Deflection, design, k_link: float | None, tool) -> D
     Raises:
         UnreachablePose: where the machine has no equilibrium under the load.
     """
-    if moved.linear or not isinstance(design, ChainDesign):
+    if moved.linear or design.kind not in EQUILIBRIUM_KINDS:
         return moved
     local = np.asarray(tool if moved.at == "tool" else (0.0, 0.0, 0.0), dtype=float)
     found = loaded_equilibrium(design, moved.pose, moved.wrench, k_link, local)
@@ -171,7 +170,7 @@ def deflection(
     :func:`deflection_of`), its stiffness by the route ``method``; beyond the linear
     model, that of the loaded equilibrium for chain designs (:func:`with_equilibrium`)."""
     check_option("at", at, AT_POINTS)
-    result = stiffness(design, pose, k_link, method)
+    result = stiffness(design, pose, k_link=k_link, method=method)
     tool = tool_point(design)
     moved = deflection_of(result, wrench, tool, machine_size(design, result), at)
     return with_equilibrium(moved, design, k_link, tool)
@@ -204,7 +203,7 @@ def self_weight(
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.
     """
-    result = stiffness(design, pose, k_link, method)
+    result = stiffness(design, pose, k_link=k_link, method=method)
     tool = tool_point(design)
     weight = weight_at_tool(design, result.pose)
     moved = deflection_of(result, weight, tool, machine_size(design, result), "tool")
@@ -255,21 +254,8 @@ def _xyz_rpy(design, tasks: np.ndarray) -> np.ndarray:
     tasks = np.asarray(tasks, dtype=float)
     if tasks.shape[1] == 6:
         return tasks
-    from ..kinematics.platform import solve_constraining_leg, solve_passive_leg
-
     with np.errstate(invalid="ignore"):
-        if isinstance(design, ChainDesign):
-            leg = design.constraining_leg
-            solution = solve_constraining_leg(
-                leg,
-                leg.closing,
-                design.task_coordinates,
-                design.reference_pose,
-                tasks,
-                label=leg.name,
-            )
-        else:
-            solution = solve_passive_leg(design, tasks)
-    full = np.concatenate([solution.positions, rpy_from_rotation(solution.rotations)], axis=1)
-    full[~solution.reached] = np.nan
+        positions, rotations, reached = route(design).complete_poses(tasks)
+    full = np.concatenate([positions, rpy_from_rotation(rotations)], axis=1)
+    full[~reached] = np.nan
     return full

@@ -35,14 +35,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.validate import check_stiffness
+from ..design.base import DesignKind, require_kind
 from ..design.chain import Chain, ChainDesign
 from ..errors import InvalidParameter, UnreachablePose
 from ..kinematics.chains import chain_pose
-from ..kinematics.platform import PoseInput
 from ..kinematics.screws import chain_forward_batch
-from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder, rotation_log, skew
+from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose, PoseInput, reorder, rotation_log, skew
 
-__all__ = ["LoadedEquilibrium", "loaded_equilibrium"]
+__all__ = ["EQUILIBRIUM_KINDS", "LoadedEquilibrium", "loaded_equilibrium"]
+
+EQUILIBRIUM_KINDS: tuple[DesignKind, ...] = ("chain",)
+"""The kinds of design whose loaded equilibrium is modelled: chain designs, whose every
+joint is a screw of its own."""
 
 TOLERANCE = 1e-12
 """Closure (m, rad) and joint balance (relative to the joint loads) of each leg."""
@@ -160,8 +164,7 @@ def loaded_equilibrium(
             leg (give ``k_link``), or a bad wrench.
         UnreachablePose: where Newton fails (the load is beyond what the machine holds).
     """
-    if not isinstance(design, ChainDesign):
-        raise InvalidParameter("design", design.name, "the loaded equilibrium is for chain designs")
+    require_kind(design, *EQUILIBRIUM_KINDS, what="the loaded equilibrium")
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     load = np.asarray(wrench, dtype=float).ravel()
     if load.shape != (6,) or not np.all(np.isfinite(load)):

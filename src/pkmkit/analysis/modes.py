@@ -25,9 +25,8 @@ import numpy as np
 
 from ..design.inertia import platform_mass_of
 from ..errors import InvalidParameter
-from ..kinematics.platform import PoseInput
-from ..routes import Method, stiffness
-from ..spatial.pose import Pose
+from ..registry import Method, stiffness
+from ..spatial.pose import Pose, PoseInput
 from ..statics.result import StiffnessResult
 
 __all__ = ["Modes", "modes_of", "natural_modes"]
@@ -91,7 +90,7 @@ def natural_modes(
         InvalidDesign: for a design without ``[platform_mass]``.
     """
     mass = platform_mass_of(design)
-    result = result or stiffness(design, pose, k_link, method)
+    result = result or stiffness(design, pose, k_link=k_link, method=method)
     if not legs:
         M = mass.spatial_inertia(result.pose)
         frequencies, shapes = modes_of(result.compliance, M)

@@ -9,7 +9,7 @@ It chains the closed-form inverse kinematics, the matrices of
 * passive leg, rigid links: C of (6.78) (rank n) and no finite K;
 * passive leg, flexible links: K of (6.97) and its exact inverse.
 
-The batched route (:mod:`pkmkit.batch.analytic`) calls the same formulas on stacks.
+The batched route (:mod:`pkmkit.batch.rus_numpy`) calls the same formulas on stacks.
 """
 
 from __future__ import annotations
@@ -17,15 +17,16 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.validate import check_stiffness
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..kinematics.legs import inverse_kinematics
-from ..kinematics.platform import PoseInput, passive_jacobian, platform_pose
+from ..kinematics.platform import passive_jacobian, rus_pose
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     condition_A,
     condition_AJ,
 )
+from ..spatial.pose import PoseInput
 from ..statics.result import StiffnessResult
 from .jacobians import check_actuation, jacobian_A, leg_b1, leg_b2
 from .ndof import compliance_ndof, mobility_map, stiffness_flexible, virtual_residual
@@ -35,7 +36,7 @@ __all__ = ["analytic_stiffness"]
 
 
 def analytic_stiffness(
-    design: MachineDesign,
+    design: RusDesign,
     pose: PoseInput = None,
     k_link: float | None = None,
     limit: float = DEFAULT_CONDITION_LIMIT,
@@ -44,7 +45,7 @@ def analytic_stiffness(
 
     Args:
         design: The machine.
-        pose: See :func:`~pkmkit.kinematics.platform.platform_pose`.
+        pose: See :func:`~pkmkit.kinematics.platform.rus_pose`.
         k_link: Lumped link stiffness (N·m/rad); ``None`` for rigid links.
         limit: Largest accepted condition number of A, B (or A·J_{n+1}).
 
@@ -54,7 +55,7 @@ def analytic_stiffness(
         SingularConfiguration: where A, B (or A·J_{n+1}) is past ``limit``.
     """
     k_link = check_stiffness("k_link", k_link, allow_none=True)
-    pose, task, q = platform_pose(design, pose)
+    pose, task, q = rus_pose(design, pose)
     kin = inverse_kinematics(design, pose)
     cond_B = check_actuation(kin, limit)
     A = jacobian_A(kin)

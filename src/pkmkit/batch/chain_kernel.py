@@ -29,14 +29,22 @@ import numpy as np
 
 from ..design.chain import ChainDesign
 from ..errors import InvalidParameter
+from ..statics.result import OK, SINGULAR, UNREACHABLE
 from .chain_forward import chain_forward, rotation_error, sincos_step
 from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
 from .first_step import packed_curvature, second_order_step
 from .memo import per_design
+from .scaffold import (
+    CLOSURE_EXACT,
+    CURVATURE_STEP,
+    NEWTON_ITERATIONS,
+    NEWTON_TOLERANCE,
+    compile_kernel,
+    mark_failed,
+    thread_chunks,
+)
 
 __all__ = ["chain_kernel_applies", "chain_kernel_evaluate"]
-
-_compiled = None
 
 
 def chain_kernel_applies(design: ChainDesign) -> bool:
@@ -94,7 +102,7 @@ def _kernel(
             rotation_error(Rt, ref_R, e0, D3)
             for i in range(3):
                 e0[3 + i] = pt[i] - ref_p[i]
-            state, first, worst_B = 0, np.nan, 1.0
+            state, first, worst_B = OK, np.nan, 1.0
             for leg in range(n_legs):
                 n = counts[leg]
                 q[:] = 0.0
@@ -104,14 +112,14 @@ def _kernel(
                 for c in range(6):
                     sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
                 residual = np.inf
-                for _ in range(40):
+                for _ in range(NEWTON_ITERATIONS):
                     chain_forward(
                         screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3
                     )
                     residual = 0.0
                     for k in range(6):
                         residual = max(residual, abs(e[k]))
-                    if residual <= 1e-14:
+                    if residual <= CLOSURE_EXACT:
                         break
                     for r in range(6):
                         for c in range(6):
@@ -121,10 +129,10 @@ def _kernel(
                     lu_solve6(M, piv6, e, step)
                     for c in range(6):
                         sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
-                if not residual <= 1e-12:
-                    state = 1
+                if not residual <= NEWTON_TOLERANCE:
+                    state = UNREACHABLE
                     break
-                if residual > 1e-14:  # J is from before the last step
+                if residual > CLOSURE_EXACT:  # J is from before the last step
                     chain_forward(
                         screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3
                     )
@@ -139,7 +147,7 @@ def _kernel(
                         M[c, r] *= inverse_norm
                 value = frobenius_inverse6(M, A6, piv6, inv6)
                 if not value <= limit:
-                    state, first = 2, value
+                    state, first = SINGULAR, value
                     break
                 # The free wrench is reciprocal to the five passive twists: the actuated
                 # joint's column of M⁻¹ (rows [ω; v/L] of the closing joints), back in
@@ -157,7 +165,7 @@ def _kernel(
                 value = np.inf if cosine == 0 else 1.0 / (cosine * cosine)
                 worst_B = max(worst_B, value)
                 if not value <= limit:
-                    state, first = 2, value
+                    state, first = SINGULAR, value
                     break
                 energy = 0.0
                 for s in range(n_springs[leg]):
@@ -166,7 +174,7 @@ def _kernel(
                         work += w[r] * J[r, springs[leg, s]]
                     energy += c_springs[leg, s] * work * work
                 if not energy > 0:
-                    state, first = 2, np.inf
+                    state, first = SINGULAR, np.inf
                     break
                 weight = 1.0 / energy
                 for r in range(6):
@@ -180,38 +188,21 @@ def _kernel(
                 for r in range(6):
                     Wm[leg, r] *= inverse_norm
             status[p] = state
-            cond_B[p] = np.nan if state == 1 else worst_B
-            condition[p] = np.nan if state == 1 else first
-            if state == 0:
+            cond_B[p] = np.nan if state == UNREACHABLE else worst_B
+            condition[p] = np.nan if state == UNREACHABLE else first
+            if state == OK:
                 value = frobenius_inverse6(Wm, A6, piv6, inv6)
                 condition[p] = value
                 if not value <= limit:
-                    state = 2
-                    status[p] = 2
-            if state != 0:
-                K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
+                    state = SINGULAR
+            if state != OK:
+                mark_failed(status, K, C, p, state, True)
                 continue
             frobenius_inverse6(Kp, A6, piv6, inv6)
             for r in range(6):
                 for c in range(6):
                     K[p, r, c] = 0.5 * (Kp[r, c] + Kp[c, r])
                     C[p, r, c] = 0.5 * (inv6[r, c] + inv6[c, r])
-
-
-def _compile():
-    global _compiled
-    if _compiled is None:
-        _compiled = numba.njit(
-            parallel=True, cache=True, error_model="numpy", fastmath={"contract"}
-        )(_kernel)
-    return _compiled
-
-
-_CURVATURE_STEP = 1e-3
-"""Joint step (rad or m) of the second differences of the legs' pose coordinates at
-q = 0: truncation O(step²) ≈ 1e-6 and rounding ≈ ε/step² ≈ 1e-10 of the second-order
-term, which only shifts the first Newton iterate."""
 
 
 @per_design
@@ -224,7 +215,7 @@ def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
     from ..kinematics.screws import chain_forward_batch
     from ..spatial.pose import rotation_log
 
-    reference, h = design.reference_pose, _CURVATURE_STEP
+    reference, h = design.reference_pose, CURVATURE_STEP
     first_step = np.empty((len(design.legs), 6, 6))
     curvature = np.empty((len(design.legs), 21, 6))  # the 21 pairs a ≤ b
     signs = np.array([[1, 1], [1, -1], [-1, 1], [-1, -1]], dtype=float)
@@ -278,7 +269,7 @@ def chain_kernel_evaluate(
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, cond_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    _compile()(
+    compile_kernel("chain", lambda: _kernel)(
         np.ascontiguousarray(tasks, dtype=float),
         screws,
         counts,
@@ -291,7 +282,7 @@ def chain_kernel_evaluate(
         np.array(design.reference_pose.rotation),
         first_step,
         curvature,
-        min(N, 64 * numba.get_num_threads()),
+        thread_chunks(N),
         float(design.length_scale),
         float(limit),
         K,

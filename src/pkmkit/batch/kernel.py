@@ -1,7 +1,7 @@
 """A compiled kernel (numba) of the batched route for machines of six legs without a
 passive leg.
 
-It does, pose by pose and in parallel, what :mod:`pkmkit.batch.analytic` does with
+It does, pose by pose and in parallel, what :mod:`pkmkit.batch.rus_numpy` does with
 NumPy stacks: the inverse kinematics (6.29)–(6.37), the rows of A (6.6), b_i1 and b_i2
 (6.11), the checks of :mod:`pkmkit.numerics.linalg` (transmission of B, Frobenius condition of
 the dimensionless A), K = Aᵀ diag(1/c) A and C = A⁻¹ diag(c) A⁻ᵀ (6.22)–(6.23), with A
@@ -17,16 +17,18 @@ import math
 
 import numpy as np
 
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..errors import InvalidParameter
+from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE
 from .compiled import inverse6, numba, rotation_rpy_into
 from .compiled import numba_available as kernel_available
 from .rus_legs import leg_arrays, leg_row
+from .scaffold import compile_kernel, mark_failed, thread_chunks
 
 __all__ = ["kernel_applies", "kernel_available", "kernel_evaluate"]
 
 
-def kernel_applies(design: MachineDesign) -> bool:
+def kernel_applies(design: RusDesign) -> bool:
     """True when numba is installed and ``design`` has six legs and no passive leg."""
     return kernel_available() and design.n_legs == 6 and design.passive_leg is None
 
@@ -53,30 +55,28 @@ def _kernel(
         for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
             x, y, z = tasks[p, 0], tasks[p, 1], tasks[p, 2]
             rotation_rpy_into(R, tasks[p, 3], tasks[p, 4], tasks[p, 5])
-            state, worst_B = 0, 0.0
+            state, worst_B = OK, 0.0
             for k in range(6):
                 if not math.isfinite(tasks[p, k]):
-                    state = 1
-            for i in range(n if state == 0 else 0):
+                    state = UNREACHABLE
+            for i in range(n if state == OK else 0):
                 reached, transmission = leg_row(i, R, x, y, z, geometry, link, A, legs)
                 if not reached:
-                    state = 1
+                    state = UNREACHABLE
                     break
                 worst_B = max(worst_B, transmission)
                 if not transmission <= limit:
-                    state = 2
+                    state = SINGULAR
             status[p] = state
             condition_B[p] = worst_B
-            if state == 1:
+            if state == UNREACHABLE:
                 condition[p], condition_B[p] = np.nan, np.nan
-                K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
+                mark_failed(status, K, C, p, UNREACHABLE, True)
                 continue
             singular = not inverse6(A, LU, piv, X)  # X = A⁻¹, by LU
-            if state == 2 or singular:
-                status[p], condition[p] = 2, np.inf
-                K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
+            if state == SINGULAR or singular:
+                condition[p] = np.inf
+                mark_failed(status, K, C, p, SINGULAR, True)
                 continue
             # Frobenius condition of the dimensionless A: angular columns / R_p, rows unit.
             total = 0.0
@@ -92,9 +92,7 @@ def _kernel(
             cond = math.sqrt(6.0 * total)
             condition[p] = cond
             if not cond <= limit:
-                status[p] = 2
-                K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
+                mark_failed(status, K, C, p, SINGULAR, True)
                 continue
             # K = Aᵀ diag(1/c) A and C = X diag(c) Xᵀ, from the weighted rows and columns.
             for i in range(6):
@@ -114,36 +112,28 @@ def _kernel(
                     C[p, r, c] = c_rc
                     C[p, c, r] = c_rc
                     finite = finite and math.isfinite(k_rc) and math.isfinite(c_rc)
-            if not finite:  # NOT_FINITE, as the NumPy route marks it
-                status[p] = 3
-                K[p, :, :] = np.nan
-                C[p, :, :] = np.nan
-
-
-_compiled = None
+            if not finite:  # as the NumPy route marks it
+                mark_failed(status, K, C, p, NOT_FINITE, True)
 
 
 def kernel_evaluate(
-    design: MachineDesign, tasks: np.ndarray, k_link: float | None, limit: float
+    design: RusDesign, tasks: np.ndarray, k_link: float | None, limit: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """K, C, status, condition of A and of B of a chunk of tasks (x y z roll pitch yaw).
 
     Raises:
         InvalidParameter: without numba, or for a design the kernel does not handle.
     """
-    global _compiled
     if numba is None:  # pragma: no cover
         raise InvalidParameter("engine", "kernel", "the compiled kernel needs numba")
     if not kernel_applies(design):
         raise InvalidParameter(
             "engine", "kernel", f"'{design.name}': the kernel handles six legs, no passive leg"
         )
-    if _compiled is None:
-        _compiled = numba.njit(parallel=True, cache=True, fastmath=False)(_kernel)
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, condition_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    _compiled(
+    compile_kernel("rus6", lambda: _kernel)(
         np.array(tasks, dtype=float),
         leg_arrays(design),
         0.0 if k_link is None else 1.0 / k_link,
@@ -154,7 +144,7 @@ def kernel_evaluate(
         status,
         condition,
         condition_B,
-        min(N, 64 * numba.get_num_threads()),
+        thread_chunks(N),
     )
     return K, C, status, condition, condition_B
 

@@ -1,7 +1,7 @@
 """A compiled kernel (numba) of the batched route for R-U-S machines with a passive
 constraining leg (§6.3): rus5p, rus4p, rus3p and designs like them.
 
-Pose by pose and in parallel it does what :mod:`pkmkit.batch.analytic` does with NumPy
+Pose by pose and in parallel it does what :mod:`pkmkit.batch.rus_numpy` does with NumPy
 stacks: the passive leg's inverse kinematics by Newton on its real joints from the
 reference (:func:`pkmkit.kinematics.platform.solve_constraining_leg`: the product of
 exponentials of its screws, the tool-axis task coordinates and their Jacobian of
@@ -16,32 +16,38 @@ second copy of those formulas; the tests hold it to the single-pose analytic rou
 
 from __future__ import annotations
 
-import functools
 import math
 
 import numpy as np
 
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..errors import InvalidParameter
-from ..kinematics.platform import NEWTON_ITERATIONS, NEWTON_TOLERANCE
+from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE
 from .chain_forward import chain_forward, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba
 from .first_step import packed_curvature, second_order_step
 from .memo import per_design
 from .rus_legs import leg_arrays, leg_row
+from .scaffold import (
+    CURVATURE_STEP,
+    NEWTON_ITERATIONS,
+    NEWTON_TOLERANCE,
+    compile_kernel,
+    mark_failed,
+    thread_chunks,
+)
 
 __all__ = ["passive_kernel_applies", "passive_kernel_evaluate"]
 
 _TASKS = {"x": 0, "y": 1, "z": 2, "roll": 3, "pitch": 4}
 
 
-def passive_kernel_applies(design: MachineDesign) -> bool:
+def passive_kernel_applies(design: RusDesign) -> bool:
     """True for an R-U-S design with a passive leg of six joints, with numba."""
     leg = design.passive_leg
     return numba is not None and leg is not None and len(leg.joints) == 6
 
 
-@functools.cache
 def _make_kernel(n, nv, names, real, virtual):
     """The kernel for one structure of passive leg: ``n`` task coordinates (their codes
     ``names``), the indices of its ``real`` and ``virtual`` joints, all compile-time
@@ -82,22 +88,22 @@ def _make_kernel(n, nv, names, real, virtual):
             values, pt, piv = np.empty(5), np.zeros(3), np.empty(6, np.int64)
             T_inv, rows, columns, unit = np.empty((6, 6)), np.empty(6), np.empty(6), np.empty(6)
             for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
-                state = 0
+                state = OK
                 for k in range(n):
                     if not math.isfinite(tasks[p, k]) or (names[k] == 2 and tasks[p, k] <= 0.0):
-                        state = 1
+                        state = UNREACHABLE
                 # The passive leg: Newton on its real joints, the others held at 0.
                 q[:] = 0.0
                 sin_q[:] = 0.0
                 cos_q[:] = 1.0
                 residual, fresh = np.inf, False
-                if state == 0:  # at q = 0 the leg is at the reference: its first step is known
+                if state == OK:  # at q = 0 the leg is at the reference: its first step is known
                     for k in range(n):
                         error[k] = tasks[p, k] - reference_task[k]
                     second_order_step(first_step, curvature, error, n, unit, step)
                     for k in range(n):
                         sincos_step(q, sin_q, cos_q, real[k], step[k])
-                for _ in range(iterations - 1 if state == 0 else 0):
+                for _ in range(iterations - 1 if state == OK else 0):
                     chain_forward(
                         screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
                     )
@@ -143,38 +149,34 @@ def _make_kernel(n, nv, names, real, virtual):
                     for k in range(n):
                         sincos_step(q, sin_q, cos_q, real[k], step[k])
                     fresh = False
-                if state == 0 and not residual <= tolerance:
-                    state = 1
-                if state == 0:
+                if state == OK and not residual <= tolerance:
+                    state = UNREACHABLE
+                if state == OK:
                     for j in range(6):
                         if lengths[j] + q[j] <= 0.0:
-                            state = 1
-                if state == 0 and not fresh:  # J' and the pose at the final q
+                            state = UNREACHABLE
+                if state == OK and not fresh:  # J' and the pose at the final q
                     chain_forward(
                         screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
                     )
                 # The actuated legs at the pose the passive leg reached.
                 worst_B = 0.0
-                for i in range(n if state == 0 else 0):
+                for i in range(n if state == OK else 0):
                     reached, transmission = leg_row(
                         i, end3, -e[3], -e[4], -e[5], geometry, link, A, legs
                     )
                     if not reached:
-                        state = 1
+                        state = UNREACHABLE
                         break
                     worst_B = max(worst_B, transmission)
-                if state == 1:
-                    status[p], condition[p], condition_B[p] = 1, np.nan, np.nan
-                    if flexible:
-                        K[p, :, :] = np.nan
-                    C[p, :, :] = np.nan
+                if state == UNREACHABLE:
+                    condition[p], condition_B[p] = np.nan, np.nan
+                    mark_failed(status, K, C, p, UNREACHABLE, flexible)
                     continue
                 condition_B[p] = worst_B
                 if not worst_B <= limit:
-                    status[p], condition[p] = 2, np.inf
-                    if flexible:
-                        K[p, :, :] = np.nan
-                    C[p, :, :] = np.nan
+                    condition[p] = np.inf
+                    mark_failed(status, K, C, p, SINGULAR, flexible)
                     continue
                 # A·J_{n+1} (n×n) in S; its condition with rows, then columns, of unit length.
                 for k in range(n):
@@ -213,12 +215,9 @@ def _make_kernel(n, nv, names, real, virtual):
                         for c in range(n):
                             S_inv[k, c] = T_inv[k, c] * columns[k] * rows[c]
                 if not cond <= limit:
-                    status[p] = 2
-                    if flexible:
-                        K[p, :, :] = np.nan
-                    C[p, :, :] = np.nan
+                    mark_failed(status, K, C, p, SINGULAR, flexible)
                     continue
-                status[p] = 0
+                status[p] = OK
                 # G = J_{n+1} (A J_{n+1})⁻¹, 6×n; C = G diag(c) Gᵀ (6.78).
                 for r in range(6):
                     for c in range(n):
@@ -256,9 +255,8 @@ def _make_kernel(n, nv, names, real, virtual):
                         C[p, c, r] = value
                         finite = finite and math.isfinite(value)
                 if not flexible:
-                    if not finite:  # NOT_FINITE, as the NumPy route marks it
-                        status[p] = 3
-                        C[p, :, :] = np.nan
+                    if not finite:  # as the NumPy route marks it
+                        mark_failed(status, K, C, p, NOT_FINITE, False)
                     continue
                 # K of (6.97): J'⁻ᵀ diag(k at virtual joints) J'⁻¹ + Aᵀ diag(1/c) A.
                 # Rows v of J'⁻¹ for the virtual joints only: J'ᵀ x = e_v, by one LU of J'ᵀ.
@@ -266,9 +264,7 @@ def _make_kernel(n, nv, names, real, virtual):
                     for c in range(6):
                         LU[r, c] = J[c, r]
                 if not lu_factor6(LU, piv):  # J' singular: K is not finite
-                    status[p] = 3
-                    K[p, :, :] = np.nan
-                    C[p, :, :] = np.nan
+                    mark_failed(status, K, C, p, NOT_FINITE, True)
                     continue
                 for v in range(nv):
                     for r in range(6):
@@ -292,21 +288,13 @@ def _make_kernel(n, nv, names, real, virtual):
                         K[p, c, r] = value
                         finite = finite and math.isfinite(value)
                 if not finite:
-                    status[p] = 3
-                    K[p, :, :] = np.nan
-                    C[p, :, :] = np.nan
+                    mark_failed(status, K, C, p, NOT_FINITE, True)
 
-    return numba.njit(parallel=True, cache=True, error_model="numpy", fastmath={"contract"})(kernel)
-
-
-_CURVATURE_STEP = 1e-4
-"""Joint step (rad or m) of the central differences of the Newton matrix at q = 0: their
-error, O(step²), only shifts the first Newton iterate by ~1e-8 of the second-order
-term, which Newton then removes."""
+    return kernel
 
 
 @per_design
-def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _first_step(design: RusDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The passive leg's first Newton step from q = 0 (the reference pose) to order two
     in the task error δ (:mod:`pkmkit.batch.first_step`): M⁻¹ (M the Newton matrix at
     q = 0, n×n), ½ M⁻¹ H packed (H the second derivatives of the task coordinates by
@@ -319,14 +307,14 @@ def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarr
     real = list(leg.real)
     joints = np.zeros((1 + 2 * len(real), 6))
     for b, joint in enumerate(real):
-        joints[1 + 2 * b, joint], joints[2 + 2 * b, joint] = _CURVATURE_STEP, -_CURVATURE_STEP
+        joints[1 + 2 * b, joint], joints[2 + 2 * b, joint] = CURVATURE_STEP, -CURVATURE_STEP
     position, rotation, J = chain_forward_batch(leg, joints, design.reference_pose)
     matrices = task_jacobian_batch(rotation, names) @ J[:, :, real]
     inverse = np.linalg.inv(matrices[0])
     # H[k, a, b] = ∂M[k, a]/∂q_b
     H = np.stack(
         [
-            (matrices[1 + 2 * b] - matrices[2 + 2 * b]) / (2 * _CURVATURE_STEP)
+            (matrices[1 + 2 * b] - matrices[2 + 2 * b]) / (2 * CURVATURE_STEP)
             for b in range(len(real))
         ],
         axis=-1,
@@ -337,7 +325,7 @@ def _first_step(design: MachineDesign) -> tuple[np.ndarray, np.ndarray, np.ndarr
 
 
 def passive_kernel_evaluate(
-    design: MachineDesign, tasks: np.ndarray, k_link: float | None, limit: float
+    design: RusDesign, tasks: np.ndarray, k_link: float | None, limit: float
 ) -> tuple[np.ndarray | None, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """K (None for rigid links), C, status, condition of A·J_{n+1} and of B of a chunk
     of task rows (the design's task coordinates, SI).
@@ -351,9 +339,8 @@ def passive_kernel_evaluate(
         )
     leg = design.passive_leg
     names = tuple(_TASKS[name] for name in design.task_coordinates)
-    compiled = _make_kernel(
-        len(names), len(leg.virtual), names, tuple(leg.real), tuple(leg.virtual)
-    )
+    structure = (len(names), len(leg.virtual), names, tuple(leg.real), tuple(leg.virtual))
+    compiled = compile_kernel(("passive", *structure), lambda: _make_kernel(*structure))
     N = len(tasks)
     K = None if k_link is None else np.empty((N, 6, 6))
     C = np.empty((N, 6, 6))
@@ -371,7 +358,7 @@ def passive_kernel_evaluate(
         *_first_step(design),
         NEWTON_ITERATIONS,
         NEWTON_TOLERANCE,
-        min(N, 64 * numba.get_num_threads()),
+        thread_chunks(N),
         np.empty((0, 6, 6)) if K is None else K,
         C,
         status,

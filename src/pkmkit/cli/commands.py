@@ -9,22 +9,16 @@ import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..analysis.indices import stiffness_indices
+from ..analysis.workspace import MAX_RESOLUTION
 from ..core.validate import check_stiffness
-from ..design.chain import ChainDesign
-from ..design.machine import MachineDesign
+from ..design.base import Design
 from ..errors import InvalidParameter
 from ..kinematics.task_space import TASK_UNITS, task_text
-from ..routes import MAX_RESOLUTION
 from ..spatial.pose import CARTESIAN_AXES
-
-if TYPE_CHECKING:
-    from ..design.arm import ArmDesign
-    from ..design.imported import ImportedDesign
 
 MAX_SECONDS = 86400.0
 """Longest serving time of ``pkmkit show`` (s)."""
@@ -72,7 +66,7 @@ def _format_matrix(matrix: np.ndarray, axes: Sequence[str]) -> str:
     return "\n".join([head, *rows])
 
 
-def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray:
+def task_from_args(design: Design, values: Sequence[float]) -> np.ndarray:
     """Task coordinates from the CLI (m and degrees) to SI (m and rad)."""
     names = design.task_coordinates
     if len(values) != len(names):
@@ -88,18 +82,14 @@ def task_from_args(design: MachineDesign, values: Sequence[float]) -> np.ndarray
     )
 
 
-def design_from_args(
-    args: argparse.Namespace,
-) -> MachineDesign | ChainDesign | ArmDesign | ImportedDesign:
+def design_from_args(args: argparse.Namespace) -> Design:
     """The design named on the command line (R-U-S, chain, arm or imported), with
     ``--platform`` and ``--k-act`` applied."""
     from ..design.loader import load_design
 
     design = load_design(args.mechanism)
     if getattr(args, "platform", None) is not None:
-        from ..design.imported import ImportedDesign
-
-        if not isinstance(design, ImportedDesign):
+        if not hasattr(design, "with_platform"):  # only imported models name their platform
             raise InvalidParameter(
                 "--platform", args.platform, "is for imported Extended-URDF models"
             )
@@ -128,29 +118,20 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
 def _stiffness_from_args(args: argparse.Namespace, design):
     """The stiffness result that ``--pose`` or ``--joints``, ``--k-link``, ``--method``
     and ``--models`` ask for."""
-    from ..design.arm import ArmDesign
-    from ..design.imported import ImportedDesign
-    from ..routes import route_for, stiffness
+    from ..registry import route
 
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
-    route_for(design, args.method)  # the method the routes accept for this design
-    if args.models is not None and isinstance(design, (ArmDesign, ImportedDesign)):
+    chosen = route(design, args.method)
+    if args.models is not None and not chosen.generated_models:
         raise InvalidParameter(
             "--models", args.models, "is for pkmkit's designs: this model is its own URDF"
         )
-    if isinstance(design, ImportedDesign):
-        from ..pinocchio import ImportedMachine
-
-        if args.pose is not None:
-            raise InvalidParameter("--pose", args.pose, "an imported model takes --joints")
-        machine = ImportedMachine(design)
-        return machine.stiffness(None, k_link, machine.actuated_in_model_units(args.joints))
     if args.joints is not None:
-        if not isinstance(design, ArmDesign):
-            raise InvalidParameter("--joints", args.joints, "joint values are for serial arms")
-        from ..pinocchio import SerialArm
-
-        return SerialArm(design).stiffness(None, k_link, np.radians(args.joints))
+        if args.pose is not None:
+            raise InvalidParameter("--pose", args.pose, "give --pose or --joints, not both")
+        return chosen.stiffness_at_joints(args.joints, k_link)
+    if args.pose is not None and not chosen.takes_poses:
+        raise InvalidParameter("--pose", args.pose, "this model is posed by --joints")
     task = task_from_args(design, args.pose)
     if args.models is not None and args.method not in ("pinocchio", "auto"):
         raise InvalidParameter("--models", args.models, "goes with --method pinocchio")
@@ -158,7 +139,7 @@ def _stiffness_from_args(args: argparse.Namespace, design):
         from ..pinocchio import load_model_folder
 
         return load_model_folder(design, args.models)[0].stiffness(task, k_link)
-    return stiffness(design, task, k_link, args.method)
+    return chosen.stiffness(task, k_link)
 
 
 def cmd_deflection(args: argparse.Namespace) -> None:
@@ -335,8 +316,8 @@ def _bounded(name: str, value: float | None, high: float) -> None:
 
 
 def cmd_show(args: argparse.Namespace) -> None:
-    from ..design.imported import ImportedDesign
     from ..outputs.viewer import MachineViewer
+    from ..registry import route
 
     _bounded("--seconds", args.seconds, MAX_SECONDS)
     _bounded("--scale", args.scale, MAX_SCALE)
@@ -344,11 +325,12 @@ def cmd_show(args: argparse.Namespace) -> None:
     if args.html is not None and not args.html.strip():
         raise InvalidParameter("--html", args.html, "needs a file name")
     design = design_from_args(args)
-    if args.joints is not None and isinstance(design, (MachineDesign, ChainDesign)):
+    chosen = route(design)
+    if args.joints is not None and not chosen.takes_joints:
         raise InvalidParameter(
             "--joints", args.joints, "is for serial arms and imported models: use --pose"
         )
-    if args.pose is not None and isinstance(design, ImportedDesign):
+    if args.pose is not None and not chosen.takes_poses:
         raise InvalidParameter("--pose", args.pose, "an imported model takes --joints")
     task = None if args.pose is None else task_from_args(design, args.pose)
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
@@ -447,11 +429,11 @@ def cmd_report(args: argparse.Namespace) -> None:
 def cmd_check(args: argparse.Namespace) -> None:
     """Load a folder of model files and check the three routes against each other."""
     from ..pinocchio import GEOMETRY_TOLERANCE, load_model_folder
-    from ..routes import stiffness
+    from ..registry import stiffness
 
     design = design_from_args(args)
     legs, closures = load_model_folder(design, args.models)
-    book = stiffness(design, None, 1e5)  # the analytic (or, for chains, the screw) route
+    book = stiffness(design, None, k_link=1e5)  # the analytic (or, for chains, the screw) route
     ours = legs.stiffness(None, 1e5)
     gap = np.linalg.norm(ours.compliance - book.compliance) / np.linalg.norm(book.compliance)
     J_c = closures.closed_loop_jacobian(None, legs)
@@ -480,38 +462,10 @@ def cmd_check(args: argparse.Namespace) -> None:
 
 def cmd_fk(args: argparse.Namespace) -> None:
     """Closed-loop forward kinematics of a chain design, an imported model or an arm."""
-    from ..design.arm import ArmDesign
-    from ..design.chain import ChainDesign
-    from ..design.imported import ImportedDesign
+    from ..registry import route
 
     design = design_from_args(args)
-    if isinstance(design, ImportedDesign):
-        from ..pinocchio import ImportedMachine
-
-        machine = ImportedMachine(design)
-        pose, residual = machine.forward(machine.actuated_in_model_units(args.joints))
-    elif isinstance(design, ArmDesign):
-        from ..pinocchio import SerialArm
-
-        pose, residual = SerialArm(design).forward(np.radians(args.joints)), 0.0
-    elif isinstance(design, ChainDesign):
-        from ..kinematics.chains import forward_kinematics
-
-        kinds = [j.type for leg in design.legs for j in leg.joints if j.role == "actuated"]
-        if len(args.joints) != len(kinds):
-            raise InvalidParameter(
-                "--joints", args.joints, f"need {len(kinds)} values, one per actuated joint"
-            )
-        values = [
-            v if kind == "prismatic" else math.radians(v) for v, kind in zip(args.joints, kinds)
-        ]
-        pose, residual = forward_kinematics(design, np.array(values))
-    else:
-        raise InvalidParameter(
-            args.mechanism,
-            design.name,
-            "fk is for chain designs and serial arms (try its _chain design)",
-        )
+    pose, residual = route(design).forward_kinematics(args.joints)
     x, y, z, roll, pitch, yaw = pose.xyz_rpy() + 0.0
     if args.json:
         document = {

@@ -16,9 +16,9 @@ from typing import NoReturn
 
 import numpy as np
 
+from ..analysis.workspace import MAX_RESOLUTION
 from ..errors import PkmError, SingularConfiguration, UnreachablePose
 from ..outputs.report import DEFAULT_RESOLUTION
-from ..routes import MAX_RESOLUTION
 from . import commands
 
 __all__ = ["build_parser", "cli_reference", "main"]
@@ -42,66 +42,101 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message}\n")
 
 
+def add_mechanism(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "mechanism",
+        help="bundled design name (e.g. rus6), serial arm (ur5, panda), design TOML file, "
+        "or Extended-URDF model (.urdf with its .yaml sidecar)",
+    )
+    p.add_argument("--k-act", type=float, help="actuator stiffness (N·m/rad; N/m for slides)")
+    p.add_argument("--platform", metavar="FRAME", help="platform frame of an imported model")
+
+
+def add_pose(p, required: bool, help: str) -> None:
+    p.add_argument("--pose", type=float, nargs="+", required=required, metavar="V", help=help)
+
+
+def add_joints(p, help: str, required: bool = False) -> None:
+    p.add_argument("--joints", type=float, nargs="+", metavar="Q", required=required, help=help)
+
+
+def add_evaluation(p) -> None:
+    """Where and how a single-pose result is computed (stiffness, deflection)."""
+    add_mechanism(p)
+    where = p.add_mutually_exclusive_group(required=True)
+    add_pose(
+        where,
+        False,
+        "the machine's task coordinates, lengths in m and angles in degrees: "
+        "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
+        "rus4p, x y z for rus3p (echoed back in SI)",
+    )
+    add_joints(
+        where,
+        "a serial arm's joint values (degrees), or an imported model's actuated ones "
+        "(degrees, m for slides), instead of --pose",
+    )
+    p.add_argument(
+        "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"
+    )
+    p.add_argument(
+        "--method",
+        choices=["auto", "analytic", "pinocchio", "screw", "msa"],
+        default="auto",
+        help="the book's closed forms (analytic), the URDF leg models in Pinocchio, the "
+        "joint screws of a chain design (screw), or matrix structural analysis of a chain "
+        "design (msa); auto: analytic, or screw for a chain design (default)",
+    )
+    p.add_argument(
+        "--models",
+        help="folder of leg URDFs for --method pinocchio (default: generated from the design)",
+    )
+    p.add_argument("--json", action="store_true", help="print JSON instead of text")
+
+
+def add_bounded(p: argparse.ArgumentParser, flag: str, default, high: float, what: str):
+    shown = "" if default is None else f" (default: {default:g})"
+    p.add_argument(flag, type=float, default=default, help=f"{what}, in (0, {high:g}]{shown}")
+
+
+def add_force(p: argparse.ArgumentParser, what: str) -> None:
+    p.add_argument("--force", action="store_true", help=f"overwrite {what} not written by pkmkit")
+
+
+def add_cluster(p: argparse.ArgumentParser) -> None:
+    p.add_argument("study", metavar="STUDY", help="design-study TOML file")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="address of a running dask.distributed scheduler (tcp://host:8786); "
+        "default: a local cluster started for the run",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=2,
+        help="worker processes of the local cluster (default: %(default)s)",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
+    """The ``pkmkit`` command line: one subcommand per task."""
     parser = _Parser(
         prog="pkmkit",
         description="Kinetostatics and stiffness of parallel kinematic machines "
         "(SI units; poses in m and degrees).",
     )
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for add in (_single_pose_commands, _viewer_commands, _study_commands, _model_commands):
+        add(sub)
+    return parser
 
-    def add_mechanism(p: argparse.ArgumentParser) -> None:
-        p.add_argument(
-            "mechanism",
-            help="bundled design name (e.g. rus6), serial arm (ur5, panda), design TOML file, "
-            "or Extended-URDF model (.urdf with its .yaml sidecar)",
-        )
-        p.add_argument("--k-act", type=float, help="actuator stiffness (N·m/rad; N/m for slides)")
-        p.add_argument("--platform", metavar="FRAME", help="platform frame of an imported model")
 
+def _single_pose_commands(sub) -> None:
     table = sub.add_parser("table", help="the analog of Table 6.1 at the reference pose")
     add_mechanism(table)
     table.add_argument("--json", action="store_true", help="print JSON instead of text")
     table.set_defaults(run=commands.cmd_table)
-
-    def add_pose(p, required: bool, help: str) -> None:
-        p.add_argument("--pose", type=float, nargs="+", required=required, metavar="V", help=help)
-
-    def add_joints(p, help: str, required: bool = False) -> None:
-        p.add_argument("--joints", type=float, nargs="+", metavar="Q", required=required, help=help)
-
-    def add_evaluation(p) -> None:
-        """Where and how a single-pose result is computed (stiffness, deflection)."""
-        add_mechanism(p)
-        where = p.add_mutually_exclusive_group(required=True)
-        add_pose(
-            where,
-            False,
-            "the machine's task coordinates, lengths in m and angles in degrees: "
-            "x y z roll pitch yaw for rus6, x y z roll pitch for rus5p, x z roll pitch for "
-            "rus4p, x y z for rus3p (echoed back in SI)",
-        )
-        add_joints(
-            where,
-            "a serial arm's joint values (degrees), or an imported model's actuated ones "
-            "(degrees, m for slides), instead of --pose",
-        )
-        p.add_argument(
-            "--k-link", type=float, help="lumped link stiffness (N·m/rad); omit for rigid links"
-        )
-        p.add_argument(
-            "--method",
-            choices=["auto", "analytic", "pinocchio", "screw", "msa"],
-            default="auto",
-            help="the book's closed forms (analytic), the URDF leg models in Pinocchio, the "
-            "joint screws of a chain design (screw), or matrix structural analysis of a chain "
-            "design (msa); auto: analytic, or screw for a chain design (default)",
-        )
-        p.add_argument(
-            "--models",
-            help="folder of leg URDFs for --method pinocchio (default: generated from the design)",
-        )
-        p.add_argument("--json", action="store_true", help="print JSON instead of text")
 
     stiff = sub.add_parser("stiffness", help="stiffness and compliance at one pose")
     add_evaluation(stiff)
@@ -150,6 +185,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     modes.set_defaults(run=commands.cmd_modes)
 
+
+def _viewer_commands(sub) -> None:
     show = sub.add_parser("show", help="show the machine posed by the closed-loop solve in Meshcat")
     add_mechanism(show)
     posed = show.add_mutually_exclusive_group()
@@ -170,15 +207,6 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="W",
         help="draw the deflection under fx fy fz (N) mx my mz (N·m)",
     )
-
-    def add_bounded(p: argparse.ArgumentParser, flag: str, default, high: float, what: str):
-        shown = "" if default is None else f" (default: {default:g})"
-        p.add_argument(flag, type=float, default=default, help=f"{what}, in (0, {high:g}]{shown}")
-
-    def add_force(p: argparse.ArgumentParser, what: str) -> None:
-        p.add_argument(
-            "--force", action="store_true", help=f"overwrite {what} not written by pkmkit"
-        )
 
     add_bounded(
         show,
@@ -248,21 +276,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_force(report, "files")
     report.set_defaults(run=commands.cmd_report)
 
-    def add_cluster(p: argparse.ArgumentParser) -> None:
-        p.add_argument("study", metavar="STUDY", help="design-study TOML file")
-        p.add_argument(
-            "--scheduler",
-            metavar="ADDRESS",
-            help="address of a running dask.distributed scheduler (tcp://host:8786); "
-            "default: a local cluster started for the run",
-        )
-        p.add_argument(
-            "--workers",
-            type=int,
-            default=2,
-            help="worker processes of the local cluster (default: %(default)s)",
-        )
 
+def _study_commands(sub) -> None:
     sweep = sub.add_parser(
         "sweep", help="evaluate every design of a study on Dask: one table, figures"
     )
@@ -290,6 +305,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_force(optimise, "a file")
     optimise.set_defaults(run=commands.cmd_optimise)
 
+
+def _model_commands(sub) -> None:
     fk = sub.add_parser("fk", help="closed-loop forward kinematics: actuated joints → pose")
     add_mechanism(fk)
     add_joints(
@@ -310,7 +327,6 @@ def build_parser() -> argparse.ArgumentParser:
     urdf.add_argument("--out", required=True, help="output folder (the folder that --models reads)")
     add_force(urdf, "files")
     urdf.set_defaults(run=commands.cmd_urdf)
-    return parser
 
 
 def cli_reference(width: int = 88) -> str:

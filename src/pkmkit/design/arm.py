@@ -11,12 +11,15 @@ from __future__ import annotations
 import importlib.metadata
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 
 from ..core.validate import STIFFNESS_RANGE, in_range, is_real_number
 from ..errors import UnknownMechanism
-from .machine import Workspace
+from .base import DesignKind
+from .tool import Tool
+from .workspace import Workspace
 
 __all__ = ["ARMS", "ArmDesign", "arm_design", "robots_dir"]
 
@@ -69,6 +72,8 @@ class ArmDesign:
             pose at the ready configuration.
     """
 
+    kind: ClassVar[DesignKind] = "arm"
+
     name: str
     urdf: str
     frame: str
@@ -77,7 +82,9 @@ class ArmDesign:
     k_act: float = DEFAULT_JOINT_STIFFNESS
     description: str = ""
     workspace: Workspace = field(
-        default_factory=lambda: Workspace(ranges={"x": (-0.05, 0.05), "y": (-0.05, 0.05)})
+        default_factory=lambda: Workspace(
+            ranges={"x": (-0.05, 0.05), "y": (-0.05, 0.05)}, relative=True
+        )
     )
     source: str | None = None
 
@@ -88,6 +95,8 @@ class ArmDesign:
             raise InvalidDesign("k_act", self.k_act, "must lie in the stiffness range")
 
     task_coordinates = ("x", "y", "z", "roll", "pitch", "yaw")
+    tool = Tool()
+    platform_mass = None
     constrained = False
     table_note = ""
     actuator_unit = "N·m/rad"

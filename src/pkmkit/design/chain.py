@@ -14,17 +14,18 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 
 from ..core.validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
 from ..errors import InvalidDesign
 from ..spatial.pose import Pose
+from .base import DesignKind
 from .beam import Beam
 from .inertia import PlatformMass
-from .machine import Workspace
 from .tool import Tool
+from .workspace import Workspace
 
 __all__ = ["CHAIN_ROLES", "Chain", "ChainDesign", "ChainJoint", "joint_screw"]
 
@@ -142,7 +143,7 @@ class ChainDesign:
     """A machine whose legs are joint chains (module docstring).
 
     Attributes:
-        name, description, source: As for :class:`~pkmkit.design.machine.MachineDesign`.
+        name, description, source: As for :class:`~pkmkit.design.rus.RusDesign`.
         task_coordinates: Names from ``x y z roll pitch yaw``; all six, or a subset of
             ``x y z roll pitch`` whose roll and pitch define the tool axis.
         reference_pose: The platform frame where every joint value is 0.
@@ -153,6 +154,8 @@ class ChainDesign:
         tool: The tool centre point and axis (platform frame).
         platform_mass: The platform as a rigid body, for natural frequencies.
     """
+
+    kind: ClassVar[DesignKind] = "chain"
 
     name: str
     task_coordinates: tuple[str, ...]

@@ -12,9 +12,9 @@ from .beam import Beam
 from .chain import Chain, ChainDesign, ChainJoint
 from .checker import Checker
 from .inertia import PlatformMass
-from .machine import Workspace
 from .schema import CHAIN_SCHEMA, RUS_ONLY_TABLES
 from .tool import Tool
+from .workspace import Workspace
 
 __all__ = ["chain_design_from_dict"]
 

@@ -15,10 +15,13 @@ from __future__ import annotations
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 from ..core.validate import NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
 from ..errors import InvalidDesign
-from .machine import Workspace
+from .base import DesignKind
+from .tool import Tool
+from .workspace import Workspace
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -39,6 +42,8 @@ class ImportedDesign:
         k_act: Stiffness of actuated joints (N·m/rad or N/m).
     """
 
+    kind: ClassVar[DesignKind] = "imported"
+
     name: str
     urdf: str
     sidecar: str
@@ -49,6 +54,8 @@ class ImportedDesign:
     source: str | None = None
 
     task_coordinates = ("x", "y", "z", "roll", "pitch", "yaw")
+    tool = Tool()
+    platform_mass = None
     constrained = False
     table_note = ""
     actuator_unit = "N·m/rad or N/m"

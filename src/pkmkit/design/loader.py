@@ -1,4 +1,4 @@
-"""Read design TOML files into :class:`~pkmkit.design.machine.MachineDesign` objects.
+"""Read design TOML files into :class:`~pkmkit.design.rus.RusDesign` objects.
 
 A mechanism is named either by a bundled design (``"rus6"``, a file in ``models/``) or
 by the path of a TOML file: a name is a path when it contains a path separator or ends
@@ -25,10 +25,11 @@ from .chain_loader import chain_design_from_dict
 from .checker import Checker
 from .imported import ImportedDesign, imported_design
 from .inertia import PlatformMass
-from .machine import LegDesign, MachineDesign, Workspace
 from .passive_leg import PassiveJoint, PassiveLeg
+from .rus import LegDesign, RusDesign
 from .schema import RUS_ONLY_TABLES, SCHEMA
 from .tool import Tool
+from .workspace import Workspace
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -63,7 +64,7 @@ def available_designs() -> list[str]:
 
 def design_from_dict(
     data: dict[str, Any], source: str | None = None, bundled: bool = False
-) -> MachineDesign | ChainDesign:
+) -> RusDesign | ChainDesign:
     """Build a validated design from a parsed TOML document.
 
     ``bundled`` keeps the ``[notes]`` of the bundled designs, which comment on the
@@ -131,7 +132,7 @@ def _leg_columns(check: Checker, tables: dict[str, dict]) -> dict[str, list]:
     return expanded
 
 
-def _design(check: Checker, top: dict, tables: dict[str, dict], passive: Any) -> MachineDesign:
+def _design(check: Checker, top: dict, tables: dict[str, dict], passive: Any) -> RusDesign:
     columns = _leg_columns(check, tables)
     numbers = columns["number"]
     select = (tables.get("layout") or {}).get("legs")
@@ -157,7 +158,7 @@ def _design(check: Checker, top: dict, tables: dict[str, dict], passive: Any) ->
     ranges = {k: tuple(v) for k, v in tables.get("workspace", {}).items() if isinstance(v, list)}
     fixed = {k: v for k, v in tables.get("workspace", {}).items() if not isinstance(v, list)}
     geometry = tables["geometry"]
-    return MachineDesign(
+    return RusDesign(
         name=top["name"],
         base_radius=geometry["base_radius"],
         platform_radius=geometry["platform_radius"],
@@ -213,7 +214,7 @@ def _read(path: Path) -> str:
 
 def load_design(
     mechanism: str | os.PathLike,
-) -> MachineDesign | ChainDesign | ArmDesign | ImportedDesign:
+) -> RusDesign | ChainDesign | ArmDesign | ImportedDesign:
     """Load a design by bundled name (``"rus6"``), by the name of a serial arm of
     example-robot-data (``"ur5"``, ``"panda"``: :data:`pkmkit.design.arm.ARMS`), by the
     path of a TOML file, or by the path of an Extended-URDF model (``.urdf`` with its

@@ -20,7 +20,7 @@ from ..design.chain import Chain, ChainDesign
 from ..errors import InvalidParameter, UnreachablePose
 from ..numerics.linalg import safe_inverse
 from ..spatial.pose import Pose, rodrigues, rotation_log, rotation_rpy
-from .platform import PoseInput, check_allowed, solve_constraining_leg
+from .constraining import PoseInput, check_allowed, solve_constraining_leg
 from .screws import chain_forward_batch
 from .task_space import task_array, task_values
 

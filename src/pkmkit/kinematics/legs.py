@@ -13,14 +13,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..design.machine import MachineDesign, require_design
+from ..design.base import require_kind
+from ..design.rus import RusDesign
 from ..errors import InvalidParameter, UnreachablePose
 from ..spatial.pose import Pose
 
 __all__ = ["LegKinematics", "actuator_frames", "inverse_kinematics", "solve_legs"]
 
 
-def actuator_frames(design: MachineDesign) -> np.ndarray:
+def actuator_frames(design: RusDesign) -> np.ndarray:
     """Q_i0 of (6.47) for every leg, shape (n, 3, 3): columns u_i (link 1 at θ_i1 = 0),
     a_i × u_i (vertical) and the actuator axis a_i. Link 1 points along
     Q_i0 (cos θ_i1, sin θ_i1, 0)."""
@@ -50,7 +51,7 @@ class LegKinematics:
         bending_rates: d_i2 of (6.66) at θ_i2 = 0, = l_i1 a_i: ∂b'_i/∂θ_i2, m/rad.
     """
 
-    design: MachineDesign
+    design: RusDesign
     pose: Pose | None
     theta1: np.ndarray
     H: np.ndarray
@@ -67,9 +68,7 @@ class LegKinematics:
         return self.platform_points - self.knee_points
 
 
-def solve_legs(
-    design: MachineDesign, positions: np.ndarray, rotations: np.ndarray
-) -> LegKinematics:
+def solve_legs(design: RusDesign, positions: np.ndarray, rotations: np.ndarray) -> LegKinematics:
     """Solve every leg for platform positions (..., 3) and rotations (..., 3, 3).
 
     Leading dimensions are batch dimensions: nothing loops over poses. Nothing is
@@ -108,7 +107,7 @@ def solve_legs(
     return LegKinematics(design, None, *arrays)
 
 
-def inverse_kinematics(design: MachineDesign, pose: Pose) -> LegKinematics:
+def inverse_kinematics(design: RusDesign, pose: Pose) -> LegKinematics:
     """Solve every leg of ``design`` for the platform ``pose`` (see :func:`solve_legs`).
 
     Raises:
@@ -117,7 +116,11 @@ def inverse_kinematics(design: MachineDesign, pose: Pose) -> LegKinematics:
     """
     if not isinstance(pose, Pose):
         raise InvalidParameter("pose", pose, "must be a Pose")
-    kin = solve_legs(require_design(design), pose.position, pose.rotation)
+    kin = solve_legs(
+        require_kind(design, "rus", what="the R-U-S inverse kinematics"),
+        pose.position,
+        pose.rotation,
+    )
     link2 = kin.platform_points - kin.base_points
     for i, leg in enumerate(design.legs):
         u = design.swing_axes[i]

@@ -33,10 +33,9 @@ from ..core.validate import check_stiffness
 from ..design.chain import Chain, ChainDesign
 from ..errors import SingularConfiguration
 from ..kinematics.chains import chain_pose
-from ..kinematics.platform import PoseInput
 from ..kinematics.screws import chain_forward_batch
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
-from ..spatial.pose import Pose
+from ..spatial.pose import Pose, PoseInput
 from ..spatial.reference_point import twist_transfer
 from ..statics.result import StiffnessResult
 from .elements import beam_element_stiffness

@@ -1,6 +1,6 @@
 """Stiffness maps over a grid of task coordinates (the setting of Fig. 6.4).
 
-A map evaluates the analytic model (batched route, :mod:`pkmkit.batch.analytic`) at every point
+A map evaluates the analytic model (batched route, :mod:`pkmkit.batch`) at every point
 of a 2-D grid of two task coordinates, the others held fixed. It keeps the six diagonal terms and the six
 eigenvalues of the stiffness matrix, or of the compliance matrix where the stiffness is
 infinite (rigid links with a passive leg). Points that the machine cannot reach, or
@@ -20,10 +20,10 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.indices import stiffness_indices_batch
-from ..batch.analytic import iter_batches
-from ..design.machine import MachineDesign
+from ..analysis.workspace import workspace_grid
+from ..design.rus import RusDesign
 from ..kinematics.task_space import TASK_UNITS
-from ..routes import workspace_grid
+from ..registry import iter_batches
 from ..statics.result import (
     DEFAULT_FLAG_LIMIT,
     DISPLAY_AXES,
@@ -100,7 +100,7 @@ class WorkspaceMap:
     tool_deflection_um: dict[str, np.ndarray] = field(default_factory=dict)
     tool_nonlinearity: dict[str, np.ndarray] = field(default_factory=dict)
 
-    def task_at(self, row: int, column: int, design: MachineDesign) -> np.ndarray:
+    def task_at(self, row: int, column: int, design: RusDesign) -> np.ndarray:
         """Task coordinates of grid point (row, column), in the design's order."""
         values = dict(self.fixed)
         values[self.grid_names[0]] = self.u[column]
@@ -109,7 +109,7 @@ class WorkspaceMap:
 
 
 def map_values(
-    design: MachineDesign,
+    design: RusDesign,
     tasks: np.ndarray,
     k_link: float | None = None,
     eigenvalues: bool = True,
@@ -120,7 +120,7 @@ def map_values(
 ) -> dict[str, np.ndarray]:
     """Diagonal terms (display order) and eigenvalues of K or C at every task row.
 
-    Streams :func:`~pkmkit.batch.analytic.iter_batches` chunk by chunk and keeps only the
+    Streams :func:`~pkmkit.registry.iter_batches` chunk by chunk and keeps only the
     reductions, so that memory grows with N·12 numbers, not with N 6×6 matrices.
     Returns arrays ``diagonal`` and ``eigenvalues`` (N, 6; NaN at gaps), the weakest and
     stiffest ``translational`` (N/m) and ``rotational`` (N·m/rad) stiffness at the
@@ -185,7 +185,7 @@ def map_values(
 
 
 def compute_map(
-    design: MachineDesign,
+    design: RusDesign,
     k_link: float | None = None,
     resolution: int = 31,
     flag_limit: float = DEFAULT_FLAG_LIMIT,

@@ -21,10 +21,10 @@ import numpy as np
 from ..core.files import output_folder
 from ..core.validate import check_stiffness
 from ..design.loader import load_design
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..errors import InvalidParameter
 from ..kinematics.task_space import task_text
-from ..routes import reference_task, stiffness
+from ..registry import reference_task, stiffness
 from ..statics.result import DISPLAY_AXES, reported_quantity
 from .maps import compute_map, save_map
 from .report_page import MachineSection, index_html
@@ -85,7 +85,7 @@ class ReportSettings:
             if wrench.shape != (6,) or not np.all(np.isfinite(wrench)):
                 raise InvalidParameter("wrench", list(self.wrench), "need fx fy fz mx my mz")
 
-    def applied(self, design: MachineDesign) -> MachineDesign:
+    def applied(self, design: RusDesign) -> RusDesign:
         """``design`` with this actuator stiffness and workspace."""
         if self.k_act is not None:
             design = design.with_actuator_stiffness(self.k_act)
@@ -104,7 +104,7 @@ class ReportSettings:
 
 
 def k_link_sweep(
-    design: MachineDesign, k_links: np.ndarray = SWEEP_K_LINKS, pose=None
+    design: RusDesign, k_links: np.ndarray = SWEEP_K_LINKS, pose=None
 ) -> tuple[np.ndarray, np.ndarray]:
     """The diagonal of the machine's quantity (K of a 6-dof machine, C of one with a
     passive leg, in its display order) for each k_link, and with rigid links."""
@@ -117,7 +117,7 @@ def k_link_sweep(
         )
         return np.diag(matrix)
 
-    diagonals = np.array([diagonal(stiffness(design, pose, k)) for k in k_links])
+    diagonals = np.array([diagonal(stiffness(design, pose, k_link=k)) for k in k_links])
     return diagonals, diagonal(stiffness(design, pose))
 
 
@@ -153,7 +153,7 @@ def write_report(
 
 def _write_into(
     out: Path,
-    designs: list[MachineDesign],
+    designs: list[RusDesign],
     html: bool,
     settings: ReportSettings,
     show_progress: bool,

@@ -21,12 +21,13 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
+from ..analysis.workspace import workspace_ranges
 from ..design.arm import ArmDesign
+from ..design.base import Design
 from ..design.chain import ChainDesign
 from ..design.imported import ImportedDesign
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..errors import InvalidParameter
-from ..kinematics.platform import PoseInput
 from ..kinematics.task_space import task_values
 from ..pinocchio import (
     ConstraintMachine,
@@ -36,19 +37,17 @@ from ..pinocchio import (
     SerialArm,
 )
 from ..pinocchio.models import read_model_file
-from ..routes import reference_task, stiffness, workspace_ranges
+from ..registry import reference_task, stiffness
+from ..spatial.pose import PoseInput
 from ..statics.result import StiffnessResult
-from ..urdf import assembled_urdf
-from ..urdf.chains import chain_assembled_urdf
+from ..urdf import assembled_model
 from ..urdf.names import PLATFORM_FRAME
 from .stick_figure import stick_figure
 
 __all__ = ["Scene", "animation_path", "mode_path", "scene_for"]
 
-Design = MachineDesign | ChainDesign | ArmDesign | ImportedDesign
 
-
-def animation_path(design: MachineDesign | ChainDesign | ArmDesign, frames: int = 60):
+def animation_path(design: Design, frames: int = 60):
     """Task coordinates on an ellipse through the workspace ranges (a closed path)."""
     reference = dict(zip(design.task_coordinates, reference_task(design)))
     ranges = workspace_ranges(design)
@@ -114,7 +113,7 @@ class Scene:
     ) -> StiffnessResult:
         """The machine's stiffness at ``pose`` (or ``joints``)."""
         _no_joints(self.design, joints)
-        return stiffness(self.design, pose, k_link)
+        return stiffness(self.design, pose, k_link=k_link)
 
     def path(self, frames: int = 60) -> list[np.ndarray]:
         """Task coordinates of an animation through the workspace."""
@@ -154,9 +153,9 @@ _LEGENDS = {
 class MachineScene(Scene):
     """pkmkit's own designs: the assembled URDF, closed on the platform pose."""
 
-    def __init__(self, design: MachineDesign | ChainDesign) -> None:
-        chain = isinstance(design, ChainDesign)
-        xml = chain_assembled_urdf(design) if chain else assembled_urdf(design)
+    def __init__(self, design: RusDesign | ChainDesign) -> None:
+        chain = design.kind == "chain"
+        xml = assembled_model(design)[0]
         self.closures = ConstraintMachine(design, xml)
         model = self.closures.model
         super().__init__(
@@ -242,10 +241,15 @@ class ImportedScene(Scene):
         )
 
 
+_SCENES: dict[str, type[Scene]] = {
+    "rus": MachineScene,
+    "chain": MachineScene,
+    "arm": ArmScene,
+    "imported": ImportedScene,
+}
+"""The scene of each kind of design."""
+
+
 def scene_for(design: Design) -> Scene:
     """The scene of any design pkmkit loads."""
-    if isinstance(design, ArmDesign):
-        return ArmScene(design)
-    if isinstance(design, ImportedDesign):
-        return ImportedScene(design)
-    return MachineScene(design)
+    return _SCENES[design.kind](design)

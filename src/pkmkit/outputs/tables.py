@@ -11,9 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..batch.analytic import batch_stiffness
-from ..design.machine import MachineDesign
-from ..routes import reference_task, stiffness
+from ..design.rus import RusDesign
+from ..registry import batch_stiffness, reference_task, stiffness
 from ..statics.result import DISPLAY_AXES, QUANTITY_UNITS, diagonal_in, reported_quantity
 
 __all__ = [
@@ -64,7 +63,7 @@ class StiffnessTable:
 
 
 def stiffness_table(
-    design: MachineDesign,
+    design: RusDesign,
     k_links: Sequence[float | None] = TABLE_K_LINKS,
     note: str = "",
 ) -> StiffnessTable:
@@ -82,7 +81,7 @@ def stiffness_table(
     for k_link in k_links:
         batch = batch_stiffness(design, reference, k_link)
         if not batch.valid.all():  # the reference pose itself is bad: say why
-            stiffness(design, None, k_link)
+            stiffness(design, None, k_link=k_link)
         matrix = batch.stiffness if quantity == "stiffness" else batch.compliance
         rows.append(diagonal_in(matrix[0], axes))
     k_act = design.actuator_stiffnesses

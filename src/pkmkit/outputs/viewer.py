@@ -28,11 +28,10 @@ import pinocchio as pin
 
 from ..analysis.deflection import At, deflection_of, machine_size, tool_point
 from ..core.files import write_text
-from ..design.imported import ImportedDesign
 from ..errors import InvalidParameter, PkmError
-from ..kinematics.platform import PoseInput
 from ..kinematics.task_space import task_text
-from ..routes import reference_task
+from ..registry import reference_task, route
+from ..spatial.pose import PoseInput
 from .legend import legend_html, with_overlay
 from .scenes import Design, Scene, animation_path, scene_for
 
@@ -369,7 +368,7 @@ class MachineViewer:
     def _pose_text(self, pose, joints) -> str:
         if joints is not None:
             return "joints " + " ".join(f"{v:g}" for v in joints) + " (degrees, m)"
-        if pose is None and not isinstance(self.design, ImportedDesign):
+        if pose is None and route(self.design).takes_poses:
             values = reference_task(self.design)
             return "reference pose, " + task_text(self.design.task_coordinates, values)
         if pose is None:

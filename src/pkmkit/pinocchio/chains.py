@@ -20,9 +20,9 @@ from ..core.validate import check_stiffness
 from ..design.chain import Chain, ChainDesign
 from ..errors import ModelFileError
 from ..kinematics.chains import chain_task, close_leg
-from ..kinematics.platform import PoseInput, check_allowed, solve_constraining_leg
+from ..kinematics.platform import check_allowed, solve_constraining_leg
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
-from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, rotation_rpy
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, PoseInput, rotation_rpy
 from ..statics.kinetostatics import leg_terms, machine_stiffness
 from ..statics.result import StiffnessResult
 from ..urdf.chains import chain_leg_urdf

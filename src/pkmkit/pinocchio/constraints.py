@@ -15,19 +15,16 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..design.chain import ChainDesign
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..errors import ModelFileError
-from ..kinematics.platform import PoseInput
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
     closure_null_space,
     condition_2norm,
 )
-from ..spatial.pose import BOOK_FROM_PINOCCHIO
-from ..urdf.assembly import assembled_urdf, loop_closure_sidecar
-from ..urdf.chains import chain_assembled_urdf, chain_sidecar
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, PoseInput
+from ..urdf.assembly import assembled_model
 from ..urdf.names import PLATFORM_FRAME, assembled_files, chain_joint_name
 from .chains import PinocchioChains
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
@@ -45,7 +42,7 @@ class ConstraintMachine:
 
     def __init__(
         self,
-        design: MachineDesign,
+        design: RusDesign,
         urdf: str | None = None,
         sidecar: Sidecar | None = None,
         source: str | None = None,
@@ -56,12 +53,10 @@ class ConstraintMachine:
         self.design = design
         self.limit = limit
         self.source = source
-        chain = isinstance(design, ChainDesign)
-        text = urdf or (chain_assembled_urdf(design) if chain else assembled_urdf(design))
-        self.model = build_model(text, source)
+        written_urdf, written_sidecar = assembled_model(design)
+        self.model = build_model(urdf or written_urdf, source)
         self.data = self.model.createData()
-        written = chain_sidecar(design) if chain else loop_closure_sidecar(design)
-        self.sidecar = sidecar or parse_sidecar(written, sidecar_name)
+        self.sidecar = sidecar or parse_sidecar(written_sidecar, sidecar_name)
         check_sidecar(self.model, self.sidecar, source)
         self.constraints = []
         for (first, second), kind in zip(self.sidecar.closed_loop, self.sidecar.types):
@@ -87,7 +82,7 @@ class ConstraintMachine:
         )
 
     @classmethod
-    def from_folder(cls, design: MachineDesign, folder: str | Path) -> ConstraintMachine:
+    def from_folder(cls, design: RusDesign, folder: str | Path) -> ConstraintMachine:
         """Load ``folder/<name>.urdf`` and its sidecar ``folder/<name>.yaml``; the URDF is
         read by Pinocchio and by yourdfpy, which must agree."""
         urdf_name, sidecar_name = assembled_files(design)
@@ -182,12 +177,12 @@ class ConstraintMachine:
     ) -> np.ndarray:
         """The assembled tree's joint values with every loop closed on ``pose``: each
         chain closed on its own by the Pinocchio route, then the assembled closures
-        checked (``pose`` as in :func:`pkmkit.kinematics.platform.platform_pose`).
+        checked (``pose`` as in :func:`pkmkit.registry.platform_pose`).
 
         Raises:
             ModelFileError: if the assembled tree does not close where its legs do.
         """
-        if isinstance(self.design, ChainDesign):
+        if self.design.kind == "chain":
             chains = legs or PinocchioChains(self.design, limit=self.limit)
             platform, _, constraining_q = chains.platform(pose)
             values = {

@@ -24,10 +24,11 @@ import numpy as np
 import pinocchio as pin
 
 from ..core.validate import check_stiffness
-from ..design.machine import MachineDesign, require_design
+from ..design.base import require_kind
+from ..design.rus import RusDesign
 from ..errors import SingularConfiguration, UnreachablePose
 from ..kinematics.legs import inverse_kinematics
-from ..kinematics.platform import PoseInput, platform_pose
+from ..kinematics.platform import rus_pose
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
@@ -36,7 +37,7 @@ from ..numerics.linalg import (
     condition_AJ,
     symmetric,
 )
-from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose
+from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, PoseInput
 from ..statics.result import StiffnessResult
 from ..statics.vjm import constrained_compliance, free_wrench, rank_one_stiffness
 from ..urdf.legs import leg_urdf
@@ -124,13 +125,13 @@ class PinocchioMachine:
 
     def __init__(
         self,
-        design: MachineDesign,
+        design: RusDesign,
         leg_urdfs: dict[int, str] | None = None,
         limit: float = DEFAULT_CONDITION_LIMIT,
         sources: dict[int, str] | None = None,
         passive_urdf: str | None = None,
     ) -> None:
-        self.design = require_design(design)
+        self.design = require_kind(design, "rus", what="PinocchioMachine")
         self.limit = limit
         texts = leg_urdfs or {leg.number: leg_urdf(design, leg.number) for leg in design.legs}
         sources = sources or {}
@@ -146,7 +147,7 @@ class PinocchioMachine:
         )
 
     @classmethod
-    def from_folder(cls, design: MachineDesign, folder: str | Path) -> PinocchioMachine:
+    def from_folder(cls, design: RusDesign, folder: str | Path) -> PinocchioMachine:
         """Load the legs from ``folder/leg<k>.urdf`` (as written by ``pkmkit urdf``), each
         read by Pinocchio and by yourdfpy (:func:`~pkmkit.pinocchio.second_parser.
         compare_parsers`)."""
@@ -270,12 +271,12 @@ class PinocchioMachine:
     def platform(self, pose: PoseInput = None) -> tuple[Pose, np.ndarray, np.ndarray | None]:
         """Platform pose, task coordinates and passive-leg joints, from the URDF models."""
         forward = None if self.passive is None else self.passive.forward_batch
-        return platform_pose(self.design, pose, forward)
+        return rus_pose(self.design, pose, forward)
 
     def stiffness(self, pose: PoseInput = None, k_link: float | None = None) -> StiffnessResult:
         """Stiffness and compliance of the machine at ``pose`` (book order).
 
-        ``pose`` is as in :func:`pkmkit.kinematics.platform.platform_pose`. With a passive
+        ``pose`` is as in :func:`pkmkit.kinematics.platform.rus_pose`. With a passive
         leg and rigid links the stiffness is infinite in the constrained directions: only
         the compliance is returned.
         """
@@ -319,7 +320,7 @@ class PinocchioMachine:
 
 
 def pinocchio_stiffness(
-    design: MachineDesign, pose: PoseInput = None, k_link: float | None = None
+    design: RusDesign, pose: PoseInput = None, k_link: float | None = None
 ) -> StiffnessResult:
     """Stiffness of ``design`` at ``pose`` by the Pinocchio route (see module doc)."""
     return PinocchioMachine(design).stiffness(pose, k_link)

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pinocchio as pin
 
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..errors import ModelFileError
 from ..urdf.names import (
     PASSIVE_PLATFORM_FRAME,
@@ -165,9 +165,7 @@ class PassiveLegModel:
     source: str = "<string>"
 
 
-def passive_leg_model(
-    urdf: str, design: MachineDesign, source: str = "<string>"
-) -> PassiveLegModel:
+def passive_leg_model(urdf: str, design: RusDesign, source: str = "<string>") -> PassiveLegModel:
     """Check and wrap the URDF of the passive leg (as :func:`pkmkit.urdf.passive_leg_urdf`
     writes)."""
     model = build_model(urdf, source)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose
 from ..statics.vjm import virtual_joint_stiffness
 from ..urdf.legs import passive_leg_urdf
@@ -24,7 +24,7 @@ __all__ = ["PinocchioPassiveLeg"]
 class PinocchioPassiveLeg:
     """The passive leg's URDF model, with the design's joint order and roles."""
 
-    def __init__(self, design: MachineDesign, urdf: str | None = None, source: str = "") -> None:
+    def __init__(self, design: RusDesign, urdf: str | None = None, source: str = "") -> None:
         self.design = design
         self.leg = design.passive_leg
         self.model: PassiveLegModel = passive_leg_model(

@@ -25,12 +25,11 @@ import numpy as np
 import pinocchio as pin
 
 from ..design.chain import ChainDesign
-from ..design.machine import MachineDesign
+from ..design.rus import RusDesign
 from ..errors import ModelFileError, PkmError
 from ..kinematics.legs import inverse_kinematics
 from ..kinematics.screws import chain_forward_batch
-from ..urdf.assembly import loop_closure_sidecar
-from ..urdf.chains import chain_sidecar
+from ..urdf.assembly import assembled_model
 from ..urdf.names import (
     PLATFORM_FRAME,
     anchor_frame,
@@ -125,10 +124,7 @@ def verify_legs(machine: PinocchioMachine) -> None:
 def verify_sidecar(closures: ConstraintMachine, source: str) -> None:
     """Check the sidecar's meaning, and the assembled tree's geometry (module doc)."""
     design = closures.design
-    written = (
-        chain_sidecar(design) if isinstance(design, ChainDesign) else loop_closure_sidecar(design)
-    )
-    expected = parse_sidecar(written, "<design>")
+    expected = parse_sidecar(assembled_model(design)[1], "<design>")
     found = closures.sidecar
     for what, theirs, ours in (
         ("name_mot (the actuated joints)", found.motors, expected.motors),
@@ -178,7 +174,7 @@ def _verify_assembly(closures: ConstraintMachine, legs: PinocchioMachine, source
 
 
 def load_model_folder(
-    design: MachineDesign, folder: str | Path
+    design: RusDesign, folder: str | Path
 ) -> tuple[PinocchioMachine, ConstraintMachine]:
     """The leg models and the assembled machine of ``folder``, verified against ``design``.
 
@@ -188,7 +184,7 @@ def load_model_folder(
     folder = Path(folder)
     if not folder.is_dir():
         raise ModelFileError(str(folder), "not a folder of model files")
-    if isinstance(design, ChainDesign):
+    if design.kind == "chain":
         return _load_chain_folder(design, folder)
     legs = PinocchioMachine.from_folder(design, folder)
     verify_legs(legs)

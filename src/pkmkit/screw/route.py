@@ -12,8 +12,8 @@ from __future__ import annotations
 from ..core.validate import check_stiffness
 from ..design.chain import ChainDesign
 from ..kinematics.chains import chain_pose
-from ..kinematics.platform import PoseInput
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
+from ..spatial.pose import PoseInput
 from ..statics.kinetostatics import leg_terms, machine_stiffness
 from ..statics.result import StiffnessResult
 

@@ -26,6 +26,7 @@ __all__ = [
     "BOOK_FROM_PINOCCHIO",
     "CARTESIAN_AXES",
     "Pose",
+    "PoseInput",
     "reorder",
     "rodrigues",
     "rotation_about",
@@ -234,3 +235,8 @@ class Pose:
         angle = np.linalg.norm(rotvec)
         R = np.eye(3) if angle < 1e-300 else rodrigues(rotvec / angle, angle)
         return Pose(self.position + dp, R @ self.rotation)
+
+
+PoseInput = Pose | Sequence[float] | np.ndarray | None
+"""A platform pose: ``None`` (the reference pose), a :class:`Pose`, or the task
+coordinates in SI units."""

@@ -15,9 +15,9 @@ import numpy as np
 
 from ..analysis.deflection import tool_deflections
 from ..analysis.indices import stiffness_indices_batch
-from ..batch.analytic import iter_batches
+from ..analysis.workspace import workspace_grid
 from ..errors import PkmError
-from ..routes import workspace_grid
+from ..registry import iter_batches
 from ..statics.result import DEFAULT_FLAG_LIMIT
 from .spec import Study
 

@@ -366,7 +366,7 @@ def study_from_dict(data: dict, source: str | None = None, folder: Path | None =
         source=source,
     )
     try:  # the middle design: a parameter or a workspace the design refuses fails here
-        from ..routes import workspace_grid
+        from ..analysis.workspace import workspace_grid
 
         workspace_grid(study.design_for([p.middle for p in parameters]), study.resolution)
     except PkmError as err:

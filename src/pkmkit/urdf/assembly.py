@@ -11,14 +11,17 @@ from the design file (k_act, and k_link given at run time).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from ..core.files import output_folder
+from ..design.base import require_kind
 from ..design.chain import ChainDesign
-from ..design.machine import MachineDesign
-from .chains import chain_model_files
+from ..design.rus import RusDesign
+from .chains import chain_assembled_urdf, chain_model_files, chain_sidecar
 from .legs import add_leg, add_passive_leg, leg_urdf, passive_leg_urdf
 from .names import (
     PASSIVE_LEG_FILE,
@@ -34,17 +37,23 @@ from .names import (
 )
 from .xml import UrdfBuilder
 
-__all__ = ["assembled_urdf", "loop_closure_sidecar", "model_files", "write_models"]
+__all__ = [
+    "assembled_model",
+    "assembled_urdf",
+    "loop_closure_sidecar",
+    "model_files",
+    "write_models",
+]
 
 _THICKNESS = 0.01
 
 
-def _open_legs(design: MachineDesign):
+def _open_legs(design: RusDesign):
     """The actuated legs that end at a 3-D closure."""
     return design.legs if design.passive_leg is not None else design.legs[1:]
 
 
-def assembled_urdf(design: MachineDesign) -> str:
+def assembled_urdf(design: RusDesign) -> str:
     """URDF text of the whole machine as a tree (see the module docstring)."""
     b = UrdfBuilder(design.name)
     disc = (
@@ -78,7 +87,7 @@ def _flow_list(items) -> str:
     return "[" + ", ".join(items) + "]"
 
 
-def loop_closure_sidecar(design: MachineDesign) -> str:
+def loop_closure_sidecar(design: RusDesign) -> str:
     """YAML sidecar of :func:`assembled_urdf`."""
     open_legs = _open_legs(design)
     pairs = [f"['{sphere_centre_frame(g.number)}', '{anchor_frame(g.number)}']" for g in open_legs]
@@ -96,10 +105,7 @@ def loop_closure_sidecar(design: MachineDesign) -> str:
     )
 
 
-def model_files(design: MachineDesign | ChainDesign) -> dict[str, str]:
-    """File name → text of every generated model file of ``design``."""
-    if isinstance(design, ChainDesign):
-        return chain_model_files(design)
+def _rus_model_files(design: RusDesign) -> dict[str, str]:
     files = {leg_file(g.number): leg_urdf(design, g.number) for g in design.legs}
     if design.passive_leg is not None:
         files[PASSIVE_LEG_FILE] = passive_leg_urdf(design)
@@ -109,7 +115,42 @@ def model_files(design: MachineDesign | ChainDesign) -> dict[str, str]:
     return files
 
 
-def write_models(design: MachineDesign, folder: str | Path, force: bool = False) -> list[Path]:
+# The two formats of the models pkmkit writes, by kind of design: every model file, and
+# the assembled tree with its loop-closure sidecar.
+_FORMATS: dict[
+    str, tuple[Callable[[Any], dict[str, str]], Callable[[Any], str], Callable[[Any], str]]
+] = {
+    "rus": (_rus_model_files, assembled_urdf, loop_closure_sidecar),
+    "chain": (chain_model_files, chain_assembled_urdf, chain_sidecar),
+}
+
+
+def model_files(design: RusDesign | ChainDesign) -> dict[str, str]:
+    """File name → text of every generated model file of ``design``.
+
+    Args:
+        design: An R-U-S or a chain design.
+
+    Raises:
+        InvalidParameter: for a design whose models pkmkit does not write.
+    """
+    return _FORMATS[require_kind(design, "rus", "chain", what="the model writer").kind][0](design)
+
+
+def assembled_model(design: RusDesign | ChainDesign) -> tuple[str, str]:
+    """The assembled tree of ``design`` (URDF text) and its loop-closure sidecar (YAML).
+
+    Args:
+        design: An R-U-S or a chain design.
+
+    Raises:
+        InvalidParameter: for a design whose models pkmkit does not write.
+    """
+    _, urdf, sidecar = _FORMATS[require_kind(design, "rus", "chain", what="the model writer").kind]
+    return urdf(design), sidecar(design)
+
+
+def write_models(design: RusDesign, folder: str | Path, force: bool = False) -> list[Path]:
     """Write :func:`model_files` into ``folder`` (the folder that ``--models`` reads),
     whole or not at all; return the paths written. Files that pkmkit did not write are
     not overwritten unless ``force`` (:func:`pkmkit.core.files.output_folder`)."""

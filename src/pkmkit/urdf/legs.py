@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..design.machine import LegDesign, MachineDesign
+from ..design.rus import LegDesign, RusDesign
 from ..kinematics.legs import actuator_frames, inverse_kinematics
 from ..spatial.pose import rotation_about
 from .names import (
@@ -47,7 +47,7 @@ def _cylinder_x(length: float, radius: float, colour: str) -> tuple:
     return cylinder_along((1.0, 0.0, 0.0), (0.0, 0.0, 0.0), length, radius, colour)
 
 
-def _leg_geometry(design: MachineDesign, index: int) -> dict[str, np.ndarray]:
+def _leg_geometry(design: RusDesign, index: int) -> dict[str, np.ndarray]:
     """Frame placements of leg ``index`` that put the passive zero at the reference pose."""
     kin = inverse_kinematics(design, design.reference_pose)
     actuator = actuator_frames(design)[index]  # Q_i0 of (6.47)
@@ -66,7 +66,7 @@ def _leg_geometry(design: MachineDesign, index: int) -> dict[str, np.ndarray]:
     }
 
 
-def add_leg(b: UrdfBuilder, design: MachineDesign, leg: LegDesign, closed: bool) -> None:
+def add_leg(b: UrdfBuilder, design: RusDesign, leg: LegDesign, closed: bool) -> None:
     """Append ``leg`` below link ``base``.
 
     ``closed`` ends it with the spherical joint and the platform-centre frame; otherwise
@@ -124,7 +124,7 @@ def add_leg(b: UrdfBuilder, design: MachineDesign, leg: LegDesign, closed: bool)
     )
 
 
-def leg_urdf(design: MachineDesign, number: int) -> str:
+def leg_urdf(design: RusDesign, number: int) -> str:
     """URDF text of the serial chain of leg ``number``, base to platform centre."""
     b = UrdfBuilder(f"{design.name}_leg{number}")
     b.link("base")
@@ -181,7 +181,7 @@ def add_joint_chain(
     )
 
 
-def add_passive_leg(b: UrdfBuilder, design: MachineDesign) -> None:
+def add_passive_leg(b: UrdfBuilder, design: RusDesign) -> None:
     """Append the passive leg below ``base``; its last frame is ``constraining_platform``."""
     joints = [
         (passive_joint_name(j), j.type, j.axis, j.location, j.length)
@@ -192,7 +192,7 @@ def add_passive_leg(b: UrdfBuilder, design: MachineDesign) -> None:
     )
 
 
-def passive_leg_urdf(design: MachineDesign) -> str:
+def passive_leg_urdf(design: RusDesign) -> str:
     """URDF text of the passive constraining leg, base to platform centre."""
     b = UrdfBuilder(f"{design.name}_constraining_leg")
     b.link("base")

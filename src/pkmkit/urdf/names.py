@@ -8,8 +8,8 @@ needs a writer. A joint's name gives its role: ``leg3_actuated``,
 
 from __future__ import annotations
 
-from ..design.machine import MachineDesign
 from ..design.passive_leg import PassiveJoint
+from ..design.rus import RusDesign
 
 __all__ = [
     "PASSIVE_LEG_FILE",
@@ -39,7 +39,7 @@ def leg_file(number: int) -> str:
     return f"leg{number}.urdf"
 
 
-def assembled_files(design: MachineDesign) -> tuple[str, str]:
+def assembled_files(design: RusDesign) -> tuple[str, str]:
     """File names of the assembled model and of its loop-closure sidecar."""
     return f"{design.name}.urdf", f"{design.name}.yaml"
 
@@ -75,7 +75,7 @@ def passive_joint_name(joint: PassiveJoint) -> str:
     return f"constraining_{'passive' if joint.role == 'real' else 'virtual'}_{joint.name}"
 
 
-def passive_joint_names(design: MachineDesign) -> dict[str, list[str]]:
+def passive_joint_names(design: RusDesign) -> dict[str, list[str]]:
     """The joints of the passive leg by role, in chain order."""
     names: dict[str, list[str]] = {"passive": [], "virtual": []}
     for joint in design.passive_leg.joints:

@@ -8,45 +8,29 @@ usually read from TOML files by :mod:`pkmkit.design.loader`.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 from functools import cached_property
+from typing import ClassVar
 
 import numpy as np
 
-from ..core.validate import LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE, in_range, is_real_number
-from ..errors import InvalidDesign, InvalidParameter
+from ..core.validate import NAME_PATTERN, STIFFNESS_RANGE
+from ..errors import InvalidDesign
 from ..spatial.pose import Pose
+from .base import DesignKind
 from .inertia import PlatformMass
+from .numbers import check_finite, check_positive
 from .passive_leg import PassiveLeg
 from .tool import Tool
+from .workspace import Workspace
 
-__all__ = ["LegDesign", "MachineDesign", "Workspace", "require_design"]
-
-
-def _check_positive(
-    key: str, value: float, source: str | None = None, bounds: tuple[float, float] = LENGTH_RANGE
-) -> None:
-    """A positive finite number within ``bounds`` (lengths by default)."""
-    if not is_real_number(value):
-        raise InvalidDesign(key, value, "must be a number", source)
-    if not math.isfinite(value) or value <= 0.0:
-        raise InvalidDesign(key, value, "must be positive and finite", source)
-    if not in_range(value, bounds):
-        raise InvalidDesign(key, value, f"must lie in {bounds[0]:g} … {bounds[1]:g}", source)
-
-
-def _check_finite(key: str, value: float, source: str | None = None) -> None:
-    if not is_real_number(value):
-        raise InvalidDesign(key, value, "must be a number", source)
-    if not math.isfinite(value):
-        raise InvalidDesign(key, value, "must be finite", source)
+__all__ = ["LegDesign", "RusDesign"]
 
 
 def _leg_column(name: str, doc: str) -> cached_property:
     """A read-only array of one attribute of every leg, computed once."""
 
-    def column(self: MachineDesign) -> np.ndarray:
+    def column(self: RusDesign) -> np.ndarray:
         return self._column(name)
 
     column.__doc__ = doc
@@ -81,44 +65,16 @@ class LegDesign:
     def __post_init__(self) -> None:
         leg = f"legs[{self.number}]"
         for name in ("base_angle", "platform_angle", "beta"):
-            _check_finite(f"{leg}.{name}", getattr(self, name))
+            check_finite(f"{leg}.{name}", getattr(self, name))
         if isinstance(self.branch, bool) or self.branch not in (1, -1):
             raise InvalidDesign(f"{leg}.branch", self.branch, "branch index must be +1 or -1")
         for name in ("link1_length", "link2_length"):
-            _check_positive(f"{leg}.{name}", getattr(self, name))
-        _check_positive(f"{leg}.actuator_stiffness", self.actuator_stiffness, None, STIFFNESS_RANGE)
+            check_positive(f"{leg}.{name}", getattr(self, name))
+        check_positive(f"{leg}.actuator_stiffness", self.actuator_stiffness, None, STIFFNESS_RANGE)
 
 
 @dataclass(frozen=True)
-class Workspace:
-    """A rectangular grid region of task coordinates for maps (SI units).
-
-    ``ranges`` maps a task-coordinate name to ``(low, high)``; ``fixed`` maps the
-    remaining coordinates to a value.
-    """
-
-    ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
-    fixed: dict[str, float] = field(default_factory=dict)
-
-    def __post_init__(self) -> None:
-        for name, (low, high) in self.ranges.items():
-            _check_finite(f"workspace.{name}", low)
-            _check_finite(f"workspace.{name}", high)
-            if not low < high:
-                raise InvalidDesign(f"workspace.{name}", [low, high], "need low < high")
-        for name, value in self.fixed.items():
-            _check_finite(f"workspace.{name}", value)
-
-    def with_ranges(self, ranges: dict[str, tuple[float, float]]) -> Workspace:
-        """This region with ``ranges`` (SI) replacing its own; a coordinate given a
-        range is no longer fixed."""
-        ranges = {name: (float(low), float(high)) for name, (low, high) in ranges.items()}
-        fixed = {n: v for n, v in self.fixed.items() if n not in ranges}
-        return Workspace(ranges, fixed)
-
-
-@dataclass(frozen=True)
-class MachineDesign:
+class RusDesign:
     """A parallel machine with R-U-S legs (lengths in m).
 
     Attributes:
@@ -140,6 +96,8 @@ class MachineDesign:
         platform_mass: The platform as a rigid body, for natural frequencies.
         source: File the design was read from, if any.
     """
+
+    kind: ClassVar[DesignKind] = "rus"
 
     name: str
     base_radius: float
@@ -163,13 +121,13 @@ class MachineDesign:
                 f"must match {NAME_PATTERN.pattern} (it names files)",
                 self.source,
             )
-        _check_positive("geometry.base_radius", self.base_radius, self.source)
-        _check_positive("geometry.platform_radius", self.platform_radius, self.source)
+        check_positive("geometry.base_radius", self.base_radius, self.source)
+        check_positive("geometry.platform_radius", self.platform_radius, self.source)
         offset = tuple(self.platform_offset)
         if len(offset) != 3:
             raise InvalidDesign("geometry.platform_offset", offset, "need 3 values", self.source)
         for value in offset:
-            _check_finite("geometry.platform_offset", value, self.source)
+            check_finite("geometry.platform_offset", value, self.source)
         object.__setattr__(self, "platform_offset", tuple(float(v) for v in offset))
         legs = tuple(self.legs)
         if not legs:
@@ -296,9 +254,9 @@ class MachineDesign:
         axes.setflags(write=False)
         return axes
 
-    def with_actuator_stiffness(self, k_act: float) -> MachineDesign:
+    def with_actuator_stiffness(self, k_act: float) -> RusDesign:
         """A copy of the design in which every actuator has stiffness ``k_act`` (N·m/rad)."""
-        _check_positive("k_act", k_act, None, STIFFNESS_RANGE)
+        check_positive("k_act", k_act, None, STIFFNESS_RANGE)
         legs = tuple(replace(leg, actuator_stiffness=float(k_act)) for leg in self.legs)
         return replace(self, legs=legs)
 
@@ -308,20 +266,3 @@ class MachineDesign:
             if leg.number == number:
                 return leg
         raise InvalidDesign("legs.number", number, f"no such leg in design '{self.name}'")
-
-
-def require_design(design: object, chains: bool = False) -> MachineDesign:
-    """``design`` itself if it is a :class:`MachineDesign` (or, with ``chains``, any
-    design), else InvalidParameter (the entry points of every route call this first)."""
-    from .chain import ChainDesign
-
-    kinds = (MachineDesign, ChainDesign) if chains else MachineDesign
-    if isinstance(design, ChainDesign) and not chains:
-        raise InvalidParameter(
-            "design", design.name, "a chain design: use the screw route (pkmkit.screw)"
-        )
-    if not isinstance(design, kinds):
-        raise InvalidParameter(
-            "design", type(design).__name__, "must be a MachineDesign (see pkmkit.load_design)"
-        )
-    return design

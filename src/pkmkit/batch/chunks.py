@@ -1,0 +1,135 @@
+"""The loop that every batched route shares: task rows in chunks through one evaluator,
+non-finite rows and results masked, one :class:`~pkmkit.statics.result.BatchResult` per
+chunk.
+
+An *evaluator* maps ``(design, tasks, k_link, limit)`` to ``K`` (or None), ``C``, the
+status, the condition of A and that of B for a chunk of task rows. One whose attribute
+``checks_itself`` is true marks bad rows and results itself (the compiled kernels).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from typing import Any, Literal
+
+import numpy as np
+
+from ..core.progress import progress
+from ..errors import InvalidParameter, SingularConfiguration, UnreachablePose
+from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE, BatchResult
+
+__all__ = ["ENGINES", "Engine", "Evaluator", "empty_result", "pose_by_pose", "run_chunks"]
+
+Engine = Literal["auto", "numpy", "kernel"]
+"""How a batched route computes: its compiled kernel, its NumPy stacks, or the first
+that applies (``"auto"``)."""
+
+ENGINES: tuple[Engine, ...] = ("auto", "numpy", "kernel")
+
+Evaluator = Callable[[Any, np.ndarray, "float | None", float], tuple]
+"""``(design, tasks, k_link, limit) -> (K | None, C, status, condition, cond_B)``."""
+
+NUMPY_CHUNK = 16384
+"""Poses per chunk on the NumPy routes, whose temporaries grow with the chunk."""
+
+
+def run_chunks(
+    design: Any,
+    tasks: np.ndarray,
+    evaluate: Evaluator,
+    compiled: bool,
+    k_link: float | None,
+    limit: float,
+    chunk_size: int | None = None,
+    show_progress: bool = False,
+) -> Iterator[BatchResult]:
+    """Evaluate ``tasks`` (N, dof) chunk by chunk, yielding one BatchResult per chunk.
+
+    Args:
+        design: The design that ``evaluate`` takes.
+        tasks: Task-coordinate rows (SI), already checked for shape.
+        evaluate: The route's evaluator (module doc).
+        compiled: True for a compiled kernel, whose memory is its results: the chunk
+            then defaults to all rows.
+        k_link: Lumped link stiffness, or None for rigid links.
+        limit: Condition number above which a pose is singular.
+        chunk_size: Poses per chunk (default: all for a kernel, else
+            :data:`NUMPY_CHUNK`).
+        show_progress: Show a progress bar on stderr.
+
+    Raises:
+        InvalidParameter: for a chunk size that is not a positive whole number.
+    """
+    if chunk_size is None:
+        chunk_size = max(len(tasks), 1) if compiled else NUMPY_CHUNK
+    if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
+        raise InvalidParameter("chunk_size", chunk_size, "must be a positive whole number")
+    checks_itself = getattr(evaluate, "checks_itself", False)
+    for start in progress(
+        range(0, len(tasks), chunk_size), f"{design.name} batches", show_progress
+    ):
+        chunk = tasks[start : start + chunk_size]
+        if checks_itself:
+            K, C, status, condition, cond_B = evaluate(design, chunk, k_link, limit)
+            yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)
+            continue
+        finite = np.all(np.isfinite(chunk), axis=1)
+        K, C, status, condition, cond_B = evaluate(
+            design, np.where(finite[:, None], chunk, 0.0), k_link, limit
+        )
+        status[~finite] = UNREACHABLE
+        condition[~finite], cond_B[~finite] = np.nan, np.nan
+        for matrix in (K, C):
+            if matrix is not None:
+                matrix[~finite] = np.nan
+                status[(status == OK) & ~np.all(np.isfinite(matrix), axis=(1, 2))] = NOT_FINITE
+        for matrix in (K, C):
+            if matrix is not None:
+                matrix[status != OK] = np.nan
+        yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)
+
+
+def empty_result(design: Any, k_link: float | None) -> BatchResult:
+    """The result of no poses (K is None where a constrained design has rigid links)."""
+    empty = np.zeros((0, 6, 6))
+    stiffness = None if design.constrained and k_link is None else empty
+    return BatchResult(
+        design.name,
+        k_link,
+        np.zeros((0, design.dof)),
+        stiffness,
+        empty,
+        np.zeros(0, np.int8),
+        np.zeros(0),
+        np.zeros(0),
+    )
+
+
+def pose_by_pose(single: Callable[[Any, np.ndarray, float | None], Any]) -> Evaluator:
+    """An evaluator that runs a single-pose route row after row: for the routes that
+    have no stacked form (the MSA route, Pinocchio on chain designs). A row the route
+    refuses gets the status of its error."""
+
+    def evaluate(design: Any, tasks: np.ndarray, k_link: float | None, limit: float) -> tuple:
+        N = len(tasks)
+        K, C = np.full((N, 6, 6), np.nan), np.full((N, 6, 6), np.nan)
+        status = np.zeros(N, np.int8)
+        condition, cond_B = np.full(N, np.nan), np.full(N, np.nan)
+        for row, task in enumerate(tasks):
+            try:
+                result = single(design, task, k_link)
+            except SingularConfiguration as err:
+                status[row], condition[row] = SINGULAR, err.condition_number
+                continue
+            except UnreachablePose:
+                status[row] = UNREACHABLE
+                continue
+            if result.stiffness is not None:
+                K[row] = result.stiffness
+            C[row] = result.compliance
+            condition[row] = result.condition_A
+            cond_B[row] = result.condition_B
+        rigid = design.constrained and k_link is None
+        return (None if rigid else K), C, status, condition, cond_B
+
+    return evaluate

@@ -1,0 +1,136 @@
+"""What every design is: the :class:`Design` protocol that all four kinds implement.
+
+The four kinds are R-U-S machines (:class:`~pkmkit.design.rus.RusDesign`), machines whose
+legs are joint chains (:class:`~pkmkit.design.chain.ChainDesign`), serial arms
+(:class:`~pkmkit.design.arm.ArmDesign`) and imported Extended-URDF models
+(:class:`~pkmkit.design.imported.ImportedDesign`). Each names its kind in ``kind``;
+:mod:`pkmkit.registry` chooses the routes from it, so that no other module asks which
+class a design is.
+"""
+
+from __future__ import annotations
+
+from typing import ClassVar, Literal, Protocol, TypeVar, runtime_checkable
+
+import numpy as np
+
+from ..errors import InvalidParameter
+from .inertia import PlatformMass
+from .tool import Tool
+from .workspace import Workspace
+
+__all__ = ["DESIGN_KINDS", "KIND_FAMILIES", "Design", "DesignKind", "require_kind"]
+
+DesignKind = Literal["rus", "chain", "arm", "imported"]
+"""The kinds of design: R-U-S machines, chain designs, serial arms, imported models."""
+
+DESIGN_KINDS: tuple[DesignKind, ...] = ("rus", "chain", "arm", "imported")
+
+_KIND_NAMES: dict[str, str] = {
+    "rus": "an R-U-S design",
+    "chain": "a chain design",
+    "arm": "a serial arm",
+    "imported": "an imported Extended-URDF model",
+}
+
+KIND_FAMILIES: dict[str, str] = {
+    "rus": "R-U-S designs",
+    "chain": "chain designs",
+    "arm": "serial arms",
+    "imported": "imported models",
+}
+"""Each kind of design in the plural, for messages."""
+
+D = TypeVar("D", bound="Design")
+
+
+@runtime_checkable
+class Design(Protocol):
+    """A machine as pkmkit reads it: frozen, validated data (SI units).
+
+    Attributes:
+        kind: Which of the four kinds the design is (:data:`DesignKind`).
+        name: Short name, used in file names and messages.
+        description: Free text.
+        source: The file the design was read from, if any.
+        workspace: The region of task coordinates of maps and studies.
+        task_coordinates: Names of the task coordinates, a subset of
+            ``x y z roll pitch yaw`` in that order.
+        dof: The number of task coordinates.
+        constrained: True when a constraining leg sets the mobility (fewer than six
+            task coordinates, and K exists only with flexible links).
+        tool: The tool centre point and axis in the platform frame.
+        platform_mass: The platform as a rigid body, if given.
+        table_note: Text printed under the design's comparison table.
+        actuator_unit: Unit of the actuators' stiffness.
+        actuator_stiffnesses: Stiffness of every actuator, in ``actuator_unit``.
+    """
+
+    kind: ClassVar[DesignKind]
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def description(self) -> str: ...
+
+    @property
+    def source(self) -> str | None: ...
+
+    @property
+    def workspace(self) -> Workspace: ...
+
+    @property
+    def task_coordinates(self) -> tuple[str, ...]: ...
+
+    @property
+    def dof(self) -> int: ...
+
+    @property
+    def constrained(self) -> bool: ...
+
+    @property
+    def tool(self) -> Tool: ...
+
+    @property
+    def platform_mass(self) -> PlatformMass | None: ...
+
+    @property
+    def table_note(self) -> str: ...
+
+    @property
+    def actuator_unit(self) -> str: ...
+
+    @property
+    def actuator_stiffnesses(self) -> np.ndarray: ...
+
+    def with_actuator_stiffness(self: D, k_act: float) -> D:
+        """A copy whose actuators all have stiffness ``k_act`` (in ``actuator_unit``)."""
+        ...
+
+
+def require_kind(design: object, *kinds: DesignKind, what: str = "this route") -> Design:
+    """``design`` itself if it is a design of one of ``kinds``.
+
+    Args:
+        design: Anything a caller passed as a design.
+        kinds: The kinds that the caller handles.
+        what: The caller, for the message.
+
+    Raises:
+        InvalidParameter: naming the kind found, and ``pkmkit.stiffness``, which takes
+            every kind.
+    """
+    kind = getattr(type(design), "kind", None)
+    if kind not in DESIGN_KINDS:
+        raise InvalidParameter(
+            "design", type(design).__name__, "must be a design (see pkmkit.load_design)"
+        )
+    if kind not in kinds:
+        wanted = " and ".join(KIND_FAMILIES[k] for k in kinds)
+        raise InvalidParameter(
+            "design",
+            getattr(design, "name", kind),
+            f"{_KIND_NAMES[kind]}; {what} is for {wanted} (pkmkit.stiffness takes any design)",
+        )
+    return design  # type: ignore[return-value]  # its class declares a kind

@@ -1,0 +1,166 @@
+"""What the registry knows of each kind of design: its routes, single-pose and batched,
+how its poses are given and solved, and its forward kinematics.
+
+Pinocchio and the MSA route are imported where they are first used, so that
+``import pkmkit`` stays light.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from .. import batch as _batch
+from ..analytic import analytic_stiffness
+from ..design.base import DESIGN_KINDS, DesignKind
+from ..errors import InvalidParameter
+from ..kinematics import chain_pose, rus_pose, solve_passive_leg
+from ..kinematics.chains import forward_kinematics as chain_forward_kinematics
+from ..kinematics.constraining import PassiveSolution, solve_constraining_leg
+from ..screw import screw_stiffness
+from ..spatial.pose import Pose, PoseInput
+from ..statics.result import StiffnessResult
+from .route import Family
+
+__all__ = ["FAMILIES"]
+
+
+def _pinocchio_rus(design: Any, pose: PoseInput, k_link: float | None) -> StiffnessResult:
+    from ..pinocchio import PinocchioMachine
+
+    return PinocchioMachine(design).stiffness(pose, k_link)
+
+
+def _pinocchio_chain(design: Any, pose: PoseInput, k_link: float | None) -> StiffnessResult:
+    from ..pinocchio import PinocchioChains
+
+    return PinocchioChains(design).stiffness(pose, k_link)
+
+
+def _msa(design: Any, pose: PoseInput, k_link: float | None) -> StiffnessResult:
+    from ..msa import msa_stiffness
+
+    return msa_stiffness(design, pose, k_link)
+
+
+def _arm(design: Any, pose: PoseInput, k_link: float | None) -> StiffnessResult:
+    from ..pinocchio import SerialArm
+
+    return SerialArm(design).stiffness(pose, k_link)
+
+
+def _imported(design: Any, pose: PoseInput, k_link: float | None) -> StiffnessResult:
+    from ..pinocchio import ImportedMachine
+
+    return ImportedMachine(design).stiffness(pose, k_link)
+
+
+def _arm_pose(design: Any, pose: PoseInput) -> tuple[Pose, np.ndarray]:
+    from ..kinematics.task_space import task_array
+    from ..pinocchio import SerialArm
+
+    if pose is None:
+        pose = SerialArm(design).reference_pose
+    elif not isinstance(pose, Pose):
+        pose = Pose.from_xyz_rpy(*task_array(pose, design.task_coordinates))
+    return pose, pose.xyz_rpy()
+
+
+def _imported_pose(design: Any, pose: PoseInput) -> tuple[Pose, np.ndarray]:
+    if pose is not None:
+        raise InvalidParameter(
+            "pose", pose, "an imported model is posed by its joints (its neutral configuration)"
+        )
+    result = _imported(design, None, None)
+    return result.pose, result.task
+
+
+def _chain_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:
+    kinds = [j.type for leg in design.legs for j in leg.joints if j.role == "actuated"]
+    values = list(np.asarray(joints, dtype=float).ravel())
+    if len(values) != len(kinds):
+        raise InvalidParameter(
+            "joints", values, f"need {len(kinds)} values, one per actuated joint"
+        )
+    si = [v if kind == "prismatic" else np.radians(v) for v, kind in zip(values, kinds)]
+    return chain_forward_kinematics(design, np.array(si))
+
+
+def _chain_complete(design: Any, tasks: np.ndarray) -> PassiveSolution:
+    leg = design.constraining_leg
+    names, reference = design.task_coordinates, design.reference_pose
+    return solve_constraining_leg(leg, leg.closing, names, reference, tasks, label=leg.name)
+
+
+def _arm_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:
+    from ..pinocchio import SerialArm
+
+    arm = SerialArm(design)
+    values = np.asarray(joints, dtype=float).ravel()
+    if values.size != arm.model.nq or not np.all(np.isfinite(values)):
+        raise InvalidParameter(
+            "joints", values.tolist(), f"need {arm.model.nq} finite values (degrees), one per joint"
+        )
+    return arm.forward(np.radians(values)), 0.0
+
+
+def _arm_at_joints(design: Any, joints: Sequence[float], k_link: float | None) -> StiffnessResult:
+    from ..pinocchio import SerialArm
+
+    return SerialArm(design).stiffness(None, k_link, np.radians(np.asarray(joints, dtype=float)))
+
+
+def _imported_at_joints(
+    design: Any, joints: Sequence[float], k_link: float | None
+) -> StiffnessResult:
+    from ..pinocchio import ImportedMachine
+
+    machine = ImportedMachine(design)
+    return machine.stiffness(None, k_link, machine.actuated_in_model_units(joints))
+
+
+def _imported_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:
+    from ..pinocchio import ImportedMachine
+
+    machine = ImportedMachine(design)
+    return machine.forward(machine.actuated_in_model_units(joints))
+
+
+FAMILIES: dict[DesignKind, Family] = {
+    "rus": Family(
+        auto="analytic",
+        single={"analytic": analytic_stiffness, "pinocchio": _pinocchio_rus},
+        batched={"analytic": _batch.rus_evaluator, "pinocchio": _batch.pinocchio_evaluator},
+        pose=lambda design, pose: rus_pose(design, pose)[:2],
+        complete=solve_passive_leg,
+        generated_models=True,
+    ),
+    "chain": Family(
+        auto="screw",
+        single={"screw": screw_stiffness, "msa": _msa, "pinocchio": _pinocchio_chain},
+        batched={"screw": _batch.chain_evaluator},
+        pose=lambda design, pose: chain_pose(design, pose)[:2],
+        forward=_chain_forward,
+        complete=_chain_complete,
+        generated_models=True,
+    ),
+    "arm": Family(
+        auto="pinocchio",
+        single={"pinocchio": _arm},
+        batched={"pinocchio": _batch.arm_evaluator},
+        pose=_arm_pose,
+        forward=_arm_forward,
+        at_joints=_arm_at_joints,
+    ),
+    "imported": Family(
+        auto="pinocchio",
+        single={"pinocchio": _imported},
+        batched={},
+        pose=_imported_pose,
+        forward=_imported_forward,
+        at_joints=_imported_at_joints,
+    ),
+}
+assert set(FAMILIES) == set(DESIGN_KINDS)
