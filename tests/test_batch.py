@@ -6,9 +6,8 @@ import numpy as np
 import pytest
 
 from conftest import random_reachable_tasks
-from pkmkit import PinocchioMachine, analytic_stiffness, batch_stiffness, load_design
+from pkmkit import PinocchioMachine, analytic_stiffness, batch_stiffness, load_design, platform_pose
 from pkmkit.batch.kernel import kernel_available
-from pkmkit import platform_pose
 from pkmkit.statics.result import SINGULAR, UNREACHABLE
 from singular_poses import rus6_singular_yaw
 

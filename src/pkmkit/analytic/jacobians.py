@@ -67,7 +67,7 @@ def jacobian_B2(kin: LegKinematics) -> np.ndarray:
 
 
 def compliant_B(kin: LegKinematics) -> np.ndarray:
-    """The compliant B of (6.10)–(6.11), shape (n, 2n), columns θ_11 θ_12 θ_21 …"""
+    """The compliant B of (6.10)–(6.11), shape (n, 2n), columns θ_11 θ_12 θ_21 and so on."""
     n = len(kin.theta1)
     B = np.zeros((n, 2 * n))
     B[:, 0::2] = jacobian_B1(kin)

@@ -48,13 +48,15 @@ def passive_kernel_applies(design: RusDesign) -> bool:
     return numba is not None and leg is not None and len(leg.joints) == 6
 
 
-def _make_kernel(n, nv, names, real, virtual):
+# One function, past the complexity limit: numba compiles the prange loop with its
+# scratch space as one unit, and calls out of it would cost more than their arithmetic.
+def _make_kernel(n, nv, names, real, virtual):  # noqa: C901
     """The kernel for one structure of passive leg: ``n`` task coordinates (their codes
     ``names``), the indices of its ``real`` and ``virtual`` joints, all compile-time
     constants of the compiled code (numba keys its cache on them), so that the loops
     over them unroll."""
 
-    def kernel(
+    def kernel(  # noqa: C901 - compiled as one prange loop (see above)
         tasks,
         screws,
         lengths,

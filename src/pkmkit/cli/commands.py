@@ -100,6 +100,7 @@ def design_from_args(args: argparse.Namespace) -> Design:
 
 
 def cmd_table(args: argparse.Namespace) -> None:
+    """``pkmkit table``: the analog of Table 6.1 at the reference pose."""
     from ..outputs.tables import render_table, stiffness_table, table_json
 
     design = design_from_args(args)
@@ -111,6 +112,7 @@ def cmd_table(args: argparse.Namespace) -> None:
 
 
 def cmd_stiffness(args: argparse.Namespace) -> None:
+    """``pkmkit stiffness``: K and C at one pose."""
     design = design_from_args(args)
     _print_stiffness(args, design, _stiffness_from_args(args, design))
 
@@ -143,6 +145,7 @@ def _stiffness_from_args(args: argparse.Namespace, design):
 
 
 def cmd_deflection(args: argparse.Namespace) -> None:
+    """``pkmkit deflection``: the tool's displacement under a wrench."""
     from ..analysis.deflection import (
         LINEAR_LIMIT,
         deflection_of,
@@ -210,6 +213,7 @@ def cmd_deflection(args: argparse.Namespace) -> None:
 
 
 def cmd_modes(args: argparse.Namespace) -> None:
+    """``pkmkit modes``: natural frequencies of the platform on the machine's stiffness."""
     from ..analysis.modes import natural_modes
     from ..spatial.pose import BOOK_AXES
 
@@ -302,6 +306,7 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
 
 
 def cmd_urdf(args: argparse.Namespace) -> None:
+    """``pkmkit urdf``: write the design's model files."""
     from ..urdf import write_models
 
     design = design_from_args(args)
@@ -316,6 +321,7 @@ def _bounded(name: str, value: float | None, high: float) -> None:
 
 
 def cmd_show(args: argparse.Namespace) -> None:
+    """``pkmkit show``: the machine in Meshcat, live or as a page."""
     from ..outputs.viewer import MachineViewer
     from ..registry import route
 
@@ -399,6 +405,7 @@ def workspace_from_args(values: Sequence[str] | None) -> dict[str, tuple[float, 
 
 
 def cmd_report(args: argparse.Namespace) -> None:
+    """``pkmkit report``: tables, maps, figures and pages of machines."""
     from ..outputs.report import REPORT_MACHINES, ReportSettings, write_report
 
     if not 2 <= args.resolution <= MAX_RESOLUTION:

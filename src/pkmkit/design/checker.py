@@ -17,6 +17,7 @@ def _join(path: str, key: str) -> str:
 
 
 def unknown_key(path: str, key: str, known: list[str]) -> str:
+    """The message for an unknown key at ``path``, with the nearest known key."""
     guess = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
     hint = f"did you mean '{guess[0]}'?" if guess else f"known here: {', '.join(sorted(known))}"
     return f"unknown key '{path}' ({hint})"
@@ -31,6 +32,7 @@ class Checker:
         self.source, self.bundled, self.schema = source, bundled, schema
 
     def fail(self, key: str, value: Any, reason: str) -> InvalidDesign:
+        """The error for ``key`` = ``value``, naming the file."""
         return InvalidDesign(key, value, reason, self.source)
 
     def top_level(self, data: dict) -> tuple[list[str], dict[str, Any]]:
@@ -72,6 +74,7 @@ class Checker:
         return out
 
     def number(self, value: Any, key: Key, where: str, whole: Any) -> float:
+        """``value`` as a finite number within the key's range."""
         if not is_real_number(value):
             raise self.fail(where, whole, f"must be a number, not {type(value).__name__}")
         if not in_range(float(value), key.range):
@@ -80,6 +83,7 @@ class Checker:
         return float(value)
 
     def value(self, value: Any, key: Key, where: str) -> Any:
+        """``value`` checked and converted as the key's kind says."""
         kind = key.kind
         if kind in ("string", "name"):
             if not isinstance(value, str):

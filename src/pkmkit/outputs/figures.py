@@ -186,10 +186,16 @@ def k_link_figure(
     rigid-link value as a dashed asymptote.
 
     Args:
+        mechanism: The design's name, for the title.
+        k_links: The lumped link stiffnesses of the sweep (N·m/rad).
         diagonals: Shape (len(k_links), 6), in the order ``axes``.
         rigid: The rigid-link diagonal; a term that is 0 (C) or ``inf`` (K) there is
             held by the passive leg, and the panel says so.
+        axes: The axis order of ``diagonals``.
+        k_act: The actuator stiffness of the sweep, in ``k_act_unit``.
+        quantity: ``"stiffness"`` (K) or ``"compliance"`` (C).
         pose: The pose of the sweep, for the title.
+        k_act_unit: Unit of ``k_act``.
     """
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 

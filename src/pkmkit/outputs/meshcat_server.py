@@ -31,6 +31,7 @@ class _Bridge(ZMQWebSocketBridge):
 
 
 def main() -> None:
+    """Serve Meshcat on ``--host`` until stopped."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--host", default="127.0.0.1")
     args = parser.parse_args()

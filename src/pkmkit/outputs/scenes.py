@@ -71,7 +71,6 @@ def mode_path(design, modes, number: int, amplitude: float = 0.03, frames: int =
     Raises:
         InvalidParameter: for a mode the machine does not have.
     """
-
     count = modes.shapes.shape[1]
     if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= count:
         raise InvalidParameter("mode", number, f"the machine has modes 1 … {count}")

@@ -124,6 +124,7 @@ class RegisteredRoute:
     family: Family
 
     def stiffness(self, pose: PoseInput = None, k_link: float | None = None) -> StiffnessResult:
+        """K and C at one pose (:meth:`Route.stiffness`)."""
         return self.family.single[self.name](self.design, pose, k_link)
 
     def batches(
@@ -136,6 +137,7 @@ class RegisteredRoute:
         show_progress: bool = False,
         engine: _batch.Engine = "auto",
     ) -> Iterator[BatchResult]:
+        """K and C of task rows, chunk by chunk (:meth:`Route.batches`)."""
         design = self.design
         k_link = check_stiffness("k_link", k_link, allow_none=True)
         tasks = task_rows(tasks, design.dof)
@@ -151,12 +153,15 @@ class RegisteredRoute:
         )
 
     def platform_pose(self, pose: PoseInput = None) -> tuple[Pose, np.ndarray]:
+        """The platform pose and its task coordinates (:meth:`Route.platform_pose`)."""
         return self.family.pose(self.design, pose)
 
     def reference_task(self) -> np.ndarray:
+        """The reference pose's task coordinates (:meth:`Route.reference_task`)."""
         return self.family.pose(self.design, None)[1]
 
     def complete_poses(self, tasks: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Full platform poses of task rows (:meth:`Route.complete_poses`)."""
         rows = task_rows(tasks, self.design.dof)
         if self.design.dof == 6:
             return (
@@ -170,6 +175,7 @@ class RegisteredRoute:
         return solution.positions, solution.rotations, solution.reached
 
     def forward_kinematics(self, joints: Sequence[float]) -> tuple[Pose, float]:
+        """The pose for actuated joints (:meth:`Route.forward_kinematics`)."""
         if self.family.forward is None:
             raise InvalidParameter(
                 "design",
@@ -182,6 +188,7 @@ class RegisteredRoute:
     def stiffness_at_joints(
         self, joints: Sequence[float], k_link: float | None = None
     ) -> StiffnessResult:
+        """K and C at joint values (:meth:`Route.stiffness_at_joints`)."""
         if self.family.at_joints is None:
             raise InvalidParameter(
                 "joints", list(joints), "joint values are for serial arms and imported models"
@@ -190,18 +197,30 @@ class RegisteredRoute:
 
     @property
     def generated_models(self) -> bool:
+        """Whether pkmkit writes the design's models (:attr:`Route.generated_models`)."""
         return self.family.generated_models
 
     @property
     def takes_joints(self) -> bool:
+        """Whether poses may be joint values (:attr:`Route.takes_joints`)."""
         return self.family.at_joints is not None
 
     @property
     def takes_poses(self) -> bool:
+        """Whether poses may be task coordinates (:attr:`Route.takes_poses`)."""
         return bool(self.family.batched)
 
 
 def task_rows(tasks: object, dof: int) -> np.ndarray:
+    """``tasks`` as an (N, dof) array of floats.
+
+    Args:
+        tasks: Task-coordinate rows.
+        dof: The design's number of task coordinates.
+
+    Raises:
+        InvalidParameter: for anything else.
+    """
     try:
         rows = np.asarray(tasks, dtype=float)
     except (TypeError, ValueError) as err:

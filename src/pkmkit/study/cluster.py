@@ -58,10 +58,13 @@ def dask_client(scheduler: str | None = None, workers: int = 2) -> Iterator:
 
 
 def on_worker(function, *args):
-    """``function(*args)`` with pkmkit's compiled kernels on one thread: on a cluster
-    each worker thread is already a unit of parallelism, and kernels spreading over
-    every core from every worker would fight for them. (numba reads its thread count
-    before a worker's environment is set, so it is set here, for the calling thread.)"""
+    """``function(*args)`` with pkmkit's compiled kernels on one thread.
+
+    On a cluster each worker thread is already a unit of parallelism, and kernels
+    spreading over every core from every worker would fight for them. (numba reads its
+    thread count before a worker's environment is set, so it is set here, for the calling
+    thread.)
+    """
     try:
         import numba
 

@@ -83,6 +83,7 @@ class UrdfBuilder:
             ET.SubElement(visual, "material", name=colour)
 
     def joint(self, name, kind, parent, child, xyz=(0, 0, 0), rotation=None, axis=None):
+        """Add a joint from ``parent`` to ``child`` at ``xyz`` (m), turned by ``rotation``."""
         joint = ET.SubElement(self.robot, "joint", name=name, type=kind)
         rpy = (0, 0, 0) if rotation is None else rpy_from_rotation(rotation)
         ET.SubElement(joint, "origin", xyz=_fmt(xyz), rpy=_fmt(rpy))
@@ -96,6 +97,7 @@ class UrdfBuilder:
             )
 
     def text(self) -> str:
+        """The URDF document."""
         ET.indent(self.robot)
         return '<?xml version="1.0"?>\n' + ET.tostring(self.robot, encoding="unicode") + "\n"
 
