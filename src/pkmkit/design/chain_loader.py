@@ -3,18 +3,14 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
+from ..core.schema import Checker
 from ..errors import InvalidDesign
-from ..spatial.pose import Pose
 from .beam import Beam
 from .chain import Chain, ChainDesign, ChainJoint
-from .checker import Checker
-from .inertia import PlatformMass
+from .parts import common_parts
 from .schema import CHAIN_SCHEMA, RUS_ONLY_TABLES
-from .tool import Tool
-from .workspace import Workspace
 
 __all__ = ["chain_design_from_dict"]
 
@@ -29,26 +25,14 @@ def _rows(check: Checker, value: Any, path: str) -> list[dict]:
 
 def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> ChainDesign:
     """Build a validated chain design from a parsed TOML document."""
-    check = Checker(source, False, CHAIN_SCHEMA)
+    check = Checker(source, CHAIN_SCHEMA)
     for key in RUS_ONLY_TABLES:
         if key in data:
             raise check.fail(
                 key, "…", "belongs to the R-U-S family; a chain design gives its legs as [[leg]]"
             )
-    _, top = check.top_level(data)
-    pose = check.table(
-        data.get("reference_pose") or _missing(check, "reference_pose"),
-        _TABLES["reference_pose"],
-        "reference_pose",
-    )
-    stiffness = check.table(
-        data.get("stiffness") or _missing(check, "stiffness"), _TABLES["stiffness"], "stiffness"
-    )
-    workspace = check.table(data.get("workspace", {}), _TABLES["workspace"], "workspace")
-    tool = check.table(data["tool"], _TABLES["tool"], "tool") if "tool" in data else None
-    mass = None
-    if "platform_mass" in data:
-        mass = check.table(data["platform_mass"], _TABLES["platform_mass"], "platform_mass")
+    names, top = check.top_level(data)
+    tables = check.tables(data, [name for name in names if name != "leg"])
     legs = []
     for i, row in enumerate(_rows(check, data.get("leg"), "leg")):
         path = f"leg[{i}]"
@@ -66,17 +50,11 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
     return ChainDesign(
         name=top["name"],
         task_coordinates=tuple(top["task_coordinates"]),
-        reference_pose=Pose.from_xyz_rpy(*pose["position"], *map(math.radians, pose["rpy_deg"])),
-        k_act=stiffness["k_act"],
+        k_act=tables["stiffness"]["k_act"],
         legs=tuple(legs),
         description=top["description"],
-        workspace=Workspace(
-            ranges={k: tuple(v) for k, v in workspace.items() if isinstance(v, list)},
-            fixed={k: v for k, v in workspace.items() if not isinstance(v, list)},
-        ),
-        tool=Tool.from_table(tool),
-        platform_mass=PlatformMass.from_table(mass),
         source=source,
+        **common_parts(tables),
     )
 
 
@@ -141,7 +119,3 @@ def with_beam_joints(
             at += 1  # after the springs of an earlier beam on the same joint
         out[at:at] = springs
     return tuple(out)
-
-
-def _missing(check: Checker, table: str):
-    raise check.fail(table, None, "missing table")

@@ -17,19 +17,16 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from ..core.schema import Checker
 from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
-from ..spatial.pose import Pose
 from .arm import ARMS, ArmDesign, arm_design
 from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict
-from .checker import Checker
 from .imported import ImportedDesign, imported_design
-from .inertia import PlatformMass
+from .parts import common_parts
 from .passive_leg import PassiveJoint, PassiveLeg
 from .rus import LegDesign, RusDesign
 from .schema import RUS_ONLY_TABLES, SCHEMA
-from .tool import Tool
-from .workspace import Workspace
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -72,7 +69,7 @@ def design_from_dict(
     would be false of a changed copy (say where its numbers come from in
     ``description``).
     """
-    check = Checker(source, bundled)
+    check = Checker(source, SCHEMA, bundled=bundled)
     if not isinstance(data, dict):
         raise check.fail("<document>", type(data).__name__, "a design is a table of keys")
     if "leg" in data:
@@ -86,16 +83,7 @@ def design_from_dict(
             )
         return chain_design_from_dict(data, source)
     tops, top = check.top_level(data)
-    tables = {}
-    for name in tops:
-        schema = _TABLES[name]
-        if name not in data:
-            if schema.required:
-                raise check.fail(name, None, "missing table")
-            continue
-        tables[name] = check.table(data[name], schema, name)
-        if schema.bundled_only and not bundled:
-            del tables[name]  # they comment on the chapter's numbers, not on this file's
+    tables = check.tables(data, tops)
     try:
         return _design(check, top, tables, data.get("passive_leg"))
     except InvalidDesign as err:
@@ -154,24 +142,18 @@ def _design(check: Checker, top: dict, tables: dict[str, dict], passive: Any) ->
         )
         for i in [n - 1 for n in (select or numbers)]
     )
-    pose = tables["reference_pose"]
-    ranges = {k: tuple(v) for k, v in tables.get("workspace", {}).items() if isinstance(v, list)}
-    fixed = {k: v for k, v in tables.get("workspace", {}).items() if not isinstance(v, list)}
     geometry = tables["geometry"]
     return RusDesign(
         name=top["name"],
         base_radius=geometry["base_radius"],
         platform_radius=geometry["platform_radius"],
         legs=legs,
-        reference_pose=Pose.from_xyz_rpy(*pose["position"], *map(math.radians, pose["rpy_deg"])),
         description=top["description"],
-        workspace=Workspace(ranges=ranges, fixed=fixed),
         platform_offset=tuple(geometry["platform_offset"]),
-        tool=Tool.from_table(tables.get("tool")),
-        platform_mass=PlatformMass.from_table(tables.get("platform_mass")),
         table_note=(tables.get("notes") or {}).get("table", ""),
         passive_leg=_passive_leg(check, tables, passive),
         source=check.source,
+        **common_parts(tables),
     )
 
 

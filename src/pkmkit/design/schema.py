@@ -1,83 +1,20 @@
 """The design-file schema: every table and key, with its type, unit, range and default.
 
-This is the one source of truth for the design format. The loader
-(:mod:`pkmkit.design.loader`) checks files against it, rejecting unknown keys with a
-suggestion, and ``docs/design-format.md`` is generated from it
+This is the one source of truth for the design format, in the schema engine of
+:mod:`pkmkit.core.schema`. The loaders (:mod:`pkmkit.design.loader`,
+:mod:`pkmkit.design.chain_loader`) check files against it, rejecting unknown keys with
+a suggestion, and ``docs/design-format.md`` is generated from it
 (:func:`pkmkit.design.reference.format_reference`); a test fails when the two differ.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any, Literal
-
+from ..core.schema import Key, Table
 from ..core.validate import ANGLE_LIMIT_DEG, LENGTH_RANGE, NAME_PATTERN, STIFFNESS_RANGE
 
 __all__ = ["CHAIN_SCHEMA", "RUS_ONLY_TABLES", "SCHEMA", "TASK_NAMES", "Key", "Table"]
 
-Kind = Literal[
-    "string",
-    "name",
-    "number",
-    "integer",
-    "vector",
-    "numbers",
-    "integers",
-    "strings",
-    "per-leg number",
-    "per-leg integer",
-    "range or value",
-]
-
 TASK_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
-
-
-@dataclass(frozen=True)
-class Key:
-    """One key of a table.
-
-    Attributes:
-        name: The key.
-        kind: Its type (``"vector"`` is 3 numbers; ``"per-leg …"`` a scalar for every
-            leg or an array of one value per leg; ``"range or value"`` [low, high] or one
-            number).
-        unit: Its unit, or ``""``.
-        description: What it means.
-        required: Whether it must be given (else ``default`` applies).
-        default: The value used when it is absent.
-        range: Closed interval of accepted values, or None for any finite value.
-        choices: Accepted strings, for string keys.
-    """
-
-    name: str
-    kind: Kind
-    unit: str
-    description: str
-    required: bool = True
-    default: Any = None
-    range: tuple[float, float] | None = None
-    choices: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class Table:
-    """A table of the design file (``name`` empty for the top level).
-
-    ``array`` marks an array of tables (``[[passive_leg.joints]]``); ``open_keys`` a
-    table whose key names come from ``open_keys`` (the workspace's task coordinates).
-    """
-
-    name: str
-    description: str
-    keys: tuple[Key, ...]
-    required: bool = True
-    array: bool = False
-    open_keys: tuple[str, ...] = ()
-    bundled_only: bool = False
-
-    def key(self, name: str) -> Key:
-        """The key called ``name``."""
-        return next(k for k in self.keys if k.name == name)
 
 
 _ANGLE = (-ANGLE_LIMIT_DEG, ANGLE_LIMIT_DEG)

@@ -7,22 +7,13 @@ key by key, and for the reference of the format (:func:`format_study_reference`,
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from ..core.schema import Key, Table, reference_tables
+from ..core.validate import STIFFNESS_RANGE
 
-__all__ = ["BETTER", "INDICES", "STUDY_TABLES", "StudyKey", "format_study_reference"]
+__all__ = ["BETTER", "INDICES", "MAX_STUDY_RESOLUTION", "STUDY_SCHEMA", "format_study_reference"]
 
-
-@dataclass(frozen=True)
-class StudyKey:
-    """One key of a study table: its TOML type, whether it is required, its default,
-    the options it may take, and what it means (with its unit)."""
-
-    kind: str
-    doc: str
-    required: bool = False
-    default: Any = None
-    options: tuple[str, ...] = ()
+MAX_STUDY_RESOLUTION = 201
+"""Largest workspace grid of a study, points a side."""
 
 
 INDICES = {
@@ -62,118 +53,200 @@ BETTER = {
 }
 """Which way each index is better (for Pareto fronts)."""
 
-STUDY_TABLES: dict[str, dict[str, StudyKey]] = {
-    "": {
-        "name": StudyKey("string", "name of the study (a word)", required=True),
-        "design": StudyKey(
-            "string",
-            "the base design: a bundled name (rus6) or a design file, relative to the study",
-            required=True,
+_DEFAULT_OBJECTIVE = "worst_translational_stiffness"
+
+STUDY_SCHEMA: tuple[Table, ...] = (
+    Table(
+        "",
+        "The study's name, its base design and a description.",
+        (
+            Key("name", "string", "", "Name of the study (a word: letters, digits, _)."),
+            Key(
+                "design",
+                "string",
+                "",
+                "The base design: a bundled name (rus6) or a design file, relative to the study.",
+            ),
+            Key("description", "string", "", "Free text.", False, ""),
         ),
-        "description": StudyKey("string", "free text", default=""),
-    },
-    "parameters": {
-        "<design key>": StudyKey(
-            "table",
-            "a dotted key of the base design, with list indices where it has lists (for "
-            'example "geometry.base_radius", "legs.link1_length[2]" or '
-            '"leg[0].joints[1].location[2]"), in the design file\'s units (m, degrees), '
-            "whose value there is a number; with `range = [low, high]` or `values = [...]`",
-            required=True,
+    ),
+    Table(
+        "parameters",
+        "The varied keys of the base design, each with `range = [low, high]` or `values = [...]`.",
+        (
+            Key(
+                "<design key>",
+                "table",
+                "design file's",
+                "A dotted key of the base design, with list indices where it has lists (for "
+                'example "geometry.base_radius", "legs.link1_length[2]" or '
+                '"leg[0].joints[1].location[2]"), whose value there is a number; its range '
+                "or values are in the design file's units (m, degrees).",
+            ),
         ),
-    },
-    "sampling": {
-        "method": StudyKey(
-            "string",
-            "how designs are drawn: a full grid, a Latin hypercube or a scrambled Sobol "
-            "sequence (scipy.stats.qmc)",
-            default="grid",
-            options=("grid", "lhs", "sobol"),
+        free_keys=True,
+    ),
+    Table(
+        "sampling",
+        "How designs are drawn from the parameters' ranges (scipy.stats.qmc).",
+        (
+            Key(
+                "method",
+                "string",
+                "",
+                "A full grid, a Latin hypercube or a scrambled Sobol sequence.",
+                False,
+                "grid",
+                choices=("grid", "lhs", "sobol"),
+            ),
+            Key("points", "integer", "", "grid: points along each range.", False, 5, (2, 1000)),
+            Key(
+                "samples",
+                "integer",
+                "",
+                "lhs and sobol: number of designs (a power of 2 for sobol).",
+                False,
+                256,
+                (1, 10**7),
+            ),
+            Key(
+                "seed", "integer", "", "Seed of the lhs and sobol draws.", False, 0, (0, 2**32 - 1)
+            ),
         ),
-        "points": StudyKey("integer", "grid: points along each range (2 …)", default=5),
-        "samples": StudyKey(
-            "integer", "lhs and sobol: number of designs (a power of 2 for sobol)", default=256
+        required=False,
+    ),
+    Table(
+        "workspace",
+        "Replaces the base design's [workspace]: two ranges and fixed values.",
+        (
+            Key(
+                "<task coordinate>",
+                "range or value",
+                "m, rad",
+                "`x = [low, high]` for a range, `z = 0.6` for a fixed value.",
+                False,
+            ),
         ),
-        "seed": StudyKey("integer", "seed of the lhs and sobol draws", default=0),
-    },
-    "workspace": {
-        "<task coordinate>": StudyKey(
-            "array or float",
-            "replaces the base design's [workspace]: `x = [low, high]` ranges (two of them) "
-            "and fixed values, in the design file's units",
+        required=False,
+        free_keys=True,
+    ),
+    Table(
+        "evaluation",
+        "How each design is evaluated over its workspace.",
+        (
+            Key(
+                "resolution",
+                "integer",
+                "",
+                "Workspace grid points a side.",
+                False,
+                21,
+                (2, MAX_STUDY_RESOLUTION),
+            ),
+            Key(
+                "k_link",
+                "number",
+                "N·m/rad",
+                "Lumped link stiffness; absent: rigid links.",
+                False,
+                None,
+                STIFFNESS_RANGE,
+            ),
+            Key(
+                "wrench",
+                "numbers",
+                "N, N·m",
+                "Cutting load fx fy fz mx my mz at the tool (world axes), for "
+                "worst_tool_deflection.",
+                False,
+                length=6,
+            ),
+            Key(
+                "chunk", "integer", "", "Designs per task sent to a worker.", False, 16, (1, 10**5)
+            ),
+            Key(
+                "indices",
+                "strings",
+                "",
+                "The indices to compute (default: every one the study can: "
+                "worst_tool_deflection needs a wrench).",
+                False,
+                choices=tuple(INDICES),
+            ),
         ),
-    },
-    "evaluation": {
-        "resolution": StudyKey("integer", "workspace grid points a side (2 … 201)", default=21),
-        "k_link": StudyKey("float", "lumped link stiffness (N·m/rad); absent: rigid links"),
-        "wrench": StudyKey(
-            "array",
-            "cutting load fx fy fz mx my mz at the tool (N, N·m, world axes), for "
-            "worst_tool_deflection",
+        required=False,
+    ),
+    Table(
+        "constraints",
+        "Bounds on indices that a design must meet.",
+        (
+            Key("index", "string", "", "An index of [evaluation] indices.", choices=tuple(INDICES)),
+            Key("min", "number", "index's", "Smallest acceptable value.", False),
+            Key("max", "number", "index's", "Largest acceptable value.", False),
         ),
-        "chunk": StudyKey("integer", "designs per task sent to a worker", default=16),
-        "indices": StudyKey(
-            "array",
-            "the indices to compute (default: every one the study can: "
-            "worst_tool_deflection needs a wrench)",
-            options=tuple(INDICES),
+        required=False,
+        array=True,
+    ),
+    Table(
+        "optimise",
+        "What `pkmkit optimise` searches for, by CMA-ES.",
+        (
+            Key(
+                "objective",
+                "string",
+                "",
+                "The index to optimise.",
+                False,
+                _DEFAULT_OBJECTIVE,
+                choices=tuple(INDICES),
+            ),
+            Key(
+                "goal",
+                "string",
+                "",
+                "Whether to maximise or minimise it.",
+                False,
+                "maximise",
+                choices=("maximise", "minimise"),
+            ),
+            Key("generations", "integer", "", "CMA-ES generations.", False, 20, (1, 10**4)),
+            Key("population", "integer", "", "Designs per generation.", False, 12, (2, 10**4)),
+            Key(
+                "sigma",
+                "number",
+                "",
+                "Initial step, as a share of each parameter's range.",
+                False,
+                0.3,
+                (1e-6, 1.0),
+            ),
+            Key("seed", "integer", "", "Seed of CMA-ES.", False, 1, (0, 2**32 - 1)),
         ),
-    },
-    "constraints": {
-        "index": StudyKey(
-            "string", "an index of [evaluation] indices", required=True, options=tuple(INDICES)
-        ),
-        "min": StudyKey("float", "smallest acceptable value, in the index's unit"),
-        "max": StudyKey("float", "largest acceptable value, in the index's unit"),
-    },
-    "optimise": {
-        "objective": StudyKey(
-            "string", "the index to optimise", default="worst_translational_stiffness"
-        ),
-        "goal": StudyKey(
-            "string",
-            "whether to maximise or minimise it",
-            default="maximise",
-            options=("maximise", "minimise"),
-        ),
-        "generations": StudyKey("integer", "CMA-ES generations", default=20),
-        "population": StudyKey("integer", "designs per generation", default=12),
-        "sigma": StudyKey(
-            "float", "initial step, as a share of each parameter's range (0 … 1)", default=0.3
-        ),
-        "seed": StudyKey("integer", "seed of CMA-ES", default=1),
-    },
-}
-"""Table name ("" for the top level) → key → its schema. ``[[constraints]]`` is an array
-of tables; ``<…>`` keys stand for names the user chooses."""
+        required=False,
+    ),
+)
+"""The tables of a study file (the top level first), in the schema engine of
+:mod:`pkmkit.core.schema`; ``<…>`` keys stand for names the user chooses."""
 
 
 def format_study_reference() -> str:
-    """The Markdown reference of the study format, from :data:`STUDY_TABLES`."""
+    """The Markdown reference of the study format, from :data:`STUDY_SCHEMA`."""
     lines = [
         "# Design-study files",
         "",
+        "<!-- Generated from pkmkit.study.schema by scripts/generated_docs.py; do not edit. -->",
+        "",
         "A study varies parameters of a base design, evaluates every design over its "
         "workspace and tabulates engineering indices (`pkmkit sweep`), or searches for the "
-        "best design (`pkmkit optimise`). This page is generated from the schema "
-        "(`pkmkit.study.schema`); the loader rejects any other key.",
+        "best design (`pkmkit optimise`). This page is generated from the schema, in the "
+        "same engine as the design format; the loader rejects any other key, with the "
+        "nearest known one.",
+        "",
+        *reference_tables(STUDY_SCHEMA, "##"),
+        "## Indices",
+        "",
+        "| index | unit | meaning |",
+        "|---|---|---|",
     ]
-    for table, keys in STUDY_TABLES.items():
-        heading = (
-            "top level" if not table else f"[[{table}]]" if table == "constraints" else f"[{table}]"
-        )
-        lines += [
-            "",
-            f"## {heading}",
-            "",
-            "| key | type | default | meaning |",
-            "|---|---|---|---|",
-        ]
-        for name, key in keys.items():
-            shown = f'"{key.default}"' if isinstance(key.default, str) else key.default
-            default = "required" if key.required else "" if key.default is None else f"`{shown}`"
-            options = f" One of: {', '.join(f'`{o}`' for o in key.options)}." if key.options else ""
-            lines.append(f"| `{name}` | {key.kind} | {default} | {key.doc}.{options} |")
-    lines += ["", "## Indices", "", "| index | unit | meaning |", "|---|---|---|"]
     lines += [f"| `{name}` | {unit} | {doc} |" for name, (unit, doc) in INDICES.items()]
     return "\n".join(lines) + "\n"

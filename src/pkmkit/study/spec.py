@@ -22,14 +22,14 @@ try:
 except ModuleNotFoundError:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
+from ..core.schema import Checker
 from ..design.loader import design_from_dict, load_design, models_dir
 from ..errors import InvalidStudy, PkmError
-from .schema import INDICES, STUDY_TABLES
+from .schema import INDICES, STUDY_SCHEMA
 
 __all__ = ["Constraint", "Optimisation", "Parameter", "Study", "load_study"]
 
 MAX_STUDY_BYTES = 1 << 20
-MAX_RESOLUTION = 201
 
 
 @dataclass(frozen=True)
@@ -172,56 +172,7 @@ def _set(document: dict, key: str, value: float) -> None:
     node[last] = value
 
 
-class _Checker:
-    def __init__(self, source: str | None) -> None:
-        self.source = source
-
-    def fail(self, key: str, value: Any, reason: str) -> InvalidStudy:
-        return InvalidStudy(key, value, reason, self.source)
-
-    def keys(self, table: dict, name: str) -> dict:
-        if not isinstance(table, dict):
-            raise self.fail(name or "<document>", table, "must be a table")
-        allowed = STUDY_TABLES[name]
-        for key in table:
-            if key not in allowed:
-                close = [k for k in allowed if k[:3] == str(key)[:3]]
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                known = ", ".join(allowed)
-                raise self.fail(
-                    _dotted(name, key), table[key], f"unknown key{hint}; known: {known}"
-                )
-        for key, schema in allowed.items():
-            if schema.required and key not in table:
-                raise self.fail(_dotted(name, key), None, "missing")
-        return {k: table.get(k, schema.default) for k, schema in allowed.items()}
-
-    def number(self, key: str, value: Any, positive: bool = False) -> float:
-        if isinstance(value, bool) or not isinstance(value, numbers.Real):
-            raise self.fail(key, value, "must be a number")
-        value = float(value)
-        if not math.isfinite(value) or (positive and value <= 0):
-            raise self.fail(key, value, "must be finite" + (" and positive" if positive else ""))
-        return value
-
-    def integer(self, key: str, value: Any, low: int, high: int) -> int:
-        if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-            raise self.fail(key, value, "must be an integer")
-        if not low <= value <= high:
-            raise self.fail(key, value, f"must be in {low} … {high}")
-        return int(value)
-
-    def option(self, key: str, value: Any, options: tuple[str, ...]) -> str:
-        if value not in options:
-            raise self.fail(key, value, f"must be one of {', '.join(options)}")
-        return value
-
-
-def _dotted(table: str, key: str) -> str:
-    return f"{table}.{key}" if table else str(key)
-
-
-def _base_document(check: _Checker, design: str, folder: Path) -> dict:
+def _base_document(check: Checker, design: str, folder: Path) -> dict:
     """The TOML document of the base design (bundled name, or a file beside the study)."""
     bundled = models_dir() / f"{design}.toml"
     path = bundled if bundled.is_file() else folder / design
@@ -236,7 +187,7 @@ def _base_document(check: _Checker, design: str, folder: Path) -> dict:
     return document
 
 
-def _parameters(check: _Checker, table: Any, document: dict) -> tuple[Parameter, ...]:
+def _parameters(check: Checker, table: Any, document: dict) -> tuple[Parameter, ...]:
     if not isinstance(table, dict) or not table:
         raise check.fail("parameters", table, "need at least one parameter")
     found = []
@@ -256,7 +207,7 @@ def _parameters(check: _Checker, table: Any, document: dict) -> tuple[Parameter,
             pair = spec["range"]
             if not isinstance(pair, list) or len(pair) != 2:
                 raise check.fail(f"{where}.range", pair, "need [low, high]")
-            low, high = (check.number(f"{where}.range", v) for v in pair)
+            low, high = (_number(check, f"{where}.range", v) for v in pair)
             if not low < high:
                 raise check.fail(f"{where}.range", pair, "need low < high")
             found.append(Parameter(key, low, high))
@@ -265,104 +216,85 @@ def _parameters(check: _Checker, table: Any, document: dict) -> tuple[Parameter,
             if not isinstance(values, list) or not values:
                 raise check.fail(f"{where}.values", values, "need a non-empty list of numbers")
             found.append(
-                Parameter(key, values=tuple(check.number(f"{where}.values", v) for v in values))
+                Parameter(key, values=tuple(_number(check, f"{where}.values", v) for v in values))
             )
     return tuple(found)
 
 
+def _number(check: Checker, key: str, value: Any) -> float:
+    """A finite number of a parameter's range or values."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise check.fail(key, value, "must be a number")
+    if not math.isfinite(value):
+        raise check.fail(key, value, "must be finite")
+    return float(value)
+
+
 def study_from_dict(data: dict, source: str | None = None, folder: Path | None = None) -> Study:
-    """Build a validated study from a parsed TOML document."""
-    check = _Checker(source)
-    top = check.keys({k: v for k, v in data.items() if not isinstance(v, (dict, list))}, "")
-    tables = {k for k, v in data.items() if isinstance(v, (dict, list))}
-    unknown = tables - set(STUDY_TABLES)
-    if unknown:
-        name = sorted(unknown)[0]
-        raise check.fail(
-            name, None, f"unknown table; known: {', '.join(t for t in STUDY_TABLES if t)}"
-        )
+    """Build a validated study from a parsed TOML document.
+
+    Args:
+        data: The parsed study file.
+        source: The file, for messages.
+        folder: Where a design file named by the study is looked for (default: here).
+
+    Raises:
+        InvalidStudy: naming the key and the value at fault.
+    """
+    check = Checker(source, STUDY_SCHEMA, error=InvalidStudy)
+    names, top = check.top_level(data)
+    tables = check.tables(data, names)
+
+    def section(name: str) -> dict:
+        return tables.get(name) or check.table({}, check.by_name[name], name)
+
     name = top["name"]
-    if not isinstance(name, str) or not name.isidentifier():
+    if not name.isidentifier():
         raise check.fail("name", name, "must be a word (letters, digits, _)")
-    document = _base_document(check, str(top["design"]), folder or Path.cwd())
-    workspace = data.get("workspace")
-    if workspace is not None:
-        if not isinstance(workspace, dict):
-            raise check.fail("workspace", workspace, "must be a table")
-        document["workspace"] = dict(workspace)
+    document = _base_document(check, top["design"], folder or Path.cwd())
+    if "workspace" in tables:
+        document["workspace"] = dict(tables["workspace"])
     parameters = _parameters(check, data.get("parameters"), document)
-    sampling = check.keys(data.get("sampling", {}), "sampling")
-    evaluation = check.keys(data.get("evaluation", {}), "evaluation")
-    optimise = check.keys(data.get("optimise", {}), "optimise")
-    method = check.option(
-        "sampling.method", sampling["method"], STUDY_TABLES["sampling"]["method"].options
-    )
-    points = check.integer("sampling.points", sampling["points"], 2, 1000)
-    samples = check.integer("sampling.samples", sampling["samples"], 1, 10**7)
+    sampling, evaluation, optimise = section("sampling"), section("evaluation"), section("optimise")
+    method, samples = sampling["method"], sampling["samples"]
     if method == "sobol" and samples & (samples - 1):
         raise check.fail("sampling.samples", samples, "sobol needs a power of 2 (its balance)")
-    seed = check.integer("sampling.seed", sampling["seed"], 0, 2**32 - 1)
-    k_link = evaluation["k_link"]
-    if k_link is not None:
-        k_link = check.number("evaluation.k_link", k_link, positive=True)
     wrench = evaluation["wrench"]
-    if wrench is not None:
-        if not isinstance(wrench, list) or len(wrench) != 6:
-            raise check.fail("evaluation.wrench", wrench, "need fx fy fz mx my mz")
-        wrench = tuple(check.number("evaluation.wrench", v) for v in wrench)
     possible = tuple(i for i in INDICES if wrench is not None or i != "worst_tool_deflection")
-    indices = evaluation["indices"]
-    if indices is None:
-        indices = possible
-    elif not isinstance(indices, list) or not indices:
-        raise check.fail("evaluation.indices", indices, "need a list of index names")
+    indices = evaluation["indices"] or list(possible)
     for index in indices:
-        check.option("evaluation.indices", index, possible)
+        if index not in possible:
+            raise check.fail("evaluation.indices", index, "needs [evaluation] wrench")
     constraints = []
-    rows = data.get("constraints", [])
-    if not isinstance(rows, list):
-        raise check.fail("constraints", rows, "must be an array of tables: [[constraints]]")
-    for k, row in enumerate(rows):
-        row = check.keys(row, "constraints")
-        check.option(f"constraints[{k}].index", row["index"], tuple(indices))
-        bounds = [
-            None if row[b] is None else check.number(f"constraints[{k}].{b}", row[b])
-            for b in ("min", "max")
-        ]
-        if bounds == [None, None]:
+    for k, row in enumerate(tables.get("constraints", [])):
+        if row["index"] not in indices:
+            raise check.fail(
+                f"constraints[{k}].index", row["index"], f"must be one of {', '.join(indices)}"
+            )
+        if row["min"] is None and row["max"] is None:
             raise check.fail(f"constraints[{k}]", row, "need min or max")
-        constraints.append(Constraint(row["index"], *bounds))
-    objective = check.option("optimise.objective", optimise["objective"], tuple(indices))
-    goal = check.option("optimise.goal", optimise["goal"], ("maximise", "minimise"))
-    sigma = check.number("optimise.sigma", optimise["sigma"], positive=True)
-    if sigma > 1:
-        raise check.fail("optimise.sigma", sigma, "a share of the range: at most 1")
+        constraints.append(Constraint(row["index"], row["min"], row["max"]))
+    if optimise["objective"] not in indices:
+        raise check.fail(
+            "optimise.objective", optimise["objective"], f"must be one of {', '.join(indices)}"
+        )
     study = Study(
         name=name,
-        design=str(top["design"]),
+        design=top["design"],
         document=document,
         parameters=parameters,
         sampling=method,
-        points=points,
+        points=sampling["points"],
         samples=samples,
-        seed=seed,
-        resolution=check.integer(
-            "evaluation.resolution", evaluation["resolution"], 2, MAX_RESOLUTION
-        ),
-        k_link=k_link,
-        wrench=wrench,
-        chunk=check.integer("evaluation.chunk", evaluation["chunk"], 1, 10**5),
+        seed=sampling["seed"],
+        resolution=evaluation["resolution"],
+        k_link=evaluation["k_link"],
+        wrench=None if wrench is None else tuple(wrench),
+        chunk=evaluation["chunk"],
         indices=tuple(indices),
         constraints=tuple(constraints),
-        optimise=Optimisation(
-            objective,
-            goal,
-            check.integer("optimise.generations", optimise["generations"], 1, 10**4),
-            check.integer("optimise.population", optimise["population"], 2, 10**4),
-            sigma,
-            check.integer("optimise.seed", optimise["seed"], 0, 2**32 - 1),
-        ),
-        description=str(top["description"]),
+        optimise=Optimisation(**optimise),
+        description=top["description"],
         source=source,
     )
     try:  # the middle design: a parameter or a workspace the design refuses fails here
@@ -381,7 +313,7 @@ def load_study(path: str | os.PathLike) -> Study:
         InvalidStudy: naming the key and the value at fault.
     """
     path = Path(path)
-    check = _Checker(str(path))
+    check = Checker(str(path), STUDY_SCHEMA, error=InvalidStudy)
     try:
         if path.stat().st_size > MAX_STUDY_BYTES:
             raise check.fail("<file>", str(path), f"larger than {MAX_STUDY_BYTES} bytes")
