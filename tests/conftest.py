@@ -3,12 +3,18 @@
 from __future__ import annotations
 
 import os
-import re
 
-import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
 
+from helpers.machines import (
+    MACHINES,
+    PASSIVE_MACHINES,
+    POSES_XYZ_RPY_DEG,
+    SIX_DOF_MACHINES,
+    TASK_OFFSETS,
+    make_pose,
+)
 from pkmkit import Pose, load_design
 
 # Property tests: deterministic draws in CI, random ones on a developer's machine.
@@ -17,21 +23,6 @@ settings.register_profile(
 )
 settings.register_profile("dev", deadline=None, suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("ci" if os.environ.get("CI") else "dev")
-
-SIX_DOF_MACHINES = ["rus6"]
-
-# Reference, off-centre, tilted, and a mixed pose (m, degrees).
-POSES_XYZ_RPY_DEG = {
-    "reference": (0.0, 0.0, 0.68, 0.0, 0.0, 0.0),
-    "off-centre": (0.03, -0.02, 0.66, 0.0, 0.0, 0.0),
-    "tilted": (0.0, 0.0, 0.70, 6.0, -4.0, 0.0),
-    "mixed": (-0.025, 0.015, 0.72, -3.0, 5.0, 8.0),
-}
-
-
-def make_pose(values: tuple[float, ...]) -> Pose:
-    x, y, z, roll, pitch, yaw = values
-    return Pose.from_xyz_rpy(x, y, z, *np.radians([roll, pitch, yaw]))
 
 
 @pytest.fixture(params=SIX_DOF_MACHINES)
@@ -44,38 +35,6 @@ def pose(request) -> Pose:
     return make_pose(POSES_XYZ_RPY_DEG[request.param])
 
 
-def random_reachable_poses(design, count: int, seed: int) -> list[Pose]:
-    """Random poses around the reference pose, kept only if every leg reaches them."""
-    from pkmkit import UnreachablePose, inverse_kinematics
-
-    rng = np.random.default_rng(seed)
-    poses = []
-    while len(poses) < count:
-        x, y = rng.uniform(-0.04, 0.04, 2)
-        z = rng.uniform(0.62, 0.74)
-        angles = np.radians(rng.uniform(-8.0, 8.0, 3))
-        candidate = Pose.from_xyz_rpy(x, y, z, *angles)
-        try:
-            inverse_kinematics(design, candidate)
-        except UnreachablePose:
-            continue
-        poses.append(candidate)
-    return poses
-
-
-MACHINES = ["rus6", "rus5p", "rus4p", "rus3p"]
-PASSIVE_MACHINES = ["rus5p", "rus4p", "rus3p"]
-
-# Offsets from the reference task coordinates (m, degrees), applied where the machine
-# has the coordinate.
-TASK_OFFSETS = {
-    "reference": {},
-    "off-centre": {"x": 0.02, "y": -0.015},
-    "tilted": {"z": 0.02, "roll": 4.0, "pitch": -3.0},
-    "mixed": {"x": -0.025, "y": 0.01, "z": -0.03, "roll": -3.0, "pitch": 5.0, "yaw": 6.0},
-}
-
-
 @pytest.fixture(params=MACHINES)
 def design(request):
     return load_design(request.param)
@@ -86,59 +45,6 @@ def design_n(request):
     return load_design(request.param)
 
 
-def task_sample(design, offsets: dict[str, float]) -> np.ndarray:
-    """The reference task coordinates of ``design`` moved by ``offsets`` (SI)."""
-    from pkmkit import platform_pose
-
-    task = platform_pose(design)[1].copy()
-    for i, name in enumerate(design.task_coordinates):
-        value = offsets.get(name, 0.0)
-        task[i] += np.radians(value) if name in ("roll", "pitch", "yaw") else value
-    return task
-
-
 @pytest.fixture(params=list(TASK_OFFSETS), ids=list(TASK_OFFSETS))
 def task_offsets(request) -> dict[str, float]:
     return TASK_OFFSETS[request.param]
-
-
-def random_reachable_tasks(design, count: int, seed: int) -> list[np.ndarray]:
-    """Random task coordinates around the reference, kept if the machine reaches them."""
-    from pkmkit import PkmError
-    from pkmkit.registry import stiffness
-
-    rng = np.random.default_rng(seed)
-    tasks = []
-    while len(tasks) < count:
-        offsets = {name: rng.uniform(-0.04, 0.04) for name in ("x", "y", "z")}
-        offsets.update({name: rng.uniform(-8.0, 8.0) for name in ("roll", "pitch", "yaw")})
-        candidate = task_sample(design, offsets)
-        try:
-            stiffness(design, candidate)
-        except PkmError:
-            continue
-        tasks.append(candidate)
-    return tasks
-
-
-def cli_pose_args(design, task) -> list[str]:
-    """The ``--pose`` values of task coordinates: lengths in m, angles in degrees."""
-    return [
-        f"{np.degrees(v) if n in ('roll', 'pitch', 'yaw') else v:.12g}"
-        for n, v in zip(design.task_coordinates, task)
-    ]
-
-
-_NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
-
-
-def assert_same_text_but_rounding(made: str, committed: str, where: str) -> None:
-    """The same text, its numbers equal to a few ulp: a committed generated file against
-    the generator's output, which another numpy build may round differently."""
-    assert _NUMBER.split(made) == _NUMBER.split(committed), where
-    for a, b in zip(_NUMBER.findall(made), _NUMBER.findall(committed), strict=True):
-        assert float(a) == pytest.approx(float(b), rel=1e-15, abs=1e-300), f"{where}: {a} != {b}"
-
-
-STIFFNESS_JSON_KEYS = {"mechanism", "method", "pose", "axes", "stiffness", "compliance", "indices"}
-"""The keys of `pkmkit stiffness --json`, for every kind of design."""

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from corpus import (
+from helpers.corpus import (
     REFERENCE_POSE,
     REPO_MODELS,
     Case,
@@ -20,7 +20,8 @@ from corpus import (
     model_case,
     stiffness_case,
 )
-from corpus_more import MORE_CASES
+from helpers.corpus_more import MORE_CASES
+from helpers.singular_poses import rus4p_singular_height, rus6_boundary_height, rus6_singular_yaw
 from pkmkit import (
     InvalidDesign,
     InvalidParameter,
@@ -34,7 +35,6 @@ from pkmkit import (
 )
 from pkmkit.cli import main
 from pkmkit.design import models_dir
-from singular_poses import rus4p_singular_height, rus6_boundary_height, rus6_singular_yaw
 
 # --- design files ---------------------------------------------------------------------
 

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import random_reachable_tasks
+from helpers.machines import random_reachable_tasks
+from helpers.singular_poses import rus6_singular_yaw
 from pkmkit import PinocchioMachine, analytic_stiffness, batch_stiffness, load_design, platform_pose
 from pkmkit.batch.kernel import kernel_available
 from pkmkit.statics.result import SINGULAR, UNREACHABLE
-from singular_poses import rus6_singular_yaw
 
 ENGINES = ["numpy", "kernel"]
 

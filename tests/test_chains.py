@@ -12,7 +12,7 @@ import pytest
 import tomllib
 
 import pkmkit
-from conftest import assert_same_text_but_rounding, random_reachable_tasks
+from helpers.machines import assert_same_text_but_rounding, random_reachable_tasks
 from pkmkit import Pose, load_design
 from pkmkit.design.chain import ChainDesign
 from pkmkit.kinematics.chains import chain_pose, close_chains, forward_kinematics

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import STIFFNESS_JSON_KEYS
+from helpers.machines import STIFFNESS_JSON_KEYS
 from pkmkit import analytic_stiffness, load_design
 from pkmkit.cli import main
 from pkmkit.design import models_dir

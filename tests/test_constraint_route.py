@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import random_reachable_poses, random_reachable_tasks, task_sample
+from helpers.machines import random_reachable_poses, random_reachable_tasks, task_sample
 from pkmkit import inverse_kinematics
 from pkmkit.analytic import velocity_jacobian
 from pkmkit.pinocchio import CLOSURE_TOLERANCE, ConstraintMachine, PinocchioMachine

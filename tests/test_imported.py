@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import pkmkit
-from imported_models import five_bar, imported_models
+from helpers.imported_models import five_bar, imported_models
 from pkmkit.cli import main
 from pkmkit.pinocchio import ImportedMachine
 from pkmkit.screw import screw_stiffness

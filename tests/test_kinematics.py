@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import random_reachable_poses
+from helpers.machines import random_reachable_poses
 from pkmkit import inverse_kinematics
 
 

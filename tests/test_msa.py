@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import pkmkit
-from conftest import random_reachable_tasks
+from helpers.machines import random_reachable_tasks
 from pkmkit.design.beam import cantilever_compliance
 from pkmkit.errors import SingularConfiguration
 from pkmkit.msa import msa_stiffness
@@ -85,7 +85,7 @@ def test_msa_is_a_route(capsys):
 
 def test_msa_refuses_a_mechanism():
     """At rus6's yaw singularity of A the rigid structure has a mechanism: refused."""
-    from singular_poses import rus6_singular_yaw
+    from helpers.singular_poses import rus6_singular_yaw
 
     design = pkmkit.load_design("rus6_chain")
     task = [0.0, 0.0, 0.68, 0.0, 0.0, np.radians(rus6_singular_yaw())]

@@ -8,7 +8,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from conftest import cli_pose_args, task_sample
+from helpers.machines import cli_pose_args, task_sample
 from pkmkit import (
     analytic_stiffness,
     inverse_kinematics,

@@ -6,7 +6,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from conftest import MACHINES, cli_pose_args, random_reachable_tasks, task_sample
+from helpers.machines import MACHINES, cli_pose_args, random_reachable_tasks, task_sample
 from pkmkit import (
     Pose,
     SingularConfiguration,

@@ -8,7 +8,8 @@ import itertools
 import numpy as np
 import pytest
 
-import mp_reference
+from helpers import mp_reference
+from helpers.singular_poses import rus6_singular_yaw
 from pkmkit import (
     Pose,
     SingularConfiguration,
@@ -19,7 +20,6 @@ from pkmkit import (
 )
 from pkmkit.core.validate import STIFFNESS_RANGE
 from pkmkit.kinematics import passive_jacobian, rus_pose
-from singular_poses import rus6_singular_yaw
 
 K_LINKS = [1e-3, 1e0, 1e3, 1e6, 1e9, 1e12, 1e16, None]
 K_ACTS = [1e-3, 10.0, 1e3, 1e8, 1e16]  # the ends of the accepted range (pkmkit.core.validate)

@@ -14,10 +14,10 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from helpers.strategies import designs, poses, rotated_data
 from pkmkit import PinocchioMachine, Pose, analytic_stiffness, inverse_kinematics
 from pkmkit.design import design_from_dict
 from pkmkit.kinematics import rus_pose
-from strategies import designs, poses, rotated_data
 
 K_LINKS = st.sampled_from([None, 1e2, 1e3, 1e4, 1e5, 1e6, 1e8])
 

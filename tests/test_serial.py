@@ -11,7 +11,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from conftest import STIFFNESS_JSON_KEYS
+from helpers.machines import STIFFNESS_JSON_KEYS
 from pkmkit import Pose, load_design
 from pkmkit.cli import main
 from pkmkit.design.arm import ARMS, ArmDesign

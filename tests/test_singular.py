@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from helpers.singular_poses import rus6_boundary_height, rus6_singular_yaw
 from pkmkit import (
     PinocchioMachine,
     SingularConfiguration,
@@ -16,7 +17,6 @@ from pkmkit import (
 from pkmkit.batch.kernel import kernel_available
 from pkmkit.batch.pinocchio import PinocchioBatch
 from pkmkit.statics.result import DEFAULT_FLAG_LIMIT, SINGULAR
-from singular_poses import rus6_boundary_height, rus6_singular_yaw
 
 K_LINK = 1e5
 

@@ -251,7 +251,7 @@ def test_arm_pages_show_the_stick_figure(name, tmp_path, chromium):
 def test_imported_page_marks_its_closures(tmp_path, chromium, capsys):
     """An imported five-bar through `pkmkit show FILE --joints`: the stick figure with its
     motors and its closure, posed by closing the loop at those joint values."""
-    from imported_models import five_bar
+    from helpers.imported_models import five_bar
 
     path = five_bar(tmp_path, "3d")
     (tmp_path / "five_bar_3d.pkmkit.toml").write_text('platform_frame = "tip_a"\n')
@@ -268,7 +268,7 @@ def test_imported_page_marks_its_closures(tmp_path, chromium, capsys):
 def test_show_on_arms_and_imports_cli(tmp_path, capsys):
     """`show` takes --joints for an arm (degrees) and an imported model, and refuses what
     does not apply, in one line each."""
-    from imported_models import five_bar
+    from helpers.imported_models import five_bar
 
     page = tmp_path / "ur5.html"
     joints = ["--joints", "10", "-80", "70", "-80", "-90", "20"]

@@ -200,7 +200,16 @@ def load_design(
     """Load a design by bundled name (``"rus6"``), by the name of a serial arm of
     example-robot-data (``"ur5"``, ``"panda"``: :data:`pkmkit.design.arm.ARMS`), by the
     path of a TOML file, or by the path of an Extended-URDF model (``.urdf`` with its
-    ``.yaml`` sidecar beside it: :mod:`pkmkit.design.imported`)."""
+    ``.yaml`` sidecar beside it: :mod:`pkmkit.design.imported`).
+
+    Args:
+        mechanism: The bundled name, arm name, or file path (a design file must end in
+            ``.toml``).
+
+    Raises:
+        UnknownMechanism: for a name that is neither bundled nor a file.
+        InvalidDesign: for a file that is not a valid design, naming the key.
+    """
     if not isinstance(mechanism, (str, os.PathLike)):
         raise InvalidParameter("mechanism", mechanism, "must be a design name or a file path")
     name = os.fspath(mechanism)

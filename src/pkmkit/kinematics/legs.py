@@ -110,6 +110,10 @@ def solve_legs(design: RusDesign, positions: np.ndarray, rotations: np.ndarray) 
 def inverse_kinematics(design: RusDesign, pose: Pose) -> LegKinematics:
     """Solve every leg of ``design`` for the platform ``pose`` (see :func:`solve_legs`).
 
+    Args:
+        design: An R-U-S design.
+        pose: The platform pose (m, rad).
+
     Raises:
         UnreachablePose: if H_i < 0 for some leg (naming the leg and H_i), or the
             leg's E_i = F_i = 0 so that (6.33)–(6.34) are undefined.

@@ -322,5 +322,14 @@ class PinocchioMachine:
 def pinocchio_stiffness(
     design: RusDesign, pose: PoseInput = None, k_link: float | None = None
 ) -> StiffnessResult:
-    """Stiffness of ``design`` at ``pose`` by the Pinocchio route (see module doc)."""
+    """Stiffness of ``design`` at ``pose`` by the Pinocchio route (see module doc).
+
+    Args:
+        design: An R-U-S design.
+        pose: ``None`` (the reference pose), a Pose, or the task coordinates (SI).
+        k_link: Lumped link stiffness (N·m/rad); ``None`` for rigid links.
+
+    Raises:
+        UnreachablePose, SingularConfiguration: as the analytic route.
+    """
     return PinocchioMachine(design).stiffness(pose, k_link)

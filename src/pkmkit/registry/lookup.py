@@ -31,6 +31,9 @@ __all__ = [
 def routes_of(design: Design) -> tuple[RouteName, ...]:
     """The routes that evaluate ``design``, its ``"auto"`` route first.
 
+    Args:
+        design: Any design.
+
     Raises:
         InvalidParameter: for anything that is not a design.
     """

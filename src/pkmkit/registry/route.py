@@ -37,8 +37,15 @@ class Route(Protocol):
         design: The design it evaluates.
     """
 
-    name: RouteName
-    design: Design
+    @property
+    def name(self) -> RouteName:
+        """The route."""
+        ...
+
+    @property
+    def design(self) -> Design:
+        """The design it evaluates."""
+        ...
 
     def stiffness(self, pose: PoseInput = None, k_link: float | None = None) -> StiffnessResult:
         """K and C at one pose (``None``: the reference pose; SI task coordinates)."""

@@ -11,7 +11,14 @@ import re
 import shutil
 from pathlib import Path
 
-from corpus import REFERENCE_POSE, REPO_MODELS, Case, design_case, model_case, stiffness_case
+from helpers.corpus import (
+    REFERENCE_POSE,
+    REPO_MODELS,
+    Case,
+    design_case,
+    model_case,
+    stiffness_case,
+)
 from pkmkit import (
     InvalidDesign,
     InvalidParameter,

@@ -14,7 +14,7 @@ from pkmkit import InvalidDesign, ModelFileError, analytic_stiffness, load_desig
 from pkmkit.design import models_dir
 from pkmkit.pinocchio import load_model_folder
 
-REPO_MODELS = Path(__file__).resolve().parents[1] / "models"
+REPO_MODELS = Path(__file__).resolve().parents[2] / "models"
 REFERENCE_POSE = ["0", "0", "0.68", "0", "0", "0"]
 
 
