@@ -22,6 +22,7 @@ def _rel(a, b):
     return np.abs(a - b).max() / np.abs(b).max()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("k_link", [None, 1e3, 1e6])
 def test_batch_equals_single_pose(design, k_link):
     """Both engines equal the single-pose analytic route to 1e-12 relative, pose by pose."""
@@ -42,6 +43,7 @@ def test_kernel_is_compiled():
     assert kernel_available(), "numba is a dependency: the compiled kernel must be there"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("engine", ENGINES)
 def test_bad_poses_are_masked_not_spread(engine):
     design = load_design("rus6")
@@ -59,6 +61,7 @@ def test_bad_poses_are_masked_not_spread(engine):
         assert _rel(batch.stiffness[i], single.stiffness) < 1e-12
 
 
+@pytest.mark.slow
 def test_passive_leg_masks(design_n):
     tasks = np.array(random_reachable_tasks(design_n, 3, seed=8))
     tasks[0, design_n.task_coordinates.index("z")] = -0.2
@@ -116,6 +119,7 @@ def test_vjm_closed_form_equals_block_form():
     assert np.abs(fast @ passive).max() < 1e-12 * np.abs(fast).max()
 
 
+@pytest.mark.slow
 def test_engine_options_are_checked(design_n):
     """A wrong engine, or the kernel on a machine it does not handle, is a PkmError."""
     from pkmkit import InvalidParameter
@@ -129,6 +133,7 @@ def test_engine_options_are_checked(design_n):
     assert batch_stiffness(design_n, tasks, engine="kernel").valid.all()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("k_link", [None, 1e5])
 def test_kernel_codes_equal_the_numpy_routes(design, k_link):
     """On poses around and beyond the workspace (unreachable, singular, NaN rows), the

@@ -139,6 +139,7 @@ def test_tricept_is_rigid_in_its_constrained_directions():
     np.testing.assert_allclose(flexible.compliance @ flexible.stiffness, np.eye(6), atol=1e-8)
 
 
+@pytest.mark.slow
 def test_batched_screw_route_equals_single_poses():
     design = load_design("hexaglide")
     tasks = pkmkit.platform_pose(design)[1] + np.random.default_rng(2).uniform(-0.02, 0.02, (6, 6))
@@ -242,6 +243,7 @@ def test_committed_chain_models_are_the_writer_output_and_check(name, capsys):
     assert "Pinocchio vs screw compliance" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["stewart", "stewart_beams", "hexaglide", "rus6_chain"])
 def test_compiled_chain_kernel_equals_the_screw_route(name):
     """The compiled kernel: the single-pose screw route's K and C to 1e-12, and the NumPy

@@ -118,6 +118,7 @@ def test_bundled_name_beside_a_local_folder(tmp_path, monkeypatch, capsys):
     assert json.loads(capsys.readouterr().out)["mechanism"] == "rus6"
 
 
+@pytest.mark.slow
 def test_report_of_a_user_design(tmp_path, capsys):
     """`pkmkit report my.toml` works end to end on a user's design file, twice (the
     second run replaces its own files), and refuses a folder holding a user's file."""

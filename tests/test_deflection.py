@@ -82,6 +82,7 @@ def test_tool_deflection_from_a_design_file(name, tmp_path):
     assert moved.linear == (moved.nonlinearity <= LINEAR_LIMIT)
 
 
+@pytest.mark.slow
 def test_deflection_cli_json_and_text(tmp_path, capsys):
     pose = ["--pose", "0.01", "0", "0.7", "0", "0", "0"]
     wrench = ["--wrench", "0", "0", "-50", "0", "0", "0"]
@@ -130,6 +131,7 @@ def test_deflection_bad_inputs(tmp_path, capsys):
         pkmkit.load_design(path)
 
 
+@pytest.mark.slow
 def test_beyond_the_linear_model_the_loaded_equilibrium_is_reported(capsys):
     """A soft Stewart platform under a large load at its tool: flagged, and the reported
     displacement is the tool's at the loaded equilibrium; the linear and loaded answers
@@ -162,6 +164,7 @@ def test_beyond_the_linear_model_the_loaded_equilibrium_is_reported(capsys):
     np.testing.assert_allclose(document["translation"], moved.translation, rtol=1e-9)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["stewart_beams", "rus3p", "tricept"])
 def test_batched_tool_deflection_and_self_weight(name, tmp_path):
     """Over a batch of poses the tool deflections equal the single-pose ones, under a

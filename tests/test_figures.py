@@ -30,6 +30,7 @@ def _legend_texts(figure) -> list[str]:
     return [t.get_text() for legend in figure.legends for t in legend.get_texts()]
 
 
+@pytest.mark.slow
 def test_map_figure_labels(design, tmp_path):
     m = compute_map(design, resolution=5, show_progress=False)
     figure = map_figure(m)
@@ -59,6 +60,7 @@ def test_map_figure_labels(design, tmp_path):
     assert path.stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_constrained_panels_are_replaced_by_a_note():
     """rus4p's leg stays in the xz-plane: y and θz are blocked over the whole map. Those
     panels carry a sentence, not a colour-mapped field of rounding noise; the title
@@ -91,6 +93,7 @@ def test_colour_scale_is_robust():
     assert note == "constant over the map"
 
 
+@pytest.mark.slow
 def test_gaps_are_hatched_and_counted():
     """On a workspace larger than the machine reaches, the unreachable points are
     hatched and the legend counts them as the map does; the star marks the reference."""
@@ -121,6 +124,7 @@ def test_indices_are_the_machines_quantity(design):
     assert len(_maps(figure)) == 3
 
 
+@pytest.mark.slow
 def test_deflection_grid_equals_single_pose_deflections():
     """The cutting-load map is the single-pose deflection at each grid point; points
     beyond the linear model are blank, not plotted."""

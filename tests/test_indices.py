@@ -17,6 +17,7 @@ from pkmkit.registry import reference_task, stiffness
 MACHINES = ["rus6", "rus5p", "rus4p", "rus3p", "stewart_beams", "tricept"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", MACHINES)
 def test_indices_are_the_extremes_of_directional_stiffness(name):
     """A force f along u moves the platform centre by C_tt f: the stiffness along u is

@@ -33,6 +33,7 @@ def test_unloaded_it_is_the_virtual_joint_method(name, k_link):
     assert np.abs(found.displacement).max() == 0.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, k_link", [("hexaglide", None), ("tricept", 1e6)])
 def test_loaded_stiffness_is_the_derivative_of_the_equilibrium(name, k_link):
     """Central differences of the equilibrium pose under load increments along each
@@ -55,6 +56,7 @@ def test_loaded_stiffness_is_the_derivative_of_the_equilibrium(name, k_link):
     assert np.linalg.norm(measured - expected) / np.linalg.norm(expected) < 1e-6
 
 
+@pytest.mark.slow
 def test_loaded_stiffness_is_the_hessian_of_the_energy():
     """A force at the platform centre is conservative: Π = Σ E_legs − f·p is stationary
     at the equilibrium, and its Hessian (central differences over small twists, which at
@@ -89,6 +91,7 @@ def test_loaded_stiffness_is_the_hessian_of_the_energy():
     assert np.linalg.norm(found.stiffness - found.stiffness.T) / np.linalg.norm(K) < 1e-8
 
 
+@pytest.mark.slow
 def test_loads_beyond_the_machine_are_refused():
     design = _design("rus6_chain")
     with pytest.raises(pkmkit.UnreachablePose, match="load"):

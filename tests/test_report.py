@@ -18,6 +18,7 @@ from pkmkit.cli import main
 from pkmkit.design import models_dir
 
 
+@pytest.mark.slow
 def test_report_writes_tables_maps_figures(tmp_path, capsys):
     out = tmp_path / "report"
     status = main(["report", "--out", str(out), "--no-html", "--resolution", "4"])
@@ -76,6 +77,7 @@ def test_report_bad_settings(argv, key, tmp_path, capsys):
     assert not out.exists()  # written whole or not at all
 
 
+@pytest.mark.slow
 def test_report_settings_reach_every_output(tmp_path, capsys):
     """A user's design file with its own actuator and link stiffness, an x-z workspace
     and a cutting load: the table, the map data and the index say so."""
@@ -156,6 +158,7 @@ check();
 """
 
 
+@pytest.mark.slow
 def test_index_page_resolves_in_chromium(tmp_path):
     """index.html served on loopback and read by headless Chromium: every image loads
     (and is a real figure), every link and anchor resolves."""

@@ -23,6 +23,7 @@ ARGUMENTS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("script", sorted(p.name for p in SCRIPTS.glob("*.py")))
 def test_script_runs(script, tmp_path):
     assert script in ARGUMENTS, f"add {script} to the smoke test"

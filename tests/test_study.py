@@ -172,6 +172,7 @@ def _same(table: dict, serial: dict) -> None:
         np.testing.assert_array_equal(table[key], serial[key], err_msg=key)
 
 
+@pytest.mark.slow
 def test_local_cluster_equals_serial(tmp_path, cluster):
     study = load_study(_study(tmp_path))
     result = run_sweep(
@@ -182,6 +183,7 @@ def test_local_cluster_equals_serial(tmp_path, cluster):
     assert result.csv.read_text().count("\n") == 10
 
 
+@pytest.mark.slow
 def test_a_killed_worker_does_not_change_the_results(tmp_path, cluster):
     """One worker process is killed once the first chunk is written; its tasks are
     computed again elsewhere and the table is the serial one."""
@@ -236,6 +238,7 @@ def test_a_resumed_study_equals_an_uninterrupted_one(tmp_path, cluster):
         run_sweep(study, out, scheduler=cluster.scheduler_address, show_progress=False)
 
 
+@pytest.mark.slow
 def test_optimiser_finds_the_grid_optimum(tmp_path, cluster):
     """Maximise the weakest rotational stiffness over two radii: CMA-ES on the cluster
     reaches the best value of an exhaustive 9 × 9 grid search of the same ranges."""
@@ -259,6 +262,7 @@ def test_optimiser_finds_the_grid_optimum(tmp_path, cluster):
     assert np.all(np.abs(np.array(found.values) - where) <= spacing + 1e-12)
 
 
+@pytest.mark.slow
 def test_sweep_and_optimise_cli(tmp_path, capsys):
     """`pkmkit sweep` on its own local cluster writes the table and the figures; a bad
     study is one line and status 2; `pkmkit optimise` writes a design file that

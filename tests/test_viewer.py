@@ -83,6 +83,7 @@ def _colour_counts(pixels: np.ndarray) -> dict[str, int]:
     }
 
 
+@pytest.mark.slow
 def test_static_page_shows_the_machine(design, tmp_path, chromium):
     from pkmkit.outputs.viewer import MachineViewer
 
@@ -165,6 +166,7 @@ def _servers_of(parent: int) -> list[int]:
     return found
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 def test_live_viewer_is_local_and_stops_with_its_command(stop):
     """`pkmkit show` serves on 127.0.0.1 only, and a signal stops its meshcat server."""
@@ -195,6 +197,7 @@ def test_live_viewer_is_local_and_stops_with_its_command(stop):
 CHAIN_POSES = {"stewart": ["0.01", "0", "0.7", "0", "0", "0"], "tricept": ["0.01", "0", "0.8"]}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["stewart", "hexaglide", "tricept"])
 def test_chain_design_pages_show_their_legs(name, tmp_path, chromium):
     """`show` on chain designs: the assembled tree posed by Pinocchio's closures, drawn."""
@@ -225,6 +228,7 @@ def _centre_of_drawing(pixels: np.ndarray) -> np.ndarray:
     return np.array([rows.mean() / pixels.shape[0], columns.mean() / pixels.shape[1]])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["ur5", "panda"])
 def test_arm_pages_show_the_stick_figure(name, tmp_path, chromium):
     """A serial arm of example-robot-data: its own model, posed by IK at a pose beside
@@ -248,6 +252,7 @@ def test_arm_pages_show_the_stick_figure(name, tmp_path, chromium):
     assert np.all(np.abs(_centre_of_drawing(pixels) - 0.5) < 0.15)
 
 
+@pytest.mark.slow
 def test_imported_page_marks_its_closures(tmp_path, chromium, capsys):
     """An imported five-bar through `pkmkit show FILE --joints`: the stick figure with its
     motors and its closure, posed by closing the loop at those joint values."""
@@ -291,6 +296,7 @@ def test_show_on_arms_and_imports_cli(tmp_path, capsys):
     assert not (tmp_path / "x.html").exists()
 
 
+@pytest.mark.slow
 def test_show_animates_a_mode(tmp_path, capsys):
     """`show --mode N` animates natural mode N about the pose: its frames follow the mode
     shape with the largest excursion the amplitude asked for."""
@@ -365,6 +371,7 @@ def _drawn(pixels: np.ndarray) -> np.ndarray:
     return coloured | ((r + g + b) / 3 < 0.7)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", BUNDLED)
 def test_every_bundled_machine_is_drawn_centred(name, tmp_path, chromium):
     """The page of each bundled machine, as the report writes it (ellipsoid included),
@@ -386,6 +393,7 @@ def _difference(a: np.ndarray, b: np.ndarray) -> int:
     return int(np.sum(np.abs(a - b).max(axis=-1) > 0.1))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["rus5p", "rus4p"])
 def test_ellipsoid_is_visible_on_machines_with_a_passive_leg(name, tmp_path, chromium):
     """Where the translational compliance is nearly flat (the leg holds a direction),
@@ -399,6 +407,7 @@ def test_ellipsoid_is_visible_on_machines_with_a_passive_leg(name, tmp_path, chr
     assert "semi-axis drawn at 10 % of the longest" in with_ellipsoid.read_text() or name == "rus5p"
 
 
+@pytest.mark.slow
 def test_wrench_draws_a_force_arrow_and_a_fitted_deflection(tmp_path, chromium):
     """A wrench on the Stewart platform with beam struts: a cyan force arrow at the
     platform, a pink deflection line drawn to fit, its factor on the page."""

@@ -14,6 +14,7 @@ from ..design.chain import ChainDesign
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
 from .chunks import ENGINES, Engine, Evaluator
+from .scaffold import SMALL_BATCH, is_compiled
 
 __all__ = [
     "arm_evaluator",
@@ -23,19 +24,30 @@ __all__ = [
 ]
 
 
-def rus_evaluator(design: RusDesign, engine: Engine = "auto") -> tuple[Evaluator, bool]:
+def _small(engine: Engine, poses: int, key: str) -> bool:
+    """``"auto"`` on fewer than :data:`SMALL_BATCH` poses, with the kernel not compiled
+    yet: the NumPy route, which needs no compile."""
+    return engine == "auto" and poses < SMALL_BATCH and not is_compiled(key)
+
+
+def rus_evaluator(
+    design: RusDesign, engine: Engine = "auto", poses: int = SMALL_BATCH
+) -> tuple[Evaluator, bool]:
     """The analytic route's evaluator of an R-U-S design, and whether it is compiled.
 
     Args:
         design: An R-U-S design.
         engine: ``"kernel"`` (compiled), ``"numpy"``, or ``"auto"`` (the kernel for the
-            design's structure where it applies).
+            design's structure where it applies, but NumPy for a small batch while the
+            kernel is not compiled: :data:`~pkmkit.batch.scaffold.SMALL_BATCH`).
+        poses: How many poses the batch has.
 
     Raises:
         InvalidParameter: for an unknown engine, or a kernel that does not apply.
     """
     check_option("engine", engine, ENGINES)
-    if engine == "numpy":
+    key = "rus6" if design.passive_leg is None else "passive"
+    if engine == "numpy" or _small(engine, poses, key):
         from .rus_numpy import rus_evaluate
 
         return rus_evaluate, False
@@ -54,14 +66,23 @@ def rus_evaluator(design: RusDesign, engine: Engine = "auto") -> tuple[Evaluator
     return rus_evaluate, False
 
 
-def chain_evaluator(design: ChainDesign, engine: Engine = "auto") -> tuple[Evaluator, bool]:
-    """The screw route's evaluator of a chain design, and whether it is compiled
-    (arguments as :func:`rus_evaluator`)."""
+def chain_evaluator(
+    design: ChainDesign, engine: Engine = "auto", poses: int = SMALL_BATCH
+) -> tuple[Evaluator, bool]:
+    """The screw route's evaluator of a chain design, and whether it is compiled.
+
+    Args:
+        design: A chain design.
+        engine: As :func:`rus_evaluator`.
+        poses: How many poses the batch has.
+    """
     check_option("engine", engine, ENGINES)
     from .chain_kernel import chain_kernel_applies, chain_kernel_evaluate
     from .screw import screw_evaluate
 
-    compiled = engine == "kernel" or (engine != "numpy" and chain_kernel_applies(design))
+    compiled = engine == "kernel" or (
+        engine != "numpy" and not _small(engine, poses, "chain") and chain_kernel_applies(design)
+    )
     return (chain_kernel_evaluate if compiled else screw_evaluate), compiled
 
 
@@ -71,7 +92,9 @@ def _no_engine(engine: Engine, route: str) -> None:
         raise InvalidParameter("engine", engine, f"the {route} has one engine: use 'auto'")
 
 
-def arm_evaluator(design: ArmDesign, engine: Engine = "auto") -> tuple[Evaluator, bool]:
+def arm_evaluator(
+    design: ArmDesign, engine: Engine = "auto", poses: int = 0
+) -> tuple[Evaluator, bool]:
     """The Pinocchio route's evaluator of a serial arm (its IK pose after pose).
 
     Raises:
@@ -83,7 +106,9 @@ def arm_evaluator(design: ArmDesign, engine: Engine = "auto") -> tuple[Evaluator
     return arm_evaluate, False
 
 
-def pinocchio_evaluator(design: RusDesign, engine: Engine = "auto") -> tuple[Evaluator, bool]:
+def pinocchio_evaluator(
+    design: RusDesign, engine: Engine = "auto", poses: int = 0
+) -> tuple[Evaluator, bool]:
     """The Pinocchio route's batched evaluator of an R-U-S design (the URDF legs closed
     by Newton for all poses at once).
 

@@ -23,7 +23,9 @@ __all__ = [
     "KERNEL_FLAGS",
     "NEWTON_ITERATIONS",
     "NEWTON_TOLERANCE",
+    "SMALL_BATCH",
     "compile_kernel",
+    "is_compiled",
     "mark_failed",
     "thread_chunks",
 ]
@@ -49,7 +51,23 @@ the first Newton step at q = 0: truncation O(step²) ≈ 1e-6 and rounding ≈ �
 1e-10 of the second-order term, which only shift the first Newton iterate; Newton then
 removes them."""
 
+SMALL_BATCH = 10_000
+"""Below this many poses, ``engine="auto"`` takes the NumPy route unless the kernel is
+already compiled in this process: small work (a table, a few poses, a small map) never
+waits for a compile, and the two routes agree to 1e-12."""
+
 _KERNELS: dict[Hashable, Callable[..., Any]] = {}
+
+
+def is_compiled(key: Hashable) -> bool:
+    """True once the kernel ``key`` has been compiled (or loaded from numba's disk cache)
+    in this process.
+
+    Args:
+        key: The kernel's key (:func:`compile_kernel`).
+    """
+    kernel = _KERNELS.get(key)
+    return kernel is not None and bool(getattr(kernel, "signatures", ()))
 
 
 def compile_kernel(key: Hashable, build: Callable[[], Callable[..., Any]]) -> Callable[..., Any]:

@@ -25,7 +25,7 @@ Method = Literal["auto", "analytic", "pinocchio", "screw", "msa"]
 METHODS: tuple[Method, ...] = ("auto", "analytic", "pinocchio", "screw", "msa")
 
 Single = Callable[[Any, PoseInput, "float | None"], StiffnessResult]
-Chooser = Callable[[Any, _batch.Engine], "tuple[_batch.Evaluator, bool]"]
+Chooser = Callable[[Any, _batch.Engine, int], "tuple[_batch.Evaluator, bool]"]
 
 
 @runtime_checkable
@@ -154,7 +154,7 @@ class RegisteredRoute:
             single = self.family.single[self.name]
             evaluate, compiled = _batch.pose_by_pose(single), False
         else:
-            evaluate, compiled = choose(design, engine)
+            evaluate, compiled = choose(design, engine, len(tasks))
         return _batch.run_chunks(
             design, tasks, evaluate, compiled, k_link, limit, chunk_size, show_progress
         )
