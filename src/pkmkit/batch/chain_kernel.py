@@ -29,6 +29,8 @@ import numpy as np
 
 from ..design.chain import ChainDesign
 from ..errors import InvalidParameter
+from ..kinematics.screws import chain_forward_batch
+from ..spatial.pose import rotation_log
 from ..statics.result import OK, SINGULAR, UNREACHABLE
 from .chain_forward import chain_forward, rotation_error, sincos_step
 from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
@@ -212,9 +214,6 @@ def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
     o − o_ref] of its end: J⁻¹ (J the closing joints' twists at the platform centre,
     6×6) and ½ J⁻¹ H (H the second derivatives of ψ by the closing joints, by central
     second differences), packed as :func:`pkmkit.batch.first_step.packed_curvature`."""
-    from ..kinematics.screws import chain_forward_batch
-    from ..spatial.pose import rotation_log
-
     reference, h = design.reference_pose, CURVATURE_STEP
     first_step = np.empty((len(design.legs), 6, 6))
     curvature = np.empty((len(design.legs), 21, 6))  # the 21 pairs a ≤ b

@@ -14,7 +14,7 @@ from ..design.chain import ChainDesign
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
 from .chunks import ENGINES, Engine, Evaluator
-from .scaffold import SMALL_BATCH, is_compiled
+from .scaffold import SMALL_BATCH
 
 __all__ = [
     "arm_evaluator",
@@ -24,10 +24,10 @@ __all__ = [
 ]
 
 
-def _small(engine: Engine, poses: int, key: str) -> bool:
-    """``"auto"`` on fewer than :data:`SMALL_BATCH` poses, with the kernel not compiled
-    yet: the NumPy route, which needs no compile."""
-    return engine == "auto" and poses < SMALL_BATCH and not is_compiled(key)
+def _small(engine: Engine, poses: int) -> bool:
+    """``"auto"`` on fewer than :data:`SMALL_BATCH` poses: the NumPy route, which needs
+    no compile."""
+    return engine == "auto" and poses < SMALL_BATCH
 
 
 def rus_evaluator(
@@ -38,16 +38,15 @@ def rus_evaluator(
     Args:
         design: An R-U-S design.
         engine: ``"kernel"`` (compiled), ``"numpy"``, or ``"auto"`` (the kernel for the
-            design's structure where it applies, but NumPy for a small batch while the
-            kernel is not compiled: :data:`~pkmkit.batch.scaffold.SMALL_BATCH`).
+            design's structure where it applies, but NumPy for a batch of fewer than
+            :data:`~pkmkit.batch.scaffold.SMALL_BATCH` poses).
         poses: How many poses the batch has.
 
     Raises:
         InvalidParameter: for an unknown engine, or a kernel that does not apply.
     """
     check_option("engine", engine, ENGINES)
-    key = "rus6" if design.passive_leg is None else "passive"
-    if engine == "numpy" or _small(engine, poses, key):
+    if engine == "numpy" or _small(engine, poses):
         from .rus_numpy import rus_evaluate
 
         return rus_evaluate, False
@@ -81,7 +80,7 @@ def chain_evaluator(
     from .screw import screw_evaluate
 
     compiled = engine == "kernel" or (
-        engine != "numpy" and not _small(engine, poses, "chain") and chain_kernel_applies(design)
+        engine != "numpy" and not _small(engine, poses) and chain_kernel_applies(design)
     )
     return (chain_kernel_evaluate if compiled else screw_evaluate), compiled
 

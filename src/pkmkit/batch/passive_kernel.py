@@ -22,6 +22,8 @@ import numpy as np
 
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
+from ..kinematics.screws import chain_forward_batch
+from ..kinematics.task_space import task_jacobian_batch, task_values_batch
 from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE
 from .chain_forward import chain_forward, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba
@@ -302,9 +304,6 @@ def _first_step(design: RusDesign) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     q = 0, n×n), ½ M⁻¹ H packed (H the second derivatives of the task coordinates by
     the real joints, by central differences of M) and the reference's task
     coordinates."""
-    from ..kinematics.screws import chain_forward_batch
-    from ..kinematics.task_space import task_jacobian_batch, task_values_batch
-
     leg, names = design.passive_leg, design.task_coordinates
     real = list(leg.real)
     joints = np.zeros((1 + 2 * len(real), 6))

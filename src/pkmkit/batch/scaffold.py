@@ -25,7 +25,6 @@ __all__ = [
     "NEWTON_TOLERANCE",
     "SMALL_BATCH",
     "compile_kernel",
-    "is_compiled",
     "mark_failed",
     "thread_chunks",
 ]
@@ -52,22 +51,12 @@ the first Newton step at q = 0: truncation O(step²) ≈ 1e-6 and rounding ≈ �
 removes them."""
 
 SMALL_BATCH = 10_000
-"""Below this many poses, ``engine="auto"`` takes the NumPy route unless the kernel is
-already compiled in this process: small work (a table, a few poses, a small map) never
-waits for a compile, and the two routes agree to 1e-12."""
+"""Below this many poses, ``engine="auto"`` takes the NumPy route: small work (a table, a
+few poses, a small map, a study's workspace grid) never waits for a compile. The rule
+depends on the number of poses alone, so that the same work gives the same numbers in
+every process (a study's workers and its serial run); the two routes agree to 1e-12."""
 
 _KERNELS: dict[Hashable, Callable[..., Any]] = {}
-
-
-def is_compiled(key: Hashable) -> bool:
-    """True once the kernel ``key`` has been compiled (or loaded from numba's disk cache)
-    in this process.
-
-    Args:
-        key: The kernel's key (:func:`compile_kernel`).
-    """
-    kernel = _KERNELS.get(key)
-    return kernel is not None and bool(getattr(kernel, "signatures", ()))
 
 
 def compile_kernel(key: Hashable, build: Callable[[], Callable[..., Any]]) -> Callable[..., Any]:

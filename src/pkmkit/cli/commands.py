@@ -7,6 +7,7 @@ import contextlib
 import json
 import math
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -14,11 +15,14 @@ import numpy as np
 
 from ..analysis.indices import stiffness_indices
 from ..analysis.workspace import MAX_RESOLUTION
+from ..core.files import write_text
 from ..core.validate import check_stiffness
 from ..design.base import Design
-from ..errors import InvalidParameter
+from ..design.loader import load_design
+from ..errors import InvalidParameter, OutputError
 from ..kinematics.task_space import TASK_UNITS, task_text
-from ..spatial.pose import CARTESIAN_AXES
+from ..registry import route, stiffness
+from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
 
 MAX_SECONDS = 86400.0
 """Longest serving time of ``pkmkit show`` (s)."""
@@ -85,8 +89,6 @@ def task_from_args(design: Design, values: Sequence[float]) -> np.ndarray:
 def design_from_args(args: argparse.Namespace) -> Design:
     """The design named on the command line (R-U-S, chain, arm or imported), with
     ``--platform`` and ``--k-act`` applied."""
-    from ..design.loader import load_design
-
     design = load_design(args.mechanism)
     if getattr(args, "platform", None) is not None:
         if not hasattr(design, "with_platform"):  # only imported models name their platform
@@ -120,8 +122,6 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
 def _stiffness_from_args(args: argparse.Namespace, design):
     """The stiffness result that ``--pose`` or ``--joints``, ``--k-link``, ``--method``
     and ``--models`` ask for."""
-    from ..registry import route
-
     k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
     chosen = route(design, args.method)
     if args.models is not None and not chosen.generated_models:
@@ -215,7 +215,6 @@ def cmd_deflection(args: argparse.Namespace) -> None:
 def cmd_modes(args: argparse.Namespace) -> None:
     """``pkmkit modes``: natural frequencies of the platform on the machine's stiffness."""
     from ..analysis.modes import natural_modes
-    from ..spatial.pose import BOOK_AXES
 
     design = design_from_args(args)
     found = natural_modes(design, result=_stiffness_from_args(args, design), legs=args.with_legs)
@@ -323,7 +322,6 @@ def _bounded(name: str, value: float | None, high: float) -> None:
 def cmd_show(args: argparse.Namespace) -> None:
     """``pkmkit show``: the machine in Meshcat, live or as a page."""
     from ..outputs.viewer import MachineViewer
-    from ..registry import route
 
     _bounded("--seconds", args.seconds, MAX_SECONDS)
     _bounded("--scale", args.scale, MAX_SCALE)
@@ -347,7 +345,6 @@ def cmd_show(args: argparse.Namespace) -> None:
 
 
 def _show(viewer, task, k_link: float | None, args) -> None:
-    import time
 
     joints = args.joints
     viewer.display(task, joints)
@@ -436,7 +433,6 @@ def cmd_report(args: argparse.Namespace) -> None:
 def cmd_check(args: argparse.Namespace) -> None:
     """Load a folder of model files and check the three routes against each other."""
     from ..pinocchio import GEOMETRY_TOLERANCE, load_model_folder
-    from ..registry import stiffness
 
     design = design_from_args(args)
     legs, closures = load_model_folder(design, args.models)
@@ -469,8 +465,6 @@ def cmd_check(args: argparse.Namespace) -> None:
 
 def cmd_fk(args: argparse.Namespace) -> None:
     """Closed-loop forward kinematics of a chain design, an imported model or an arm."""
-    from ..registry import route
-
     design = design_from_args(args)
     pose, residual = route(design).forward_kinematics(args.joints)
     x, y, z, roll, pitch, yaw = pose.xyz_rpy() + 0.0
@@ -541,8 +535,6 @@ def cmd_sweep(args: argparse.Namespace) -> None:
 
 def cmd_optimise(args: argparse.Namespace) -> None:
     """Search a study's ranges for the best design; write it as a design file."""
-    from ..core.files import write_text
-    from ..errors import OutputError
     from ..study import load_study, run_optimise
     from ..study.cluster import dask_client
     from ..study.optimise import design_text

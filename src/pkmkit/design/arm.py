@@ -9,14 +9,14 @@ stiffness at the end effector (:mod:`pkmkit.pinocchio.serial`).
 from __future__ import annotations
 
 import importlib.metadata
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import ClassVar
 
 import numpy as np
 
 from ..core.validate import STIFFNESS_RANGE, in_range, is_real_number
-from ..errors import UnknownMechanism
+from ..errors import InvalidDesign, UnknownMechanism
 from .base import DesignKind
 from .tool import Tool
 from .workspace import Workspace
@@ -89,7 +89,6 @@ class ArmDesign:
     source: str | None = None
 
     def __post_init__(self) -> None:
-        from ..errors import InvalidDesign
 
         if not is_real_number(self.k_act) or not in_range(self.k_act, STIFFNESS_RANGE):
             raise InvalidDesign("k_act", self.k_act, "must lie in the stiffness range")
@@ -113,8 +112,6 @@ class ArmDesign:
 
     def with_actuator_stiffness(self, k_act: float) -> ArmDesign:
         """A copy with every joint of stiffness ``k_act`` (N·m/rad)."""
-        from dataclasses import replace
-
         return replace(self, k_act=float(k_act))
 
 

@@ -12,7 +12,7 @@ revolute ones in N·m/rad. Kinematics are in :mod:`pkmkit.kinematics.chains`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import ClassVar, Literal
 
@@ -312,8 +312,6 @@ class ChainDesign:
 
     def with_actuator_stiffness(self, k_act: float) -> ChainDesign:
         """A copy in which actuated joints without their own stiffness have ``k_act``."""
-        from dataclasses import replace
-
         if not is_real_number(k_act) or not math.isfinite(k_act):
             raise InvalidDesign("k_act", k_act, "must be a number")
         return replace(self, k_act=float(k_act))

@@ -13,7 +13,7 @@ from the URDF's neutral configuration (:mod:`pkmkit.pinocchio.imported`).
 from __future__ import annotations
 
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import ClassVar
 
@@ -68,14 +68,10 @@ class ImportedDesign:
 
     def with_actuator_stiffness(self, k_act: float) -> ImportedDesign:
         """A copy with actuated joints of stiffness ``k_act``."""
-        from dataclasses import replace
-
         return replace(self, k_act=float(k_act))
 
     def with_platform(self, frame: str) -> ImportedDesign:
         """A copy whose platform (end-effector) frame is ``frame``."""
-        from dataclasses import replace
-
         return replace(self, platform_frame=frame)
 
 

@@ -19,6 +19,7 @@ from typing import Any
 
 from ..core.schema import Checker
 from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
+from .architectures import expand_architecture
 from .arm import ARMS, ArmDesign, arm_design
 from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict
@@ -72,6 +73,12 @@ def design_from_dict(
     check = Checker(source, SCHEMA, bundled=bundled)
     if not isinstance(data, dict):
         raise check.fail("<document>", type(data).__name__, "a design is a table of keys")
+    if "architecture" in data:
+        if "leg" in data:
+            raise check.fail(
+                "leg", "[[leg]]", "a design gives either an [architecture] or its [[leg]] chains"
+            )
+        return chain_design_from_dict(expand_architecture(data, source), source)
     if "leg" in data:
         both = sorted(set(data) & set(RUS_ONLY_TABLES))
         if both:

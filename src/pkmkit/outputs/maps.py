@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..analysis.deflection import machine_size, tool_deflections
 from ..analysis.indices import stiffness_indices_batch
 from ..analysis.workspace import workspace_grid
 from ..design.rus import RusDesign
@@ -131,8 +132,6 @@ def map_values(
     ``nonlinearity:NAME`` (N,), by :func:`pkmkit.analysis.deflection.tool_deflections` chunk by
     chunk.
     """
-    from ..analysis.deflection import machine_size, tool_deflections
-
     loads = dict(loads or {})
     quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]

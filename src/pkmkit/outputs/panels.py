@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..kinematics.task_space import TASK_UNITS
 from ..statics.result import SINGULAR, UNREACHABLE
 from .maps import WorkspaceMap
 
@@ -122,7 +123,6 @@ def draw_panel(
 
 
 def _unit(name: str) -> str:
-    from ..kinematics.task_space import TASK_UNITS
 
     return TASK_UNITS[name]
 

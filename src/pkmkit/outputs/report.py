@@ -18,6 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..analysis.deflection import LINEAR_LIMIT
+from ..analysis.modes import natural_modes
 from ..core.files import output_folder
 from ..core.validate import check_stiffness
 from ..design.loader import load_design
@@ -255,8 +257,6 @@ def tool_deflection_grid(workspace_map, load: str, linear_only: bool = False) ->
     (:func:`pkmkit.outputs.maps.compute_map`); NaN at gaps and, with ``linear_only``,
     where the linear model does not hold (rotation or displacement per metre of
     machine above :data:`pkmkit.analysis.deflection.LINEAR_LIMIT`)."""
-    from ..analysis.deflection import LINEAR_LIMIT
-
     values = workspace_map.tool_deflection_um[load]
     if linear_only:
         values = np.where(workspace_map.tool_nonlinearity[load] > LINEAR_LIMIT, np.nan, values)
@@ -291,7 +291,6 @@ def _sweep(section, folder: Path, design) -> None:
 
 
 def _modes(section, folder: Path, design, k_link: float | None) -> None:
-    from ..analysis.modes import natural_modes
 
     modes = natural_modes(design, k_link=k_link)
     lines = [

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from html import escape
 
 import numpy as np
 
@@ -175,8 +176,6 @@ def render_markdown(table: StiffnessTable) -> str:
 
 def render_html(table: StiffnessTable) -> str:
     """The table as an HTML ``<table>`` with its caption and note (for report pages)."""
-    from html import escape
-
     header, body = table_cells(table)
     head = "".join(f"<th>{escape(h)}</th>" for h in header)
     rows = "".join("<tr>" + "".join(f"<td>{escape(c)}</td>" for c in row) + "</tr>" for row in body)

@@ -12,6 +12,7 @@ platform centre (LOCAL_WORLD_ALIGNED) going to
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -118,8 +119,6 @@ class PinocchioChains:
     @classmethod
     def from_folder(cls, design: ChainDesign, folder) -> PinocchioChains:
         """Load ``folder/<leg>.urdf`` for every leg, each read by Pinocchio and by yourdfpy."""
-        from pathlib import Path
-
         texts, sources = {}, {}
         for leg in design.legs:
             path = Path(folder) / f"{leg.name}.urdf"

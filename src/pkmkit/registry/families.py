@@ -19,6 +19,7 @@ from ..errors import InvalidParameter
 from ..kinematics import chain_pose, rus_pose, solve_passive_leg
 from ..kinematics.chains import forward_kinematics as chain_forward_kinematics
 from ..kinematics.constraining import PassiveSolution, solve_constraining_leg
+from ..kinematics.task_space import task_array
 from ..screw import screw_stiffness
 from ..spatial.pose import Pose, PoseInput
 from ..statics.result import StiffnessResult
@@ -58,7 +59,6 @@ def _imported(design: Any, pose: PoseInput, k_link: float | None) -> StiffnessRe
 
 
 def _arm_pose(design: Any, pose: PoseInput) -> tuple[Pose, np.ndarray]:
-    from ..kinematics.task_space import task_array
     from ..pinocchio import SerialArm
 
     if pose is None:

@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..analysis.workspace import workspace_grid
+
 try:
     import tomllib
 except ModuleNotFoundError:  # pragma: no cover - Python 3.10
@@ -191,8 +193,21 @@ def _parameters(check: Checker, table: Any, document: dict) -> tuple[Parameter, 
     if not isinstance(table, dict) or not table:
         raise check.fail("parameters", table, "need at least one parameter")
     found = []
+    chain = "leg" in document or "architecture" in document
     for key, spec in table.items():
         where = f"parameters.{key}"
+        if chain and str(key).split(".")[0].split("[")[0] == "reference_pose":
+            hint = (
+                "architecture.home_height, architecture.platform_radius, architecture.base_radius"
+                if "architecture" in document
+                else "the legs' joint locations, or give the design an [architecture]"
+            )
+            raise check.fail(
+                where,
+                None,
+                "moves the platform frame, not the machine: a chain design's geometry is in "
+                f"its legs; vary {hint}",
+            )
         if not isinstance(spec, dict) or set(spec) - {"range", "values"} or len(spec) != 1:
             raise check.fail(
                 where, spec, "need exactly one of range = [low, high] or values = [...]"
@@ -298,8 +313,6 @@ def study_from_dict(data: dict, source: str | None = None, folder: Path | None =
         source=source,
     )
     try:  # the middle design: a parameter or a workspace the design refuses fails here
-        from ..analysis.workspace import workspace_grid
-
         workspace_grid(study.design_for([p.middle for p in parameters]), study.resolution)
     except PkmError as err:
         raise check.fail("design", study.design, f"the middle design is refused: {err}") from err
