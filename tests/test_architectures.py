@@ -190,3 +190,39 @@ def test_the_readme_hexapod_is_a_design():
     del bundled["architecture"]["link"]
     rigid = design_from_dict(bundled)
     assert np.array_equal(pkmkit.stiffness(design).compliance, pkmkit.stiffness(rigid).compliance)
+
+
+TRICEPT = {
+    "name": "tricept_by_architecture",
+    "description": "the bundled tricept's numbers, given by its architecture",
+    "architecture": {
+        "kind": "tricept",
+        "base_radius": 0.35,
+        "platform_radius": 0.12,
+        "home_height": 0.8,
+        "stroke": [0.5, 1.2],
+    },
+    "stiffness": {"k_act": 2e7},
+    "workspace": {"x": [-0.06, 0.06], "y": [-0.06, 0.06]},
+}
+
+
+@pytest.mark.parametrize("k_link", [None, 1e6])
+def test_the_tricept_architecture_is_the_bundled_tricept(k_link):
+    """The tricept kind with the bundled tricept's parameters gives the old chain file's
+    K and C to 1e-12 at poses across its workspace, and its three task coordinates."""
+    design = design_from_dict(copy.deepcopy(TRICEPT))
+    old = pkmkit.load_design("tricept")
+    assert design.task_coordinates == old.task_coordinates == ("x", "y", "z")
+    tasks = [None, [0.03, -0.02, 0.78], [-0.05, 0.04, 0.82]]
+    for task in tasks:
+        new, same = (
+            pkmkit.stiffness(design, task, k_link=k_link),
+            pkmkit.stiffness(old, task, k_link=k_link),
+        )
+        gap = np.linalg.norm(new.compliance - same.compliance) / np.linalg.norm(same.compliance)
+        assert gap < 1e-12, (task, gap)
+    with pytest.raises(InvalidDesign, match="did you mean 'tricept'"):
+        design_from_dict(
+            {**TRICEPT, "architecture": {**TRICEPT["architecture"], "kind": "tricpet"}}
+        )

@@ -276,7 +276,9 @@ class Checker:
         if key.kind == "name" and not NAME_PATTERN.fullmatch(value):
             raise self.fail(where, value, f"must match {NAME_PATTERN.pattern}")
         if key.choices and value not in key.choices:
-            raise self.fail(where, value, f"must be one of {', '.join(key.choices)}")
+            guess = difflib.get_close_matches(value, key.choices, n=1, cutoff=0.6)
+            hint = f" (did you mean '{guess[0]}'?)" if guess else ""
+            raise self.fail(where, value, f"must be one of {', '.join(key.choices)}{hint}")
         return value
 
 

@@ -30,9 +30,9 @@ import numpy as np
 from ..core.schema import Checker, Key, Table
 from .schema import CHAIN_SCHEMA
 
-__all__ = ["ARCHITECTURE_KINDS", "ARCHITECTURE_SCHEMA", "expand_architecture"]
+__all__ = ["ARCHITECTURE_KINDS", "ARCHITECTURE_SCHEMAS", "expand_architecture"]
 
-ARCHITECTURE_KINDS = ("hexapod",)
+ARCHITECTURE_KINDS = ("hexapod", "tricept")
 """The kinds of ``[architecture]``."""
 
 _TABLES = {table.name: table for table in CHAIN_SCHEMA}
@@ -40,73 +40,103 @@ _RADIUS = (1e-3, 50.0)
 _GAP = (0.0, 119.0)
 _BEAM_PLACEMENT = ("name", "after", "start", "end")
 
-ARCHITECTURE_SCHEMA: tuple[Table, ...] = (
-    Table(
-        "",
-        "The design's name and description; the architecture generates the rest.",
-        tuple(k for k in _TABLES[""].keys if k.name in ("name", "description")),
-    ),
-    Table(
-        "architecture",
-        "The machine's architecture and its parameters (the module "
-        "`pkmkit.design.architectures` describes each kind).",
-        (
-            Key("kind", "string", "", "The architecture.", choices=ARCHITECTURE_KINDS),
-            Key("base_radius", "number", "m", "Circle of the base U centres.", range=_RADIUS),
-            Key(
-                "platform_radius",
-                "number",
-                "m",
-                "Circle of the platform S centres, in the platform frame's plane.",
-                range=_RADIUS,
-            ),
-            Key(
-                "base_gap_deg",
-                "number",
-                "deg",
-                "Angle between the two base joints of a pair; pairs centred at 0°, 120°, 240°.",
-                range=_GAP,
-            ),
-            Key(
-                "platform_gap_deg",
-                "number",
-                "deg",
-                "The same on the platform; platform pairs centred at 60°, 180°, 300°.",
-                range=_GAP,
-            ),
-            Key(
-                "home_height",
-                "number",
-                "m",
-                "Platform frame above the base frame at the reference (home) pose.",
-                range=_RADIUS,
-            ),
-            Key(
-                "stroke",
-                "numbers",
-                "m",
-                "Allowed leg length [shortest, longest], U centre to S centre; the home "
-                "pose must lie within it.",
-                range=(0.0, 100.0),
-                length=2,
-            ),
-        ),
-    ),
-    Table(
-        "architecture.link",
-        "The section and material of every leg's link, with the keys of a "
-        "`[[leg.beams]]` entry but its placement: each strut is two beams of this section, "
-        "the body from the U joint and the rod to the S joint, meeting at the strut's "
-        "middle at the home pose. Without it the links are rigid.",
-        tuple(k for k in _TABLES["leg.beams"].keys if k.name not in _BEAM_PLACEMENT),
-        required=False,
-    ),
-    _TABLES["stiffness"],
-    _TABLES["workspace"],
-    _TABLES["tool"],
-    _TABLES["platform_mass"],
+_KIND = Key("kind", "string", "", "The architecture.", choices=ARCHITECTURE_KINDS)
+_HOME = Key(
+    "home_height",
+    "number",
+    "m",
+    "Platform frame above the base frame at the reference (home) pose.",
+    range=_RADIUS,
 )
-"""The tables of an architecture design file."""
+_STROKE = Key(
+    "stroke",
+    "numbers",
+    "m",
+    "Allowed length of an actuated leg [shortest, longest], U centre to S centre; the "
+    "home pose must lie within it.",
+    range=(0.0, 100.0),
+    length=2,
+)
+
+
+def _radius(name: str, what: str) -> Key:
+    return Key(name, "number", "m", what, range=_RADIUS)
+
+
+_PARAMETERS: dict[str, tuple[Key, ...]] = {
+    "hexapod": (
+        _KIND,
+        _radius("base_radius", "Circle of the base U centres."),
+        _radius("platform_radius", "Circle of the platform S centres, in the platform plane."),
+        Key(
+            "base_gap_deg",
+            "number",
+            "deg",
+            "Angle between the two base joints of a pair; pairs centred at 0°, 120°, 240°.",
+            range=_GAP,
+        ),
+        Key(
+            "platform_gap_deg",
+            "number",
+            "deg",
+            "The same on the platform; platform pairs centred at 60°, 180°, 300°.",
+            range=_GAP,
+        ),
+        _HOME,
+        _STROKE,
+    ),
+    "tricept": (
+        _KIND,
+        _radius("base_radius", "Circle of the three base U centres, at 90°, 210°, 330°."),
+        _radius("platform_radius", "Circle of the three platform S centres, same azimuths."),
+        _HOME,
+        _STROKE,
+    ),
+}
+"""The keys of ``[architecture]`` for each kind."""
+
+
+def _schema(kind: str) -> tuple[Table, ...]:
+    """The tables of an architecture design file of ``kind``."""
+    return (
+        Table(
+            "",
+            "The design's name and description; the architecture generates the rest.",
+            tuple(k for k in _TABLES[""].keys if k.name in ("name", "description")),
+        ),
+        Table(
+            "architecture",
+            f'kind = "{kind}": {_KIND_DOCS[kind]}',
+            _PARAMETERS[kind],
+        ),
+        Table(
+            "architecture.link",
+            "The section and material of every actuated leg's link, with the keys of a "
+            "`[[leg.beams]]` entry but its placement: each strut is two beams of this "
+            "section, the body from the U joint and the rod to the S joint, meeting at the "
+            "strut's middle at the home pose. Without it the links are rigid.",
+            tuple(k for k in _TABLES["leg.beams"].keys if k.name not in _BEAM_PLACEMENT),
+            required=False,
+        ),
+        _TABLES["stiffness"],
+        _TABLES["workspace"],
+        _TABLES["tool"],
+        _TABLES["platform_mass"],
+    )
+
+
+_KIND_DOCS = {
+    "hexapod": "a 6-U-P-S Gough–Stewart platform in the paired layout; each leg joins a "
+    "base joint to the nearest platform joint.",
+    "tricept": "a Tricept type: three U-P-S legs and a central strut (a U joint at the "
+    "base, a passive slide, its bending and torsion as virtual joints at the platform, of "
+    "stiffness k_link) that holds the platform to x y z.",
+}
+
+ARCHITECTURE_SCHEMAS: dict[str, tuple[Table, ...]] = {
+    kind: _schema(kind) for kind in ARCHITECTURE_KINDS
+}
+"""The tables of an architecture design file, for each kind."""
 
 
 def _unit(vector: np.ndarray) -> list[float]:
@@ -169,6 +199,29 @@ def _strut_beams(link: dict[str, Any], base: np.ndarray, tip: np.ndarray) -> lis
     ]
 
 
+def _ups_legs(
+    check: Checker, spec: dict[str, Any], link: dict | None, base: np.ndarray, tips: np.ndarray
+) -> list[dict]:
+    """U-P-S legs from ``base`` to ``tips`` (rows), each checked against the stroke."""
+    low, high = spec["stroke"]
+    if not 0.0 < low < high:
+        raise check.fail("architecture.stroke", spec["stroke"], "need 0 < shortest < longest")
+    legs = []
+    for i, (start, tip) in enumerate(zip(base, tips)):
+        length = float(np.linalg.norm(tip - start))
+        if not low <= length <= high:
+            raise check.fail(
+                "architecture.stroke",
+                spec["stroke"],
+                f"leg{i + 1} is {length:.4g} m long at the home pose, outside the stroke",
+            )
+        leg: dict[str, Any] = {"name": f"leg{i + 1}", "joints": _ups_joints(start, tip)}
+        if link is not None:
+            leg["beams"] = _strut_beams(link, start, tip)
+        legs.append(leg)
+    return legs
+
+
 def _hexapod_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
     height = spec["home_height"]
     base = _ring(spec["base_radius"], (0.0, 120.0, 240.0), spec["base_gap_deg"], 0.0)
@@ -183,23 +236,35 @@ def _hexapod_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> li
             spec["platform_gap_deg"],
             "two legs would end at the same platform joint: the layout is not paired",
         )
-    low, high = spec["stroke"]
-    if not 0.0 < low < high:
-        raise check.fail("architecture.stroke", spec["stroke"], "need 0 < shortest < longest")
-    legs = []
-    for i, j in enumerate(nearest):
-        length = float(distance[i, j])
-        if not low <= length <= high:
-            raise check.fail(
-                "architecture.stroke",
-                spec["stroke"],
-                f"leg{i + 1} is {length:.4g} m long at the home pose, outside the stroke",
-            )
-        leg: dict[str, Any] = {"name": f"leg{i + 1}", "joints": _ups_joints(base[i], platform[j])}
-        if link is not None:
-            leg["beams"] = _strut_beams(link, base[i], platform[j])
-        legs.append(leg)
-    return legs
+    return _ups_legs(check, spec, link, base, platform[nearest])
+
+
+def _tricept_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
+    height = spec["home_height"]
+    base = _ring(spec["base_radius"], (90.0, 210.0, 330.0), 0.0, 0.0)[::2]
+    tips = _ring(spec["platform_radius"], (90.0, 210.0, 330.0), 0.0, height)[::2]
+    legs = _ups_legs(check, spec, link, base, tips)
+    centre, top = np.zeros(3), np.array([0.0, 0.0, height])
+    x, y, z = np.eye(3)
+    strut = [
+        _revolute("base_rx", x, centre),
+        _revolute("base_ry", y, centre),
+        {
+            "name": "slide",
+            "type": "prismatic",
+            "axis": _unit(z),
+            "location": _point(centre),
+            "role": "passive",
+        },
+        {**_revolute("bend_rx", x, top), "role": "virtual"},
+        {**_revolute("bend_ry", y, top), "role": "virtual"},
+        {**_revolute("torsion", z, top), "role": "virtual"},
+    ]
+    return [*legs, {"name": "strut", "joints": strut}]
+
+
+_EXPANSIONS = {"hexapod": _hexapod_legs, "tricept": _tricept_legs}
+_TASKS = {"hexapod": ["x", "y", "z", "roll", "pitch", "yaw"], "tricept": ["x", "y", "z"]}
 
 
 def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict[str, Any]:
@@ -213,7 +278,12 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
         InvalidDesign: naming the key of the architecture (or of its other tables) and
             the value at fault.
     """
-    check = Checker(source, ARCHITECTURE_SCHEMA)
+    architecture = data.get("architecture")
+    kinds = Checker(source, (Table("architecture", "", (_KIND,)),))
+    if not isinstance(architecture, dict):
+        raise kinds.fail("architecture", architecture, "must be a table")
+    kind = kinds.value(architecture.get("kind"), _KIND, "architecture.kind")
+    check = Checker(source, ARCHITECTURE_SCHEMAS[kind])
     names, top = check.top_level(data)
     spec = check.tables(data, names)["architecture"]
     link = None
@@ -226,8 +296,8 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
     document.update(
         name=top["name"],
         description=top["description"],
-        task_coordinates=["x", "y", "z", "roll", "pitch", "yaw"],
+        task_coordinates=_TASKS[kind],
         reference_pose={"position": [0.0, 0.0, spec["home_height"]], "rpy_deg": [0.0, 0.0, 0.0]},
-        leg=_hexapod_legs(check, spec, link),
+        leg=_EXPANSIONS[kind](check, spec, link),
     )
     return document

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..core.schema import reference_tables
-from .architectures import ARCHITECTURE_SCHEMA
+from .architectures import ARCHITECTURE_KINDS, ARCHITECTURE_SCHEMAS
 from .schema import CHAIN_SCHEMA, SCHEMA
 
 __all__ = ["format_reference"]
@@ -38,15 +38,21 @@ def format_reference() -> str:
         "A design may give its machine by its architecture, in an `[architecture]` table,",
         "instead of its legs: pkmkit expands it into `[[leg]]` chains, which every route,",
         "command and output then uses, and a study may vary its keys",
-        "(`architecture.home_height`). Such a file holds only the tables below (the",
-        "architecture sets the task coordinates, x y z roll pitch yaw, and the reference",
-        "pose, `home_height` above the base frame). The one kind so far, `hexapod`, is a",
-        "6-U-P-S platform in the paired layout: base U centres in pairs centred at 0°, 120°,",
-        "240°, platform S centres in pairs centred at 60°, 180°, 300°, each leg from a base",
-        "joint to the nearest platform joint. Its `stroke` is checked at the home pose.",
+        "(`architecture.home_height`). Such a file holds only the tables below and the",
+        "name, description, `[stiffness]`, `[workspace]`, `[tool]` and `[platform_mass]` of",
+        "a chain design: the architecture sets the legs, the task coordinates and the",
+        "reference pose (`home_height` above the base frame). Each kind has its own keys;",
+        "`stroke` is checked at the home pose.",
         "",
-        *reference_tables(
-            tuple(t for t in ARCHITECTURE_SCHEMA if t.name.startswith("architecture")), "###"
-        ),
+        *[
+            line
+            for kind in ARCHITECTURE_KINDS
+            for line in [
+                f'### kind = "{kind}"',
+                "",
+                *reference_tables(ARCHITECTURE_SCHEMAS[kind][1:2], "####"),
+            ]
+        ],
+        *reference_tables(ARCHITECTURE_SCHEMAS[ARCHITECTURE_KINDS[0]][2:3], "###"),
     ]
     return "\n".join(lines)
