@@ -65,11 +65,13 @@ class InvalidStudy(_InvalidKey):
 class UnknownMechanism(PkmError):
     """A mechanism name matches neither a bundled design nor a file."""
 
-    def __init__(self, name: str, available: list[str]) -> None:
+    def __init__(self, name: str, available: list[str], reason: str | None = None) -> None:
         self.name = name
         self.available = available
+        self.reason = reason
         super().__init__(
-            f"unknown mechanism '{name}': not a design file, and not one of "
+            reason
+            or f"unknown mechanism '{name}': not a design file, and not one of "
             f"{', '.join(available) or '(none)'}"
         )
 

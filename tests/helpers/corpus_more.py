@@ -159,7 +159,7 @@ DESIGN_FILE_CASES = [
     Case(
         "path-5000",
         UnknownMechanism,
-        "unknown mechanism",
+        "no such file",
         lambda t: load_design("r" * 5000 + ".toml"),
         lambda t: ["table", "r" * 5000 + ".toml"],
     ),

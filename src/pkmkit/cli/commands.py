@@ -16,7 +16,7 @@ import numpy as np
 from ..analysis.indices import stiffness_indices
 from ..analysis.workspace import MAX_RESOLUTION
 from ..core.files import write_text
-from ..core.validate import check_stiffness
+from ..core.validate import check_flag_limit, check_stiffness
 from ..design.base import Design
 from ..design.loader import load_design
 from ..errors import InvalidParameter, OutputError
@@ -282,7 +282,7 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
     print(f"platform pose: {task_text(full, result.pose.xyz_rpy(), 6)}")
     which = "A·J_{n+1}" if design.constrained else "A"
     print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
-    if result.near_singular(args.flag_limit):
+    if result.near_singular(check_flag_limit("--flag-limit", args.flag_limit)):
         print(f"warning: near a singularity (a condition number exceeds {args.flag_limit:g})")
     if K is None:
         print("stiffness K: infinite in the directions the passive leg constrains (rigid links)")

@@ -16,6 +16,7 @@ from typing import NoReturn
 
 import numpy as np
 
+from .. import __version__
 from ..analysis.workspace import MAX_RESOLUTION
 from ..errors import PkmError, SingularConfiguration, UnreachablePose
 from ..outputs.report import DEFAULT_RESOLUTION
@@ -126,6 +127,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Kinetostatics and stiffness of parallel kinematic machines "
         "(SI units; poses in m and degrees).",
     )
+    parser.add_argument("--version", action="version", version=f"pkmkit {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for add in (_single_pose_commands, _viewer_commands, _study_commands, _model_commands):
         add(sub)
@@ -360,8 +362,12 @@ def cli_reference(width: int = 88) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the exit status."""
+    parser = build_parser()
+    if not (sys.argv[1:] if argv is None else list(argv)):
+        parser.print_help(sys.stderr)  # no command: the usage and the list of commands
+        return EXIT_USER_ERROR
     try:
-        args = build_parser().parse_args(argv)
+        args = parser.parse_args(argv)
     except SystemExit as exit_:  # usage errors (status 2) and --help (status 0)
         return int(exit_.code or 0)
     previous = signal.signal(signal.SIGTERM, _terminated)

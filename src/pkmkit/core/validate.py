@@ -88,3 +88,49 @@ def check_option(name: str, value: Any, options: Sequence[str]) -> str:
     if not isinstance(value, str) or value not in options:
         raise InvalidParameter(name, value, f"must be one of {', '.join(options)}")
     return value
+
+
+FLAG_LIMIT_RANGE = (1.0, 1e12)
+"""Condition numbers above which a result may be flagged: (1, 1e12]. Every condition
+number is at least 1, and past 1e12 a result is refused as singular."""
+
+
+def check_flag_limit(name: str, value: Any) -> float:
+    """``value`` as a condition-number limit in (1, 1e12].
+
+    Args:
+        name: The option or argument, for the message.
+        value: The limit.
+
+    Raises:
+        InvalidParameter: for anything else (NaN, 0, negative, past 1e12).
+    """
+    low, high = FLAG_LIMIT_RANGE
+    if not is_real_number(value) or not (low < value <= high):
+        raise InvalidParameter(
+            name, value, f"a condition-number limit must lie in ({low:g}, {high:g}]"
+        )
+    return float(value)
+
+
+def real_array(name: str, values: Any, unit: str) -> np.ndarray:
+    """``values`` as a float array, if they are real numbers (Python or NumPy): strings,
+    booleans and complex numbers are refused rather than converted.
+
+    Args:
+        name: The argument, for the message.
+        values: A number, or nested sequences or an array of them.
+        unit: Their unit, for the message.
+
+    Raises:
+        InvalidParameter: for anything but real numbers.
+    """
+    raw = values if isinstance(values, np.ndarray) else np.asarray(values, dtype=object)
+    if raw.dtype.kind in "bcSUO" and not all(is_real_number(v) for v in raw.ravel().tolist()):
+        raise InvalidParameter(name, values, f"must be real numbers ({unit})")
+    try:
+        return np.asarray(values, dtype=float)
+    except (TypeError, ValueError) as err:
+        raise InvalidParameter(
+            name, type(values).__name__, f"must be real numbers ({unit})"
+        ) from err

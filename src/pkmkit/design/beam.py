@@ -27,16 +27,17 @@ from typing import Literal
 
 import numpy as np
 
-from ..core.validate import finite_vector3
+from ..core.validate import finite_vector3, is_real_number
 from ..errors import InvalidDesign
 
-__all__ = ["SECTIONS", "SPRING_SUFFIXES", "Beam", "cantilever_compliance"]
+__all__ = ["SECTIONS", "SPRING_SUFFIXES", "THEORIES", "Beam", "cantilever_compliance"]
 
 SECTIONS = ("tube", "solid", "rectangle", "properties")
 SPRING_SUFFIXES = ("tx", "ty", "tz", "rx", "ry", "rz")
 """The midpoint springs of a beam, named ``<beam>_<suffix>`` among the chain's joints."""
 Section = Literal["tube", "solid", "rectangle", "properties"]
 Theory = Literal["euler-bernoulli", "timoshenko"]
+THEORIES = ("euler-bernoulli", "timoshenko")
 
 
 def cantilever_compliance(
@@ -98,8 +99,13 @@ class Beam:
             raise InvalidDesign(f"{key}.end", self.end, "a beam needs two distinct end points")
         for name in ("E", "G", "density"):
             value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            if not (is_real_number(value) and math.isfinite(value) and value > 0):
                 raise InvalidDesign(f"{key}.{name}", value, "must be a positive number")
+            object.__setattr__(self, name, float(value))
+        for name, allowed in (("section", SECTIONS), ("theory", THEORIES)):
+            value = getattr(self, name)
+            if value not in allowed:  # exact: "Timoshenko" is not a theory pkmkit knows
+                raise InvalidDesign(f"{key}.{name}", value, f"must be one of {', '.join(allowed)}")
         if self.y_axis is not None:
             axis = finite_vector3(self.y_axis)
             if axis is None or np.linalg.norm(np.cross(axis, self.x_axis)) < 1e-6:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.validate import finite_vector3
+from ..core.validate import finite_vector3, is_real_number
 from ..errors import InvalidDesign
 from ..spatial.pose import Pose, skew
 
@@ -38,17 +38,29 @@ class PlatformMass:
     inertia: tuple[float, float, float, float, float, float] = (0.0,) * 6
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.mass, (int, float)) and math.isfinite(self.mass) and self.mass > 0):
+        if not (is_real_number(self.mass) and math.isfinite(self.mass) and self.mass > 0):
             raise InvalidDesign("platform_mass.mass", self.mass, "must be a positive mass (kg)")
+        object.__setattr__(self, "mass", float(self.mass))
         if finite_vector3(self.centre) is None:
             raise InvalidDesign("platform_mass.centre", self.centre, "must be 3 finite numbers")
         values = tuple(float(v) for v in self.inertia)
         if len(values) != 6 or not all(math.isfinite(v) for v in values):
             raise InvalidDesign("platform_mass.inertia", self.inertia, "needs 6 finite numbers")
         object.__setattr__(self, "inertia", values)
-        if np.linalg.eigvalsh(self.inertia_matrix).min() <= 0:
+        principal = np.linalg.eigvalsh(self.inertia_matrix)
+        if principal.min() <= 0:
             raise InvalidDesign(
                 "platform_mass.inertia", self.inertia, "must be positive definite (kg·m²)"
+            )
+        # A rigid body's principal moments obey I_a + I_b >= I_c (its mass lies off the
+        # axes, never on the far side of them): a positive definite matrix may not.
+        if principal[0] + principal[1] < principal[2] * (1 - 1e-12):
+            raise InvalidDesign(
+                "platform_mass.inertia",
+                self.inertia,
+                f"no rigid body has these principal moments ({principal[0]:.4g}, "
+                f"{principal[1]:.4g}, {principal[2]:.4g} kg·m²): the two smallest must sum "
+                "to at least the largest",
             )
 
     @classmethod

@@ -9,6 +9,7 @@ Every key is checked against :mod:`pkmkit.design.schema`; every defect is report
 
 from __future__ import annotations
 
+import difflib
 import math
 import os
 import stat
@@ -201,6 +202,32 @@ def _read(path: Path) -> str:
         raise InvalidDesign("<file>", str(path), f"cannot read: {err.strerror}", str(path)) from err
 
 
+def _unknown(name: str, is_path: bool) -> UnknownMechanism:
+    """The error for a name that is no design: a missing file, a near miss of a bundled
+    name, or a file named without its ``.toml``."""
+    known = available_designs() + sorted(ARMS)
+    shown = name[:200]
+    if is_path:
+        return UnknownMechanism(shown, known, f"no such file: '{shown}'")
+    guess = difflib.get_close_matches(name, known, n=1, cutoff=0.6)
+    if guess:
+        return UnknownMechanism(
+            shown, known, f"unknown mechanism '{shown}' (did you mean '{guess[0]}'?)"
+        )
+    try:
+        beside = Path(f"{name}.toml").is_file()
+    except OSError:  # a name too long for the file system
+        beside = False
+    if beside:
+        return UnknownMechanism(
+            shown,
+            known,
+            f"unknown mechanism '{shown}': there is a file '{shown}.toml' here; "
+            "name a design file with its .toml",
+        )
+    return UnknownMechanism(shown, known)
+
+
 def load_design(
     mechanism: str | os.PathLike,
 ) -> RusDesign | ChainDesign | ArmDesign | ImportedDesign:
@@ -239,7 +266,7 @@ def load_design(
     except OSError:  # a name too long for the file system, for one
         found = False
     if not found:
-        raise UnknownMechanism(name[:200], available_designs() + sorted(ARMS))
+        raise _unknown(name, is_path)
     try:
         data = tomllib.loads(_read(path))
     except (tomllib.TOMLDecodeError, RecursionError) as err:

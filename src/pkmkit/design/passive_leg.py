@@ -16,7 +16,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ..core.validate import finite_vector3
+from ..core.validate import finite_vector3, is_real_number
 from ..errors import InvalidDesign
 
 __all__ = ["JOINT_TYPES", "PASSIVE_TASK_COORDINATES", "ROLES", "PassiveJoint", "PassiveLeg"]
@@ -70,7 +70,7 @@ class PassiveJoint:
         object.__setattr__(self, "axis", _vector(f"{key}.axis", self.axis, True))
         object.__setattr__(self, "location", _vector(f"{key}.location", self.location, False))
         if self.type == "prismatic" and not (
-            isinstance(self.length, (int, float)) and math.isfinite(self.length) and self.length > 0
+            is_real_number(self.length) and math.isfinite(self.length) and self.length > 0
         ):
             raise InvalidDesign(f"{key}.length", self.length, "a slide needs a positive length")
 

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..core.validate import real_array
 from ..errors import InvalidParameter
 from ..spatial.pose import Pose
 
@@ -53,11 +54,12 @@ def task_text(names: Sequence[str], values, digits: int = 4, si: bool = False) -
 
 
 def task_array(values, names: Sequence[str]) -> np.ndarray:
-    """Check and convert task-coordinate values (SI) given for the coordinates ``names``."""
-    try:
-        array = np.asarray(values, dtype=float).ravel()
-    except (TypeError, ValueError) as err:
-        raise InvalidParameter("task coordinates", values, "must be numbers") from err
+    """Check and convert task-coordinate values (SI) given for the coordinates ``names``.
+
+    Real numbers only (Python or NumPy): strings, booleans and complex numbers are
+    refused rather than converted.
+    """
+    array = real_array("task coordinates", values, "m, rad").ravel()
     if array.size != len(names):
         raise InvalidParameter(
             "task coordinates", array.tolist(), f"need {len(names)} values ({' '.join(names)})"

@@ -22,6 +22,7 @@ import numpy as np
 from ..analysis.deflection import machine_size, tool_deflections
 from ..analysis.indices import stiffness_indices_batch
 from ..analysis.workspace import workspace_grid
+from ..core.validate import check_flag_limit
 from ..design.rus import RusDesign
 from ..kinematics.task_space import TASK_UNITS
 from ..registry import iter_batches
@@ -132,6 +133,7 @@ def map_values(
     ``nonlinearity:NAME`` (N,), by :func:`pkmkit.analysis.deflection.tool_deflections` chunk by
     chunk.
     """
+    flag_limit = check_flag_limit("flag_limit", flag_limit)
     loads = dict(loads or {})
     quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]

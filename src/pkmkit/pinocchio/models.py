@@ -19,6 +19,7 @@ from pathlib import Path
 
 import pinocchio as pin
 
+from ..core.encodings import decode_model_text
 from ..design.rus import RusDesign
 from ..errors import ModelFileError
 from ..urdf.names import (
@@ -187,7 +188,8 @@ def passive_leg_model(urdf: str, design: RusDesign, source: str = "<string>") ->
 
 
 def read_model_file(path: str | Path, limit: int = MAX_MODEL_BYTES) -> str:
-    """Text of a model file (a regular file of at most ``limit`` bytes), or
+    """Text of a model file (a regular file of at most ``limit`` bytes, in the encoding
+    it declares: :func:`pkmkit.core.encodings.decode_model_text`), or
     :class:`ModelFileError` naming it. FIFOs, devices and folders are refused before
     they are opened, so that nothing blocks or reads without end."""
     try:
@@ -197,8 +199,7 @@ def read_model_file(path: str | Path, limit: int = MAX_MODEL_BYTES) -> str:
         if info.st_size > limit:
             raise ModelFileError(str(path), f"larger than {limit} bytes ({info.st_size})")
         with open(path, "rb") as handle:
-            return handle.read(limit + 1).decode("utf-8")
-    except UnicodeDecodeError as err:
-        raise ModelFileError(str(path), f"not UTF-8 text ({err.reason})") from err
+            raw = handle.read(limit + 1)
     except OSError as err:
         raise ModelFileError(str(path), f"cannot read: {err.strerror or err}") from err
+    return decode_model_text(raw, str(path))

@@ -9,7 +9,10 @@ trusted.
 
 from __future__ import annotations
 
+import contextlib
 import io
+import logging
+from collections.abc import Iterator
 
 import numpy as np
 import pinocchio as pin
@@ -32,11 +35,24 @@ def _pinocchio_type(shortname: str) -> str:
     return "prismatic" if shortname in PRISMATIC_JOINTS else shortname
 
 
+@contextlib.contextmanager
+def _quiet(logger: str) -> Iterator[None]:
+    """A third-party logger's messages held back while it runs: its failures reach the
+    user as one line of pkmkit's, from the exception."""
+    log = logging.getLogger(logger)
+    level, log.level = log.level, logging.CRITICAL + 1
+    try:
+        yield
+    finally:
+        log.setLevel(level)
+
+
 def _yourdfpy_robot(urdf: str, source: str):
     import yourdfpy
 
     try:
-        robot = yourdfpy.URDF.load(io.StringIO(urdf), load_meshes=False)
+        with _quiet("yourdfpy"):  # it logs its own complaints on stderr
+            robot = yourdfpy.URDF.load(io.BytesIO(urdf.encode("utf-8")), load_meshes=False)
     except Exception as err:  # yourdfpy raises many kinds on malformed files
         raise ModelFileError(source, f"yourdfpy cannot read it: {err}") from err
     if not robot.validate():

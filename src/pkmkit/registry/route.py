@@ -10,7 +10,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 import numpy as np
 
 from .. import batch as _batch
-from ..core.validate import check_option, check_stiffness
+from ..core.validate import check_option, check_stiffness, real_array
 from ..design.base import Design
 from ..errors import InvalidParameter
 from ..kinematics.constraining import PassiveSolution
@@ -228,12 +228,7 @@ def task_rows(tasks: object, dof: int) -> np.ndarray:
     Raises:
         InvalidParameter: for anything else.
     """
-    try:
-        rows = np.asarray(tasks, dtype=float)
-    except (TypeError, ValueError) as err:
-        raise InvalidParameter(
-            "tasks", type(tasks).__name__, "must be an array of numbers"
-        ) from err
+    rows = real_array("tasks", tasks, "m, rad")
     if rows.ndim != 2 or rows.shape[1] != dof:
         raise InvalidParameter("tasks", rows.shape, f"need shape (N, {dof})")
     return rows
