@@ -142,3 +142,110 @@ def test_a_study_link_stiffness_out_of_range_is_refused_when_it_loads(tmp_path):
     )
     with pytest.raises(InvalidStudy, match=r"evaluation\.k_link"):
         load_study(path)
+
+
+def _stewart_without(change) -> dict:
+    import copy
+
+    import tomllib
+
+    document = tomllib.loads((pkmkit.design.models_dir() / "stewart.toml").read_text())
+    document = copy.deepcopy(document)
+    change(document)
+    return document
+
+
+def _drop_a_strut(document):
+    document["leg"] = document["leg"][:5]
+
+
+def _idle_a_strut(document):
+    for joint in document["leg"][5]["joints"]:
+        if joint["role"] == "actuated":
+            joint["role"] = "passive"
+
+
+@pytest.mark.parametrize("change", [_drop_a_strut, _idle_a_strut], ids=["5-struts", "idle-strut"])
+def test_a_mechanism_is_refused_naming_its_free_motion(change, tmp_path, capsys):
+    """A Stewart platform with five struts (or a strut without its actuator) moves with
+    every actuator held: it is refused when it loads, so at every entry point, and the
+    message names the motion, which does no work against any strut's force (checked here
+    from the struts' lines, to the two decimals the message gives)."""
+    import re
+
+    from pkmkit.design import design_from_dict
+    from pkmkit.study.toml_text import toml_text
+
+    document = _stewart_without(change)
+    with pytest.raises(InvalidDesign, match="a mechanism, not a machine") as info:
+        design_from_dict(document)
+    numbers = [
+        float(v)
+        for v in re.findall(
+            r"-?\d+\.?\d*(?:e-?\d+)?", str(info.value).split("motion at the reference pose:")[1]
+        )
+    ]
+    axis, point = np.array(numbers[:3]), np.array(numbers[3:6])
+    pitch = numbers[6] if len(numbers) > 6 else 0.0
+    twist = np.concatenate([axis, np.cross(point, axis) + pitch * axis])
+    for leg in document["leg"][:5]:
+        joints = {j["name"]: np.array(j["location"]) for j in leg["joints"]}
+        base, tip = joints["u1"], joints["s1"]
+        u = (tip - base) / np.linalg.norm(tip - base)
+        power = np.concatenate([np.cross(tip, u), u]) @ twist
+        assert abs(power) < 0.02, (leg["name"], power)
+    path = tmp_path / "five.toml"
+    path.write_text(toml_text(document, "a mechanism"))
+    for command in (
+        ["stiffness", str(path), "--pose", "0", "0", "0.7", "0", "0", "0"],
+        ["table", str(path)],
+        ["modes", str(path), "--pose", "0", "0", "0.7", "0", "0", "0"],
+    ):
+        assert main(command) == 2
+        err = capsys.readouterr().err
+        assert "a mechanism, not a machine" in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["stiffness", "ur5", "--joints", "0", "-90", "90", "0", "90", "0"],
+        ["stiffness", "stewart", "--pose", "0", "0", "0.7", "0", "0", "0"],
+        [
+            "deflection",
+            "stewart_beams",
+            "--pose",
+            "0",
+            "0",
+            "0.7",
+            "0",
+            "0",
+            "0",
+            "--wrench",
+            "0",
+            "0",
+            "-100",
+            "0",
+            "0",
+            "0",
+        ],
+    ],
+    ids=["arm", "rigid-struts", "beams"],
+)
+def test_k_link_is_refused_where_no_joint_takes_it(command, capsys):
+    """``--k-link`` on a design without lumped link springs is refused, not echoed; the
+    same command without it labels the links for what they are, and the design's table
+    has one row."""
+    assert main([*command, "--k-link", "1e3"]) == 2
+    assert "has no lumped link springs" in capsys.readouterr().err
+    assert main(command) == 0
+    out = capsys.readouterr().out
+    if command[0] == "stiffness":
+        assert "no lumped link stiffness" in out and "rigid links" not in out
+
+
+def test_designs_without_lumped_links_get_a_one_row_table():
+    from pkmkit.outputs.tables import stiffness_table
+
+    assert len(stiffness_table(pkmkit.load_design("stewart_beams")).k_links) == 1
+    assert len(stiffness_table(pkmkit.load_design("tricept")).k_links) == 9

@@ -14,6 +14,7 @@ import threading
 import numpy as np
 import pytest
 
+from pkmkit import load_design
 from pkmkit.cli import main
 from pkmkit.design import models_dir
 
@@ -28,10 +29,13 @@ def test_report_writes_tables_maps_figures(tmp_path, capsys):
     for name in ("rus6", "rus5p", "rus4p", "rus3p", "stewart", "hexaglide", "tricept"):
         folder = out / name
         table = json.loads((folder / "table.json").read_text())
-        assert table["mechanism"] == name and len(table["rows"]) == 9
+        # Designs whose links take no k_link (stewart, hexaglide) get one row, not nine
+        # identical ones.
+        rows = 9 if load_design(name).lumped_links else 1
+        assert table["mechanism"] == name and len(table["rows"]) == rows
         assert table["units"] and table["pose"] and table["k_act"] > 0
         markdown = (folder / "table.md").read_text()
-        assert markdown.count("\n|") >= 10
+        assert markdown.count("\n|") >= rows + 1
         quantity = "compliance" if name in ("rus5p", "rus4p", "rus3p", "tricept") else "stiffness"
         for suffix in (".npz", ".csv", "_diagonal.png"):
             assert (folder / f"map_{quantity}{suffix}").stat().st_size > 0

@@ -66,7 +66,7 @@ class _Leg:
     def __init__(self, design: ChainDesign, leg: Chain, q_rest: np.ndarray, k_link) -> None:
         self.leg, self.reference = leg, design.reference_pose
         springs = design.springs(leg)
-        compliance = dict(zip(springs, design.joint_stiffness(leg, k_link)))
+        compliance = dict(zip(springs, design.joint_compliances(leg, k_link)))
         passive = leg.indices("passive")
         self.free = [i for i in range(len(leg.joints)) if i in passive or compliance.get(i, 0) > 0]
         self.k = np.array([0.0 if i in passive else 1.0 / compliance[i] for i in self.free])

@@ -11,7 +11,7 @@ import math
 
 from .compiled import inlined, jit
 
-__all__ = ["chain_forward", "rotation_error", "sincos_step"]
+__all__ = ["forward_into", "rotation_error", "sincos_step"]
 
 
 @inlined
@@ -30,7 +30,7 @@ def sincos_step(q, sine, cosine, k, step):  # pragma: no cover - compiled by num
 
 
 @jit
-def chain_forward(
+def forward_into(
     screws, n, q, sine, cosine, ref_p, ref_R, J, Rt, pt, e, end, D, rotation=True
 ):  # pragma: no cover
     """Fill J (6×n, book order, at the platform centre) and the error e = [δθ; δp] that

@@ -32,7 +32,7 @@ from ..errors import InvalidParameter
 from ..kinematics.screws import chain_forward_batch
 from ..spatial.pose import rotation_log
 from ..statics.result import OK, SINGULAR, UNREACHABLE
-from .chain_forward import chain_forward, rotation_error, sincos_step
+from .chain_forward import forward_into, rotation_error, sincos_step
 from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
 from .first_step import packed_curvature, second_order_step
 from .memo import per_design
@@ -115,7 +115,7 @@ def _kernel(
                     sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
                 residual = np.inf
                 for _ in range(NEWTON_ITERATIONS):
-                    chain_forward(
+                    forward_into(
                         screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3
                     )
                     residual = 0.0
@@ -135,7 +135,7 @@ def _kernel(
                     state = UNREACHABLE
                     break
                 if residual > CLOSURE_EXACT:  # J is from before the last step
-                    chain_forward(
+                    forward_into(
                         screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3
                     )
                 for c in range(6):  # closing joints as rows [ω; v/L] of unit length
@@ -263,7 +263,7 @@ def chain_kernel_evaluate(
     for i, leg in enumerate(legs):
         screws[i, : len(leg.joints)] = np.array(leg.screws)
         springs[i, : n_springs[i]] = design.springs(leg)
-        c_springs[i, : n_springs[i]] = design.joint_stiffness(leg, k_link)
+        c_springs[i, : n_springs[i]] = design.joint_compliances(leg, k_link)
     first_step, curvature = _first_steps(design)
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))

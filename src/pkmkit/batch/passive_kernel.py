@@ -25,7 +25,7 @@ from ..errors import InvalidParameter
 from ..kinematics.screws import chain_forward_batch
 from ..kinematics.task_space import task_jacobian_batch, task_values_batch
 from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE
-from .chain_forward import chain_forward, sincos_step
+from .chain_forward import forward_into, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba
 from .first_step import packed_curvature, second_order_step
 from .memo import per_design
@@ -110,7 +110,7 @@ def _kernel(  # noqa: C901
                 for k in range(n):
                     sincos_step(q, sin_q, cos_q, real[k], step[k])
             for _ in range(iterations - 1 if state == OK else 0):
-                chain_forward(
+                forward_into(
                     screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
                 )
                 fresh = True
@@ -162,7 +162,7 @@ def _kernel(  # noqa: C901
                     if lengths[j] + q[j] <= 0.0:
                         state = UNREACHABLE
             if state == OK and not fresh:  # J' and the pose at the final q
-                chain_forward(
+                forward_into(
                     screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
                 )
             # The actuated legs at the pose the passive leg reached.

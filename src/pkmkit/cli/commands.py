@@ -86,6 +86,19 @@ def task_from_args(design: Design, values: Sequence[float]) -> np.ndarray:
     )
 
 
+def link_stiffness_from_args(args: argparse.Namespace, design: Design) -> float | None:
+    """``--k-link``, checked, and refused for a design none of whose joints it sets."""
+    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    if k_link is not None and not design.lumped_links:
+        raise InvalidParameter(
+            "--k-link",
+            k_link,
+            f"{design.name} has no lumped link springs (its links are rigid, or beams with "
+            "a stiffness of their own): the option would change nothing",
+        )
+    return k_link
+
+
 def design_from_args(args: argparse.Namespace) -> Design:
     """The design named on the command line (R-U-S, chain, arm or imported), with
     ``--platform`` and ``--k-act`` applied."""
@@ -122,7 +135,7 @@ def cmd_stiffness(args: argparse.Namespace) -> None:
 def _stiffness_from_args(args: argparse.Namespace, design):
     """The stiffness result that ``--pose`` or ``--joints``, ``--k-link``, ``--method``
     and ``--models`` ask for."""
-    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    k_link = link_stiffness_from_args(args, design)
     chosen = route(design, args.method)
     if args.models is not None and not chosen.generated_models:
         raise InvalidParameter(
@@ -275,7 +288,13 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
             }
         print(json.dumps(document, allow_nan=False))
         return
-    links = "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
+    links = (
+        "no lumped link stiffness"
+        if not design.lumped_links
+        else "rigid links"
+        if k_link is None
+        else f"k_link = {k_link:g} N·m/rad"
+    )
     print(f"{result.mechanism} ({result.method}, {links})")
     print(f"task coordinates: {task_text(design.task_coordinates, result.task, 6, si=True)}")
     full = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -337,7 +356,7 @@ def cmd_show(args: argparse.Namespace) -> None:
     if args.pose is not None and not chosen.takes_poses:
         raise InvalidParameter("--pose", args.pose, "an imported model takes --joints")
     task = None if args.pose is None else task_from_args(design, args.pose)
-    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
+    k_link = link_stiffness_from_args(args, design)
     if args.wrench is not None and len(args.wrench) != 6:
         raise InvalidParameter("--wrench", args.wrench, "need fx fy fz mx my mz")
     with MachineViewer(design, host=args.host) as viewer:

@@ -56,7 +56,8 @@ def decode_model_text(raw: bytes, source: str) -> str:
     try:
         text = raw.decode(encoding)
     except UnicodeDecodeError as err:
-        raise ModelFileError(source, f"not {encoding} text ({err.reason})") from err
+        name = "UTF-8" if codecs.lookup(encoding).name == "utf-8" else encoding
+        raise ModelFileError(source, f"not {name} text ({err.reason})") from err
     text = text.replace("\r\n", "\n").replace("\r", "\n")
     declaration = _DECLARATION.match(text)
     if declaration is not None:

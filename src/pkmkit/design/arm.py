@@ -96,6 +96,7 @@ class ArmDesign:
     task_coordinates = ("x", "y", "z", "roll", "pitch", "yaw")
     tool = Tool()
     platform_mass = None
+    lumped_links = False
     constrained = False
     table_note = ""
     actuator_unit = "N·m/rad"

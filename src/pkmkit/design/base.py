@@ -64,6 +64,7 @@ class Design(Protocol):
         table_note: Text printed under the design's comparison table.
         actuator_unit: Unit of the actuators' stiffness.
         actuator_stiffnesses: Stiffness of every actuator, in ``actuator_unit``.
+        lumped_links: Whether ``k_link`` acts on any joint of the design.
     """
 
     kind: ClassVar[DesignKind]
@@ -121,6 +122,12 @@ class Design(Protocol):
     @property
     def actuator_unit(self) -> str:
         """Unit of the actuators' stiffness."""
+        ...
+
+    @property
+    def lumped_links(self) -> bool:
+        """True when the design has lumped link springs whose stiffness is the run-time
+        ``k_link`` (its virtual joints without a stiffness of their own)."""
         ...
 
     @property

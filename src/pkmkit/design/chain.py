@@ -53,6 +53,23 @@ def _vector(key: str, value, unit_length: bool) -> tuple[float, float, float]:
     return tuple(float(v) for v in array)
 
 
+def _describe_twist(twist: np.ndarray) -> str:
+    """A twist [ω; v] about the world origin in words: a rotation about an axis through
+    a point, a translation along a direction, or a screw motion with its pitch."""
+    omega, v = twist[:3], twist[3:]
+    size = float(np.linalg.norm(omega))
+    if size < 1e-9 * max(float(np.linalg.norm(v)), 1e-300):
+        direction = v / np.linalg.norm(v)
+        return "translation along ({:.2f} {:.2f} {:.2f})".format(*direction + 0.0)
+    axis = omega / size
+    point = np.cross(omega, v) / size**2
+    pitch = float(omega @ v) / size**2
+    text = "rotation about ({:.2f} {:.2f} {:.2f}) through ({:.3g}, {:.3g}, {:.3g})".format(
+        *axis + 0.0, *point + 0.0
+    )
+    return text if abs(pitch) < 1e-9 else f"{text}, pitch {pitch:.3g} m/rad"
+
+
 @dataclass(frozen=True)
 class ChainJoint:
     """One joint of a chain (world axes at the reference pose; m).
@@ -234,6 +251,38 @@ class ChainDesign:
                     "joints together are six (or it has no virtual joint)",
                     self.source,
                 )
+        self._check_free_motion(scale, constraining[0][0] if constraining else None)
+
+    def _check_free_motion(self, scale: float, constraining: Chain | None) -> None:
+        """Refuse a mechanism: the actuated legs' free wrenches and the constraining leg's
+        constraint wrenches must span all six directions at the reference pose, or the
+        platform moves with every actuator held (the message names that motion)."""
+        wrenches = []
+        for leg in self.legs:
+            held = leg.closing if leg is constraining else leg.indices("passive")
+            if leg is not constraining and not leg.indices("actuated"):
+                continue  # an unactuated leg follows the platform and holds nothing
+            S = np.stack([leg.screws[i] for i in held], axis=1)
+            S[3:] /= scale  # twists [ω; v/L]
+            _, singular, vt = np.linalg.svd(S.T)
+            rank = int(np.sum(singular > 1e-9 * singular[0])) if singular.size else 0
+            wrenches.extend(vt[rank:])  # wrenches [m·L; f]... reciprocal to every joint
+        W = np.array(wrenches).reshape(-1, 6)
+        singular = np.linalg.svd(W, compute_uv=False) if len(W) else np.zeros(0)
+        rank = int(np.sum(singular > 1e-9 * singular[0])) if singular.size else 0
+        if rank == 6:
+            return
+        _, _, vt = np.linalg.svd(W if len(W) else np.zeros((1, 6)))
+        twist = vt[-1].copy()
+        twist[3:] *= scale  # back to [ω; v] (rad, m)
+        raise InvalidDesign(
+            "leg",
+            [leg.name for leg in self.legs],
+            f"a mechanism, not a machine: {len(W)} actuated and constraint wrenches span "
+            f"{rank} of 6 directions, so that the platform moves with every actuator held; "
+            f"free motion at the reference pose: {_describe_twist(twist)}",
+            self.source,
+        )
 
     @cached_property
     def length_scale(self) -> float:
@@ -291,7 +340,7 @@ class ChainDesign:
         """The leg with fewer than six non-virtual joints, if the machine has one."""
         return next((leg for leg in self.legs if len(leg.closing) < 6), None)
 
-    def joint_stiffness(self, leg: Chain, k_link: float | None) -> np.ndarray:
+    def joint_compliances(self, leg: Chain, k_link: float | None) -> np.ndarray:
         """Compliances (1/stiffness) of the actuated and virtual joints of ``leg``, in
         chain order of :meth:`springs`; 0 for a rigid virtual joint (``k_link`` None)."""
         values = []
@@ -304,6 +353,14 @@ class ChainDesign:
             else:
                 values.append(0.0 if k_link is None else 1.0 / k_link)
         return np.array(values)
+
+    @cached_property
+    def lumped_links(self) -> bool:
+        """True when some virtual joint has no stiffness of its own, so that ``k_link``
+        sets it (beams' springs have their own)."""
+        return any(
+            j.role == "virtual" and j.stiffness is None for leg in self.legs for j in leg.joints
+        )
 
     @staticmethod
     def springs(leg: Chain) -> list[int]:

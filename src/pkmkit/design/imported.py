@@ -56,6 +56,7 @@ class ImportedDesign:
     task_coordinates = ("x", "y", "z", "roll", "pitch", "yaw")
     tool = Tool()
     platform_mass = None
+    lumped_links = True  # its sidecar's name_virtual joints take k_link
     constrained = False
     table_note = ""
     actuator_unit = "N·m/rad or N/m"

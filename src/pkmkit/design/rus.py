@@ -199,6 +199,9 @@ class RusDesign:
     actuator_unit = "N·m/rad"
     """Unit of the actuators' stiffness (revolute actuators)."""
 
+    lumped_links = True
+    """The links of an R-U-S leg are lumped springs of stiffness ``k_link`` (§6.2)."""
+
     @property
     def constrained(self) -> bool:
         """True when a constraining (passive) leg sets the mobility."""

@@ -129,7 +129,7 @@ def _add_leg(
             if joint.role == "passive":
                 stiffness, lock = None, False
             else:
-                compliance = design.joint_stiffness(leg, k_link)[design.springs(leg).index(item)]
+                compliance = design.joint_compliances(leg, k_link)[design.springs(leg).index(item)]
                 stiffness, lock = (1.0 / compliance, False) if compliance > 0 else (None, True)
             assembly.joint(node, target, J[:, item], stiffness, lock)
         else:

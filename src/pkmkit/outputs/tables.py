@@ -78,6 +78,8 @@ def stiffness_table(
     quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]
     reference = reference_task(design)[None, :]
+    if not design.lumped_links:
+        k_links = (None,)  # k_link acts on no joint: one row
     rows = []
     for k_link in k_links:
         batch = batch_stiffness(design, reference, k_link)

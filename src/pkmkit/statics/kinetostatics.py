@@ -47,7 +47,7 @@ class LegTerms:
         self.leg = leg
         self.J = J
         self.springs = J[:, design.springs(leg)]
-        self.compliances = design.joint_stiffness(leg, k_link)
+        self.compliances = design.joint_compliances(leg, k_link)
         self.passive = J[:, leg.indices("passive")]
         self.actuated = J[:, leg.indices("actuated")]
         self.wrenches = reciprocal_basis(self.passive)  # 6 × r, columns
