@@ -97,6 +97,11 @@ def test_deflection_cli_json_and_text(tmp_path, capsys):
         "translation",
         "rotation",
         "linear",
+        "condition_A",
+        "condition_B",
+        "flag_limit",
+        "flagged",
+        "warnings",
     ]
     assert document["at"] == "tool" and document["linear"] is True
     design = pkmkit.load_design("stewart")

@@ -102,15 +102,44 @@ def test_functions_are_of_a_readable_size():
     assert not long, long
 
 
+DOCUMENTED = (
+    "pkmkit",
+    "pkmkit.registry",
+    "pkmkit.registry.route",
+    "pkmkit.design",
+    "pkmkit.design.base",
+    "pkmkit.statics.result",
+    "pkmkit.analysis.deflection",
+    "pkmkit.analysis.indices",
+    "pkmkit.analysis.modes",
+    "pkmkit.analysis.loaded",
+    "pkmkit.analysis.workspace",
+    "pkmkit.batch",
+    "pkmkit.outputs.maps",
+    "pkmkit.outputs.report",
+    "pkmkit.study",
+    "pkmkit.core.schema",
+)
+"""The modules of the API reference (docs/api.md): what a user is shown as the API."""
+
+
+def test_the_documented_modules_are_those_of_the_api_reference():
+    page = (SRC.parents[1] / "docs" / "api.md").read_text(encoding="utf-8")
+    shown = set(re.findall(r"^::: (\S+)", page, re.M))
+    assert shown <= set(DOCUMENTED), shown - set(DOCUMENTED)
+
+
 def _exported_functions():
-    for name in pkmkit.__all__:
-        value = getattr(pkmkit, name)
-        if inspect.isfunction(value):
-            yield name, value
-    for name in pkmkit.registry.__all__:
-        value = getattr(pkmkit.registry, name)
-        if inspect.isfunction(value):
-            yield f"registry.{name}", value
+    import importlib
+
+    seen = set()
+    for module in DOCUMENTED:
+        namespace = importlib.import_module(module)
+        for name in namespace.__all__:
+            value = getattr(namespace, name)
+            if inspect.isfunction(value) and value not in seen:
+                seen.add(value)
+                yield f"{module}.{name}", value
 
 
 @pytest.mark.parametrize("name, function", list(_exported_functions()))

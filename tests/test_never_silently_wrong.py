@@ -249,3 +249,75 @@ def test_designs_without_lumped_links_get_a_one_row_table():
 
     assert len(stiffness_table(pkmkit.load_design("stewart_beams")).k_links) == 1
     assert len(stiffness_table(pkmkit.load_design("tricept")).k_links) == 9
+
+
+def test_show_and_deflection_load_the_same_point(tmp_path, capsys):
+    """``show --wrench`` and ``deflection`` take the same wrench at the same point (the
+    tool by default, or ``--at``), and draw and print the same displacement."""
+    import json
+
+    pose = ["--pose", "0.01", "0", "0.7", "0", "0", "0"]
+    wrench = ["--wrench", "200", "0", "-300", "0", "0", "0"]
+    for at in ("tool", "platform"):
+        assert main(["deflection", "stewart_beams", *pose, *wrench, "--at", at, "--json"]) == 0
+        expected = json.loads(capsys.readouterr().out)
+        page = tmp_path / f"{at}.html"
+        command = ["show", "stewart_beams", *pose, *wrench, "--at", at, "--html", str(page)]
+        assert main(command) == 0
+        line = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("deflection"))
+        assert ("tool centre point" if at == "tool" else "platform centre") in line
+        drawn = np.array([float(v) for v in line.split(":")[-1].split()])
+        assert np.allclose(drawn[:3], expected["translation"], rtol=1e-3, atol=0)
+        assert ("tool point" if at == "tool" else "platform centre") in page.read_text()
+
+
+def test_json_documents_carry_conditions_flags_and_warnings(capsys):
+    """Near a singularity the JSON of stiffness and deflection carries the condition
+    numbers, ``flagged`` and the warning the text output prints; far from one, no flag."""
+    import json
+
+    from helpers.singular_poses import rus6_singular_yaw
+
+    near = rus6_singular_yaw() * 0.98
+    pose = ["--pose", "0", "0", "0.68", "0", "0", f"{near:.6f}"]
+    assert main(["stiffness", "rus6", *pose, "--json", "--flag-limit", "50"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["flagged"] and document["condition_A"] > 50 and document["warnings"]
+    assert main(["stiffness", "rus6", *pose, "--flag-limit", "50"]) == 0
+    assert document["warnings"][0] in capsys.readouterr().out
+    assert main(["stiffness", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0", "--json"]) == 0
+    calm = json.loads(capsys.readouterr().out)
+    assert not calm["flagged"] and calm["warnings"] == [] and calm["condition_B"] >= 1
+    wrench = ["--wrench", "0", "0", "-100", "0", "0", "0"]
+    assert (
+        main(["deflection", "rus6", "--pose", "0", "0", "0.68", "0", "0", "0", *wrench, "--json"])
+        == 0
+    )
+    moved = json.loads(capsys.readouterr().out)
+    assert {"condition_A", "condition_B", "flagged", "warnings"} <= set(moved)
+
+
+def test_deflections_print_in_a_unit_of_their_size(capsys):
+    """A large displacement prints in mm or m, not as millions of µm."""
+    pose = ["--pose", "0", "0", "0.7", "0", "0"]
+    assert (
+        main(
+            [
+                "deflection",
+                "rus5p",
+                *pose,
+                "--wrench",
+                "1000",
+                "0",
+                "0",
+                "0",
+                "0",
+                "0",
+                "--at",
+                "platform",
+            ]
+        )
+        == 0
+    )
+    line = next(x for x in capsys.readouterr().out.splitlines() if "translation" in x)
+    assert "(µm)" not in line and ("(mm)" in line or "(m)" in line)

@@ -107,5 +107,18 @@ def assert_same_text_but_rounding(made: str, committed: str, where: str) -> None
         assert float(a) == pytest.approx(float(b), rel=1e-15, abs=1e-300), f"{where}: {a} != {b}"
 
 
-STIFFNESS_JSON_KEYS = {"mechanism", "method", "pose", "axes", "stiffness", "compliance", "indices"}
+STIFFNESS_JSON_KEYS = {
+    "mechanism",
+    "method",
+    "pose",
+    "axes",
+    "stiffness",
+    "compliance",
+    "indices",
+    "condition_A",
+    "condition_B",
+    "flag_limit",
+    "flagged",
+    "warnings",
+}
 """The keys of `pkmkit stiffness --json`, for every kind of design."""

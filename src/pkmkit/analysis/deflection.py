@@ -95,6 +95,12 @@ def with_equilibrium(moved: Deflection, design, k_link: float | None, tool) -> D
     """``moved`` itself where the linear model holds or the design is not a chain
     design; otherwise the displacement of the same point at the loaded equilibrium.
 
+    Args:
+        moved: The linear deflection.
+        design: Its design.
+        k_link: Lumped link stiffness (N·m/rad), or None.
+        tool: The tool centre point in the platform frame (m).
+
     Raises:
         UnreachablePose: where the machine has no equilibrium under the load.
     """
@@ -122,6 +128,13 @@ def deflection_of(
 
     ``tool_point`` is the tool centre point in the platform frame (m); ``size`` the
     machine's size (m) against which translations are judged.
+
+    Args:
+        result: A stiffness result at the platform centre.
+        wrench: ``fx fy fz mx my mz`` (N, N·m, world axes) at the point ``at``.
+        tool_point: The tool centre point in the platform frame (m).
+        size: The machine's size (m), against which translations are judged.
+        at: ``"tool"`` or ``"platform"``.
 
     Raises:
         InvalidParameter: for a wrench that is not six finite numbers, an unknown ``at``,
@@ -168,7 +181,16 @@ def deflection(
 ) -> Deflection:
     """The deflection of ``design`` at ``pose`` under ``wrench`` (see
     :func:`deflection_of`), its stiffness by the route ``method``; beyond the linear
-    model, that of the loaded equilibrium for chain designs (:func:`with_equilibrium`)."""
+    model, that of the loaded equilibrium for chain designs (:func:`with_equilibrium`).
+
+    Args:
+        design: Any design with task coordinates.
+        pose: ``None`` (the reference pose), a Pose, or task coordinates (SI).
+        wrench: ``fx fy fz mx my mz`` (N, N·m, world axes) at the point ``at``.
+        at: ``"tool"`` (the tool centre point) or ``"platform"`` (its centre).
+        k_link: Lumped link stiffness (N·m/rad), or None for rigid links.
+        method: The route (:func:`pkmkit.route`).
+    """
     check_option("at", at, AT_POINTS)
     result = stiffness(design, pose, k_link=k_link, method=method)
     tool = tool_point(design)
@@ -200,6 +222,12 @@ def self_weight(
     """The tool's deflection under the weight of the platform (``[platform_mass]``): its
     weight moved to the tool point as a wrench there.
 
+    Args:
+        design: A design with a ``[platform_mass]``.
+        pose: As :func:`deflection`.
+        k_link: Lumped link stiffness (N·m/rad), or None.
+        method: The route (:func:`pkmkit.route`).
+
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.
     """
@@ -212,6 +240,10 @@ def self_weight(
 
 def weight_at_tool(design, pose: Pose) -> np.ndarray:
     """The platform's weight as ``fx fy fz mx my mz`` (N, N·m) about the tool point.
+
+    Args:
+        design: A design with a ``[platform_mass]``.
+        pose: As :func:`deflection`.
 
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.
@@ -226,7 +258,15 @@ def tool_deflections(
     """Translations (N, 3; m) of the tool point (or the platform centre) and rotations
     (N, 3; rad) over a batch, under a constant ``wrench`` (``fx fy fz mx my mz`` at that
     point, world axes) or, for None, the platform's weight; NaN where the batch has
-    none. The linear model, as :func:`deflection_of`, pose by pose."""
+    none. The linear model, as :func:`deflection_of`, pose by pose.
+
+    Args:
+        design: The design of ``batch``.
+        batch: A batched result of that design.
+        wrench: ``fx fy fz mx my mz`` at the point ``at`` (N, N·m), or None for the platform's
+            weight.
+        at: ``"tool"`` or ``"platform"``.
+    """
     check_option("at", at, AT_POINTS)
     full = _xyz_rpy(design, batch.tasks)
     rotations = rotation_rpy(full[:, 3], full[:, 4], full[:, 5]).reshape(-1, 3, 3)

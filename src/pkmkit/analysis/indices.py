@@ -53,7 +53,11 @@ def _stiffnesses(values: np.ndarray, scale: np.ndarray) -> np.ndarray:
 
 def stiffness_indices_batch(compliance: np.ndarray) -> dict[str, np.ndarray]:
     """The indices of a stack of compliances (..., 6, 6): arrays ``translational`` and
-    ``rotational`` (..., 2), weakest then stiffest; NaN where C is NaN."""
+    ``rotational`` (..., 2), weakest then stiffest; NaN where C is NaN.
+
+    Args:
+        compliance: A stack of C (N, 6, 6), book order; NaN rows stay NaN.
+    """
     extremes = block_eigenvalue_extremes(compliance)  # (..., block, [λ_min, λ_max])
     lowest, highest = extremes[..., 0], extremes[..., 1]
     scale = np.maximum(np.abs(lowest), np.abs(highest))  # NaN where the block is
@@ -64,7 +68,11 @@ def stiffness_indices_batch(compliance: np.ndarray) -> dict[str, np.ndarray]:
 
 
 def stiffness_indices(compliance: np.ndarray) -> StiffnessIndices:
-    """The indices of one compliance (6×6, book order) about the point of interest."""
+    """The indices of one compliance (6×6, book order) about the point of interest.
+
+    Args:
+        compliance: C (6×6, book order) at the platform centre.
+    """
     C = np.asarray(compliance, dtype=float)
     parts = {}
     for name, block in (("rotational", C[:3, :3]), ("translational", C[3:, 3:])):

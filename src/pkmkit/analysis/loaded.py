@@ -159,6 +159,13 @@ def loaded_equilibrium(
     """The equilibrium of ``design`` commanded to ``pose`` under ``wrench`` (N, N·m,
     ``fx fy fz mx my mz``, world axes) applied at ``point`` (platform frame, m).
 
+    Args:
+        design: A chain design.
+        pose: The commanded pose (``None``: the reference pose).
+        wrench: ``fx fy fz mx my mz`` (N, N·m, world axes) at ``point``.
+        k_link: Lumped link stiffness (N·m/rad), or None for rigid links.
+        point: Where the wrench acts, in the platform frame (m).
+
     Raises:
         InvalidParameter: for a design that is not a chain design, a rigid constraining
             leg (give ``k_link``), or a bad wrench.

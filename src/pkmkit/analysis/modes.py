@@ -57,6 +57,10 @@ class Modes:
 def modes_of(compliance: np.ndarray, mass_matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Frequencies (Hz) and M-normalised shapes (columns) of C and M (module docstring).
 
+    Args:
+        compliance: C (6×6, book order) at the platform centre.
+        mass_matrix: The platform's spatial inertia there (6×6, book order).
+
     Raises:
         InvalidParameter: if M is not positive definite.
     """
@@ -85,6 +89,14 @@ def natural_modes(
     """The modes of ``design`` at ``pose`` (its stiffness by ``method``, or the
     ``result`` given): of the rigid platform, or with ``legs`` of the whole machine
     (module docstring; pkmkit's own R-U-S and chain designs).
+
+    Args:
+        design: A design with a ``[platform_mass]``.
+        pose: ``None`` (the reference pose), a Pose, or task coordinates (SI).
+        k_link: Lumped link stiffness (N·m/rad), or None.
+        method: The route of the stiffness (:func:`pkmkit.route`).
+        result: A stiffness result to use instead of computing one.
+        legs: With the legs' masses (the whole machine), else the rigid platform alone.
 
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.

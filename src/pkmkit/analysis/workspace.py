@@ -21,7 +21,11 @@ WorkspaceGrid = tuple[
 def workspace_ranges(design: Design) -> dict[str, tuple[float, float]]:
     """The workspace's ranges per task coordinate (m, rad): as given for a parallel
     machine; for a serial arm, whose design cannot know where its end effector is before
-    its model is loaded, offsets from the end-effector pose at the ready configuration."""
+    its model is loaded, offsets from the end-effector pose at the ready configuration.
+
+    Args:
+        design: Any design.
+    """
     ranges = dict(design.workspace.ranges)
     if design.workspace.relative:
         reference = dict(zip(design.task_coordinates, reference_task(design)))
@@ -41,6 +45,10 @@ def workspace_grid(design: Design, resolution: int) -> WorkspaceGrid:
     workspace's, else the reference pose's), ``reference`` the reference pose's values
     of the two, and ``tasks`` (resolution², n) the grid's task coordinates row by row,
     in the design's order (SI).
+
+    Args:
+        design: Any design with a workspace of two ranges.
+        resolution: Points along each range, 2 … 1001.
 
     Raises:
         InvalidParameter: for a resolution that is not an integer in 2 … 1001.

@@ -90,7 +90,12 @@ def run_chunks(
 
 
 def empty_result(design: Any, k_link: float | None) -> BatchResult:
-    """The result of no poses (K is None where a constrained design has rigid links)."""
+    """The result of no poses (K is None where a constrained design has rigid links).
+
+    Args:
+        design: The design.
+        k_link: Lumped link stiffness (N·m/rad), or None.
+    """
     empty = np.zeros((0, 6, 6))
     stiffness = None if design.constrained and k_link is None else empty
     return BatchResult(
@@ -108,7 +113,11 @@ def empty_result(design: Any, k_link: float | None) -> BatchResult:
 def pose_by_pose(single: Callable[[Any, np.ndarray, float | None], Any]) -> Evaluator:
     """An evaluator that runs a single-pose route row after row: for the routes that
     have no stacked form (the MSA route, Pinocchio on chain designs). A row the route
-    refuses gets the status of its error."""
+    refuses gets the status of its error.
+
+    Args:
+        single: A single-pose route: ``(design, task, k_link) -> StiffnessResult``.
+    """
 
     def evaluate(design: Any, tasks: np.ndarray, k_link: float | None, limit: float) -> tuple:
         N = len(tasks)

@@ -96,6 +96,11 @@ def arm_evaluator(
 ) -> tuple[Evaluator, bool]:
     """The Pinocchio route's evaluator of a serial arm (its IK pose after pose).
 
+    Args:
+        design: A serial arm.
+        engine: Only ``"auto"``.
+        poses: How many poses the batch has (unused: one engine).
+
     Raises:
         InvalidParameter: for an engine other than ``"auto"``.
     """
@@ -110,6 +115,11 @@ def pinocchio_evaluator(
 ) -> tuple[Evaluator, bool]:
     """The Pinocchio route's batched evaluator of an R-U-S design (the URDF legs closed
     by Newton for all poses at once).
+
+    Args:
+        design: An R-U-S design.
+        engine: Only ``"auto"``.
+        poses: How many poses the batch has (unused: one engine).
 
     Raises:
         InvalidParameter: for an engine other than ``"auto"``.

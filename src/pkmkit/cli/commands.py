@@ -23,6 +23,7 @@ from ..errors import InvalidParameter, OutputError
 from ..kinematics.task_space import TASK_UNITS, task_text
 from ..registry import route, stiffness
 from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
+from ..statics.result import DEFAULT_FLAG_LIMIT
 
 MAX_SECONDS = 86400.0
 """Longest serving time of ``pkmkit show`` (s)."""
@@ -177,6 +178,7 @@ def cmd_deflection(args: argparse.Namespace) -> None:
             raise InvalidParameter("--at", args.at, "the self-weight is measured at the tool")
         wrench = weight_at_tool(design, result.pose)
     moved = deflection_of(result, wrench, tool, machine_size(design, result), args.at)
+    conditions, warnings = _conditions(result, DEFAULT_FLAG_LIMIT)
     if not moved.linear:
         moved = with_equilibrium(moved, design, result.k_link, tool)
         solved = (
@@ -184,11 +186,12 @@ def cmd_deflection(args: argparse.Namespace) -> None:
             if moved.equilibrium is not None
             else "the loaded equilibrium is computed for chain designs only (e.g. MECH_chain)"
         )
-        print(
-            f"warning: rotation (rad) or translation per metre of machine {moved.nonlinearity:.3g}"
-            f" > {LINEAR_LIMIT:g} in the linear model: {solved}",
-            file=sys.stderr,
+        warnings.append(
+            f"rotation (rad) or translation per metre of machine {moved.nonlinearity:.3g}"
+            f" > {LINEAR_LIMIT:g} in the linear model: {solved}"
         )
+    for warning in warnings:  # on stderr, beside a JSON document on stdout too
+        print(f"warning: {warning}", file=sys.stderr)
     if args.json:
         document = {
             "mechanism": moved.mechanism,
@@ -199,6 +202,8 @@ def cmd_deflection(args: argparse.Namespace) -> None:
             "translation": [float(v) + 0.0 for v in moved.translation],
             "rotation": [float(v) + 0.0 for v in moved.rotation],
             "linear": moved.linear,
+            **conditions,
+            "warnings": warnings,
         }
         print(json.dumps(document, allow_nan=False))
         return
@@ -208,16 +213,20 @@ def cmd_deflection(args: argparse.Namespace) -> None:
     print(
         "  wrench fx fy fz (N), mx my mz (N·m): " + " ".join(f"{v:g}" for v in _clean(moved.wrench))
     )
-    translation, rotation = moved.translation * 1e6, moved.rotation * 1e6
+    size = float(np.linalg.norm(moved.translation))
+    unit, factor = ("µm", 1e6) if size < 1e-3 else ("mm", 1e3) if size < 1.0 else ("m", 1.0)
+    turn = float(np.linalg.norm(moved.rotation))
+    angle, scale = ("µrad", 1e6) if turn < 1e-3 else ("mrad", 1e3) if turn < 1.0 else ("rad", 1.0)
+    translation, rotation = moved.translation * factor, moved.rotation * scale
     print(
-        "  translation dx dy dz (µm): "
+        f"  translation dx dy dz ({unit}): "
         + " ".join(f"{v:.4g}" for v in _clean(translation))
-        + f"   |d| = {np.linalg.norm(translation):.4g} µm"
+        + f"   |d| = {size * factor:.4g} {unit}"
     )
     print(
-        "  rotation θx θy θz (µrad):   "
+        f"  rotation θx θy θz ({angle}):   "
         + " ".join(f"{v:.4g}" for v in _clean(rotation))
-        + f"   |θ| = {np.linalg.norm(rotation):.4g} µrad"
+        + f"   |θ| = {turn * scale:.4g} {angle}"
     )
     holds = "holds" if moved.linear else f"NOT within {LINEAR_LIMIT:g}"
     if moved.equilibrium is not None:
@@ -265,9 +274,25 @@ def _clean(values: np.ndarray) -> np.ndarray:
     return np.where(np.abs(values) <= 1e-12 * scale, 0.0, values) + 0.0
 
 
+def _conditions(result, limit: float) -> tuple[dict, list[str]]:
+    """The JSON keys of a result's condition numbers and flag, and the warnings the text
+    output prints for it."""
+    flagged = bool(result.near_singular(limit))
+    warnings = [f"near a singularity (a condition number exceeds {limit:g})"] if flagged else []
+    keys = {
+        "condition_A": _finite_or_none(result.condition_A),
+        "condition_B": _finite_or_none(result.condition_B),
+        "flag_limit": limit,
+        "flagged": flagged,
+    }
+    return keys, warnings
+
+
 def _print_stiffness(args: argparse.Namespace, design, result) -> None:
     k_link = result.k_link
     K, C = result.stiffness_in(CARTESIAN_AXES), result.compliance_in(CARTESIAN_AXES)
+    limit = check_flag_limit("--flag-limit", args.flag_limit)
+    conditions, warnings = _conditions(result, limit)
     if args.json:
         document = {
             "mechanism": result.mechanism,
@@ -276,6 +301,8 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
             "axes": list(CARTESIAN_AXES),
             "stiffness": None if K is None else K.tolist(),
             "compliance": None if C is None else C.tolist(),
+            **conditions,
+            "warnings": warnings,
         }
         if result.compliance is not None:
             found = stiffness_indices(result.compliance)
@@ -301,8 +328,8 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
     print(f"platform pose: {task_text(full, result.pose.xyz_rpy(), 6)}")
     which = "A·J_{n+1}" if design.constrained else "A"
     print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
-    if result.near_singular(check_flag_limit("--flag-limit", args.flag_limit)):
-        print(f"warning: near a singularity (a condition number exceeds {args.flag_limit:g})")
+    for warning in warnings:
+        print(f"warning: {warning}")
     if K is None:
         print("stiffness K: infinite in the directions the passive leg constrains (rigid links)")
     else:
@@ -370,9 +397,12 @@ def _show(viewer, task, k_link: float | None, args) -> None:
     if args.ellipsoid:
         viewer.show_ellipsoid(task, k_link, joints=joints)
     if args.wrench is not None:
-        moved = viewer.show_deflection(args.wrench, task, k_link, args.scale, joints=joints)
+        moved = viewer.show_deflection(
+            args.wrench, task, k_link, args.scale, joints=joints, at=args.at
+        )
         text = " ".join(f"{v:.4g}" for v in np.concatenate([_clean(moved[:3]), _clean(moved[3:])]))
-        print("deflection dx dy dz (m), dθx dθy dθz (rad): " + text)
+        where = "tool centre point" if args.at == "tool" else "platform centre"
+        print(f"deflection at the {where}, dx dy dz (m), dθx dθy dθz (rad): " + text)
     if args.animate and args.mode is not None:
         raise InvalidParameter("--mode", args.mode, "animate either the workspace or a mode")
     if args.animate:

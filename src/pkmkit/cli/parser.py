@@ -207,7 +207,14 @@ def _viewer_commands(sub) -> None:
         type=float,
         nargs="+",
         metavar="W",
-        help="draw the deflection under fx fy fz (N) mx my mz (N·m)",
+        help="draw the deflection under fx fy fz (N) mx my mz (N·m), applied at --at",
+    )
+    show.add_argument(
+        "--at",
+        choices=["tool", "platform"],
+        default="tool",
+        help="where --wrench acts and the motion is taken, as for `pkmkit deflection`: the "
+        "design's [tool] point (default) or the platform centre",
     )
 
     add_bounded(

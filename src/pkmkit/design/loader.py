@@ -70,6 +70,11 @@ def design_from_dict(
     chapter's numbers; in any other file they are checked, then left out, since they
     would be false of a changed copy (say where its numbers come from in
     ``description``).
+
+    Args:
+        data: The parsed design file.
+        source: The file, for messages.
+        bundled: Whether it is one of pkmkit's own files (which keep their notes).
     """
     check = Checker(source, SCHEMA, bundled=bundled)
     if not isinstance(data, dict):

@@ -132,6 +132,16 @@ def map_values(
     None: the platform's weight), ``deflection:NAME`` (|tool displacement|, µm) and
     ``nonlinearity:NAME`` (N,), by :func:`pkmkit.analysis.deflection.tool_deflections` chunk by
     chunk.
+
+    Args:
+        design: Any design.
+        tasks: Task-coordinate rows (N, dof), SI.
+        k_link: Lumped link stiffness (N·m/rad), or None.
+        eigenvalues: Also the eigenvalues of K or C.
+        flag_limit: Condition number above which a point is flagged, in (1, 1e12].
+        chunk_size: Poses per chunk.
+        show_progress: Show a progress bar on stderr.
+        loads: Named wrenches at the tool (N, N·m), None for the platform's weight.
     """
     flag_limit = check_flag_limit("flag_limit", flag_limit)
     loads = dict(loads or {})
@@ -196,7 +206,17 @@ def compute_map(
 ) -> WorkspaceMap:
     """Evaluate the model over the design's workspace grid by the batched route (with
     ``eigenvalues``, also those of K or C, which mix units: NaN otherwise), and the
-    tool's deflection under each named wrench of ``loads`` (:func:`map_values`)."""
+    tool's deflection under each named wrench of ``loads`` (:func:`map_values`).
+
+    Args:
+        design: Any design with a workspace of two ranges.
+        k_link: Lumped link stiffness (N·m/rad), or None.
+        resolution: Grid points a side.
+        flag_limit: Condition number above which a point is flagged, in (1, 1e12].
+        show_progress: Show a progress bar on stderr.
+        eigenvalues: Also the eigenvalues of K or C (mixed units).
+        loads: Named wrenches at the tool (N, N·m), None for the platform's weight.
+    """
     names, u, v, fixed, reference, tasks = workspace_grid(design, resolution)
     values = map_values(
         design,
@@ -241,7 +261,12 @@ def compute_map(
 
 
 def save_map(workspace_map: WorkspaceMap, stem: str | Path) -> list[Path]:
-    """Write ``<stem>.npz`` (arrays and metadata) and ``<stem>.csv`` (one row a point)."""
+    """Write ``<stem>.npz`` (arrays and metadata) and ``<stem>.csv`` (one row a point).
+
+    Args:
+        workspace_map: A computed map.
+        stem: The path of the files without their suffixes.
+    """
     m = workspace_map
     stem = Path(stem)
     units = QUANTITY_UNITS[m.quantity]

@@ -109,7 +109,13 @@ def k_link_sweep(
     design: RusDesign, k_links: np.ndarray = SWEEP_K_LINKS, pose=None
 ) -> tuple[np.ndarray, np.ndarray]:
     """The diagonal of the machine's quantity (K of a 6-dof machine, C of one with a
-    passive leg, in its display order) for each k_link, and with rigid links."""
+    passive leg, in its display order) for each k_link, and with rigid links.
+
+    Args:
+        design: A design with lumped link springs.
+        k_links: The link stiffnesses of the sweep (N·m/rad).
+        pose: The pose (``None``: the reference pose).
+    """
     quantity = reported_quantity(design.constrained)
     axes = DISPLAY_AXES[quantity]
 
@@ -139,6 +145,15 @@ def write_report(
     the steps. The files are staged and moved into ``out`` at the end
     (:func:`pkmkit.core.files.output_folder`), so that a failure leaves ``out`` as it was and
     a user's files are never overwritten unless ``force``.
+
+    Args:
+        out: The report's folder.
+        machines: Bundled names or design files.
+        html: Write the Meshcat pages too.
+        resolution: Map grid points a side (default: the report's).
+        show_progress: Show a progress bar on stderr.
+        force: Replace files in ``out`` that pkmkit did not write.
+        settings: k_link, workspace, wrench and flag settings of every output.
     """
     settings = settings or ReportSettings()
     if resolution is not None:
@@ -256,7 +271,13 @@ def tool_deflection_grid(workspace_map, load: str, linear_only: bool = False) ->
     """|tool displacement| (µm) over the map's grid (nv, nu) under its named ``load``
     (:func:`pkmkit.outputs.maps.compute_map`); NaN at gaps and, with ``linear_only``,
     where the linear model does not hold (rotation or displacement per metre of
-    machine above :data:`pkmkit.analysis.deflection.LINEAR_LIMIT`)."""
+    machine above :data:`pkmkit.analysis.deflection.LINEAR_LIMIT`).
+
+    Args:
+        workspace_map: A map computed with ``loads``.
+        load: The name of one of its loads.
+        linear_only: Blank the points where the linear model does not hold.
+    """
     values = workspace_map.tool_deflection_um[load]
     if linear_only:
         values = np.where(workspace_map.tool_nonlinearity[load] > LINEAR_LIMIT, np.nan, values)

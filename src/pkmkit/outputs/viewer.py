@@ -299,12 +299,13 @@ class MachineViewer:
         k_link: float | None = None,
         scale: float | None = None,
         joints: Sequence[float] | None = None,
-        at: At = "platform",
+        at: At = "tool",
     ) -> np.ndarray:
         """Draw a force arrow and the displacement of the loaded point under ``wrench``.
 
-        ``wrench`` is ``fx fy fz mx my mz`` (N, N·m; world axes) applied at the platform
-        centre or, with ``at="tool"``, at the design's tool point. The arrow (green, a
+        ``wrench`` is ``fx fy fz mx my mz`` (N, N·m; world axes) applied at the design's
+        tool point or, with ``at="platform"``, at the platform centre (as
+        :func:`pkmkit.analysis.deflection.deflection` takes it). The arrow (green, a
         fifth of the machine's size) points along the force to that point. The
         displacement (:func:`pkmkit.analysis.deflection.deflection_of`, linear model) is drawn
         as a line magnified ``scale`` times (None: by the round factor 1, 2 or 5 × 10ⁿ

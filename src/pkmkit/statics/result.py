@@ -49,18 +49,33 @@ STATUS_NAMES = {UNREACHABLE: "unreachable", SINGULAR: "singular", NOT_FINITE: "n
 def reported_quantity(has_passive_leg: bool) -> Quantity:
     """What a machine's tables and maps show: the stiffness of a 6-dof machine, the
     compliance of a machine with a passive leg (whose rigid stiffness is infinite in
-    the directions the leg constrains)."""
+    the directions the leg constrains).
+
+    Args:
+        has_passive_leg: Whether a constraining leg sets the mobility.
+    """
     return "compliance" if has_passive_leg else "stiffness"
 
 
 def near_singular(condition_A, condition_B, limit: float = DEFAULT_FLAG_LIMIT):
     """True where A (or A·J_{n+1}) or B is closer to singular than ``limit``; the one
-    rule of single-pose results, batches and maps (NaN counts as not flagged)."""
+    rule of single-pose results, batches and maps (NaN counts as not flagged).
+
+    Args:
+        condition_A: The condition number of A (or A·J_{n+1}).
+        condition_B: The worst transmission condition.
+        limit: The flag limit.
+    """
     return (np.nan_to_num(condition_A) > limit) | (np.nan_to_num(condition_B) > limit)
 
 
 def diagonal_in(matrices: np.ndarray, axes: Sequence[str]) -> np.ndarray:
-    """Diagonals (..., 6) of book-order matrices (..., 6, 6), in the order ``axes``."""
+    """Diagonals (..., 6) of book-order matrices (..., 6, 6), in the order ``axes``.
+
+    Args:
+        matrices: A 6×6 matrix or a stack of them, book order.
+        axes: The axis order wanted.
+    """
     return reorder(np.diagonal(matrices, axis1=-2, axis2=-1), BOOK_AXES, axes)
 
 

@@ -82,7 +82,13 @@ def _row(study: Study, number: int, values, indices: dict, status: str, reason: 
 
 
 def evaluate_design(study: Study, number: int, values) -> dict:
-    """The table row of design ``number`` with parameter ``values`` (design-file units)."""
+    """The table row of design ``number`` with parameter ``values`` (design-file units).
+
+    Args:
+        study: The study.
+        number: The design's number in the study.
+        values: Its parameter values (design-file units).
+    """
     try:
         design = study.design_for(values)
         tasks = workspace_grid(design, study.resolution)[5]
@@ -101,5 +107,11 @@ def evaluate_design(study: Study, number: int, values) -> dict:
 
 
 def evaluate_chunk(study: Study, start: int, rows) -> list[dict]:
-    """The rows of designs ``start``, ``start + 1``, … with parameter ``rows``."""
+    """The rows of designs ``start``, ``start + 1``, … with parameter ``rows``.
+
+    Args:
+        study: The study.
+        start: The number of the first design.
+        rows: Parameter values, one row per design (design-file units).
+    """
     return [evaluate_design(study, start + k, values) for k, values in enumerate(rows)]

@@ -69,6 +69,11 @@ def run_optimise(study: Study, client=None, show_progress: bool = True) -> Optim
     """Search ``study``'s ranges for the best design (see the module docstring); each
     population is evaluated on the Dask ``client`` (or in this process without one).
 
+    Args:
+        study: The study (ranges only).
+        client: A Dask client, or None to evaluate in this process.
+        show_progress: Show a progress bar on stderr.
+
     Raises:
         InvalidStudy: for a parameter given as a list of values.
     """

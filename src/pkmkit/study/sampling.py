@@ -24,6 +24,9 @@ def sample_parameters(study: Study) -> np.ndarray:
     A grid takes ``points`` levels of each range and every listed value; a Latin
     hypercube or Sobol draw takes ``samples`` points of the unit cube, scaled to the
     ranges, and maps each listed parameter to one of its values by equal shares.
+
+    Args:
+        study: The study.
     """
     if study.sampling == "grid":
         levels = [_levels(p, study.points) for p in study.parameters]

@@ -322,6 +322,9 @@ def study_from_dict(data: dict, source: str | None = None, folder: Path | None =
 def load_study(path: str | os.PathLike) -> Study:
     """Load and validate a study file.
 
+    Args:
+        path: The study file.
+
     Raises:
         InvalidStudy: naming the key and the value at fault.
     """

@@ -119,6 +119,15 @@ def run_sweep(
     it a local cluster of ``workers`` processes is started for the run and stopped
     after it. With ``resume``, the chunks already in ``out`` are kept and not computed.
 
+    Args:
+        study: The study.
+        out: Its output folder.
+        scheduler: The address of a running Dask scheduler, or None for a local cluster.
+        workers: Worker processes of a local cluster.
+        resume: Keep the chunks already in ``out``.
+        force: Restart a study already in ``out``.
+        show_progress: Show a progress bar on stderr.
+
     Raises:
         OutputError: for a folder that holds something else, or another study.
     """
@@ -185,7 +194,11 @@ def read_parts(out: Path, schema):
 
 
 def read_results(path: str | Path) -> dict[str, np.ndarray]:
-    """A study table (Parquet) as columns of NumPy arrays."""
+    """A study table (Parquet) as columns of NumPy arrays.
+
+    Args:
+        path: A results table (Parquet or CSV) or a study's folder.
+    """
     import pyarrow.parquet
 
     table = pyarrow.parquet.read_table(path)
