@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -321,3 +322,122 @@ def test_deflections_print_in_a_unit_of_their_size(capsys):
     )
     line = next(x for x in capsys.readouterr().out.splitlines() if "translation" in x)
     assert "(µm)" not in line and ("(mm)" in line or "(m)" in line)
+
+
+ONE_PARAMETER = """
+name = "radius"
+design = "rus6"
+
+[parameters]
+"geometry.base_radius" = { range = [0.12, 0.20] }
+
+[workspace]
+x = [-0.1, 0.1]
+y = [-0.1, 0.1]
+z = 0.68
+
+[evaluation]
+resolution = 5
+
+[optimise]
+generations = 4
+population = 5
+"""
+
+
+def test_a_one_parameter_study_is_optimised_by_a_bounded_line_search(tmp_path):
+    """CMA-ES needs two dimensions: one parameter is searched by scipy's bounded scalar
+    minimiser, which finds a design at least as good as any of a fine grid's but one
+    step, within the range."""
+    from pkmkit.study import evaluate_design, run_optimise
+
+    path = tmp_path / "radius.toml"
+    path.write_text(ONE_PARAMETER)
+    study = load_study(path)
+    found = run_optimise(study, show_progress=False)
+    assert 0.12 <= found.values[0] <= 0.20 and found.evaluations <= 20
+    grid = [evaluate_design(study, i, (r,)) for i, r in enumerate(np.linspace(0.12, 0.20, 9))]
+    best = max(r["worst_translational_stiffness"] for r in grid if r["status"] == "ok")
+    assert found.best["worst_translational_stiffness"] >= 0.98 * best
+
+
+def test_a_study_too_large_is_refused_before_any_work(tmp_path):
+    from pkmkit.study.spec import MAX_DESIGNS
+
+    path = tmp_path / "huge.toml"
+    text = ONE_PARAMETER.replace(
+        '"geometry.base_radius" = { range = [0.12, 0.20] }',
+        '"geometry.base_radius" = { range = [0.12, 0.20] }\n'
+        '"geometry.platform_radius" = { range = [0.045, 0.08] }\n'
+        '"layout.base_offset_deg" = { range = [30.0, 55.0] }\n'
+        '"layout.platform_offset_deg" = { range = [12.0, 32.0] }\n'
+        "[sampling]\npoints = 1000",
+    ).replace("[optimise]\ngenerations = 4\npopulation = 5\n", "")
+    path.write_text(text)
+    with pytest.raises(InvalidStudy, match="1e\\+12 designs") as info:
+        load_study(path)
+    assert f"at most {MAX_DESIGNS:.0e} designs" in str(info.value)
+
+
+def test_a_study_of_some_indices_sweeps_and_draws_what_varies(tmp_path, capsys):
+    """A study whose [evaluation] indices leave out the default Pareto pair sweeps, and
+    draws its Pareto figure from two indices that vary, or says why it draws none."""
+    path = tmp_path / "some.toml"
+    path.write_text(
+        ONE_PARAMETER.replace("[optimise]\ngenerations = 4\npopulation = 5\n", "")
+        + 'indices = ["worst_condition", "worst_rotational_stiffness"]\n'
+    )
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--workers", "1"]) == 0
+    assert (tmp_path / "out" / "pareto.png").is_file()
+    path.write_text(
+        ONE_PARAMETER.replace("[optimise]\ngenerations = 4\npopulation = 5\n", "")
+        + 'indices = ["worst_condition"]\n'
+    )
+    assert main(["sweep", str(path), "--out", str(tmp_path / "one"), "--workers", "1"]) == 0
+    assert "no Pareto figure" in capsys.readouterr().out
+    assert main(["optimise", str(path), "--workers", "1"]) == 2
+    assert "is not among the study's [evaluation] indices" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        lambda t: ["show", "rus6", "--html", str(t / ("a" * 300 + ".html"))],
+        lambda t: ["urdf", "rus6", "--out", str(t / ("b" * 300))],
+        lambda t: ["urdf", "rus6", "--out", "/proc/1/cwd"],
+        lambda t: [
+            "sweep",
+            str(Path(pkmkit.__file__).parents[2] / "studies" / "rus6-radii.toml"),
+            "--out",
+            "/proc/x",
+        ],
+    ],
+    ids=["long-page-name", "long-folder-name", "proc-cwd", "sweep-into-proc"],
+)
+def test_outputs_that_cannot_be_written_are_one_line(command, tmp_path, capsys):
+    assert main(command(tmp_path)) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("pkmkit: error:") and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_a_sidecar_list_that_is_not_a_list_of_names_is_one_line(tmp_path, capsys):
+    import shutil
+
+    folder = tmp_path / "rus6"
+    shutil.copytree(pkmkit.design.models_dir() / "rus6", folder)
+    sidecar = folder / "rus6.yaml"
+    text = sidecar.read_text()
+    sidecar.write_text(
+        "\n".join(
+            "name_virtual: 5" if line.startswith("name_virtual") else line
+            for line in text.splitlines()
+        )
+    )
+    pose = ["--pose", "0", "0", "0.68", "0", "0", "0"]
+    assert main(["stiffness", "rus6", *pose, "--models", str(folder), "--method", "pinocchio"]) == 2
+    assert "must be a list of joint names, not 5" in capsys.readouterr().err
+
+
+def test_fk_of_an_arm_counts_its_joints(capsys):
+    assert main(["fk", "ur5", "--joints", "0", "0", "0"]) == 2
+    assert "need 6 finite values" in capsys.readouterr().err

@@ -532,21 +532,47 @@ def cmd_fk(args: argparse.Namespace) -> None:
     print(f"closure residual {residual:.3g} (m and rad)")
 
 
+PARETO_PREFERENCE = (
+    "worst_translational_stiffness",
+    "workspace_share",
+    "worst_rotational_stiffness",
+    "worst_tool_deflection",
+    "worst_condition",
+)
+"""The indices a Pareto figure takes by default, the first two of them that vary."""
+
+
+def _varying_pair(table: dict, indices: list[str]) -> tuple[str, str] | None:
+    """The first two indices of :data:`PARETO_PREFERENCE` in the study that vary over its
+    evaluated designs (a constant index would collapse the figure to a line)."""
+    ok = table["status"] == "ok"
+    varying = []
+    for name in PARETO_PREFERENCE:
+        if name in indices:
+            values = np.asarray(table[name], dtype=float)[ok]
+            values = values[np.isfinite(values)]
+            if values.size and np.ptp(values) > 1e-12 * max(np.abs(values).max(), 1e-300):
+                varying.append(name)
+    return (varying[0], varying[1]) if len(varying) >= 2 else None
+
+
 def _study_figures(study, folder: Path, table: dict, base: dict, pareto) -> list[Path]:
     import matplotlib.pyplot as plt
 
     from ..outputs.study_figures import pareto_figure, sensitivity_figure
 
     indices = list(study.indices)  # --pareto was checked against them before the sweep
-    x, y = pareto or ("worst_translational_stiffness", "workspace_share")
+    axes = pareto or _varying_pair(table, indices)
+    figures = []
+    if axes is None:
+        print("no Pareto figure: fewer than two of the study's indices vary over its designs")
+    else:
+        base_name = Path(study.design).stem
+        figures.append(("pareto.png", pareto_figure(table, *axes, base, study.name, base_name)))
+    keys = [p.key for p in study.parameters]
+    figures.append(("sensitivity.png", sensitivity_figure(table, keys, indices, study.name)))
     paths = []
-    for name, figure in (
-        ("pareto.png", pareto_figure(table, x, y, base, study.name)),
-        (
-            "sensitivity.png",
-            sensitivity_figure(table, [p.key for p in study.parameters], indices, study.name),
-        ),
-    ):
+    for name, figure in figures:
         figure.savefig(folder / name, dpi=110)
         plt.close(figure)
         paths.append(folder / name)

@@ -39,6 +39,13 @@ def _files(folder: Path) -> list[str]:
 
 def _check_target(target: Path) -> Path:
     """The nearest existing folder at or above ``target``, which must be writable."""
+    try:
+        return _writable_anchor(target)
+    except OSError as err:  # a name too long, a folder one may not look into
+        raise OutputError(str(target), f"cannot write there: {err.strerror or err}") from err
+
+
+def _writable_anchor(target: Path) -> Path:
     if target.exists() and not target.is_dir():
         raise OutputError(str(target), "exists and is not a folder")
     anchor = target if target.exists() else target.parent
@@ -79,7 +86,12 @@ def output_folder(target: str | Path, force: bool = False, own: bool = True) -> 
     except OSError as err:
         raise OutputError(str(target), f"cannot create it: {err.strerror or err}") from err
     try:
-        yield staging
+        try:
+            yield staging
+        except OSError as err:  # the block's own writes: a file name too long, a full disk
+            name = Path(err.filename).name if err.filename else ""
+            where = str(target / name) if name else str(target)
+            raise OutputError(where[:300], f"cannot write it: {err.strerror or err}") from err
         _move_in(staging, target, force)
     finally:
         shutil.rmtree(staging, ignore_errors=True)

@@ -44,9 +44,17 @@ def _label(index: str) -> str:
     return index.replace("_", " ") + ("" if unit == "1" else f" ({unit})")
 
 
-def pareto_figure(table: dict, x_index: str, y_index: str, base: dict | None, title: str) -> Figure:
+def pareto_figure(
+    table: dict,
+    x_index: str,
+    y_index: str,
+    base: dict | None,
+    title: str,
+    base_name: str = "base design",
+) -> Figure:
     """Every evaluated design in the plane of two indices, the feasible ones coloured,
-    their Pareto front drawn, and the base design (``base``, a row) marked."""
+    their Pareto front drawn, and the base design (``base``, a row) marked with its name
+    (``base_name``)."""
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 5.8), layout="constrained")
     ok = table["status"] == "ok"
@@ -74,7 +82,7 @@ def pareto_figure(table: dict, x_index: str, y_index: str, base: dict | None, ti
             color="gold",
             markeredgecolor="black",
             linestyle="none",
-            label="bundled design",
+            label=f"{base_name} (the base design)",
         )
     ax.set_xlabel(_label(x_index) + f", {BETTER[x_index]} is better")
     ax.set_ylabel(_label(y_index) + f", {BETTER[y_index]} is better")

@@ -53,6 +53,14 @@ def _plain_yaml(text: str, source: str):
         raise ModelFileError(source, "not valid YAML: nested too deeply") from err
 
 
+def _names(data: dict, key: str, source: str) -> list:
+    """The optional list of joint names under ``key`` (absent or empty: none)."""
+    value = data.get(key) or []
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise ModelFileError(source, f"key '{key}' must be a list of joint names, not {value!r}")
+    return value
+
+
 def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
     """Parse and check a sidecar: ``closed_loop`` pairs, one ``type`` each, ``name_mot``."""
     data = _plain_yaml(text, source)
@@ -77,7 +85,7 @@ def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
         closed_loop=tuple((a, b) for a, b in pairs),
         types=tuple(types),
         motors=tuple(str(m) for m in data["name_mot"]),
-        virtual=tuple(str(m) for m in data.get("name_virtual", []) or []),
+        virtual=tuple(str(m) for m in _names(data, "name_virtual", source)),
     )
 
 

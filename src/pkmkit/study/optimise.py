@@ -82,8 +82,17 @@ def run_optimise(study: Study, client=None, show_progress: bool = True) -> Optim
 
     _check_ranges(study)
     settings = study.optimise
+    if settings.objective not in study.indices:
+        raise InvalidStudy(
+            "optimise.objective",
+            settings.objective,
+            f"is not among the study's [evaluation] indices ({', '.join(study.indices)})",
+            study.source,
+        )
     low = np.array([p.low for p in study.parameters])
     span = np.array([p.high for p in study.parameters]) - low
+    if len(study.parameters) == 1:  # CMA-ES needs two dimensions: a bounded line search
+        return _line_search(study, low[0], span[0], client, show_progress)
     start = np.clip((np.array(study.base_values) - low) / span, 0.0, 1.0)
     options = {
         "bounds": [0.0, 1.0],
@@ -118,6 +127,48 @@ def run_optimise(study: Study, client=None, show_progress: bool = True) -> Optim
             history.append(math.nan if best is None else best[settings.objective])
             bar.update()
     return OptimiseResult(best, best_values, tuple(history), number)
+
+
+def _line_search(
+    study: Study, low: float, span: float, client, show_progress: bool
+) -> OptimiseResult:
+    """A one-parameter study's optimum by a bounded scalar search (Brent's method on the
+    parameter's range, scipy's ``minimize_scalar``), with as many evaluations as CMA-ES
+    would make; one history entry per ``population`` evaluations."""
+    from scipy.optimize import minimize_scalar
+    from tqdm import tqdm
+
+    settings = study.optimise
+    budget = settings.generations * settings.population
+    found: dict = {"best": None, "score": math.inf, "value": None, "number": 0}
+    history: list[float] = []
+
+    def score(x: float) -> float:
+        value = (low + span * float(x),)
+        number = found["number"]
+        found["number"] += 1
+        if client is None:
+            row = evaluate_design(study, number, value)
+        else:
+            row = client.submit(on_worker, evaluate_design, study, number, value, pure=False)
+            row = row.result()
+        result = fitness(study, row)
+        if result < INFEASIBLE and result < found["score"]:
+            found.update(best=row, score=result, value=value)
+        if found["number"] % settings.population == 0:
+            best = found["best"]
+            history.append(math.nan if best is None else best[settings.objective])
+            bar.update()
+        return result
+
+    with tqdm(total=settings.generations, unit="generation", disable=not show_progress) as bar:
+        minimize_scalar(
+            score,
+            bounds=(0.0, 1.0),
+            method="bounded",
+            options={"maxiter": budget, "xatol": 1e-9},
+        )
+    return OptimiseResult(found["best"], found["value"], tuple(history), found["number"])
 
 
 def design_text(study: Study, values, row: dict | None = None) -> str:

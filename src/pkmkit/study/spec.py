@@ -245,6 +245,32 @@ def _number(check: Checker, key: str, value: Any) -> float:
     return float(value)
 
 
+MAX_DESIGNS = 10**6
+"""Most designs in one study."""
+MAX_DESIGN_POSES = 10**9
+"""Most evaluated poses in one study (designs × workspace grid points): some minutes of
+this machine's two cores at the batched routes' rates."""
+
+
+def _check_size(check: Checker, study: Study) -> None:
+    """Refuse a study too large to run, before anything is drawn or started."""
+    if study.sampling == "grid":
+        counts = [len(p.values) if p.values else study.points for p in study.parameters]
+        designs = math.prod(counts)
+        how = " × ".join(str(c) for c in counts) + " grid levels"
+    else:
+        designs, how = study.samples, f"{study.sampling} samples"
+    poses = designs * study.resolution**2
+    if designs > MAX_DESIGNS or poses > MAX_DESIGN_POSES:
+        raise check.fail(
+            "sampling",
+            f"{designs:.3g} designs",
+            f"the study has {designs:.3g} designs ({how}) of {study.resolution**2} poses each, "
+            f"{poses:.3g} poses in all; at most {MAX_DESIGNS:.0e} designs and "
+            f"{MAX_DESIGN_POSES:.0e} poses",
+        )
+
+
 def study_from_dict(data: dict, source: str | None = None, folder: Path | None = None) -> Study:
     """Build a validated study from a parsed TOML document.
 
@@ -289,10 +315,10 @@ def study_from_dict(data: dict, source: str | None = None, folder: Path | None =
         if row["min"] is None and row["max"] is None:
             raise check.fail(f"constraints[{k}]", row, "need min or max")
         constraints.append(Constraint(row["index"], row["min"], row["max"]))
-    if optimise["objective"] not in indices:
+    if "optimise" in tables and optimise["objective"] not in indices:
         raise check.fail(
             "optimise.objective", optimise["objective"], f"must be one of {', '.join(indices)}"
-        )
+        )  # without an [optimise] table, pkmkit optimise checks its default objective
     study = Study(
         name=name,
         design=top["design"],
@@ -312,6 +338,7 @@ def study_from_dict(data: dict, source: str | None = None, folder: Path | None =
         description=top["description"],
         source=source,
     )
+    _check_size(check, study)
     try:  # the middle design: a parameter or a workspace the design refuses fails here
         workspace_grid(study.design_for([p.middle for p in parameters]), study.resolution)
     except PkmError as err:

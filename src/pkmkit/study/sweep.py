@@ -84,6 +84,13 @@ def _write_atomic(table, path: Path, kind: str) -> None:
 def _prepare(out: Path, study: Study, mark: str, resume: bool, force: bool) -> set[int]:
     """Check the folder (``mark``: the study's fingerprint) and return the chunks
     already done."""
+    try:
+        return _prepared(out, study, mark, resume, force)
+    except OSError as err:  # a folder that cannot be made or written: one line
+        raise OutputError(str(out), f"cannot write the study there: {err.strerror or err}") from err
+
+
+def _prepared(out: Path, study: Study, mark: str, resume: bool, force: bool) -> set[int]:
     record = out / "study.json"
     mine = {"study": study.name, "fingerprint": mark}
     if out.exists() and not out.is_dir():
