@@ -21,10 +21,11 @@ from typing import Any
 from ..core.schema import Checker
 from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
 from .architectures import expand_architecture
-from .arm import ARMS, ArmDesign, arm_design
+from .arm import ARMS, arm_design
+from .base import Design
 from .chain import ChainDesign
 from .chain_loader import chain_design_from_dict
-from .imported import ImportedDesign, imported_design
+from .imported import imported_design
 from .parts import common_parts
 from .passive_leg import PassiveJoint, PassiveLeg
 from .rus import LegDesign, RusDesign
@@ -235,7 +236,7 @@ def _unknown(name: str, is_path: bool) -> UnknownMechanism:
 
 def load_design(
     mechanism: str | os.PathLike,
-) -> RusDesign | ChainDesign | ArmDesign | ImportedDesign:
+) -> Design:
     """Load a design by bundled name (``"rus6"``), by the name of a serial arm of
     example-robot-data (``"ur5"``, ``"panda"``: :data:`pkmkit.design.arm.ARMS`), by the
     path of a TOML file, or by the path of an Extended-URDF model (``.urdf`` with its
