@@ -53,6 +53,17 @@ def add_mechanism(p: argparse.ArgumentParser) -> None:
     p.add_argument("--platform", metavar="FRAME", help="platform frame of an imported model")
 
 
+def add_load_point(p: argparse.ArgumentParser, what: str) -> None:
+    """``--at``: where a load acts and the motion is taken (one rule for every command)."""
+    p.add_argument(
+        "--at",
+        choices=["tool", "platform"],
+        default="tool",
+        help=f"where {what} acts and the motion is taken: the design's [tool] point "
+        "(default) or the platform centre",
+    )
+
+
 def add_pose(p, required: bool, help: str) -> None:
     p.add_argument("--pose", type=float, nargs="+", required=required, metavar="V", help=help)
 
@@ -167,13 +178,7 @@ def _single_pose_commands(sub) -> None:
         action="store_true",
         help="the weight of the design's [platform_mass] instead (measured at the tool)",
     )
-    bend.add_argument(
-        "--at",
-        choices=["tool", "platform"],
-        default="tool",
-        help="where the wrench acts and the motion is taken: the design's [tool] point "
-        "(default) or the platform centre",
-    )
+    add_load_point(bend, "the wrench")
     bend.set_defaults(run=commands.cmd_deflection)
 
     modes = sub.add_parser(
@@ -209,13 +214,7 @@ def _viewer_commands(sub) -> None:
         metavar="W",
         help="draw the deflection under fx fy fz (N) mx my mz (N·m), applied at --at",
     )
-    show.add_argument(
-        "--at",
-        choices=["tool", "platform"],
-        default="tool",
-        help="where --wrench acts and the motion is taken, as for `pkmkit deflection`: the "
-        "design's [tool] point (default) or the platform centre",
-    )
+    add_load_point(show, "--wrench")
 
     add_bounded(
         show,
