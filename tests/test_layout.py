@@ -18,6 +18,8 @@ import pkmkit
 from pkmkit.design.base import DESIGN_KINDS, Design
 
 SRC = Path(pkmkit.__file__).resolve().parent
+ROOT = Path(__file__).resolve().parents[1]
+"""The repository (the package may be installed elsewhere, as CI installs it)."""
 MAX_FUNCTION_LINES = 150
 
 
@@ -124,7 +126,7 @@ DOCUMENTED = (
 
 
 def test_the_documented_modules_are_those_of_the_api_reference():
-    page = (SRC.parents[1] / "docs" / "api.md").read_text(encoding="utf-8")
+    page = (ROOT / "docs" / "api.md").read_text(encoding="utf-8")
     shown = set(re.findall(r"^::: (\S+)", page, re.M))
     assert shown <= set(DOCUMENTED), shown - set(DOCUMENTED)
 
@@ -220,7 +222,7 @@ def test_version_has_one_source():
     """``__version__`` is the installed package's, which pyproject.toml sets."""
     import tomllib
 
-    project = tomllib.loads((SRC.parents[1] / "pyproject.toml").read_text(encoding="utf-8"))
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
     assert pkmkit.__version__ == project["project"]["version"]
     init = (SRC / "__init__.py").read_text(encoding="utf-8")
     assert project["project"]["version"] not in init

@@ -407,7 +407,7 @@ def test_a_study_of_some_indices_sweeps_and_draws_what_varies(tmp_path, capsys):
         lambda t: ["urdf", "rus6", "--out", "/proc/1/cwd"],
         lambda t: [
             "sweep",
-            str(Path(pkmkit.__file__).parents[2] / "studies" / "rus6-radii.toml"),
+            str(Path(__file__).resolve().parents[1] / "studies" / "rus6-radii.toml"),
             "--out",
             "/proc/x",
         ],
@@ -418,6 +418,7 @@ def test_outputs_that_cannot_be_written_are_one_line(command, tmp_path, capsys):
     assert main(command(tmp_path)) == 2
     err = capsys.readouterr().err
     assert err.startswith("pkmkit: error:") and err.count("\n") == 1 and "Traceback" not in err
+    assert "cannot write" in err  # refused for the output, not for some other reason
 
 
 def test_a_sidecar_list_that_is_not_a_list_of_names_is_one_line(tmp_path, capsys):
