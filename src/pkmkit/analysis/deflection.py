@@ -16,12 +16,14 @@ for chain designs :func:`with_equilibrium` replaces it by the loaded equilibrium
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
 
 from ..core.validate import check_option
+from ..design.base import Design
 from ..design.inertia import GRAVITY, platform_mass_of
 from ..errors import InvalidParameter
 from ..registry import Method, route, stiffness
@@ -91,7 +93,9 @@ class Deflection:
     equilibrium: LoadedEquilibrium | None = None
 
 
-def with_equilibrium(moved: Deflection, design, k_link: float | None, tool) -> Deflection:
+def with_equilibrium(
+    moved: Deflection, design: Design, k_link: float | None, tool: Sequence[float] | np.ndarray
+) -> Deflection:
     """``moved`` itself where the linear model holds or the design is not a chain
     design; otherwise the displacement of the same point at the loaded equilibrium.
 
@@ -118,8 +122,8 @@ def with_equilibrium(moved: Deflection, design, k_link: float | None, tool) -> D
 
 def deflection_of(
     result: StiffnessResult,
-    wrench,
-    tool_point,
+    wrench: Sequence[float] | np.ndarray,
+    tool_point: Sequence[float] | np.ndarray,
     size: float,
     at: At = "tool",
 ) -> Deflection:
@@ -172,9 +176,9 @@ def deflection_of(
 
 
 def deflection(
-    design,
+    design: Design,
     pose: PoseInput = None,
-    wrench=(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    wrench: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
     at: At = "tool",
     k_link: float | None = None,
     method: Method = "auto",
@@ -217,7 +221,7 @@ def machine_size(design, result: StiffnessResult | None = None) -> float:
 
 
 def self_weight(
-    design, pose: PoseInput = None, k_link: float | None = None, method: Method = "auto"
+    design: Design, pose: PoseInput = None, k_link: float | None = None, method: Method = "auto"
 ) -> Deflection:
     """The tool's deflection under the weight of the platform (``[platform_mass]``): its
     weight moved to the tool point as a wrench there.
@@ -238,7 +242,7 @@ def self_weight(
     return with_equilibrium(moved, design, k_link, tool)
 
 
-def weight_at_tool(design, pose: Pose) -> np.ndarray:
+def weight_at_tool(design: Design, pose: Pose) -> np.ndarray:
     """The platform's weight as ``fx fy fz mx my mz`` (N, N·m) about the tool point.
 
     Args:
@@ -253,7 +257,10 @@ def weight_at_tool(design, pose: Pose) -> np.ndarray:
 
 
 def tool_deflections(
-    design, batch: BatchResult, wrench=None, at: At = "tool"
+    design: Design,
+    batch: BatchResult,
+    wrench: Sequence[float] | np.ndarray | None = None,
+    at: At = "tool",
 ) -> tuple[np.ndarray, np.ndarray]:
     """Translations (N, 3; m) of the tool point (or the platform centre) and rotations
     (N, 3; rad) over a batch, under a constant ``wrench`` (``fx fy fz mx my mz`` at that

@@ -30,12 +30,13 @@ constraining leg when its virtual joints are springs (``k_link``).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..core.validate import check_stiffness
-from ..design.base import DesignKind, require_kind
+from ..design.base import Design, DesignKind, require_kind
 from ..design.chain import Chain, ChainDesign
 from ..errors import InvalidParameter, UnreachablePose
 from ..kinematics.chains import chain_pose
@@ -150,11 +151,11 @@ class LoadedEquilibrium:
 
 
 def loaded_equilibrium(
-    design: ChainDesign,
+    design: Design,
     pose: PoseInput = None,
-    wrench=(0.0,) * 6,
+    wrench: Sequence[float] | np.ndarray = (0.0,) * 6,
     k_link: float | None = None,
-    point=(0.0, 0.0, 0.0),
+    point: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0),
 ) -> LoadedEquilibrium:
     """The equilibrium of ``design`` commanded to ``pose`` under ``wrench`` (N, N·m,
     ``fx fy fz mx my mz``, world axes) applied at ``point`` (platform frame, m).

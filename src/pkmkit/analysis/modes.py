@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..design.base import Design
 from ..design.inertia import platform_mass_of
 from ..errors import InvalidParameter
 from ..registry import Method, stiffness
@@ -79,7 +80,7 @@ def modes_of(compliance: np.ndarray, mass_matrix: np.ndarray) -> tuple[np.ndarra
 
 
 def natural_modes(
-    design,
+    design: Design,
     pose: PoseInput = None,
     k_link: float | None = None,
     method: Method = "auto",

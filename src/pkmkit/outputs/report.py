@@ -27,8 +27,9 @@ from ..design.rus import RusDesign
 from ..errors import InvalidParameter
 from ..kinematics.task_space import task_text
 from ..registry import reference_task, stiffness
+from ..spatial.pose import PoseInput
 from ..statics.result import DISPLAY_AXES, reported_quantity
-from .maps import compute_map, save_map
+from .maps import WorkspaceMap, compute_map, save_map
 from .report_page import MachineSection, index_html
 from .tables import render_html, render_markdown, stiffness_table, table_json
 
@@ -106,7 +107,7 @@ class ReportSettings:
 
 
 def k_link_sweep(
-    design: RusDesign, k_links: np.ndarray = SWEEP_K_LINKS, pose=None
+    design: RusDesign, k_links: np.ndarray = SWEEP_K_LINKS, pose: PoseInput = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """The diagonal of the machine's quantity (K of a 6-dof machine, C of one with a
     passive leg, in its display order) for each k_link, and with rigid links.
@@ -267,7 +268,9 @@ def _map_figures(section, folder: Path, design, workspace_map, settings) -> None
         )
 
 
-def tool_deflection_grid(workspace_map, load: str, linear_only: bool = False) -> np.ndarray:
+def tool_deflection_grid(
+    workspace_map: WorkspaceMap, load: str, linear_only: bool = False
+) -> np.ndarray:
     """|tool displacement| (µm) over the map's grid (nv, nu) under its named ``load``
     (:func:`pkmkit.outputs.maps.compute_map`); NaN at gaps and, with ``linear_only``,
     where the linear model does not hold (rotation or displacement per metre of

@@ -57,7 +57,11 @@ def reported_quantity(has_passive_leg: bool) -> Quantity:
     return "compliance" if has_passive_leg else "stiffness"
 
 
-def near_singular(condition_A, condition_B, limit: float = DEFAULT_FLAG_LIMIT):
+def near_singular(
+    condition_A: float | np.ndarray,
+    condition_B: float | np.ndarray,
+    limit: float = DEFAULT_FLAG_LIMIT,
+) -> bool | np.ndarray:
     """True where A (or A·J_{n+1}) or B is closer to singular than ``limit``; the one
     rule of single-pose results, batches and maps (NaN counts as not flagged).
 

@@ -10,6 +10,7 @@ never an exception.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -81,7 +82,7 @@ def _row(study: Study, number: int, values, indices: dict, status: str, reason: 
     return row
 
 
-def evaluate_design(study: Study, number: int, values) -> dict:
+def evaluate_design(study: Study, number: int, values: Sequence[float]) -> dict:
     """The table row of design ``number`` with parameter ``values`` (design-file units).
 
     Args:
@@ -106,7 +107,9 @@ def evaluate_design(study: Study, number: int, values) -> dict:
     return _row(study, number, values, indices, "ok", "")
 
 
-def evaluate_chunk(study: Study, start: int, rows) -> list[dict]:
+def evaluate_chunk(
+    study: Study, start: int, rows: Sequence[Sequence[float]] | np.ndarray
+) -> list[dict]:
     """The rows of designs ``start``, ``start + 1``, … with parameter ``rows``.
 
     Args:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -65,7 +66,7 @@ def _check_ranges(study: Study) -> None:
             )
 
 
-def run_optimise(study: Study, client=None, show_progress: bool = True) -> OptimiseResult:
+def run_optimise(study: Study, client: Any = None, show_progress: bool = True) -> OptimiseResult:
     """Search ``study``'s ranges for the best design (see the module docstring); each
     population is evaluated on the Dask ``client`` (or in this process without one).
 
