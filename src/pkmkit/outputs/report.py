@@ -291,14 +291,10 @@ def _sweep(section, folder: Path, design) -> None:
     from .figures import k_link_figure
 
     quantity = reported_quantity(design.constrained)
-    if not design.lumped_links:
-        section.notes.append(
-            "No k_link sweep: the lumped link stiffness acts on none of this design's "
-            "joints (its links are rigid or modelled as beams)."
-        )
-        return
-    diagonals, rigid = k_link_sweep(design)
-    if np.all(np.ptp(diagonals, axis=0) <= 1e-9 * np.abs(diagonals).max(axis=0)):
+    diagonals, rigid = k_link_sweep(design) if design.lumped_links else (None, None)
+    if diagonals is None or np.all(
+        np.ptp(diagonals, axis=0) <= 1e-9 * np.abs(diagonals).max(axis=0)
+    ):
         section.notes.append(
             "No k_link sweep: the lumped link stiffness acts on none of this design's "
             "joints (its links are rigid or modelled as beams)."

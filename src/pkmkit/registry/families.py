@@ -159,6 +159,7 @@ FAMILIES: dict[DesignKind, Family] = {
         single={"pinocchio": _imported},
         batched={},
         pose=_imported_pose,
+        takes_poses=False,  # posed by its joints only
         forward=_imported_forward,
         at_joints=_imported_at_joints,
     ),

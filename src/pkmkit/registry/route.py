@@ -120,6 +120,7 @@ class Family:
     at_joints: Callable[[Any, Sequence[float], float | None], StiffnessResult] | None = None
     complete: Callable[[Any, np.ndarray], PassiveSolution] | None = None
     generated_models: bool = False
+    takes_poses: bool = True
 
 
 @dataclass(frozen=True)
@@ -215,7 +216,7 @@ class RegisteredRoute:
     @property
     def takes_poses(self) -> bool:
         """Whether poses may be task coordinates (:attr:`Route.takes_poses`)."""
-        return bool(self.family.batched)
+        return self.family.takes_poses
 
 
 def task_rows(tasks: object, dof: int) -> np.ndarray:
