@@ -101,7 +101,8 @@ def test_the_bundled_hexapod_takes_every_route_and_command(tmp_path, capsys):
     assert main(["stiffness", "hexapod", *pose, "--json"]) == 0
     assert main(["deflection", "hexapod", *pose, "--wrench", "0", "0", "-500", "0", "0", "0"]) == 0
     assert main(["modes", "hexapod", *pose]) == 0
-    assert main(["fk", "hexapod", "--joints", *["0"] * 6, "--json"]) == 0
+    home = [str(j.home) for leg in design.legs for j in leg.joints if j.name == "slide"]
+    assert main(["fk", "hexapod", "--joints", *home, "--json"]) == 0
     out = capsys.readouterr().out
     assert '"pose": [0.0, 0.0, 0.6' in out.replace("6000000000000001", "6")
 
@@ -111,7 +112,7 @@ def test_the_bundled_hexapod_takes_every_route_and_command(tmp_path, capsys):
     [
         ({"base_raduis": 0.4}, "architecture.base_raduis", "did you mean 'base_radius'"),
         ({"kind": "octopod"}, "architecture.kind", "must be one of hexapod"),
-        ({"stroke": [0.45, 0.5]}, "architecture.stroke", "outside the stroke"),
+        ({"stroke": [0.45, 0.5]}, "architecture.stroke", "at the home pose, outside"),
         ({"stroke": [0.9, 0.5]}, "architecture.stroke", "need 0 < shortest < longest"),
         ({"platform_gap_deg": 0.0}, "architecture.platform_gap_deg", "same platform joint"),
         ({"home_height": -0.6}, "architecture.home_height", "must be in"),

@@ -221,7 +221,7 @@ def test_passive_kernel_second_order_first_step(name):
     linear step."""
     from pkmkit.batch.passive_kernel import _first_step
     from pkmkit.kinematics.screws import chain_forward_batch
-    from pkmkit.kinematics.task_space import task_values_batch
+    from pkmkit.spatial.task_space import task_values_batch
 
     design = load_design(name)
     leg, names = design.passive_leg, design.task_coordinates

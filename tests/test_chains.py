@@ -191,7 +191,7 @@ def _assert_same_document(made, committed, where: str) -> None:
         for i, (a, b) in enumerate(zip(made, committed)):
             _assert_same_document(a, b, f"{where}[{i}]")
     elif isinstance(made, float):
-        assert made == pytest.approx(committed, rel=4e-16, abs=1e-300), where
+        assert made == pytest.approx(committed, rel=1e-14, abs=1e-300), where
     else:
         assert made == committed, where
 

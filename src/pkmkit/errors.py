@@ -13,6 +13,7 @@ __all__ = [
     "InvalidDesign",
     "InvalidParameter",
     "InvalidStudy",
+    "JointOutOfRange",
     "ModelFileError",
     "NumericalFailure",
     "OutputError",
@@ -105,6 +106,26 @@ class UnreachablePose(PkmError):
         who = f"leg {leg}" if leg is not None else "the passive leg"
         extra = f" ({detail})" if detail else ""
         super().__init__(f"pose unreachable by {who}: {quantity} = {value:.6g}{extra}")
+
+
+class JointOutOfRange(UnreachablePose):
+    """A pose that the legs reach only with a joint outside its range.
+
+    Attributes:
+        leg: Name of the leg.
+        joint: Name of the joint.
+        value: The joint's value there (m, or degrees for a revolute).
+        bound: The limit it passes (same unit).
+        unit: ``"m"`` or ``"deg"``.
+    """
+
+    def __init__(self, leg: str, joint: str, value: float, bound: float, unit: str) -> None:
+        sign = ">" if value > bound else "<"
+        PkmError.__init__(
+            self, f"out of range: {leg} {joint} = {value:.4g} {unit} {sign} {bound:.4g}"
+        )
+        self.leg, self.joint, self.value, self.bound, self.unit = leg, joint, value, bound, unit
+        self.quantity = f"{joint} ({unit})"
 
 
 class SingularConfiguration(PkmError):

@@ -335,7 +335,7 @@ CHAIN_CASES = [
         "stewart",
         _U1 + '\nlocation = [0.4401664203302126, -0.09356026086799171, 0.0]\nrole = "passive"',
         _U1 + '\nlocation = [0.4401664203302126, -0.09356026086799171, 0.0]\nrole = "virtual"',
-        "every leg must reach the platform",
+        "a leg of n non-virtual joints constrains 6 − n directions",
     ),
     design_case(
         "chain-zero-axis",
@@ -388,11 +388,11 @@ CHAIN_CASES = [
         "task_coordinates",
     ),
     design_case(
-        "chain-constraining-actuated",
+        "chain-tasks-not-setting-the-motions",
         "tricept",
-        'name = "slide"\ntype = "prismatic"\naxis = [0.0, 0.0, 1.0]\nlocation = [0.0, 0.0, 0.0]\nrole = "passive"',
-        'name = "slide"\ntype = "prismatic"\naxis = [0.0, 0.0, 1.0]\nlocation = [0.0, 0.0, 0.0]\nrole = "actuated"',
-        "a constraining leg has no actuated joint",
+        'task_coordinates = ["x", "y", "z"]',
+        'task_coordinates = ["x", "y", "roll"]',
+        "they do not set the motions that the legs allow",
     ),
     design_case(
         "chain-stiffness-passive",

@@ -104,7 +104,9 @@ def assert_same_text_but_rounding(made: str, committed: str, where: str) -> None
     the generator's output, which another numpy build may round differently."""
     assert _NUMBER.split(made) == _NUMBER.split(committed), where
     for a, b in zip(_NUMBER.findall(made), _NUMBER.findall(committed), strict=True):
-        assert float(a) == pytest.approx(float(b), rel=1e-15, abs=1e-300), f"{where}: {a} != {b}"
+        # 1e-13, and 1e-18 m for zeros: a beam's compliance passes through a 6x6 inverse
+        # (about 20 ulp apart between numpy builds, seen with numpy 2.4)
+        assert float(a) == pytest.approx(float(b), rel=1e-13, abs=1e-18), f"{where}: {a} != {b}"
 
 
 STIFFNESS_JSON_KEYS = {

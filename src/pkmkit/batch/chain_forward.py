@@ -11,7 +11,7 @@ import math
 
 from .compiled import inlined, jit
 
-__all__ = ["forward_into", "rotation_error", "sincos_step"]
+__all__ = ["below_base", "forward_into", "out_of_range", "rotation_error", "sincos_step"]
 
 
 @inlined
@@ -94,6 +94,33 @@ def forward_into(
     e[3], e[4], e[5] = pt[0] - ox, pt[1] - oy, pt[2] - oz
     if rotation:
         rotation_error(Rt, end, e, D)
+
+
+@jit
+def below_base(position, rotation, points):  # pragma: no cover - compiled by numba
+    """True where the platform centre ``position``, or one of the ``points`` (rows,
+    platform frame) of the platform at ``position``, ``rotation``, is not above the base
+    plane z = 0."""
+    if not position[2] > 0.0:
+        return True
+    for i in range(points.shape[0]):
+        z = position[2]
+        for c in range(3):
+            z += rotation[2, c] * points[i, c]
+        if not z > 0.0:
+            return True
+    return False
+
+
+@jit
+def out_of_range(readings, n, q):  # pragma: no cover - compiled by numba
+    """True where a joint of a leg (``readings[k]`` = home, low, high) leaves its range
+    at its values ``q[:n]``."""
+    for k in range(n):
+        value = readings[k, 0] + q[k]
+        if value < readings[k, 1] or value > readings[k, 2]:
+            return True
+    return False
 
 
 @jit

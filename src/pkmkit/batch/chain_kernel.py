@@ -31,8 +31,8 @@ from ..design.chain import ChainDesign
 from ..errors import InvalidParameter
 from ..kinematics.screws import chain_forward_batch
 from ..spatial.pose import rotation_log
-from ..statics.result import OK, SINGULAR, UNREACHABLE
-from .chain_forward import forward_into, rotation_error, sincos_step
+from ..statics.result import OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
+from .chain_forward import below_base, forward_into, out_of_range, rotation_error, sincos_step
 from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
 from .first_step import packed_curvature, second_order_step
 from .memo import per_design
@@ -77,6 +77,8 @@ def _kernel(
     n_chunks,
     scale,
     limit,
+    readings,
+    tips,
     K,
     C,
     status,
@@ -86,8 +88,7 @@ def _kernel(
     n_legs, width = screws.shape[0], screws.shape[1]
     inverse_scale = 1.0 / scale
     N = tasks.shape[0]
-    for chunk in numba.prange(n_chunks):
-        # scratch space, once per chunk of poses
+    for chunk in numba.prange(n_chunks):  # scratch space once per chunk of poses
         Rt, Kp, Wm = np.empty((3, 3)), np.empty((6, 6)), np.empty((6, 6))
         M, A6, inv6 = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
         e, e0, w, step = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
@@ -104,8 +105,9 @@ def _kernel(
             rotation_error(Rt, ref_R, e0, D3)
             for i in range(3):
                 e0[3 + i] = pt[i] - ref_p[i]
-            state, first, worst_B = OK, np.nan, 1.0
-            for leg in range(n_legs):
+            first, worst_B = np.nan, 1.0
+            state = UNREACHABLE if below_base(pt, Rt, tips) else OK  # never a result
+            for leg in range(n_legs if state == OK else 0):
                 n = counts[leg]
                 q[:] = 0.0
                 sin_q[:] = 0.0
@@ -133,6 +135,9 @@ def _kernel(
                         sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
                 if not residual <= NEWTON_TOLERANCE:
                     state = UNREACHABLE
+                    break
+                if out_of_range(readings[leg], n, q):
+                    state = OUT_OF_RANGE
                     break
                 if residual > CLOSURE_EXACT:  # J is from before the last step
                     forward_into(
@@ -190,8 +195,9 @@ def _kernel(
                 for r in range(6):
                     Wm[leg, r] *= inverse_norm
             status[p] = state
-            cond_B[p] = np.nan if state == UNREACHABLE else worst_B
-            condition[p] = np.nan if state == UNREACHABLE else first
+            reached = state != UNREACHABLE and state != OUT_OF_RANGE
+            cond_B[p] = worst_B if reached else np.nan
+            condition[p] = first if reached else np.nan
             if state == OK:
                 value = frobenius_inverse6(Wm, A6, piv6, inv6)
                 condition[p] = value
@@ -243,6 +249,26 @@ def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
     return first_step, curvature
 
 
+def _limits(design: ChainDesign, width: int) -> tuple[np.ndarray, np.ndarray]:
+    """Each joint's (home, low, high) reading with a slack of 1e-9 of the bound, as
+    :func:`~pkmkit.kinematics.chains.close_chains` (±inf where it has no range), and each
+    leg's platform joint in the platform's reference frame."""
+    readings = np.empty((len(design.legs), width, 3))
+    readings[..., 0], readings[..., 1], readings[..., 2] = 0.0, -np.inf, np.inf
+    reference = design.reference_pose
+    tips = np.empty((len(design.legs), 3))
+    for i, leg in enumerate(design.legs):
+        for k, joint in enumerate(leg.joints):
+            readings[i, k, 0] = joint.home
+            if joint.range is not None:
+                low, high = joint.range
+                degree = np.radians(1.0) if joint.type == "revolute" else 1.0
+                slack = 1e-9 * max(abs(low) / degree, abs(high) / degree, 1.0) * degree
+                readings[i, k, 1:] = low - slack, high + slack
+        tips[i] = reference.rotation.T @ (np.array(leg.joints[-1].location) - reference.position)
+    return readings, tips
+
+
 def chain_kernel_evaluate(
     design: ChainDesign, tasks: np.ndarray, k_link: float | None, limit: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -265,6 +291,7 @@ def chain_kernel_evaluate(
         springs[i, : n_springs[i]] = design.springs(leg)
         c_springs[i, : n_springs[i]] = design.joint_compliances(leg, k_link)
     first_step, curvature = _first_steps(design)
+    readings, tips = _limits(design, width)
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, cond_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
@@ -284,6 +311,8 @@ def chain_kernel_evaluate(
         thread_chunks(N),
         float(design.length_scale),
         float(limit),
+        readings,
+        tips,
         K,
         C,
         status,

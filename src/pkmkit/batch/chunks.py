@@ -15,8 +15,8 @@ from typing import Any, Literal
 import numpy as np
 
 from ..core.progress import progress
-from ..errors import InvalidParameter, SingularConfiguration, UnreachablePose
-from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE, BatchResult
+from ..errors import InvalidParameter, JointOutOfRange, SingularConfiguration, UnreachablePose
+from ..statics.result import NOT_FINITE, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE, BatchResult
 
 __all__ = ["ENGINES", "Engine", "Evaluator", "empty_result", "pose_by_pose", "run_chunks"]
 
@@ -129,6 +129,9 @@ def pose_by_pose(single: Callable[[Any, np.ndarray, float | None], Any]) -> Eval
                 result = single(design, task, k_link)
             except SingularConfiguration as err:
                 status[row], condition[row] = SINGULAR, err.condition_number
+                continue
+            except JointOutOfRange:
+                status[row] = OUT_OF_RANGE
                 continue
             except UnreachablePose:
                 status[row] = UNREACHABLE

@@ -5,7 +5,7 @@ Pose by pose and in parallel it does what :mod:`pkmkit.batch.rus_numpy` does wit
 stacks: the passive leg's inverse kinematics by Newton on its real joints from the
 reference (:func:`pkmkit.kinematics.platform.solve_constraining_leg`: the product of
 exponentials of its screws, the tool-axis task coordinates and their Jacobian of
-:mod:`pkmkit.kinematics.task_space`), each actuated leg's closed form
+:mod:`pkmkit.spatial.task_space`), each actuated leg's closed form
 (:mod:`pkmkit.batch.rus_legs`), the checks of :mod:`pkmkit.numerics.linalg` (transmission of B,
 Frobenius condition of the equilibrated A·J_{n+1}), G = J_{n+1} (A J_{n+1})⁻¹, the
 compliance (6.78) and, for flexible links, its exact closed form with the virtual
@@ -23,7 +23,7 @@ import numpy as np
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
 from ..kinematics.screws import chain_forward_batch
-from ..kinematics.task_space import task_jacobian_batch, task_values_batch
+from ..spatial.task_space import task_jacobian_batch, task_values_batch
 from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE
 from .chain_forward import forward_into, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba

@@ -14,7 +14,7 @@ from ..design.chain import ChainDesign
 from ..errors import SingularConfiguration
 from ..kinematics.chains import close_chains
 from ..statics.kinetostatics import leg_terms, machine_stiffness
-from ..statics.result import SINGULAR, UNREACHABLE
+from ..statics.result import OUT_OF_RANGE, SINGULAR, UNREACHABLE
 
 __all__ = ["screw_evaluate"]
 
@@ -26,6 +26,7 @@ def screw_evaluate(design: ChainDesign, tasks: np.ndarray, k_link: float | None,
     K = np.full((N, 6, 6), np.nan)
     C = np.full((N, 6, 6), np.nan)
     status = np.where(solution.reached, 0, UNREACHABLE).astype(np.int8)
+    status[solution.out_of_range] = OUT_OF_RANGE
     condition, cond_B = np.full(N, np.nan), np.full(N, np.nan)
     rigid = False
     for row in np.flatnonzero(solution.reached):

@@ -14,15 +14,16 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.indices import stiffness_indices
+from ..analysis.parasitic import PARASITIC_UNITS, parasitic_motion
 from ..analysis.workspace import MAX_RESOLUTION
 from ..core.files import write_text
 from ..core.validate import check_flag_limit, check_stiffness
 from ..design.base import Design
 from ..design.loader import load_design
 from ..errors import InvalidParameter, OutputError
-from ..kinematics.task_space import TASK_UNITS, task_text
 from ..registry import route, stiffness
 from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
+from ..spatial.task_space import TASK_UNITS, task_text
 from ..statics.result import DEFAULT_FLAG_LIMIT
 
 MAX_SECONDS = 86400.0
@@ -326,12 +327,12 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
     print(f"task coordinates: {task_text(design.task_coordinates, result.task, 6, si=True)}")
     full = ("x", "y", "z", "roll", "pitch", "yaw")
     print(f"platform pose: {task_text(full, result.pose.xyz_rpy(), 6)}")
-    which = "A·J_{n+1}" if design.constrained else "A"
+    which = "A·J_{n+1}" if getattr(design, "constraining_leg", None) is not None else "A"
     print(f"condition numbers: {which} {result.condition_A:.4g}, B {result.condition_B:.4g}")
     for warning in warnings:
         print(f"warning: {warning}")
     if K is None:
-        print("stiffness K: infinite in the directions the passive leg constrains (rigid links)")
+        print("stiffness K: infinite in the directions the legs constrain (rigid links)")
     else:
         print("stiffness K (N/m, N/rad, N·m/rad; rows = wrench, columns = displacement):")
         print(_format_matrix(K, CARTESIAN_AXES))
@@ -517,6 +518,7 @@ def cmd_fk(args: argparse.Namespace) -> None:
     design = design_from_args(args)
     pose, residual = route(design).forward_kinematics(args.joints)
     x, y, z, roll, pitch, yaw = pose.xyz_rpy() + 0.0
+    parasitic = parasitic_motion(design, pose)
     if args.json:
         document = {
             "mechanism": design.name,
@@ -524,11 +526,19 @@ def cmd_fk(args: argparse.Namespace) -> None:
             "pose": [x, y, z, roll, pitch, yaw],
             "residual": residual,
         }
+        if parasitic:
+            document["parasitic_motion"] = {
+                f"{name}_{'m' if name in 'xyz' else 'rad'}": value
+                for name, value in parasitic.items()
+            }
         print(json.dumps(document, allow_nan=False))
         return
     print(
         f"{design.name}: platform pose x={x:.6g} y={y:.6g} z={z:.6g} m, roll={math.degrees(roll):.6g} pitch={math.degrees(pitch):.6g} yaw={math.degrees(yaw):.6g} deg"
     )
+    if parasitic:
+        parts = [f"{n} = {v * 1e6:.4g} {PARASITIC_UNITS[n]}" for n, v in parasitic.items()]
+        print("parasitic motion from the reference pose: " + ", ".join(parts))
     print(f"closure residual {residual:.3g} (m and rad)")
 
 

@@ -18,6 +18,34 @@ Kinds (lengths in m, angles in degrees):
   joint. The platform frame is ``home_height`` above the base frame at the reference
   pose (the home pose); ``stroke`` bounds the leg length, U centre to S centre, and the
   home pose must lie within it.
+* ``tricept``: three U-P-S legs from a base circle to a platform circle at 90°, 210°,
+  330°, and a central passive strut (a U joint at the base, a slide, its bending and
+  torsion as virtual joints at the platform) that holds the platform to x y z.
+* ``hexaglide``: a 6-P-U-S Hexaglide: three parallel rails along x on the base plane
+  (y = −rail_spacing, 0, rail_spacing), two slides on each; struts of fixed length from
+  the slides to platform joints in pairs centred at 90°, 210°, 330° (``platform_gap_deg``
+  apart); the two joints highest in y go to the rail at +rail_spacing, the next two to
+  the middle rail, the last two to the third, each strut leaning outward along x. (A
+  regular hexagon, gap 60°, is a mechanism at home: the check at loading says so.)
+* ``3-PRS``: three vertical slides at 90°, 210°, 330° on a circle of
+  ``column_radius``; on each a revolute tangent to that circle, and a link of
+  ``link_length`` rising to a spherical joint on the platform circle. Task coordinates
+  z, roll, pitch; x, y and yaw are parasitic.
+* ``3-RPS``: three revolutes on a base circle at 90°, 210°, 330° (axes tangent to it),
+  actuated struts, spherical joints on the platform circle. Task coordinates z, roll,
+  pitch; x, y and yaw are parasitic.
+* ``exechon``: an Exechon type: two U-P-R legs in the xz-plane (base joints at x =
+  ±base_span/2, platform joints at ±platform_span/2; their U joints' first axes along x,
+  so that the legs' common plane turns about the base line; the second U axis and the
+  platform revolute normal to that plane) and an S-P-R leg from (0, third_base_y, 0) to
+  (0, third_platform_y, home_height) whose platform revolute is along x. Task
+  coordinates z, roll, pitch. The two U-P-R legs constrain the same two directions, so
+  the machine is overconstrained: give ``[architecture.link]`` (with rigid links its
+  constraint forces are indeterminate, and its stiffness is refused).
+
+Every actuated slide reads its length (a strut, U or R centre to S centre), its
+height (3-PRS) or its coordinate along its rail (Hexaglide), with the range set by
+``stroke`` (or ``rail_length``).
 """
 
 from __future__ import annotations
@@ -27,124 +55,11 @@ from typing import Any
 
 import numpy as np
 
-from ..core.schema import Checker, Key, Table
-from .schema import CHAIN_SCHEMA
+from ..core.schema import Checker, Table
+from . import architecture_legs as legs
+from .architecture_schema import ARCHITECTURE_KINDS, ARCHITECTURE_SCHEMAS, KIND_KEY
 
 __all__ = ["ARCHITECTURE_KINDS", "ARCHITECTURE_SCHEMAS", "expand_architecture"]
-
-ARCHITECTURE_KINDS = ("hexapod", "tricept")
-"""The kinds of ``[architecture]``."""
-
-_TABLES = {table.name: table for table in CHAIN_SCHEMA}
-_RADIUS = (1e-3, 50.0)
-_GAP = (0.0, 119.0)
-_BEAM_PLACEMENT = ("name", "after", "start", "end")
-
-_KIND = Key("kind", "string", "", "The architecture.", choices=ARCHITECTURE_KINDS)
-_HOME = Key(
-    "home_height",
-    "number",
-    "m",
-    "Platform frame above the base frame at the reference (home) pose.",
-    range=_RADIUS,
-)
-_STROKE = Key(
-    "stroke",
-    "numbers",
-    "m",
-    "Allowed length of an actuated leg [shortest, longest], U centre to S centre; the "
-    "home pose must lie within it.",
-    range=(0.0, 100.0),
-    length=2,
-)
-
-
-def _radius(name: str, what: str) -> Key:
-    return Key(name, "number", "m", what, range=_RADIUS)
-
-
-_PARAMETERS: dict[str, tuple[Key, ...]] = {
-    "hexapod": (
-        _KIND,
-        _radius("base_radius", "Circle of the base U centres."),
-        _radius("platform_radius", "Circle of the platform S centres, in the platform plane."),
-        Key(
-            "base_gap_deg",
-            "number",
-            "deg",
-            "Angle between the two base joints of a pair; pairs centred at 0°, 120°, 240°.",
-            range=_GAP,
-        ),
-        Key(
-            "platform_gap_deg",
-            "number",
-            "deg",
-            "The same on the platform; platform pairs centred at 60°, 180°, 300°.",
-            range=_GAP,
-        ),
-        _HOME,
-        _STROKE,
-    ),
-    "tricept": (
-        _KIND,
-        _radius("base_radius", "Circle of the three base U centres, at 90°, 210°, 330°."),
-        _radius("platform_radius", "Circle of the three platform S centres, same azimuths."),
-        _HOME,
-        _STROKE,
-    ),
-}
-"""The keys of ``[architecture]`` for each kind."""
-
-
-def _schema(kind: str) -> tuple[Table, ...]:
-    """The tables of an architecture design file of ``kind``."""
-    return (
-        Table(
-            "",
-            "The design's name and description; the architecture generates the rest.",
-            tuple(k for k in _TABLES[""].keys if k.name in ("name", "description")),
-        ),
-        Table(
-            "architecture",
-            f'kind = "{kind}": {_KIND_DOCS[kind]}',
-            _PARAMETERS[kind],
-        ),
-        Table(
-            "architecture.link",
-            "The section and material of every actuated leg's link, with the keys of a "
-            "`[[leg.beams]]` entry but its placement: each strut is two beams of this "
-            "section, the body from the U joint and the rod to the S joint, meeting at the "
-            "strut's middle at the home pose. Without it the links are rigid.",
-            tuple(k for k in _TABLES["leg.beams"].keys if k.name not in _BEAM_PLACEMENT),
-            required=False,
-        ),
-        _TABLES["stiffness"],
-        _TABLES["workspace"],
-        _TABLES["tool"],
-        _TABLES["platform_mass"],
-    )
-
-
-_KIND_DOCS = {
-    "hexapod": "a 6-U-P-S Gough–Stewart platform in the paired layout; each leg joins a "
-    "base joint to the nearest platform joint.",
-    "tricept": "a Tricept type: three U-P-S legs and a central strut (a U joint at the "
-    "base, a passive slide, its bending and torsion as virtual joints at the platform, of "
-    "stiffness k_link) that holds the platform to x y z.",
-}
-
-ARCHITECTURE_SCHEMAS: dict[str, tuple[Table, ...]] = {
-    kind: _schema(kind) for kind in ARCHITECTURE_KINDS
-}
-"""The tables of an architecture design file, for each kind."""
-
-
-def _unit(vector: np.ndarray) -> list[float]:
-    return [float(v) for v in vector / np.linalg.norm(vector)]
-
-
-def _point(vector: np.ndarray) -> list[float]:
-    return [float(v) + 0.0 for v in vector]
 
 
 def _ring(radius: float, centres_deg: tuple[float, ...], gap_deg: float, z: float) -> np.ndarray:
@@ -152,74 +67,39 @@ def _ring(radius: float, centres_deg: tuple[float, ...], gap_deg: float, z: floa
     return np.array([[radius * math.cos(t), radius * math.sin(t), z] for t in angles])
 
 
-def _revolute(name: str, axis: np.ndarray, at: np.ndarray) -> dict[str, Any]:
-    return {
-        "name": name,
-        "type": "revolute",
-        "axis": _unit(axis),
-        "location": _point(at),
-        "role": "passive",
-    }
+_TRIAD = (90.0, 210.0, 330.0)
 
 
-def _ups_joints(base: np.ndarray, tip: np.ndarray) -> list[dict[str, Any]]:
-    """A U-P-S leg: the universal joint's two axes at the base (the first across the
-    vertical plane of the strut), the actuated slide, the spherical joint's three axes."""
-    d = (tip - base) / np.linalg.norm(tip - base)
-    across = np.cross([0.0, 0.0, 1.0], d)
-    if np.linalg.norm(across) < 1e-6:  # a vertical strut
-        across = np.cross([1.0, 0.0, 0.0], d)
-    u1 = across / np.linalg.norm(across)
-    u2 = np.cross(d, u1)
-    s2 = u1
-    s3 = np.cross(d, s2)
-    slide = {
-        "name": "slide",
-        "type": "prismatic",
-        "axis": _unit(d),
-        "location": _point(base),
-        "role": "actuated",
-    }
-    return [
-        _revolute("u1", u1, base),
-        _revolute("u2", u2, base),
-        slide,
-        _revolute("s1", d, tip),
-        _revolute("s2", s2, tip),
-        _revolute("s3", s3, tip),
-    ]
+def _triad(radius: float, z: float) -> np.ndarray:
+    return _ring(radius, _TRIAD, 0.0, z)[::2]
 
 
-def _strut_beams(link: dict[str, Any], base: np.ndarray, tip: np.ndarray) -> list[dict]:
-    middle = base + 0.5 * (tip - base)
-    given = {k: v for k, v in link.items() if v is not None}
-    return [
-        {"name": "body", "after": "u2", "start": _point(base), "end": _point(middle), **given},
-        {"name": "rod", "after": "slide", "start": _point(middle), "end": _point(tip), **given},
-    ]
-
-
-def _ups_legs(
-    check: Checker, spec: dict[str, Any], link: dict | None, base: np.ndarray, tips: np.ndarray
-) -> list[dict]:
-    """U-P-S legs from ``base`` to ``tips`` (rows), each checked against the stroke."""
+def _check_stroke(check: Checker, spec: dict[str, Any], low_may_be_zero: bool = False) -> None:
     low, high = spec["stroke"]
-    if not 0.0 < low < high:
+    if not (low >= 0.0 if low_may_be_zero else low > 0.0) or not low < high:
         raise check.fail("architecture.stroke", spec["stroke"], "need 0 < shortest < longest")
-    legs = []
+
+
+def _within(check: Checker, key: str, value: Any, reading: float, leg: str, limits) -> None:
+    """Refuse a home pose outside a range."""
+    if not limits[0] <= reading <= limits[1]:
+        raise check.fail(
+            f"architecture.{key}",
+            value,
+            f"{leg} reads {reading:.4g} m at the home pose, outside [{limits[0]:g}, {limits[1]:g}]",
+        )
+
+
+def _struts(check, spec, link, base, tips, build=legs.ups_leg) -> list[dict]:
+    """Struts from ``base`` to ``tips`` (rows), each within the stroke at home."""
+    _check_stroke(check, spec)
+    out = []
     for i, (start, tip) in enumerate(zip(base, tips)):
+        name = f"leg{i + 1}"
         length = float(np.linalg.norm(tip - start))
-        if not low <= length <= high:
-            raise check.fail(
-                "architecture.stroke",
-                spec["stroke"],
-                f"leg{i + 1} is {length:.4g} m long at the home pose, outside the stroke",
-            )
-        leg: dict[str, Any] = {"name": f"leg{i + 1}", "joints": _ups_joints(start, tip)}
-        if link is not None:
-            leg["beams"] = _strut_beams(link, start, tip)
-        legs.append(leg)
-    return legs
+        _within(check, "stroke", spec["stroke"], length, name, spec["stroke"])
+        out.append(build(name, start, tip, spec["stroke"], link))
+    return out
 
 
 def _hexapod_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
@@ -236,35 +116,116 @@ def _hexapod_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> li
             spec["platform_gap_deg"],
             "two legs would end at the same platform joint: the layout is not paired",
         )
-    return _ups_legs(check, spec, link, base, platform[nearest])
+    return _struts(check, spec, link, base, platform[nearest])
 
 
 def _tricept_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
     height = spec["home_height"]
-    base = _ring(spec["base_radius"], (90.0, 210.0, 330.0), 0.0, 0.0)[::2]
-    tips = _ring(spec["platform_radius"], (90.0, 210.0, 330.0), 0.0, height)[::2]
-    legs = _ups_legs(check, spec, link, base, tips)
+    base, tips = _triad(spec["base_radius"], 0.0), _triad(spec["platform_radius"], height)
+    out = _struts(check, spec, link, base, tips)
     centre, top = np.zeros(3), np.array([0.0, 0.0, height])
     x, y, z = np.eye(3)
     strut = [
-        _revolute("base_rx", x, centre),
-        _revolute("base_ry", y, centre),
-        {
-            "name": "slide",
-            "type": "prismatic",
-            "axis": _unit(z),
-            "location": _point(centre),
-            "role": "passive",
-        },
-        {**_revolute("bend_rx", x, top), "role": "virtual"},
-        {**_revolute("bend_ry", y, top), "role": "virtual"},
-        {**_revolute("torsion", z, top), "role": "virtual"},
+        legs.revolute("base_rx", x, centre),
+        legs.revolute("base_ry", y, centre),
+        legs.prismatic("slide", z, centre, "passive"),
+        legs.revolute("bend_rx", x, top, "virtual"),
+        legs.revolute("bend_ry", y, top, "virtual"),
+        legs.revolute("torsion", z, top, "virtual"),
     ]
-    return [*legs, {"name": "strut", "joints": strut}]
+    return [*out, {"name": "strut", "joints": strut}]
 
 
-_EXPANSIONS = {"hexapod": _hexapod_legs, "tricept": _tricept_legs}
-_TASKS = {"hexapod": ["x", "y", "z", "roll", "pitch", "yaw"], "tricept": ["x", "y", "z"]}
+def _hexaglide_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
+    height, length = spec["home_height"], spec["strut_length"]
+    spacing, radius = spec["rail_spacing"], spec["platform_radius"]
+    limits = (-spec["rail_length"] / 2, spec["rail_length"] / 2)
+    corners = _ring(radius, _TRIAD, spec["platform_gap_deg"], height)
+    corners = corners[np.argsort(-corners[:, 1], kind="stable")]  # by y, highest first
+    out = []
+    for i, corner in enumerate(corners):
+        rail_y = spacing * (1 - i // 2)
+        side = 1.0 if corner[0] > 1e-9 else -1.0
+        reach = length**2 - (rail_y - corner[1]) ** 2 - height**2
+        if not reach > 0:
+            raise check.fail(
+                "architecture.strut_length",
+                length,
+                f"leg{i + 1}: too short to reach the platform from its rail at home",
+            )
+        slider = np.array([corner[0] + side * math.sqrt(reach), rail_y, 0.0])
+        _within(check, "rail_length", spec["rail_length"], slider[0], f"leg{i + 1}", limits)
+        out.append(legs.pus_leg(f"leg{i + 1}", slider, [1.0, 0.0, 0.0], corner, limits, link))
+    return out
+
+
+def _prs_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
+    _check_stroke(check, spec, low_may_be_zero=True)
+    height, length = spec["home_height"], spec["link_length"]
+    columns = _triad(spec["column_radius"], 0.0)
+    tips = _triad(spec["platform_radius"], height)
+    out = []
+    for i, (column, tip) in enumerate(zip(columns, tips)):
+        horizontal = float(np.linalg.norm(tip[:2] - column[:2]))
+        if not length > horizontal:
+            raise check.fail(
+                "architecture.link_length",
+                length,
+                f"shorter than the {horizontal:.4g} m between column and platform joint",
+            )
+        hinge = height - math.sqrt(length**2 - horizontal**2)
+        _within(check, "stroke", spec["stroke"], hinge, f"leg{i + 1}", spec["stroke"])
+        out.append(legs.prs_leg(f"leg{i + 1}", column, hinge, tip, spec["stroke"], link))
+    return out
+
+
+def _rps_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
+    base = _triad(spec["base_radius"], 0.0)
+    tips = _triad(spec["platform_radius"], spec["home_height"])
+    return _struts(check, spec, link, base, tips, legs.rps_leg)
+
+
+def _exechon_legs(check: Checker, spec: dict[str, Any], link: dict | None) -> list[dict]:
+    _check_stroke(check, spec)
+    height = spec["home_height"]
+    x, y = np.eye(3)[0], np.eye(3)[1]
+    b, p = spec["base_span"] / 2, spec["platform_span"] / 2
+    ends = [
+        (np.array([-b, 0.0, 0.0]), np.array([-p, 0.0, height])),
+        (np.array([b, 0.0, 0.0]), np.array([p, 0.0, height])),
+        (
+            np.array([0.0, spec["third_base_y"], 0.0]),
+            np.array([0.0, spec["third_platform_y"], height]),
+        ),
+    ]
+    for i, (start, tip) in enumerate(ends):
+        reading = float(np.linalg.norm(tip - start))
+        _within(check, "stroke", spec["stroke"], reading, f"leg{i + 1}", spec["stroke"])
+    stroke = spec["stroke"]
+    return [
+        legs.upr_leg("leg1", *ends[0], y, x, stroke, link),
+        legs.upr_leg("leg2", *ends[1], y, x, stroke, link),
+        legs.spr_leg("leg3", *ends[2], x, stroke, link),
+    ]
+
+
+_EXPANSIONS = {
+    "hexapod": _hexapod_legs,
+    "tricept": _tricept_legs,
+    "hexaglide": _hexaglide_legs,
+    "3-PRS": _prs_legs,
+    "3-RPS": _rps_legs,
+    "exechon": _exechon_legs,
+}
+_SIX = ["x", "y", "z", "roll", "pitch", "yaw"]
+_TASKS = {
+    "hexapod": _SIX,
+    "hexaglide": _SIX,
+    "tricept": ["x", "y", "z"],
+    "3-PRS": ["z", "roll", "pitch"],
+    "3-RPS": ["z", "roll", "pitch"],
+    "exechon": ["z", "roll", "pitch"],
+}
 
 
 def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict[str, Any]:
@@ -279,10 +240,10 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
             the value at fault.
     """
     architecture = data.get("architecture")
-    kinds = Checker(source, (Table("architecture", "", (_KIND,)),))
+    kinds = Checker(source, (Table("architecture", "", (KIND_KEY,)),))
     if not isinstance(architecture, dict):
         raise kinds.fail("architecture", architecture, "must be a table")
-    kind = kinds.value(architecture.get("kind"), _KIND, "architecture.kind")
+    kind = kinds.value(architecture.get("kind"), KIND_KEY, "architecture.kind")
     check = Checker(source, ARCHITECTURE_SCHEMAS[kind])
     names, top = check.top_level(data)
     spec = check.tables(data, names)["architecture"]

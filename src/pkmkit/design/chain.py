@@ -21,6 +21,7 @@ import numpy as np
 from ..core.validate import NAME_PATTERN, STIFFNESS_RANGE, finite_vector3, in_range, is_real_number
 from ..errors import InvalidDesign
 from ..spatial.pose import Pose
+from ..spatial.task_space import task_jacobian_batch
 from .base import DesignKind
 from .beam import Beam
 from .inertia import PlatformMass
@@ -70,6 +71,24 @@ def _describe_twist(twist: np.ndarray) -> str:
     return text if abs(pitch) < 1e-9 else f"{text}, pitch {pitch:.3g} m/rad"
 
 
+def _scaled(leg: Chain, joints: list[int], scale: float) -> np.ndarray:
+    """The twists [ω; v/L] of ``joints`` of ``leg`` at the reference (6 × n)."""
+    if not joints:
+        return np.zeros((6, 0))
+    J = np.stack([leg.screws[i] for i in joints], axis=1).copy()
+    J[3:] /= scale
+    return J
+
+
+def _reciprocal(J: np.ndarray) -> np.ndarray:
+    """Rows: a basis of the wrenches [m·L; f]... that do no work on the columns of J."""
+    if J.shape[1] == 0:
+        return np.eye(6)
+    _, singular, vt = np.linalg.svd(J.T)
+    rank = int(np.sum(singular > 1e-9 * singular[0]))
+    return vt[rank:]
+
+
 @dataclass(frozen=True)
 class ChainJoint:
     """One joint of a chain (world axes at the reference pose; m).
@@ -82,6 +101,10 @@ class ChainJoint:
         role: ``"actuated"``, ``"passive"`` or ``"virtual"``.
         stiffness: N·m/rad (revolute) or N/m (prismatic); ``None``: the design's k_act
             for actuated joints, the run-time k_link for virtual ones.
+        home: The joint's reading at the reference pose (m or rad), where its value in
+            the chain's kinematics is 0: a slide's length there, for example.
+        range: Allowed readings ``(low, high)`` (m or rad, the same reading as
+            ``home``), or ``None`` for no limit.
     """
 
     name: str
@@ -90,9 +113,30 @@ class ChainJoint:
     location: tuple[float, float, float]
     role: Role
     stiffness: float | None = None
+    home: float = 0.0
+    range: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         key = f"joints[{self.name}]"
+        if not is_real_number(self.home) or not math.isfinite(self.home):
+            raise InvalidDesign(f"{key}.home", self.home, "must be a finite number")
+        object.__setattr__(self, "home", float(self.home))
+        if self.range is not None:
+            bounds = np.asarray(self.range, dtype=object).ravel()
+            if (
+                bounds.size != 2
+                or not all(is_real_number(b) and not math.isnan(b) for b in bounds)
+                or not float(bounds[0]) < float(bounds[1])
+            ):
+                raise InvalidDesign(f"{key}.range", self.range, "must be [low, high], low < high")
+            low, high = float(bounds[0]), float(bounds[1])
+            if not low <= self.home <= high:
+                raise InvalidDesign(
+                    f"{key}.range",
+                    self.range,
+                    f"the reference pose (reading {self.home:.6g}) must lie within it",
+                )
+            object.__setattr__(self, "range", (low, high))
         if not isinstance(self.name, str) or not self.name.isidentifier():
             raise InvalidDesign(f"{key}.name", self.name, "must be an identifier")
         if self.type not in ("revolute", "prismatic"):
@@ -212,13 +256,14 @@ class ChainDesign:
         self._check_mobility()
 
     def _check_mobility(self) -> None:
-        """Every leg follows the platform (six independent non-virtual joints), but at
-        most one, which has as many as the task coordinates."""
-        constraining = []
+        """Each leg's non-virtual joints are independent; the legs' constraint wrenches
+        (reciprocal to all the non-virtual joints of a leg with fewer than six) leave the
+        platform as many motions as it has task coordinates, and those coordinates set
+        them; and the machine is not a mechanism (:meth:`_check_free_motion`)."""
         scale = max(float(np.linalg.norm(self.reference_pose.position)), 1e-3)
+        constraints = []
         for leg in self.legs:
-            J = np.stack([leg.screws[i] for i in leg.closing], axis=1).copy()
-            J[3:] /= scale
+            J = _scaled(leg, leg.closing, scale)
             singular = np.linalg.svd(J, compute_uv=False)
             rank = int(np.sum(singular > 1e-9 * singular[0]))
             if rank < len(leg.closing):
@@ -228,45 +273,51 @@ class ChainDesign:
                     f"its non-virtual joints span {rank} of {len(leg.closing)} motions",
                     self.source,
                 )
-            if rank < 6:
-                constraining.append((leg, rank))
+            constraints.extend(_reciprocal(J))
         m = len(self.task_coordinates)
-        shapes = [(leg.name, rank) for leg, rank in constraining]
-        wrong = len(constraining) != 1 or constraining[0][1] != m
-        if (m == 6 and constraining) or (m < 6 and wrong):
+        W = np.array(constraints).reshape(-1, 6)
+        singular = np.linalg.svd(W, compute_uv=False) if len(W) else np.zeros(0)
+        rank = int(np.sum(singular > 1e-9 * singular[0])) if singular.size else 0
+        if rank != 6 - m:
+            shapes = [(leg.name, len(leg.closing)) for leg in self.legs]
             raise InvalidDesign(
                 "leg",
                 shapes,
-                f"with {m} task coordinates every leg must reach the platform with six "
-                f"independent non-virtual joints"
-                + ("" if m == 6 else f", but exactly one, with {m} (the constraining leg)"),
+                f"the legs' {len(W)} constraint wrenches leave the platform {6 - rank} "
+                f"motions, but the design has {m} task coordinates "
+                f"({' '.join(self.task_coordinates)}): a leg of n non-virtual joints "
+                "constrains 6 − n directions",
                 self.source,
             )
-        for leg, _ in constraining:
-            if leg.indices("actuated") or (leg.indices("virtual") and len(leg.joints) != 6):
-                raise InvalidDesign(
-                    f"leg[{leg.name}].joints",
-                    [j.role for j in leg.joints],
-                    "a constraining leg has no actuated joint, and its free and virtual "
-                    "joints together are six (or it has no virtual joint)",
-                    self.source,
-                )
-        self._check_free_motion(scale, constraining[0][0] if constraining else None)
+        if m < 6:
+            self._check_task_coordinates(W, scale)
+        self._check_free_motion(scale)
 
-    def _check_free_motion(self, scale: float, constraining: Chain | None) -> None:
-        """Refuse a mechanism: the actuated legs' free wrenches and the constraining leg's
-        constraint wrenches must span all six directions at the reference pose, or the
-        platform moves with every actuator held (the message names that motion)."""
+    def _check_task_coordinates(self, W: np.ndarray, scale: float) -> None:
+        """The task coordinates must set the motions the legs allow at the reference."""
+        vt = np.linalg.svd(W)[2]
+        allowed = vt[6 - len(self.task_coordinates) :].T.copy()  # twists [ω; v/L], origin
+        allowed[3:] *= scale
+        centre = self.reference_pose.position
+        allowed[3:] += np.cross(allowed[:3].T, centre).T  # velocity of the centre
+        T = task_jacobian_batch(self.reference_pose.rotation, self.task_coordinates) @ allowed
+        cosines = np.linalg.svd(T, compute_uv=False) / np.linalg.norm(T, 2)
+        if cosines[-1] < 1e-9:
+            raise InvalidDesign(
+                "task_coordinates",
+                list(self.task_coordinates),
+                "they do not set the motions that the legs allow at the reference pose",
+                self.source,
+            )
+
+    def _check_free_motion(self, scale: float) -> None:
+        """Refuse a mechanism: the wrenches that the legs transmit with every actuator
+        held (reciprocal to each leg's passive joints) must span all six directions at
+        the reference pose, or the platform moves with every actuator held (the message
+        names that motion)."""
         wrenches = []
         for leg in self.legs:
-            held = leg.closing if leg is constraining else leg.indices("passive")
-            if leg is not constraining and not leg.indices("actuated"):
-                continue  # an unactuated leg follows the platform and holds nothing
-            S = np.stack([leg.screws[i] for i in held], axis=1)
-            S[3:] /= scale  # twists [ω; v/L]
-            _, singular, vt = np.linalg.svd(S.T)
-            rank = int(np.sum(singular > 1e-9 * singular[0])) if singular.size else 0
-            wrenches.extend(vt[rank:])  # wrenches [m·L; f]... reciprocal to every joint
+            wrenches.extend(_reciprocal(_scaled(leg, leg.indices("passive"), scale)))
         W = np.array(wrenches).reshape(-1, 6)
         singular = np.linalg.svd(W, compute_uv=False) if len(W) else np.zeros(0)
         rank = int(np.sum(singular > 1e-9 * singular[0])) if singular.size else 0
@@ -327,8 +378,8 @@ class ChainDesign:
 
     @property
     def constrained(self) -> bool:
-        """True when a constraining leg sets the mobility."""
-        return self.constraining_leg is not None
+        """True when legs with fewer than six non-virtual joints set the mobility."""
+        return self.dof < 6
 
     @property
     def n_legs(self) -> int:
@@ -336,9 +387,36 @@ class ChainDesign:
         return sum(bool(leg.indices("actuated")) for leg in self.legs)
 
     @property
+    def constraining_legs(self) -> tuple[Chain, ...]:
+        """The legs with fewer than six non-virtual joints: their constraints set the
+        pose coordinates that are not task coordinates."""
+        return tuple(leg for leg in self.legs if len(leg.closing) < 6)
+
+    @property
     def constraining_leg(self) -> Chain | None:
-        """The leg with fewer than six non-virtual joints, if the machine has one."""
-        return next((leg for leg in self.legs if len(leg.closing) < 6), None)
+        """The passive constraining leg, where it alone constrains the platform: a leg
+        with fewer than six non-virtual joints and no actuated one, all others having
+        six (the chapter's §6.3 machines, the Tricept); None otherwise."""
+        legs = self.constraining_legs
+        if len(legs) == 1 and not legs[0].indices("actuated"):
+            return legs[0]
+        return None
+
+    @property
+    def parasitic_coordinates(self) -> tuple[str, ...]:
+        """The pose coordinates (``x y z roll pitch yaw``) that follow from the legs'
+        constraints: all but the task coordinates."""
+        return tuple(name for name in TASK_NAMES if name not in self.task_coordinates)
+
+    @cached_property
+    def ranged_joints(self) -> tuple[tuple[int, int], ...]:
+        """(leg index, joint index) of every joint with a range."""
+        return tuple(
+            (i, k)
+            for i, leg in enumerate(self.legs)
+            for k, joint in enumerate(leg.joints)
+            if joint.range is not None
+        )
 
     def joint_compliances(self, leg: Chain, k_link: float | None) -> np.ndarray:
         """Compliances (1/stiffness) of the actuated and virtual joints of ``leg``, in

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from ..core.schema import Checker
@@ -41,10 +42,21 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
         )
         joints = []
         for k, joint in enumerate(_rows(check, row.get("joints"), f"{path}.joints")):
-            values = check.table(joint, _TABLES["leg.joints"], f"{path}.joints[{k}]")
-            joints.append(
-                ChainJoint(**{n: tuple(v) if isinstance(v, list) else v for n, v in values.items()})
-            )
+            where = f"{path}.joints[{k}]"
+            values = check.table(joint, _TABLES["leg.joints"], where)
+            if values["type"] == "revolute":  # readings in degrees in the file
+                values["home"] = math.radians(values["home"])
+                if values["range"] is not None:
+                    values["range"] = [math.radians(v) for v in values["range"]]
+            try:
+                joints.append(
+                    ChainJoint(
+                        **{n: tuple(v) if isinstance(v, list) else v for n, v in values.items()}
+                    )
+                )
+            except InvalidDesign as err:
+                key = err.key.rsplit(".", 1)[-1]
+                raise check.fail(f"{where}.{key}", joint.get(key), err.reason) from err
         beams = _beams(check, row.get("beams", []), path)
         legs.append(Chain(head["name"], with_beam_joints(joints, beams, path), beams))
     return ChainDesign(

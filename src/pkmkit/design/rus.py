@@ -186,7 +186,7 @@ class RusDesign:
 
     @property
     def task_coordinates(self) -> tuple[str, ...]:
-        """Names of the task coordinates (see :mod:`pkmkit.kinematics.task_space`)."""
+        """Names of the task coordinates (see :mod:`pkmkit.spatial.task_space`)."""
         if self.passive_leg is None:
             return ("x", "y", "z", "roll", "pitch", "yaw")
         return self.passive_leg.task_coordinates

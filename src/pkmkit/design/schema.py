@@ -356,6 +356,27 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
                 None,
                 STIFFNESS_RANGE,
             ),
+            Key(
+                "home",
+                "number",
+                "m or deg",
+                "Its reading at the reference pose (a slide's length there, say); the "
+                "chain's kinematics count from it.",
+                False,
+                0.0,
+                _COORDINATE,
+            ),
+            Key(
+                "range",
+                "numbers",
+                "m or deg",
+                "Allowed readings [low, high]; a pose that needs a reading outside is "
+                "refused as out of range. Default: no limit.",
+                False,
+                None,
+                _COORDINATE,
+                length=2,
+            ),
         ),
         array=True,
     ),

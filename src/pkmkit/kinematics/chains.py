@@ -1,10 +1,11 @@
 """Closing the legs of a chain design on platform poses, and closed-loop FK.
 
 Inverse kinematics: the platform pose comes from the task coordinates (all six, or the
-constraining leg's Newton on the others, :func:`~pkmkit.kinematics.platform.
-solve_constraining_leg`); then every other leg is closed on it by Newton's method on
+constraining legs' Newton on the others, :func:`~pkmkit.kinematics.lower_mobility.
+solve_constrained_platform`); then every other leg is closed on it by Newton's method on
 SE(3) over its non-virtual joints, the virtual joints held at 0 (the unloaded geometry).
-Poses are stacked; a single pose is a stack of one.
+A pose below the base plane, or with a joint outside its range, is marked, never a
+result. Poses are stacked; a single pose is a stack of one.
 
 Forward kinematics: actuated joint values → platform pose, by Newton on the closure
 equations of all legs at once (:func:`forward_kinematics`).
@@ -17,12 +18,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..design.chain import Chain, ChainDesign
-from ..errors import InvalidParameter, UnreachablePose
+from ..errors import InvalidParameter, JointOutOfRange, UnreachablePose
 from ..numerics.linalg import safe_inverse
 from ..spatial.pose import Pose, rodrigues, rotation_log, rotation_rpy
-from .constraining import PoseInput, check_allowed, solve_constraining_leg
+from ..spatial.task_space import task_array, task_values
+from .constraining import PoseInput, check_allowed
+from .lower_mobility import solve_constrained_platform
 from .screws import chain_forward_batch
-from .task_space import task_array, task_values
 
 __all__ = [
     "CLOSURE_TOLERANCE",
@@ -91,6 +93,10 @@ class ChainSolution:
         jacobians: Each leg's Jacobian at the platform centre (N, 6, n_leg), book order.
         failed_leg: Per row, the name of the first leg that cannot close ("" if none).
         quantity, value: What shows the failure, per row.
+        out_of_range: Rows that every leg reaches, but with a joint outside its range
+            (``failed_leg``, ``quantity`` (the joint) and ``value`` (its reading) name
+            the first such joint, ``bound`` the limit it passes).
+        bound: The limit passed, per row (NaN elsewhere).
     """
 
     positions: np.ndarray
@@ -100,49 +106,110 @@ class ChainSolution:
     failed_leg: np.ndarray
     quantity: np.ndarray
     value: np.ndarray
+    out_of_range: np.ndarray
+    bound: np.ndarray
 
     @property
     def reached(self) -> np.ndarray:
-        """Rows where every leg closes."""
+        """Rows where every leg closes within its joints' ranges."""
         return self.failed_leg == ""
 
+    @property
+    def unreachable(self) -> np.ndarray:
+        """Rows where some leg cannot close at all."""
+        return ~self.reached & ~self.out_of_range
+
     def error(self, row: int) -> UnreachablePose | None:
-        """The :class:`UnreachablePose` of ``row``, or None where every leg closes."""
-        if self.reached[row]:
-            return None
-        leg = str(self.failed_leg[row])
-        return UnreachablePose(
-            leg, str(self.quantity[row]), float(self.value[row]), "the chain cannot close"
-        )
+        """The :class:`UnreachablePose` (:class:`JointOutOfRange` for a joint outside
+        its range) of ``row``, or None where every leg closes within range."""
+        marks = (self.failed_leg, self.quantity, self.value, self.out_of_range, self.bound)
+        return _error_of(marks, row)
+
+
+def _error_of(marks, row: int) -> UnreachablePose | None:
+    failed, quantity, value, out_of_range, bound = marks
+    if failed[row] == "":
+        return None
+    leg = str(failed[row])
+    if out_of_range[row]:
+        joint, unit = str(quantity[row]).split(" ")
+        return JointOutOfRange(leg, joint, float(value[row]), float(bound[row]), unit)
+    return UnreachablePose(leg, str(quantity[row]), float(value[row]), "the chain cannot close")
+
+
+def _new_marks(N: int):
+    """Per row: failed leg, quantity, value, out of range, bound (all unset)."""
+    return (
+        np.full(N, "", dtype=object),
+        np.full(N, "", dtype=object),
+        np.full(N, np.nan),
+        np.zeros(N, bool),
+        np.full(N, np.nan),
+    )
+
+
+def _readings(joint, values: np.ndarray) -> tuple[np.ndarray, str]:
+    """A joint's readings (m, or degrees for a revolute) for its values in the chain."""
+    readings = joint.home + values
+    if joint.type == "revolute":
+        return np.degrees(readings), "deg"
+    return readings, "m"
+
+
+def _check_ranges(design: ChainDesign, q: list[np.ndarray], ok: np.ndarray, marks) -> None:
+    """Mark the rows of ``ok`` where a joint leaves its range (the first one per row)."""
+    failed, quantity, value, out_of_range, bound = marks
+    for i, k in design.ranged_joints:
+        joint = design.legs[i].joints[k]
+        readings, unit = _readings(joint, q[i][:, k])
+        scale = np.degrees(1.0) if unit == "deg" else 1.0
+        low, high = (b * scale for b in joint.range)
+        slack = 1e-9 * max(abs(low), abs(high), 1.0)
+        for outside, limit in ((readings < low - slack, low), (readings > high + slack, high)):
+            rows = ok & (failed == "") & outside
+            failed[rows], quantity[rows] = design.legs[i].name, f"{joint.name} {unit}"
+            value[rows], bound[rows], out_of_range[rows] = readings[rows], limit, True
+
+
+def _check_above_base(design: ChainDesign, positions, rotations, marks) -> None:
+    """Mark the rows where the platform centre, or a leg's platform joint, is not above
+    the base plane (z = 0 of the base frame): never a result."""
+    failed, quantity, value, _, _ = marks
+    rows = (failed == "") & ~(positions[:, 2] > 0)
+    failed[rows], quantity[rows], value[rows] = "platform", "z", positions[rows, 2]
+    reference = design.reference_pose
+    for leg in design.legs:
+        local = reference.rotation.T @ (np.array(leg.joints[-1].location) - reference.position)
+        z = (rotations @ local)[:, 2] + positions[:, 2]
+        rows = (failed == "") & ~(z > 0)
+        failed[rows], quantity[rows], value[rows] = leg.name, "z of its platform joint", z[rows]
 
 
 def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
-    """Close every leg of ``design`` for each row of task coordinates ``tasks`` (N, m)."""
+    """Close every leg of ``design`` for each row of task coordinates ``tasks`` (N, m):
+    the constraining legs set the pose coordinates that are not task coordinates
+    (:func:`~pkmkit.kinematics.lower_mobility.solve_constrained_platform`), and every
+    other leg closes on the pose. Poses below the base, and joints outside their range,
+    are marked."""
     tasks = np.asarray(tasks, dtype=float).reshape(-1, design.dof)
-    N = len(tasks)
-    failed = np.full(N, "", dtype=object)
-    quantity = np.full(N, "", dtype=object)
-    value = np.full(N, np.nan)
-    constraining = design.constraining_leg
+    marks = _new_marks(len(tasks))
+    failed, quantity, value, out_of_range, bound = marks
+    constraining = design.constraining_legs
     solved: dict[str, tuple[np.ndarray, np.ndarray]] = {}
-    if constraining is None:
+    if not constraining:
         positions = tasks[:, :3]
         rotations = rotation_rpy(tasks[:, 3], tasks[:, 4], tasks[:, 5])
     else:
-        names = design.task_coordinates
-        solution = solve_constraining_leg(
-            constraining,
-            constraining.closing,
-            names,
-            design.reference_pose,
-            tasks,
-            label=constraining.name,
+        solution = solve_constrained_platform(
+            constraining, design.task_coordinates, design.reference_pose, tasks
         )
         positions, rotations = solution.positions, solution.rotations
         for row in np.flatnonzero(~solution.reached):
             error = solution.error(row)
-            failed[row], quantity[row], value[row] = constraining.name, error.quantity, error.value
-        solved[constraining.name] = (solution.q, solution.jacobian)
+            failed[row], quantity[row], value[row] = error.leg, error.quantity, error.value
+        for leg, q, J in zip(constraining, solution.q, solution.jacobians):
+            solved[leg.name] = (q, J)
+    _check_above_base(design, positions, rotations, marks)
     for leg in design.legs:
         if leg.name in solved:
             continue
@@ -150,14 +217,18 @@ def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
         bad = (failed == "") & ~np.isfinite(residual)
         failed[bad], quantity[bad], value[bad] = leg.name, "closure residual", np.inf
         solved[leg.name] = (q, J)
+    q_all = [solved[leg.name][0] for leg in design.legs]
+    _check_ranges(design, q_all, failed == "", marks)
     return ChainSolution(
         positions,
         rotations,
-        tuple(solved[leg.name][0] for leg in design.legs),
+        tuple(q_all),
         tuple(solved[leg.name][1] for leg in design.legs),
         failed,
         quantity,
         value,
+        out_of_range,
+        bound,
     )
 
 
@@ -188,8 +259,8 @@ def chain_pose(
         raise error
     solved = Pose(solution.positions[0], solution.rotations[0])
     if isinstance(pose, Pose):
-        leg = design.constraining_leg
-        check_allowed(solved, pose, leg and leg.name)
+        legs = design.constraining_legs
+        check_allowed(solved, pose, ", ".join(leg.name for leg in legs) or None)
     return solved, task, solution
 
 
@@ -245,4 +316,10 @@ def forward_kinematics(
             column += size
     if not residual <= CLOSURE_TOLERANCE:
         raise UnreachablePose(None, "closure residual", residual, "forward kinematics diverged")
+    marks = _new_marks(1)
+    _check_above_base(design, position[None], rotation[None], marks)
+    _check_ranges(design, [values[None] for values in q], marks[0] == "", marks)
+    error = _error_of(marks, 0)
+    if error is not None:
+        raise error
     return Pose(position, rotation), residual

@@ -18,8 +18,8 @@ import numpy as np
 from ..errors import UnreachablePose
 from ..numerics.linalg import safe_inverse
 from ..spatial.pose import Pose, PoseInput
+from ..spatial.task_space import task_jacobian_batch, task_values_batch
 from .screws import ScrewChain, chain_forward_batch
-from .task_space import task_jacobian_batch, task_values_batch
 
 __all__ = [
     "NEWTON_ITERATIONS",

@@ -15,6 +15,7 @@ from ..design.base import require_kind
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
 from ..spatial.pose import Pose
+from ..spatial.task_space import task_array, task_values
 from .constraining import (
     ForwardBatch,
     PassiveSolution,
@@ -23,7 +24,6 @@ from .constraining import (
     solve_constraining_leg,
 )
 from .screws import chain_forward_batch
-from .task_space import task_array, task_values
 
 __all__ = ["passive_jacobian", "rus_pose", "solve_passive_leg"]
 

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from ..core.validate import check_option
-from ..kinematics.task_space import task_text
+from ..spatial.task_space import task_text
 from ..statics.result import QUANTITY_UNITS
 from .maps import WorkspaceMap
 from .panels import draw_panel, legend_handles
@@ -68,7 +68,7 @@ def _finish(fig, m: WorkspaceMap, title: str) -> None:
 def _held(quantity: str, axis: str) -> str:
     what = "translation" if axis in ("x", "y", "z") else "rotation"
     value = "0" if quantity == "compliance" else "∞"
-    return f"{_symbol(quantity, axis)} ≡ {value}:\nthe passive leg holds this {what}\nrigidly (constrained)"
+    return f"{_symbol(quantity, axis)} ≡ {value}:\nthe legs' constraints hold\nthis {what} rigidly"
 
 
 MapValues = Literal["diagonal"]
@@ -109,7 +109,7 @@ def index_panels(m: WorkspaceMap) -> list[tuple[str, str, np.ndarray, str]]:
                 ("weakest rotational stiffness", "N·m/rad", m.rotational[:, :, 0], ""),
             ]
         else:
-            held = "≡ 0: the passive leg holds every {} rigidly"
+            held = "≡ 0: the legs' constraints hold every {} rigidly"
             panels = [
                 (
                     "largest translational compliance",

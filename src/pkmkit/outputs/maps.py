@@ -24,8 +24,8 @@ from ..analysis.indices import stiffness_indices_batch
 from ..analysis.workspace import workspace_grid
 from ..core.validate import check_flag_limit
 from ..design.rus import RusDesign
-from ..kinematics.task_space import TASK_UNITS
 from ..registry import iter_batches
+from ..spatial.task_space import TASK_UNITS
 from ..statics.result import (
     DEFAULT_FLAG_LIMIT,
     DISPLAY_AXES,

@@ -20,8 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kinematics.task_space import TASK_UNITS
-from ..statics.result import SINGULAR, UNREACHABLE
+from ..spatial.task_space import TASK_UNITS
+from ..statics.result import OUT_OF_RANGE, SINGULAR, UNREACHABLE
 from .maps import WorkspaceMap
 
 __all__ = ["LOG_SPAN", "colour_scale", "draw_panel", "legend_handles"]
@@ -35,6 +35,7 @@ PERCENTILES = (2.0, 98.0)
 _GAP_STYLES = {
     UNREACHABLE: ("unreachable", (0.85, 0.85, 0.85), "///"),
     SINGULAR: ("singular (refused)", (0.98, 0.80, 0.84), "xx"),
+    OUT_OF_RANGE: ("joint out of range", (0.80, 0.88, 0.98), "\\\\"),
 }
 _FLAG_COLOUR = "red"
 
@@ -159,6 +160,7 @@ def legend_handles(m: WorkspaceMap) -> list:
             label=f"{label}: {int(np.sum(status == code))} points",
         )
         for code, (label, colour, hatch) in _GAP_STYLES.items()
+        if code != OUT_OF_RANGE or np.any(status == code)
     ]
     handles.append(
         Line2D(

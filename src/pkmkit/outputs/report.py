@@ -25,9 +25,9 @@ from ..core.validate import check_stiffness
 from ..design.loader import load_design
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
-from ..kinematics.task_space import task_text
 from ..registry import reference_task, stiffness
 from ..spatial.pose import PoseInput
+from ..spatial.task_space import task_text
 from ..statics.result import DISPLAY_AXES, reported_quantity
 from .maps import WorkspaceMap, compute_map, save_map
 from .report_page import MachineSection, index_html

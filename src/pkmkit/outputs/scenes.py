@@ -28,7 +28,6 @@ from ..design.chain import ChainDesign
 from ..design.imported import ImportedDesign
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
-from ..kinematics.task_space import task_values
 from ..pinocchio import (
     ConstraintMachine,
     ImportedMachine,
@@ -39,6 +38,7 @@ from ..pinocchio import (
 from ..pinocchio.models import read_model_file
 from ..registry import reference_task, stiffness
 from ..spatial.pose import PoseInput
+from ..spatial.task_space import task_values
 from ..statics.result import StiffnessResult
 from ..urdf import assembled_model
 from ..urdf.names import PLATFORM_FRAME

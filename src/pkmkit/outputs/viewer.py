@@ -29,9 +29,9 @@ import pinocchio as pin
 from ..analysis.deflection import At, deflection_of, machine_size, tool_point
 from ..core.files import write_text
 from ..errors import InvalidParameter, PkmError
-from ..kinematics.task_space import task_text
 from ..registry import reference_task, route
 from ..spatial.pose import PoseInput
+from ..spatial.task_space import task_text
 from .legend import legend_html, with_overlay
 from .scenes import Design, Scene, animation_path, scene_for
 

@@ -13,7 +13,6 @@ import pinocchio as pin
 
 from ..design.arm import ArmDesign
 from ..errors import InvalidParameter, ModelFileError, UnreachablePose
-from ..kinematics.task_space import task_array
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
@@ -21,6 +20,7 @@ from ..numerics.linalg import (
     equilibrate,
 )
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, PoseInput
+from ..spatial.task_space import task_array
 from ..statics.result import StiffnessResult
 from ..statics.vjm import spring_compliance
 from .models import build_model, read_model_file

@@ -18,10 +18,10 @@ from ..design.base import DESIGN_KINDS, DesignKind
 from ..errors import InvalidParameter
 from ..kinematics import chain_pose, rus_pose, solve_passive_leg
 from ..kinematics.chains import forward_kinematics as chain_forward_kinematics
-from ..kinematics.constraining import PassiveSolution, solve_constraining_leg
-from ..kinematics.task_space import task_array
+from ..kinematics.lower_mobility import ConstrainedSolution, solve_constrained_platform
 from ..screw import screw_stiffness
 from ..spatial.pose import Pose, PoseInput
+from ..spatial.task_space import task_array
 from ..statics.result import StiffnessResult
 from .route import Family
 
@@ -78,20 +78,25 @@ def _imported_pose(design: Any, pose: PoseInput) -> tuple[Pose, np.ndarray]:
 
 
 def _chain_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:
-    kinds = [j.type for leg in design.legs for j in leg.joints if j.role == "actuated"]
+    """Actuated joints' readings (m, or degrees) → pose: each joint's value in the
+    chain is its reading less its reading at the reference pose (``home``)."""
+    actuated = [j for leg in design.legs for j in leg.joints if j.role == "actuated"]
     values = list(np.asarray(joints, dtype=float).ravel())
-    if len(values) != len(kinds):
+    if len(values) != len(actuated):
         raise InvalidParameter(
-            "joints", values, f"need {len(kinds)} values, one per actuated joint"
+            "joints", values, f"need {len(actuated)} values, one per actuated joint"
         )
-    si = [v if kind == "prismatic" else np.radians(v) for v, kind in zip(values, kinds)]
+    si = [
+        (v if joint.type == "prismatic" else np.radians(v)) - joint.home
+        for v, joint in zip(values, actuated)
+    ]
     return chain_forward_kinematics(design, np.array(si))
 
 
-def _chain_complete(design: Any, tasks: np.ndarray) -> PassiveSolution:
-    leg = design.constraining_leg
-    names, reference = design.task_coordinates, design.reference_pose
-    return solve_constraining_leg(leg, leg.closing, names, reference, tasks, label=leg.name)
+def _chain_complete(design: Any, tasks: np.ndarray) -> ConstrainedSolution:
+    return solve_constrained_platform(
+        design.constraining_legs, design.task_coordinates, design.reference_pose, tasks
+    )
 
 
 def _arm_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:

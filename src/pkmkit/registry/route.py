@@ -14,6 +14,7 @@ from ..core.validate import check_option, check_stiffness, real_array
 from ..design.base import Design
 from ..errors import InvalidParameter
 from ..kinematics.constraining import PassiveSolution
+from ..kinematics.lower_mobility import ConstrainedSolution
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
 from ..spatial.pose import Pose, PoseInput, rotation_rpy
 from ..statics.result import BatchResult, StiffnessResult
@@ -118,7 +119,7 @@ class Family:
     pose: Callable[[Any, PoseInput], tuple[Pose, np.ndarray]]
     forward: Callable[[Any, Sequence[float]], tuple[Pose, float]] | None = None
     at_joints: Callable[[Any, Sequence[float], float | None], StiffnessResult] | None = None
-    complete: Callable[[Any, np.ndarray], PassiveSolution] | None = None
+    complete: Callable[[Any, np.ndarray], PassiveSolution | ConstrainedSolution] | None = None
     generated_models: bool = False
     takes_poses: bool = True
 

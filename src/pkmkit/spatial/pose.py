@@ -29,6 +29,7 @@ __all__ = [
     "PoseInput",
     "reorder",
     "rodrigues",
+    "rodrigues_batch",
     "rotation_about",
     "rotation_log",
     "rotation_rpy",
@@ -73,6 +74,20 @@ def rodrigues(axis: np.ndarray, angle) -> np.ndarray:
     W = skew(np.asarray(axis, dtype=float))
     angle = np.asarray(angle, dtype=float)[..., None, None]
     return np.eye(3) + np.sin(angle) * W + (1 - np.cos(angle)) * (W @ W)
+
+
+def rodrigues_batch(rotation_vectors: np.ndarray) -> np.ndarray:
+    """exp([φ]×) of rotation vectors φ (..., 3) (rad), shape (..., 3, 3)."""
+    phi = np.asarray(rotation_vectors, dtype=float)
+    angle = np.linalg.norm(phi, axis=-1)[..., None, None]
+    W = np.zeros((*phi.shape[:-1], 3, 3))
+    W[..., 0, 1], W[..., 0, 2], W[..., 1, 2] = -phi[..., 2], phi[..., 1], -phi[..., 0]
+    W = W - np.swapaxes(W, -1, -2)
+    small = angle < 1e-8
+    with np.errstate(invalid="ignore", divide="ignore"):
+        a = np.where(small, 1.0 - angle**2 / 6, np.sin(angle) / angle)
+        b = np.where(small, 0.5 - angle**2 / 24, (1 - np.cos(angle)) / angle**2)
+    return np.eye(3) + a * W + b * (W @ W)
 
 
 def rotation_about(axis: int, angle) -> np.ndarray:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..design.chain import Chain, ChainDesign
+from ..errors import SingularConfiguration
 from ..numerics.linalg import (
     check_condition,
     condition_2norm,
@@ -30,7 +31,7 @@ from ..numerics.linalg import (
 )
 from .vjm import constrained_compliance, leg_stiffness, reciprocal_basis
 
-__all__ = ["LegTerms", "leg_terms", "machine_stiffness"]
+__all__ = ["LegTerms", "leg_terms", "machine_stiffness", "network_stiffness"]
 
 
 def _dimensionless(matrix: np.ndarray, scale: float, wrench: bool) -> np.ndarray:
@@ -83,12 +84,78 @@ def _check_legs(design: ChainDesign, legs: list[LegTerms], limit: float) -> floa
     return worst
 
 
+def _wrench_condition(W: np.ndarray, limit: float, name: str) -> float:
+    """The checked condition of the dimensionless wrenches W (rows)."""
+    square = W.shape[0] == 6
+    value = condition_A(W, 1.0) if square else condition_2norm(equilibrate(W, False))
+    return check_condition(name, value, limit)
+
+
+def network_stiffness(
+    design: ChainDesign, legs: list[LegTerms], limit: float
+) -> tuple[np.ndarray | None, np.ndarray, float]:
+    """K (None where some leg is rigid along a wrench it transmits), C and the condition
+    of the legs' wrenches, for any legs in parallel.
+
+    Leg i transmits wrenches f_i = N_i λ_i (N_i reciprocal to its passive joints, 6×r_i:
+    its actuation and, for a leg of fewer than six non-virtual joints, its constraint
+    wrenches); its springs give the platform twist's work-conjugate N_iᵀ t = G_i λ_i, with
+    G_i = N_iᵀ J_θ C_θ J_θᵀ N_i; equilibrium is Σ f_i = w. With W = [N_1 … N_L] (6×R):
+
+    * every G_i invertible: K = Σ N_i G_i⁻¹ N_iᵀ, C = K⁻¹;
+    * R = 6 (no redundant constraint): C = W⁻ᵀ diag(G_i) W⁻¹, exact with rigid
+      directions (G_i singular), where K does not exist;
+    * R > 6 with rigid directions (overconstrained): the saddle system
+      [[G, Wᵀ], [W, 0]], whose solution exists only if the redundant constraint forces
+      load some spring.
+    """
+    N = [t.wrenches for t in legs]
+    G = [n.T @ (t.springs * t.compliances) @ t.springs.T @ n for n, t in zip(N, legs)]
+    W = np.concatenate(N, axis=1)
+    cond_A = _wrench_condition(
+        _dimensionless(W, design.length_scale, True).T, limit, "wrenches of the legs (A)"
+    )
+    flexible = all(
+        g.size == 0 or np.linalg.eigvalsh(g)[0] > 1e-12 * np.linalg.eigvalsh(g)[-1] for g in G
+    )
+    if flexible:
+        K = sum(n @ np.linalg.solve(g, n.T) for n, g in zip(N, G) if g.size)
+        return symmetric(K), symmetric(np.linalg.inv(K)), cond_A
+    blocks = np.zeros((W.shape[1], W.shape[1]))
+    start = 0
+    for g in G:
+        blocks[start : start + len(g), start : start + len(g)] = g
+        start += len(g)
+    if W.shape[1] == 6:
+        W_inv = np.linalg.inv(W)
+        return None, symmetric(W_inv.T @ blocks @ W_inv), cond_A
+    R = W.shape[1]
+    saddle = np.block([[blocks, W.T], [W, np.zeros((6, 6))]])
+    scale = 1.0 / np.sqrt(np.maximum(np.abs(np.diag(saddle)), 1e-300))
+    scale[R:] = 1.0 / max(float(np.abs(W).max()), 1e-300)
+    scaled = scale[:, None] * saddle * scale[None, :]
+    condition = float(np.linalg.cond(scaled))
+    if not condition <= limit**2:
+        raise SingularConfiguration(
+            "overconstrained legs with rigid links (give the links a stiffness: their "
+            "constraint forces are indeterminate)",
+            condition,
+            limit**2,
+        )
+    rhs = np.vstack([np.zeros((R, 6)), np.eye(6)])
+    solution = scale[:, None] * np.linalg.solve(scaled, scale[:, None] * rhs)
+    return None, symmetric(-solution[R:]), cond_A
+
+
 def machine_stiffness(
     design: ChainDesign, legs: list[LegTerms], limit: float
 ) -> tuple[np.ndarray | None, np.ndarray, float, float]:
     """K (None where the machine is rigid in a constrained direction), C, and the
     condition numbers of the legs' wrenches (A) and of their transmission (B)."""
     cond_B = _check_legs(design, legs, limit)
+    if design.constraining_legs and design.constraining_leg is None:
+        K, C, cond_A = network_stiffness(design, legs, limit)
+        return K, C, cond_A, cond_B
     constraining = design.constraining_leg
     acting = [t for t in legs if t.leg is not constraining]
     K_legs = sum(

@@ -21,6 +21,7 @@ __all__ = [
     "DISPLAY_AXES",
     "NOT_FINITE",
     "OK",
+    "OUT_OF_RANGE",
     "QUANTITIES",
     "QUANTITY_UNITS",
     "SINGULAR",
@@ -40,10 +41,16 @@ QUANTITIES = ("stiffness", "compliance")
 DEFAULT_FLAG_LIMIT = 1e3
 """Condition number above which a computed pose is flagged as near-singular."""
 
-OK, UNREACHABLE, SINGULAR, NOT_FINITE = 0, 1, 2, 3
-"""Status codes of the batched routes: computed, unreachable, refused as singular, and
-refused because the result would not be finite."""
-STATUS_NAMES = {UNREACHABLE: "unreachable", SINGULAR: "singular", NOT_FINITE: "not finite"}
+OK, UNREACHABLE, SINGULAR, NOT_FINITE, OUT_OF_RANGE = 0, 1, 2, 3, 4
+"""Status codes of the batched routes: computed, unreachable, refused as singular,
+refused because the result would not be finite, and reached only with a joint outside
+its range."""
+STATUS_NAMES = {
+    UNREACHABLE: "unreachable",
+    SINGULAR: "singular",
+    NOT_FINITE: "not finite",
+    OUT_OF_RANGE: "out of range",
+}
 
 
 def reported_quantity(has_passive_leg: bool) -> Quantity:
