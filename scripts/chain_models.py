@@ -1,8 +1,10 @@
-"""Write the bundled chain designs into models/: the chapter's machines as joint chains
-(rus6_chain … rus3p_chain, for cross-validation) and three machines of other kinds
-(stewart, stewart_beams, rus6_beams, hexaglide, tricept).
+"""Write the generated chain designs: into models/, the chapter's machines as joint
+chains (rus6_chain … rus3p_chain, for cross-validation) and rus6_beams; into
+tests/fixtures/chains/, the joint-by-joint files that stewart, stewart_beams, hexaglide
+and tricept were before they became architectures (stewart in its old, unpaired layout),
+which the tests hold to their earlier numbers.
 
-Usage: python scripts/chain_models.py [--out models]
+Usage: python scripts/chain_models.py [--out models] [--fixtures tests/fixtures/chains]
 """
 
 from __future__ import annotations
@@ -337,23 +339,24 @@ def tricept() -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=Path(__file__).resolve().parents[1] / "models")
+    root = Path(__file__).resolve().parents[1]
+    parser.add_argument("--out", type=Path, default=root / "models")
+    parser.add_argument("--fixtures", type=Path, default=root / "tests" / "fixtures" / "chains")
     args = parser.parse_args()
     files = {
-        f"{name}_chain.toml": rus_as_chains(pkmkit.load_design(name))
+        args.out / f"{name}_chain.toml": rus_as_chains(pkmkit.load_design(name))
         for name in ("rus6", "rus5p", "rus4p", "rus3p")
     }
-    files.update(
-        {
-            "stewart.toml": stewart(),
-            "stewart_beams.toml": stewart_beams(),
-            "rus6_beams.toml": rus6_beams(),
-            "hexaglide.toml": hexaglide(),
-            "tricept.toml": tricept(),
-        }
-    )
-    for name, text in files.items():
-        path = args.out / name
+    files[args.out / "rus6_beams.toml"] = rus6_beams()
+    for name, text in (
+        ("stewart", stewart()),
+        ("stewart_beams", stewart_beams()),
+        ("hexaglide", hexaglide()),
+        ("tricept", tricept()),
+    ):
+        files[args.fixtures / f"{name}.toml"] = text
+    for path, text in files.items():
+        path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text, encoding="utf-8")
         pkmkit.load_design(path)  # every written file loads
         print(path)

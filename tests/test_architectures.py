@@ -12,6 +12,7 @@ import pytest
 import tomllib
 
 import pkmkit
+from helpers.machines import CHAIN_FIXTURES
 from pkmkit import InvalidDesign
 from pkmkit.design import design_from_dict, models_dir
 from pkmkit.errors import InvalidStudy
@@ -213,7 +214,7 @@ def test_the_tricept_architecture_is_the_bundled_tricept(k_link):
     """The tricept kind with the bundled tricept's parameters gives the old chain file's
     K and C to 1e-12 at poses across its workspace, and its three task coordinates."""
     design = design_from_dict(copy.deepcopy(TRICEPT))
-    old = pkmkit.load_design("tricept")
+    old = pkmkit.load_design(CHAIN_FIXTURES / "tricept.toml")
     assert design.task_coordinates == old.task_coordinates == ("x", "y", "z")
     tasks = [None, [0.03, -0.02, 0.78], [-0.05, 0.04, 0.82]]
     for task in tasks:

@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from helpers.machines import CHAIN_FIXTURES
 from pkmkit import Pose, load_design
 from pkmkit.design.beam import Beam
 from pkmkit.errors import InvalidDesign
@@ -138,9 +139,8 @@ def test_beam_struts_of_a_stewart_platform_add_their_axial_compliance(offset):
 
 
 def test_bad_beams(tmp_path):
-    from pkmkit.design.loader import models_dir
 
-    source = (models_dir() / "stewart_beams.toml").read_text()
+    source = (CHAIN_FIXTURES / "stewart_beams.toml").read_text()
     cases = {
         'after = "u2"': ('after = "u7"', "after"),
         "wall = 0.005": ("wal = 0.005", "wal"),

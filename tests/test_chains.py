@@ -20,8 +20,9 @@ from pkmkit.screw import screw_stiffness
 from pkmkit.spatial.pose import rodrigues, rotation_log
 
 ROOT = Path(__file__).resolve().parents[1]
+FIXTURES = ROOT / "tests" / "fixtures" / "chains"
 CHAPTER = ["rus6", "rus5p", "rus4p", "rus3p"]
-OTHERS = ["stewart", "stewart_beams", "rus6_beams", "hexaglide", "tricept"]
+OTHERS = ["stewart", "stewart_beams", "rus6_beams", "hexaglide", "tricept", "head3prs", "exechon"]
 
 
 def _rel(a, b):
@@ -164,18 +165,23 @@ def test_rotation_log_inverts_rodrigues():
 
 
 def test_committed_chain_designs_are_the_generator_output(tmp_path):
-    """models/*_chain.toml, stewart, hexaglide and tricept are scripts/chain_models.py's."""
+    """models/*_chain.toml, rus6_beams and the fixtures of the designs that became
+    architectures are scripts/chain_models.py's."""
+    out, fixtures = tmp_path / "models", tmp_path / "fixtures"
     subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "chain_models.py"), "--out", str(tmp_path)],
+        [
+            sys.executable,
+            str(ROOT / "scripts" / "chain_models.py"),
+            *("--out", str(out), "--fixtures", str(fixtures)),
+        ],
         check=True,
         capture_output=True,
     )
-    for path in sorted(tmp_path.glob("*.toml")):
-        committed = (ROOT / "models" / path.name).read_text()
-        _assert_same_document(tomllib.loads(path.read_text()), tomllib.loads(committed), path.name)
-    assert {p.name for p in tmp_path.glob("*.toml")} <= {
-        p.name for p in (ROOT / "models").iterdir()
-    }
+    for made, committed in ((out, ROOT / "models"), (fixtures, FIXTURES)):
+        for path in sorted(made.glob("*.toml")):
+            text = (committed / path.name).read_text()
+            _assert_same_document(tomllib.loads(path.read_text()), tomllib.loads(text), path.name)
+    assert {p.name for p in fixtures.glob("*.toml")} == {p.name for p in FIXTURES.glob("*.toml")}
 
 
 def _assert_same_document(made, committed, where: str) -> None:

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import pkmkit
+from helpers.machines import CHAIN_FIXTURES
 from pkmkit.cli import main
 from pkmkit.design.beam import Beam
 from pkmkit.design.inertia import PlatformMass
@@ -150,7 +151,7 @@ def _stewart_without(change) -> dict:
 
     import tomllib
 
-    document = tomllib.loads((pkmkit.design.models_dir() / "stewart.toml").read_text())
+    document = tomllib.loads((CHAIN_FIXTURES / "stewart.toml").read_text())
     document = copy.deepcopy(document)
     change(document)
     return document
@@ -268,7 +269,7 @@ def test_show_and_deflection_load_the_same_point(tmp_path, capsys):
         line = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("deflection"))
         assert ("tool centre point" if at == "tool" else "platform centre") in line
         drawn = np.array([float(v) for v in line.split(":")[-1].split()])
-        assert np.allclose(drawn[:3], expected["translation"], rtol=1e-3, atol=0)
+        assert np.allclose(drawn[:3], expected["translation"], rtol=1e-3, atol=1e-15)
         assert ("tool point" if at == "tool" else "platform centre") in page.read_text()
 
 

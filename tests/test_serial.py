@@ -96,7 +96,12 @@ def test_arms_report_and_refusals(tmp_path, capsys):
 
 
 def test_fk_cli_on_chains(capsys):
-    assert main(["fk", "stewart", "--joints", "0.01", "0", "0", "0", "0", "-0.01", "--json"]) == 0
+    """The slides read their lengths: home lengths, two of them changed by 1 cm."""
+    slides = [
+        j.home for leg in load_design("stewart").legs for j in leg.joints if j.name == "slide"
+    ]
+    joints = [v + dv for v, dv in zip(slides, [0.01, 0, 0, 0, 0, -0.01])]
+    assert main(["fk", "stewart", "--joints", *map(str, joints), "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
     assert document["residual"] <= 1e-12
     design = load_design("stewart")

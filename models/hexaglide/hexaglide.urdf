@@ -24,13 +24,13 @@
   <link name="base">
     <inertial>
       <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
-      <mass value="27.56747553525044" />
-      <inertia ixx="2.2400871162018925" ixy="0.0" ixz="0.0" iyy="2.2400871162018925" iyz="0.0" izz="4.4797147744781975" />
+      <mass value="42.29452854198267" />
+      <inertia ixx="5.2725873136310755" ixy="0.0" ixz="0.0" iyy="5.2725873136310755" iyz="0.0" izz="10.544469718453117" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 -0.005" rpy="0.0 0.0 0.0" />
       <geometry>
-        <cylinder radius="0.570087712549569" length="0.01" />
+        <cylinder radius="0.7061309963035027" length="0.01" />
       </geometry>
       <material name="base" />
     </visual>
@@ -50,7 +50,7 @@
     </visual>
   </link>
   <joint name="leg1_actuated_slide" type="prismatic">
-    <origin xyz="-0.45 -0.35 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.5697620123529312 0.35 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg1_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -74,7 +74,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body1" />
     <child link="leg1_body2" />
-    <axis xyz="0.0 -0.9049586611061539 0.4254994966964798" />
+    <axis xyz="0.0 -0.9226092997245888 -0.38573576456131703" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body3">
@@ -95,7 +95,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body2" />
     <child link="leg1_body3" />
-    <axis xyz="0.7110165782252933 -0.2992007129301067 -0.6363445284363743" />
+    <axis xyz="0.7225882796387112 -0.26665090030771704 0.6377801153170675" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body4">
@@ -113,10 +113,10 @@
     </visual>
   </link>
   <joint name="leg1_passive_s1" type="revolute">
-    <origin xyz="0.546418141452981 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.5184589908540809 -0.20904610688211372 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body3" />
     <child link="leg1_body4" />
-    <axis xyz="0.7031752452189963 0.30253719617771546 0.6434406106550401" />
+    <axis xyz="-0.6912786544721078 -0.27872814250948497 0.6666666666666666" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body5">
@@ -137,7 +137,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body4" />
     <child link="leg1_body5" />
-    <axis xyz="0.39521719525316246 -0.9185877032576822 0.0" />
+    <axis xyz="0.0 -0.9226092997245888 -0.38573576456131703" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body6">
@@ -158,7 +158,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body5" />
     <child link="leg1_body6" />
-    <axis xyz="0.5910566327243338 0.25429879345506706 -0.7654960356264878" />
+    <axis xyz="0.7225882796387112 -0.26665090030771704 0.6377801153170675" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_platform">
@@ -169,7 +169,7 @@
     </inertial>
   </link>
   <joint name="leg1_platform_frame" type="fixed">
-    <origin xyz="-0.09641814145298089 0.11490666646784671 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.05130302149885032 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body6" />
     <child link="leg1_platform" />
   </joint>
@@ -188,7 +188,7 @@
     </visual>
   </link>
   <joint name="leg2_actuated_slide" type="prismatic">
-    <origin xyz="0.45 -0.35 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.5697620123529312 0.35 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg2_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -212,7 +212,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body1" />
     <child link="leg2_body2" />
-    <axis xyz="0.0 -0.9049586611061539 0.4254994966964798" />
+    <axis xyz="0.0 -0.9226092997245888 -0.38573576456131703" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body3">
@@ -233,7 +233,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body2" />
     <child link="leg2_body3" />
-    <axis xyz="0.7110165782252933 0.2992007129301067 0.6363445284363743" />
+    <axis xyz="0.7225882796387112 0.26665090030771704 -0.6377801153170675" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body4">
@@ -251,10 +251,10 @@
     </visual>
   </link>
   <joint name="leg2_passive_s1" type="revolute">
-    <origin xyz="-0.546418141452981 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.5184589908540809 -0.20904610688211372 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body3" />
     <child link="leg2_body4" />
-    <axis xyz="-0.7031752452189963 0.30253719617771546 0.6434406106550401" />
+    <axis xyz="0.6912786544721078 -0.27872814250948497 0.6666666666666666" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body5">
@@ -275,7 +275,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body4" />
     <child link="leg2_body5" />
-    <axis xyz="0.39521719525316246 0.9185877032576822 0.0" />
+    <axis xyz="0.0 -0.9226092997245888 -0.38573576456131703" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body6">
@@ -296,7 +296,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body5" />
     <child link="leg2_body6" />
-    <axis xyz="-0.5910566327243338 0.25429879345506706 -0.7654960356264878" />
+    <axis xyz="0.7225882796387112 0.26665090030771704 -0.6377801153170675" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_platform">
@@ -307,7 +307,7 @@
     </inertial>
   </link>
   <joint name="leg2_platform_frame" type="fixed">
-    <origin xyz="0.09641814145298092 0.11490666646784668 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.051303021498850306 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body6" />
     <child link="leg2_platform" />
   </joint>
@@ -326,7 +326,7 @@
     </visual>
   </link>
   <joint name="leg3_actuated_slide" type="prismatic">
-    <origin xyz="-0.45 0.0 0.1" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.7061309963035027 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg3_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -350,7 +350,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body1" />
     <child link="leg3_body2" />
-    <axis xyz="0.0 -0.9431549285191623 0.33235339747024406" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270393" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body3">
@@ -371,7 +371,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body2" />
     <child link="leg3_body3" />
-    <axis xyz="0.6458792248196733 -0.2537317457153681 -0.7200418238981469" />
+    <axis xyz="0.6675706644458893 -0.038734216512563896 0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body4">
@@ -389,10 +389,10 @@
     </visual>
   </link>
   <joint name="leg3_passive_s1" type="revolute">
-    <origin xyz="0.5013030214988503 0.14095389311788625 0.4" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.5584098333516716 -0.026047226650039557 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body3" />
     <child link="leg3_body4" />
-    <axis xyz="0.7634396026840224 0.21466015472426597 0.6091641741168108" />
+    <axis xyz="-0.7445464444688954 -0.03472963553338607 0.6666666666666665" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body5">
@@ -413,7 +413,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body4" />
     <child link="leg3_body5" />
-    <axis xyz="0.27067869709786496 -0.9626697475964446 0.0" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270393" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body6">
@@ -434,7 +434,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body5" />
     <child link="leg3_body6" />
-    <axis xyz="0.5864239217418269 0.1648877649686353 -0.7930441406205483" />
+    <axis xyz="0.6675706644458893 -0.038734216512563896 0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_platform">
@@ -445,7 +445,7 @@
     </inertial>
   </link>
   <joint name="leg3_platform_frame" type="fixed">
-    <origin xyz="-0.05130302149885032 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.1477211629518312 0.026047226650039557 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body6" />
     <child link="leg3_platform" />
   </joint>
@@ -464,7 +464,7 @@
     </visual>
   </link>
   <joint name="leg4_actuated_slide" type="prismatic">
-    <origin xyz="0.45 0.0 0.1" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.7061309963035027 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg4_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -488,7 +488,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body1" />
     <child link="leg4_body2" />
-    <axis xyz="0.0 -0.9978865377142608 -0.06498044204716649" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270395" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body3">
@@ -509,7 +509,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body2" />
     <child link="leg4_body3" />
-    <axis xyz="0.7984259715448095 -0.0391242686089263 0.6008204886391141" />
+    <axis xyz="0.6675706644458893 0.03873421651256391 -0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body4">
@@ -527,10 +527,10 @@
     </visual>
   </link>
   <joint name="leg4_passive_s1" type="revolute">
-    <origin xyz="-0.3022788370481688 -0.026047226650039557 0.4" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.5584098333516716 -0.02604722665003957 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body3" />
     <child link="leg4_body4" />
-    <axis xyz="-0.602092989464856 -0.0518820725729201 0.7967385283659949" />
+    <axis xyz="0.7445464444688954 -0.03472963553338609 0.6666666666666665" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body5">
@@ -551,7 +551,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body4" />
     <child link="leg4_body5" />
-    <axis xyz="-0.08585139248942557 0.9963079536005053 0.0" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270395" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body6">
@@ -572,7 +572,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body5" />
     <child link="leg4_body6" />
-    <axis xyz="-0.7937969327510025 -0.06840111211019635 -0.6043241823865639" />
+    <axis xyz="0.6675706644458893 0.03873421651256391 -0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_platform">
@@ -583,7 +583,7 @@
     </inertial>
   </link>
   <joint name="leg4_platform_frame" type="fixed">
-    <origin xyz="-0.1477211629518312 0.026047226650039557 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.1477211629518312 0.02604722665003957 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body6" />
     <child link="leg4_platform" />
   </joint>
@@ -602,7 +602,7 @@
     </visual>
   </link>
   <joint name="leg5_actuated_slide" type="prismatic">
-    <origin xyz="-0.45 0.35 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.6035977196387944 -0.35 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg5_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -626,7 +626,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body1" />
     <child link="leg5_body2" />
-    <axis xyz="0.0 -0.7991958211253215 -0.6010707441689565" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body3">
@@ -647,7 +647,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body2" />
     <child link="leg5_body3" />
-    <axis xyz="0.900410104894066 0.2614910886237329 -0.34768384140628705" />
+    <axis xyz="0.7366819008636077 -0.2877395403370621 -0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body4">
@@ -665,10 +665,10 @@
     </visual>
   </link>
   <joint name="leg5_passive_s1" type="revolute">
-    <origin xyz="0.3022788370481688 -0.37604722665003953 0.5" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.5071795781858135 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body3" />
     <child link="leg5_body4" />
-    <axis xyz="0.4350421163573213 -0.5412101718059245 0.71960399313035" />
+    <axis xyz="0.6762394375810847 0.3134577780428711 0.6666666666666667" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body5">
@@ -689,7 +689,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body4" />
     <child link="leg5_body5" />
-    <axis xyz="-0.779409716547031 -0.6265145598883374 0.0" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body6">
@@ -710,7 +710,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body5" />
     <child link="leg5_body6" />
-    <axis xyz="0.4508423790499512 -0.5608663443118376 -0.6943846866621234" />
+    <axis xyz="0.7366819008636077 -0.2877395403370621 -0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_platform">
@@ -721,7 +721,7 @@
     </inertial>
   </link>
   <joint name="leg5_platform_frame" type="fixed">
-    <origin xyz="0.1477211629518312 0.02604722665003957 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.09641814145298092 0.11490666646784668 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body6" />
     <child link="leg5_platform" />
   </joint>
@@ -740,7 +740,7 @@
     </visual>
   </link>
   <joint name="leg6_actuated_slide" type="prismatic">
-    <origin xyz="0.45 0.35 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.6035977196387944 -0.35 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg6_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -764,7 +764,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body1" />
     <child link="leg6_body2" />
-    <axis xyz="0.0 -0.9226092997245889 -0.385735764561317" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body3">
@@ -785,7 +785,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body2" />
     <child link="leg6_body3" />
-    <axis xyz="0.7340944411819955 -0.26193286232584845 0.6264954325926743" />
+    <axis xyz="0.7366819008636077 0.2877395403370621 0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body4">
@@ -803,10 +803,10 @@
     </visual>
   </link>
   <joint name="leg6_passive_s1" type="revolute">
-    <origin xyz="-0.5013030214988503 -0.20904610688211372 0.5" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.5071795781858135 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body3" />
     <child link="leg6_body4" />
-    <axis xyz="-0.6790473852579758 -0.28316648052954974 0.6772823583106342" />
+    <axis xyz="-0.6762394375810847 0.3134577780428711 0.6666666666666667" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body5">
@@ -827,7 +827,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body4" />
     <child link="leg6_body5" />
-    <axis xyz="-0.38488182204117344 0.9229658623493432 0.0" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body6">
@@ -848,7 +848,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body5" />
     <child link="leg6_body6" />
-    <axis xyz="-0.6251084958921714 -0.2606736681029398 -0.7357231864778938" />
+    <axis xyz="0.7366819008636077 0.2877395403370621 0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_platform">
@@ -859,7 +859,7 @@
     </inertial>
   </link>
   <joint name="leg6_platform_frame" type="fixed">
-    <origin xyz="0.051303021498850306 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.09641814145298089 0.11490666646784671 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body6" />
     <child link="leg6_platform" />
   </joint>

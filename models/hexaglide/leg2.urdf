@@ -43,7 +43,7 @@
     </visual>
   </link>
   <joint name="leg2_actuated_slide" type="prismatic">
-    <origin xyz="0.45 -0.35 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.5697620123529312 0.35 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg2_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -67,7 +67,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body1" />
     <child link="leg2_body2" />
-    <axis xyz="0.0 -0.9049586611061539 0.4254994966964798" />
+    <axis xyz="0.0 -0.9226092997245888 -0.38573576456131703" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body3">
@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body2" />
     <child link="leg2_body3" />
-    <axis xyz="0.7110165782252933 0.2992007129301067 0.6363445284363743" />
+    <axis xyz="0.7225882796387112 0.26665090030771704 -0.6377801153170675" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body4">
@@ -106,10 +106,10 @@
     </visual>
   </link>
   <joint name="leg2_passive_s1" type="revolute">
-    <origin xyz="-0.546418141452981 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.5184589908540809 -0.20904610688211372 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body3" />
     <child link="leg2_body4" />
-    <axis xyz="-0.7031752452189963 0.30253719617771546 0.6434406106550401" />
+    <axis xyz="0.6912786544721078 -0.27872814250948497 0.6666666666666666" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body5">
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body4" />
     <child link="leg2_body5" />
-    <axis xyz="0.39521719525316246 0.9185877032576822 0.0" />
+    <axis xyz="0.0 -0.9226092997245888 -0.38573576456131703" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body6">
@@ -151,7 +151,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body5" />
     <child link="leg2_body6" />
-    <axis xyz="-0.5910566327243338 0.25429879345506706 -0.7654960356264878" />
+    <axis xyz="0.7225882796387112 0.26665090030771704 -0.6377801153170675" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_platform">
@@ -162,7 +162,7 @@
     </inertial>
   </link>
   <joint name="leg2_platform_frame" type="fixed">
-    <origin xyz="0.09641814145298092 0.11490666646784668 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.051303021498850306 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body6" />
     <child link="leg2_platform" />
   </joint>

@@ -43,7 +43,7 @@
     </visual>
   </link>
   <joint name="leg3_actuated_slide" type="prismatic">
-    <origin xyz="-0.45 0.0 0.1" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.7061309963035027 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg3_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -67,7 +67,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body1" />
     <child link="leg3_body2" />
-    <axis xyz="0.0 -0.9431549285191623 0.33235339747024406" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270393" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body3">
@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body2" />
     <child link="leg3_body3" />
-    <axis xyz="0.6458792248196733 -0.2537317457153681 -0.7200418238981469" />
+    <axis xyz="0.6675706644458893 -0.038734216512563896 0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body4">
@@ -106,10 +106,10 @@
     </visual>
   </link>
   <joint name="leg3_passive_s1" type="revolute">
-    <origin xyz="0.5013030214988503 0.14095389311788625 0.4" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.5584098333516716 -0.026047226650039557 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body3" />
     <child link="leg3_body4" />
-    <axis xyz="0.7634396026840224 0.21466015472426597 0.6091641741168108" />
+    <axis xyz="-0.7445464444688954 -0.03472963553338607 0.6666666666666665" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body5">
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body4" />
     <child link="leg3_body5" />
-    <axis xyz="0.27067869709786496 -0.9626697475964446 0.0" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270393" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body6">
@@ -151,7 +151,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body5" />
     <child link="leg3_body6" />
-    <axis xyz="0.5864239217418269 0.1648877649686353 -0.7930441406205483" />
+    <axis xyz="0.6675706644458893 -0.038734216512563896 0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_platform">
@@ -162,7 +162,7 @@
     </inertial>
   </link>
   <joint name="leg3_platform_frame" type="fixed">
-    <origin xyz="-0.05130302149885032 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.1477211629518312 0.026047226650039557 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body6" />
     <child link="leg3_platform" />
   </joint>

@@ -43,7 +43,7 @@
     </visual>
   </link>
   <joint name="leg4_actuated_slide" type="prismatic">
-    <origin xyz="0.45 0.0 0.1" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.7061309963035027 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg4_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -67,7 +67,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body1" />
     <child link="leg4_body2" />
-    <axis xyz="0.0 -0.9978865377142608 -0.06498044204716649" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270395" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body3">
@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body2" />
     <child link="leg4_body3" />
-    <axis xyz="0.7984259715448095 -0.0391242686089263 0.6008204886391141" />
+    <axis xyz="0.6675706644458893 0.03873421651256391 -0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body4">
@@ -106,10 +106,10 @@
     </visual>
   </link>
   <joint name="leg4_passive_s1" type="revolute">
-    <origin xyz="-0.3022788370481688 -0.026047226650039557 0.4" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.5584098333516716 -0.02604722665003957 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body3" />
     <child link="leg4_body4" />
-    <axis xyz="-0.602092989464856 -0.0518820725729201 0.7967385283659949" />
+    <axis xyz="0.7445464444688954 -0.03472963553338609 0.6666666666666665" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body5">
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body4" />
     <child link="leg4_body5" />
-    <axis xyz="-0.08585139248942557 0.9963079536005053 0.0" />
+    <axis xyz="0.0 -0.9986458395682005 -0.05202390905270395" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body6">
@@ -151,7 +151,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body5" />
     <child link="leg4_body6" />
-    <axis xyz="-0.7937969327510025 -0.06840111211019635 -0.6043241823865639" />
+    <axis xyz="0.6675706644458893 0.03873421651256391 -0.7435382091341587" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_platform">
@@ -162,7 +162,7 @@
     </inertial>
   </link>
   <joint name="leg4_platform_frame" type="fixed">
-    <origin xyz="-0.1477211629518312 0.026047226650039557 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.1477211629518312 0.02604722665003957 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body6" />
     <child link="leg4_platform" />
   </joint>

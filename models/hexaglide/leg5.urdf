@@ -43,7 +43,7 @@
     </visual>
   </link>
   <joint name="leg5_actuated_slide" type="prismatic">
-    <origin xyz="-0.45 0.35 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.6035977196387944 -0.35 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg5_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -67,7 +67,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body1" />
     <child link="leg5_body2" />
-    <axis xyz="0.0 -0.7991958211253215 -0.6010707441689565" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body3">
@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body2" />
     <child link="leg5_body3" />
-    <axis xyz="0.900410104894066 0.2614910886237329 -0.34768384140628705" />
+    <axis xyz="0.7366819008636077 -0.2877395403370621 -0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body4">
@@ -106,10 +106,10 @@
     </visual>
   </link>
   <joint name="leg5_passive_s1" type="revolute">
-    <origin xyz="0.3022788370481688 -0.37604722665003953 0.5" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.5071795781858135 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body3" />
     <child link="leg5_body4" />
-    <axis xyz="0.4350421163573213 -0.5412101718059245 0.71960399313035" />
+    <axis xyz="0.6762394375810847 0.3134577780428711 0.6666666666666667" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body5">
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body4" />
     <child link="leg5_body5" />
-    <axis xyz="-0.779409716547031 -0.6265145598883374 0.0" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_body6">
@@ -151,7 +151,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body5" />
     <child link="leg5_body6" />
-    <axis xyz="0.4508423790499512 -0.5608663443118376 -0.6943846866621234" />
+    <axis xyz="0.7366819008636077 -0.2877395403370621 -0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg5_platform">
@@ -162,7 +162,7 @@
     </inertial>
   </link>
   <joint name="leg5_platform_frame" type="fixed">
-    <origin xyz="0.1477211629518312 0.02604722665003957 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.09641814145298092 0.11490666646784668 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg5_body6" />
     <child link="leg5_platform" />
   </joint>

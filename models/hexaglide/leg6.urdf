@@ -43,7 +43,7 @@
     </visual>
   </link>
   <joint name="leg6_actuated_slide" type="prismatic">
-    <origin xyz="0.45 0.35 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.6035977196387944 -0.35 0.0" rpy="0.0 0.0 0.0" />
     <parent link="base" />
     <child link="leg6_body1" />
     <axis xyz="1.0 0.0 0.0" />
@@ -67,7 +67,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body1" />
     <child link="leg6_body2" />
-    <axis xyz="0.0 -0.9226092997245889 -0.385735764561317" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body3">
@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body2" />
     <child link="leg6_body3" />
-    <axis xyz="0.7340944411819955 -0.26193286232584845 0.6264954325926743" />
+    <axis xyz="0.7366819008636077 0.2877395403370621 0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body4">
@@ -106,10 +106,10 @@
     </visual>
   </link>
   <joint name="leg6_passive_s1" type="revolute">
-    <origin xyz="-0.5013030214988503 -0.20904610688211372 0.5" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.5071795781858135 0.23509333353215328 0.5" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body3" />
     <child link="leg6_body4" />
-    <axis xyz="-0.6790473852579758 -0.28316648052954974 0.6772823583106342" />
+    <axis xyz="-0.6762394375810847 0.3134577780428711 0.6666666666666667" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body5">
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body4" />
     <child link="leg6_body5" />
-    <axis xyz="-0.38488182204117344 0.9229658623493432 0.0" />
+    <axis xyz="0.0 -0.9049586611061537 0.4254994966964798" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body6">
@@ -151,7 +151,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body5" />
     <child link="leg6_body6" />
-    <axis xyz="-0.6251084958921714 -0.2606736681029398 -0.7357231864778938" />
+    <axis xyz="0.7366819008636077 0.2877395403370621 0.6119687360205569" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_platform">
@@ -162,7 +162,7 @@
     </inertial>
   </link>
   <joint name="leg6_platform_frame" type="fixed">
-    <origin xyz="0.051303021498850306 -0.14095389311788625 0.0" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.09641814145298089 0.11490666646784671 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body6" />
     <child link="leg6_platform" />
   </joint>

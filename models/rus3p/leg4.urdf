@@ -120,7 +120,7 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
     <parent link="leg4_cross" />
     <child link="leg4_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -183,7 +183,7 @@
     </inertial>
   </link>
   <joint name="leg4_platform_frame" type="fixed">
-    <origin xyz="0.026689124923144045 -0.016958157164256298 -0.05099128863275759" rpy="0.5767482939997267 1.3177026867153891 1.2428980666401155" />
+    <origin xyz="0.026689124923144042 -0.01695815716425629 -0.050991288632757585" rpy="0.5767482939997268 1.3177026867153891 1.242898066640116" />
     <parent link="leg4_sph_body" />
     <child link="leg4_platform" />
   </joint>

@@ -120,7 +120,7 @@
     </visual>
   </link>
   <joint name="leg6_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364838 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.150588315067156" />
     <parent link="leg6_cross" />
     <child link="leg6_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -183,7 +183,7 @@
     </inertial>
   </link>
   <joint name="leg6_platform_frame" type="fixed">
-    <origin xyz="0.02668912492314405 -0.0169581571642563 -0.05099128863275758" rpy="-1.3433113848567177 -0.3745148387941473 -1.004023836092051" />
+    <origin xyz="0.026689124923144056 -0.016958157164256298 -0.0509912886327576" rpy="-1.343311384856718 -0.3745148387941474 -1.0040238360920508" />
     <parent link="leg6_sph_body" />
     <child link="leg6_platform" />
   </joint>

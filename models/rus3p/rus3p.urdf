@@ -127,7 +127,7 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648373 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
     <parent link="leg2_cross" />
     <child link="leg2_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -244,7 +244,7 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
     <parent link="leg4_cross" />
     <child link="leg4_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -361,7 +361,7 @@
     </visual>
   </link>
   <joint name="leg6_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364838 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.150588315067156" />
     <parent link="leg6_cross" />
     <child link="leg6_link2" />
     <axis xyz="0.0 1.0 0.0" />

@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body2" />
     <child link="leg6_body3" />
-    <axis xyz="0.8478066184436093 0.1939089103057626 0.49358208256301617" />
+    <axis xyz="0.847806618443609 0.19390891030576257 0.49358208256301656" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body4">
@@ -106,7 +106,7 @@
     </visual>
   </link>
   <joint name="leg6_passive_hooke1" type="revolute">
-    <origin xyz="-0.22133237352644328 -0.05062276990086423 0.40006163974657105" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.22133237352644344 -0.050622769900864284 0.40006163974657094" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body3" />
     <child link="leg6_body4" />
     <axis xyz="0.22296088871993713 -0.9748273909268327 0.0" />
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body4" />
     <child link="leg6_body5" />
-    <axis xyz="-0.7851616492267828 -0.1795808578316348 0.5926819552541926" />
+    <axis xyz="-0.7851616492267826 -0.17958085783163477 0.5926819552541929" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body6">
@@ -148,10 +148,10 @@
     </visual>
   </link>
   <joint name="leg6_passive_sph1" type="revolute">
-    <origin xyz="0.17989058125628113 0.1373822886470395 0.279938360253429" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.1798905812562813 0.13738228864703955 0.2799383602534291" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body5" />
     <child link="leg6_body6" />
-    <axis xyz="0.49969605904522585 0.381617468463999 0.7776065562595258" />
+    <axis xyz="0.49969605904522607 0.38161746846399897 0.7776065562595257" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body7">
@@ -172,7 +172,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body6" />
     <child link="leg6_body7" />
-    <axis xyz="0.6069451348973406 -0.7947437343096511 0.0" />
+    <axis xyz="0.6069451348973403 -0.7947437343096512 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_body8">
@@ -193,7 +193,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg6_body7" />
     <child link="leg6_body8" />
-    <axis xyz="0.6179979383453632 0.4719645161859942 -0.6287511778614822" />
+    <axis xyz="0.6179979383453633 0.471964516185994 -0.6287511778614823" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg6_platform">

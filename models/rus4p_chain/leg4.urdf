@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body2" />
     <child link="leg4_body3" />
-    <axis xyz="-0.25597326687685557 -0.8311765242216277 0.49358208256301617" />
+    <axis xyz="-0.25597326687685545 -0.8311765242216275 0.4935820825630165" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body4">
@@ -106,7 +106,7 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke1" type="revolute">
-    <origin xyz="0.06682558201913881 0.2169908431042384 0.40006163974657105" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.06682558201913887 0.21699084310423858 0.40006163974657094" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body3" />
     <child link="leg4_body4" />
     <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body4" />
     <child link="leg4_body5" />
-    <axis xyz="0.23705923969779344 0.7697603632234978 0.5926819552541925" />
+    <axis xyz="0.2370592396977934 0.7697603632234977 0.5926819552541928" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body6">
@@ -148,10 +148,10 @@
     </visual>
   </link>
   <joint name="leg4_passive_sph1" type="revolute">
-    <origin xyz="0.029031261370242263 -0.22448095759300796 0.279938360253429" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.029031261370242208 -0.22448095759300812 0.2799383602534291" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body5" />
     <child link="leg4_body6" />
-    <axis xyz="0.08064239269511747 -0.6235582155361338 0.7776065562595258" />
+    <axis xyz="0.08064239269511729 -0.623558215536134 0.7776065562595257" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body7">
@@ -172,7 +172,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body6" />
     <child link="leg4_body7" />
-    <axis xyz="-0.9917408308593383 -0.12825803836964503 0.0" />
+    <axis xyz="-0.9917408308593384 -0.12825803836964472 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body8">
@@ -193,7 +193,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body7" />
     <child link="leg4_body8" />
-    <axis xyz="0.0997342915292218 -0.7711841721864909 -0.628751177861482" />
+    <axis xyz="0.09973429152922152 -0.7711841721864908 -0.6287511778614823" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_platform">

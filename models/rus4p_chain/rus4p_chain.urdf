@@ -275,7 +275,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body2" />
     <child link="leg2_body3" />
-    <axis xyz="-0.5918333515667538 0.6372676139158645 0.4935820825630161" />
+    <axis xyz="-0.5918333515667535 0.6372676139158643 0.4935820825630165" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body4">
@@ -293,7 +293,7 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke1" type="revolute">
-    <origin xyz="0.15450679150730443 -0.166368073203374 0.400061639746571" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.15450679150730454 -0.1663680732033741 0.4000616397465709" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body3" />
     <child link="leg2_body4" />
     <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
@@ -317,7 +317,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body4" />
     <child link="leg2_body5" />
-    <axis xyz="0.5481024095289893 -0.5901795053918625 0.5926819552541925" />
+    <axis xyz="0.5481024095289891 -0.5901795053918625 0.5926819552541926" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body6">
@@ -335,10 +335,10 @@
     </visual>
   </link>
   <joint name="leg2_passive_sph1" type="revolute">
-    <origin xyz="-0.20892184262652327 0.08709866894596831 0.27993836025342905" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.20892184262652339 0.08709866894596842 0.27993836025342916" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body5" />
     <child link="leg2_body6" />
-    <axis xyz="-0.580338451740343 0.24194074707213442 0.7776065562595259" />
+    <axis xyz="-0.580338451740343 0.24194074707213462 0.7776065562595258" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body7">
@@ -359,7 +359,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body6" />
     <child link="leg2_body7" />
-    <axis xyz="0.3847956959619972 0.9230017726792957 0.0" />
+    <axis xyz="0.3847956959619974 0.9230017726792956 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body8">
@@ -380,7 +380,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body7" />
     <child link="leg2_body8" />
-    <axis xyz="-0.7177322298745848 0.29921965600049616 -0.6287511778614819" />
+    <axis xyz="-0.7177322298745847 0.2992196560004963 -0.628751177861482" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_platform">
@@ -455,7 +455,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body2" />
     <child link="leg4_body3" />
-    <axis xyz="-0.25597326687685557 -0.8311765242216277 0.49358208256301617" />
+    <axis xyz="-0.25597326687685545 -0.8311765242216275 0.4935820825630165" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body4">
@@ -473,7 +473,7 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke1" type="revolute">
-    <origin xyz="0.06682558201913881 0.2169908431042384 0.40006163974657105" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.06682558201913887 0.21699084310423858 0.40006163974657094" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body3" />
     <child link="leg4_body4" />
     <axis xyz="-0.9557057292075098 0.29432390178159484 0.0" />
@@ -497,7 +497,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body4" />
     <child link="leg4_body5" />
-    <axis xyz="0.23705923969779344 0.7697603632234978 0.5926819552541925" />
+    <axis xyz="0.2370592396977934 0.7697603632234977 0.5926819552541928" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body6">
@@ -515,10 +515,10 @@
     </visual>
   </link>
   <joint name="leg4_passive_sph1" type="revolute">
-    <origin xyz="0.029031261370242263 -0.22448095759300796 0.279938360253429" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.029031261370242208 -0.22448095759300812 0.2799383602534291" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body5" />
     <child link="leg4_body6" />
-    <axis xyz="0.08064239269511747 -0.6235582155361338 0.7776065562595258" />
+    <axis xyz="0.08064239269511729 -0.623558215536134 0.7776065562595257" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body7">
@@ -539,7 +539,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body6" />
     <child link="leg4_body7" />
-    <axis xyz="-0.9917408308593383 -0.12825803836964503 0.0" />
+    <axis xyz="-0.9917408308593384 -0.12825803836964472 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_body8">
@@ -560,7 +560,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg4_body7" />
     <child link="leg4_body8" />
-    <axis xyz="0.0997342915292218 -0.7711841721864909 -0.628751177861482" />
+    <axis xyz="0.09973429152922152 -0.7711841721864908 -0.6287511778614823" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg4_platform">

@@ -120,7 +120,7 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648373 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
     <parent link="leg2_cross" />
     <child link="leg2_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -183,7 +183,7 @@
     </inertial>
   </link>
   <joint name="leg2_platform_frame" type="fixed">
-    <origin xyz="0.026689124923144042 -0.01695815716425631 -0.05099128863275758" rpy="1.304724618681423 -0.6464059869867942 2.3847536098458475" />
+    <origin xyz="0.02668912492314405 -0.016958157164256308 -0.05099128863275759" rpy="1.304724618681423 -0.6464059869867943 2.3847536098458475" />
     <parent link="leg2_sph_body" />
     <child link="leg2_platform" />
   </joint>

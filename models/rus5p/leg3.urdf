@@ -120,7 +120,7 @@
     </visual>
   </link>
   <joint name="leg3_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671556" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671556" />
     <parent link="leg3_cross" />
     <child link="leg3_link2" />
     <axis xyz="0.0 1.0 0.0" />

@@ -244,7 +244,7 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648373 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
     <parent link="leg2_cross" />
     <child link="leg2_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -361,7 +361,7 @@
     </visual>
   </link>
   <joint name="leg3_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671556" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671556" />
     <parent link="leg3_cross" />
     <child link="leg3_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -478,7 +478,7 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
     <parent link="leg4_cross" />
     <child link="leg4_link2" />
     <axis xyz="0.0 1.0 0.0" />

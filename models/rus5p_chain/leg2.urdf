@@ -88,7 +88,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body2" />
     <child link="leg2_body3" />
-    <axis xyz="-0.5918333515667538 0.6372676139158645 0.4935820825630161" />
+    <axis xyz="-0.5918333515667535 0.6372676139158643 0.4935820825630165" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body4">
@@ -106,7 +106,7 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke1" type="revolute">
-    <origin xyz="0.15450679150730443 -0.166368073203374 0.400061639746571" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.15450679150730454 -0.1663680732033741 0.4000616397465709" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body3" />
     <child link="leg2_body4" />
     <axis xyz="0.732744840487572 0.6805034891452378 0.0" />
@@ -130,7 +130,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body4" />
     <child link="leg2_body5" />
-    <axis xyz="0.5481024095289893 -0.5901795053918625 0.5926819552541925" />
+    <axis xyz="0.5481024095289891 -0.5901795053918625 0.5926819552541926" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body6">
@@ -148,10 +148,10 @@
     </visual>
   </link>
   <joint name="leg2_passive_sph1" type="revolute">
-    <origin xyz="-0.20892184262652327 0.08709866894596831 0.27993836025342905" rpy="0.0 0.0 0.0" />
+    <origin xyz="-0.20892184262652339 0.08709866894596842 0.27993836025342916" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body5" />
     <child link="leg2_body6" />
-    <axis xyz="-0.580338451740343 0.24194074707213442 0.7776065562595259" />
+    <axis xyz="-0.580338451740343 0.24194074707213462 0.7776065562595258" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body7">
@@ -172,7 +172,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body6" />
     <child link="leg2_body7" />
-    <axis xyz="0.3847956959619972 0.9230017726792957 0.0" />
+    <axis xyz="0.3847956959619974 0.9230017726792956 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body8">
@@ -193,7 +193,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body7" />
     <child link="leg2_body8" />
-    <axis xyz="-0.7177322298745848 0.29921965600049616 -0.6287511778614819" />
+    <axis xyz="-0.7177322298745847 0.2992196560004963 -0.628751177861482" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_platform">

@@ -190,7 +190,7 @@
     </inertial>
   </link>
   <joint name="leg1_platform_frame" type="fixed">
-    <origin xyz="0.0016042840864860762 0.016153666183861735 -0.05776231765944133" rpy="-1.2128560740312855 -0.963452786373814 -1.1551648025549657" />
+    <origin xyz="0.0016042840864860762 0.016153666183861735 -0.05776231765944133" rpy="-1.2128560740312853 -0.963452786373814 -1.1551648025549657" />
     <parent link="leg1_sph_body" />
     <child link="leg1_platform" />
   </joint>
@@ -286,7 +286,7 @@
     </visual>
   </link>
   <joint name="leg2_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648373 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.26364205413648356 -1.1505883150671559" />
     <parent link="leg2_cross" />
     <child link="leg2_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -403,7 +403,7 @@
     </visual>
   </link>
   <joint name="leg3_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671556" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671556" />
     <parent link="leg3_cross" />
     <child link="leg3_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -520,7 +520,7 @@
     </visual>
   </link>
   <joint name="leg4_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364836 -1.1505883150671559" />
     <parent link="leg4_cross" />
     <child link="leg4_link2" />
     <axis xyz="0.0 1.0 0.0" />
@@ -754,7 +754,7 @@
     </visual>
   </link>
   <joint name="leg6_passive_hooke2" type="revolute">
-    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364838 -1.1505883150671552" />
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.2636420541364837 -1.150588315067156" />
     <parent link="leg6_cross" />
     <child link="leg6_link2" />
     <axis xyz="0.0 1.0 0.0" />

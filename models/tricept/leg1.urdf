@@ -137,7 +137,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body4" />
     <child link="leg1_body5" />
-    <axis xyz="0.0 0.9610693039298835 0.2763074248798415" />
+    <axis xyz="1.0 -6.123233995736766e-17 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_body6">
@@ -158,7 +158,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg1_body5" />
     <child link="leg1_body6" />
-    <axis xyz="-1.0 4.6748315539684636e-18 -1.6260283665977266e-17" />
+    <axis xyz="5.884852234082533e-17 0.9610693039298835 0.2763074248798415" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg1_platform">

@@ -74,7 +74,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body1" />
     <child link="leg2_body2" />
-    <axis xyz="-0.8323104320007068 -0.48053465196494183 0.2763074248798415" />
+    <axis xyz="-0.8323104320007066 -0.4805346519649418 0.27630742487984145" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body3">
@@ -137,7 +137,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body4" />
     <child link="leg2_body5" />
-    <axis xyz="0.0 0.9898253866177398 -0.14228739932630008" />
+    <axis xyz="-0.5000000000000001 0.8660254037844387 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_body6">
@@ -158,7 +158,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg2_body5" />
     <child link="leg2_body6" />
-    <axis xyz="-0.9709483277791889 0.03404784495543984 0.23685457360305975" />
+    <axis xyz="-0.8323104320007066 -0.4805346519649418 0.27630742487984145" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg2_platform">

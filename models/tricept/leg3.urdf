@@ -74,7 +74,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body1" />
     <child link="leg3_body2" />
-    <axis xyz="0.8323104320007065 -0.48053465196494216 0.2763074248798415" />
+    <axis xyz="0.8323104320007064 -0.4805346519649421 0.27630742487984145" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body3">
@@ -137,7 +137,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body4" />
     <child link="leg3_body5" />
-    <axis xyz="0.0 0.9898253866177398 -0.1422873993263002" />
+    <axis xyz="-0.5000000000000004 -0.8660254037844385 0.0" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_body6">
@@ -158,7 +158,7 @@
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <parent link="leg3_body5" />
     <child link="leg3_body6" />
-    <axis xyz="-0.9709483277791889 -0.03404784495543986 -0.23685457360305975" />
+    <axis xyz="0.8323104320007064 -0.4805346519649421 0.27630742487984145" />
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
   </joint>
   <link name="leg3_platform">

@@ -32,8 +32,11 @@ class Case:
 
 def _edited(base: str, old: str, new: str | None, tmp: Path) -> Path:
     """A copy of a bundled design with ``old`` replaced by ``new`` (None: cut from
-    ``old`` to the end of the file)."""
-    text = (models_dir() / f"{base}.toml").read_text(encoding="utf-8")
+    ``old`` to the end of the file); of its joint-by-joint fixture where it has one (the
+    designs that became architectures)."""
+    fixture = Path(__file__).resolve().parents[1] / "fixtures" / "chains" / f"{base}.toml"
+    source = fixture if fixture.exists() else models_dir() / f"{base}.toml"
+    text = source.read_text(encoding="utf-8")
     assert old in text, old
     path = tmp / f"bad_{base}.toml"
     edited = text[: text.index(old)] if new is None else text.replace(old, new, 1)

@@ -19,6 +19,7 @@ from helpers.corpus import (
     model_case,
     stiffness_case,
 )
+from helpers.machines import CHAIN_FIXTURES
 from pkmkit import (
     InvalidDesign,
     InvalidParameter,
@@ -318,7 +319,7 @@ _U1 = 'name = "u1"\ntype = "revolute"\naxis = [-0.616396948321556, -0.7874355860
 
 def _all_passive(tmp: Path) -> Path:
     """The Stewart platform with no actuated joint at all."""
-    text = (models_dir() / "stewart.toml").read_text(encoding="utf-8")
+    text = (CHAIN_FIXTURES / "stewart.toml").read_text(encoding="utf-8")
     return _written(tmp / "no_motor.toml", text.replace('role = "actuated"', 'role = "passive"'))
 
 

@@ -4,6 +4,7 @@ in ``conftest.py``)."""
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -124,3 +125,7 @@ STIFFNESS_JSON_KEYS = {
     "warnings",
 }
 """The keys of `pkmkit stiffness --json`, for every kind of design."""
+
+
+CHAIN_FIXTURES = Path(__file__).resolve().parents[1] / "fixtures" / "chains"
+"""The joint-by-joint files of the designs that became architectures."""

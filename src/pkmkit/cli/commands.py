@@ -492,7 +492,7 @@ def cmd_check(args: argparse.Namespace) -> None:
     J_c = closures.closed_loop_jacobian(None, legs)
     print(
         f"{args.models}: {len(legs.legs)} leg models"
-        f"{' (one constraining)' if design.constrained else ''}, "
+        f"{_constraining_note(design)}, "
         f"{len(closures.constraints)} loop closures, {J_c.shape[1]} actuated joints"
     )
     print("every URDF read alike by Pinocchio and yourdfpy (link placements within 1e-12 m)")
@@ -511,6 +511,12 @@ def cmd_check(args: argparse.Namespace) -> None:
             str(args.models),
             f"models disagree with the design (relative gap {gap:.2e})",
         )
+
+
+def _constraining_note(design: Design) -> str:
+    """`` (2 constraining)``: how many legs constrain the platform, if any."""
+    count = len(getattr(design, "constraining_legs", ())) or int(design.constrained)
+    return f" ({count} constraining)" if count else ""
 
 
 def cmd_fk(args: argparse.Namespace) -> None:

@@ -81,24 +81,25 @@ def _spherical(centre: np.ndarray, direction: np.ndarray, first=None) -> list[Jo
     ]
 
 
-def _beams(link: dict | None, pieces: list[tuple[str, str, np.ndarray, np.ndarray]]) -> dict:
-    """``{"beams": [...]}`` for the pieces (name, after, start, end), if a link is given."""
+def _beams(link: dict | None, pieces: list[tuple]) -> dict:
+    """``{"beams": [...]}`` for the pieces (name, after, start, end[, section]), each of
+    the link's section unless it gives its own, if a link is given."""
     if link is None:
         return {}
-    given = {k: v for k, v in link.items() if v is not None}
-    return {
-        "beams": [
-            {"name": name, "after": after, "start": _point(a), "end": _point(b), **given}
-            for name, after, a, b in pieces
-        ]
-    }
+    beams = []
+    for name, after, a, b, *own in pieces:
+        section = own[0] if own else link
+        given = {k: v for k, v in section.items() if v is not None and k != "rod"}
+        beams.append({"name": name, "after": after, "start": _point(a), "end": _point(b), **given})
+    return {"beams": beams}
 
 
 def _strut(link, first: str, base: np.ndarray, tip: np.ndarray) -> dict:
     """A strut with a slide: the body from the base joint to its middle at home, the
-    rod from there to the platform joint."""
+    rod from there to the platform joint (of the link's ``rod`` section, if it has one)."""
     middle = base + 0.5 * (tip - base)
-    return _beams(link, [("body", first, base, middle), ("rod", "slide", middle, tip)])
+    rod = (link or {}).get("rod") or link
+    return _beams(link, [("body", first, base, middle), ("rod", "slide", middle, tip, rod)])
 
 
 def ups_leg(name: str, base, tip, limits, link=None, actuated: bool = True) -> dict:

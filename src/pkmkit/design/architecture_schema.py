@@ -150,6 +150,13 @@ def _schema(kind: str) -> tuple[Table, ...]:
             tuple(k for k in _TABLES["leg.beams"].keys if k.name not in _BEAM_PLACEMENT),
             required=False,
         ),
+        Table(
+            "architecture.link.rod",
+            "The rod of a strut with a slide, where its section differs from the body's: "
+            "the keys of `[architecture.link]`, all of them.",
+            tuple(k for k in _TABLES["leg.beams"].keys if k.name not in _BEAM_PLACEMENT),
+            required=False,
+        ),
         _TABLES["stiffness"],
         _TABLES["workspace"],
         _TABLES["tool"],

@@ -250,8 +250,17 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
     link = None
     if isinstance(data["architecture"], dict) and "link" in data["architecture"]:
         link = check.table(
-            data["architecture"]["link"], check.by_name["architecture.link"], "architecture.link"
+            {k: v for k, v in data["architecture"]["link"].items() if k != "rod"}
+            if isinstance(data["architecture"]["link"], dict)
+            else data["architecture"]["link"],
+            check.by_name["architecture.link"],
+            "architecture.link",
         )
+        rod = data["architecture"]["link"].get("rod")
+        if rod is not None:
+            link["rod"] = check.table(
+                rod, check.by_name["architecture.link.rod"], "architecture.link.rod"
+            )
     kept = ("stiffness", "workspace", "tool", "platform_mass")
     document = {key: data[key] for key in kept if key in data}
     document.update(

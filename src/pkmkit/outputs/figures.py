@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from ..core.validate import check_option
+from ..analysis.parasitic import PARASITIC_UNITS
 from ..spatial.task_space import task_text
 from ..statics.result import QUANTITY_UNITS
 from .maps import WorkspaceMap
@@ -168,6 +169,27 @@ def deflection_figure(workspace_map: WorkspaceMap, microns: np.ndarray, what: st
     draw_panel(fig, ax, m, microns, "|tool displacement|", "µm", "", 0.0)
     fig.suptitle(f"{m.mechanism}: tool deflection under {what}\n{map_setting(m)}", fontsize=10)
     fig.legend(handles=legend_handles(m), loc="outside lower center", ncols=2, fontsize=8)
+    return fig
+
+
+def parasitic_figure(workspace_map: WorkspaceMap) -> Figure:
+    """The parasitic motions of a machine of lower mobility over a map's grid: one panel
+    per motion that its legs' constraints set, from the reference pose (µm, µrad)."""
+    plt = _pyplot()
+    m = workspace_map
+    names = list(m.parasitic)
+    fig, axes = plt.subplots(
+        1, len(names), figsize=(4.6 * len(names), 5.0), layout="constrained", squeeze=False
+    )
+    for ax, name in zip(axes[0], names):
+        unit = PARASITIC_UNITS[name]
+        zero = f"parasitic {name} ≡ 0 over the map"
+        draw_panel(fig, ax, m, m.parasitic[name] * 1e6, f"parasitic {name}", unit, zero, 0.0)
+    fig.suptitle(
+        f"{m.mechanism}: parasitic motion from the reference pose\n{map_setting(m)}",
+        fontsize=10,
+    )
+    fig.legend(handles=legend_handles(m), loc="outside lower center", ncols=3, fontsize=8)
     return fig
 
 

@@ -21,10 +21,11 @@ import numpy as np
 
 from ..analysis.deflection import machine_size, tool_deflections
 from ..analysis.indices import stiffness_indices_batch
+from ..analysis.parasitic import parasitic_batch, parasitic_names
 from ..analysis.workspace import workspace_grid
 from ..core.validate import check_flag_limit
 from ..design.rus import RusDesign
-from ..registry import iter_batches
+from ..registry import iter_batches, route
 from ..spatial.task_space import TASK_UNITS
 from ..statics.result import (
     DEFAULT_FLAG_LIMIT,
@@ -77,6 +78,9 @@ class WorkspaceMap:
             and the tool's displacement per metre of machine
             (:func:`pkmkit.analysis.deflection.machine_size`) under it: above
             :data:`pkmkit.analysis.deflection.LINEAR_LIMIT` the linear model does not hold.
+        parasitic: For a machine of lower mobility, each parasitic motion from the
+            reference pose (m or rad; :mod:`pkmkit.analysis.parasitic`), shape (nv, nu);
+            NaN at gaps.
     """
 
     mechanism: str
@@ -101,6 +105,7 @@ class WorkspaceMap:
     flag_limit: float = DEFAULT_FLAG_LIMIT
     tool_deflection_um: dict[str, np.ndarray] = field(default_factory=dict)
     tool_nonlinearity: dict[str, np.ndarray] = field(default_factory=dict)
+    parasitic: dict[str, np.ndarray] = field(default_factory=dict)
 
     def task_at(self, row: int, column: int, design: RusDesign) -> np.ndarray:
         """Task coordinates of grid point (row, column), in the design's order."""
@@ -166,6 +171,8 @@ def map_values(
             np.full(N, np.nan),
         )
     size = machine_size(design) if loads else 1.0
+    for name in parasitic_names(design):
+        out[f"parasitic:{name}"] = np.full(N, np.nan)
     start = 0
     for part in iter_batches(
         design, tasks, k_link, chunk_size=chunk_size, show_progress=show_progress
@@ -190,6 +197,10 @@ def map_values(
             out[f"nonlinearity:{name}"][rows] = np.maximum(
                 np.linalg.norm(rotations, axis=1), moved / size
             )
+        if parasitic_names(design):
+            positions, rotations, _ = route(design).complete_poses(part.tasks)
+            for name, value in parasitic_batch(design, positions, rotations).items():
+                out[f"parasitic:{name}"][rows] = np.where(part.valid, value, np.nan)
         start += len(part.tasks)
     out["quantity"], out["axes"] = quantity, axes
     return out
@@ -257,6 +268,7 @@ def compute_map(
         flag_limit,
         {name: values[f"deflection:{name}"].reshape(shape) for name in loads or {}},
         {name: values[f"nonlinearity:{name}"].reshape(shape) for name in loads or {}},
+        {name: values[f"parasitic:{name}"].reshape(shape) for name in parasitic_names(design)},
     )
 
 

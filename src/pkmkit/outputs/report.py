@@ -237,7 +237,7 @@ def _save(section: MachineSection, figure, path: Path, caption: str) -> None:
 
 
 def _map_figures(section, folder: Path, design, workspace_map, settings) -> None:
-    from .figures import deflection_figure, indices_figure, map_figure
+    from .figures import deflection_figure, indices_figure, map_figure, parasitic_figure
 
     m = workspace_map
     quantity = m.quantity
@@ -258,6 +258,13 @@ def _map_figures(section, folder: Path, design, workspace_map, settings) -> None
         "engineering indices over the workspace"
         + (": weakest stiffness, condition number, tool deflection" if cutting is not None else ""),
     )
+    if m.parasitic:
+        _save(
+            section,
+            parasitic_figure(m),
+            folder / "map_parasitic_motion.png",
+            "parasitic motion over the workspace (µm, µrad), set by the legs' constraints",
+        )
     if getattr(design, "platform_mass", None) is not None:
         weight = f"its {design.platform_mass.mass:g} kg platform's weight"
         _save(

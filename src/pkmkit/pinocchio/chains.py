@@ -21,7 +21,8 @@ from ..core.validate import check_stiffness
 from ..design.chain import Chain, ChainDesign
 from ..errors import ModelFileError
 from ..kinematics.chains import chain_task, close_leg
-from ..kinematics.platform import check_allowed, solve_constraining_leg
+from ..kinematics.constraining import check_allowed
+from ..kinematics.lower_mobility import solve_constrained_platform
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, PoseInput, rotation_rpy
 from ..statics.kinetostatics import leg_terms, machine_stiffness
@@ -128,44 +129,45 @@ class PinocchioChains:
             compare_parsers(model.model, texts[model.leg.name], model.source)
         return machine
 
-    def platform(self, pose: PoseInput = None) -> tuple[Pose, np.ndarray, np.ndarray | None]:
-        """The platform pose, its task coordinates, and the constraining leg's joint
-        values (None without one), that leg solved on its own Pinocchio model."""
+    def platform(self, pose: PoseInput = None) -> tuple[Pose, np.ndarray, dict[str, np.ndarray]]:
+        """The platform pose, its task coordinates, and the joint values of every
+        constraining leg (by name; none for a 6-dof machine), those legs solved together
+        on their own Pinocchio models (:func:`~pkmkit.kinematics.lower_mobility.
+        solve_constrained_platform`)."""
         design = self.design
-        names = design.task_coordinates
         asked, task = chain_task(design, pose)
-        leg = design.constraining_leg
-        if leg is None:
-            return Pose(task[:3], rotation_rpy(*task[3:])), task, None
-        model = self.legs[design.legs.index(leg)]
-        solution = solve_constraining_leg(
-            leg,
-            leg.closing,
-            names,
+        legs = design.constraining_legs
+        if not legs:
+            return Pose(task[:3], rotation_rpy(*task[3:])), task, {}
+        models = [self.legs[design.legs.index(leg)] for leg in legs]
+        solution = solve_constrained_platform(
+            legs,
+            design.task_coordinates,
             design.reference_pose,
             task[None],
-            model.forward_batch,
-            label=leg.name,
+            [model.forward_batch for model in models],
         )
         error = solution.error(0)
         if error is not None:
             raise error
         solved = Pose(solution.positions[0], solution.rotations[0])
         if asked is not None:
-            check_allowed(solved, asked, leg.name)
-        return solved, task, solution.q[0]
+            check_allowed(solved, asked, ", ".join(leg.name for leg in legs))
+        return solved, task, {leg.name: q[0] for leg, q in zip(legs, solution.q)}
 
     def close(
-        self, pose: Pose, constraining_q: np.ndarray | None = None
+        self, pose: Pose, constraining_q: dict[str, np.ndarray] | None = None
     ) -> list[tuple[np.ndarray, np.ndarray]]:
-        """Every leg closed on ``pose`` by Pinocchio (the constraining leg at its joint
-        values ``constraining_q``): its joint values and frame Jacobian (book order), both
-        in design joint order."""
+        """Every leg closed on ``pose`` by Pinocchio (the constraining legs at their joint
+        values ``constraining_q``, by name): its joint values and frame Jacobian (book
+        order), both in design joint order."""
+        constraining_q = constraining_q or {}
         target = pin.SE3(np.asarray(pose.rotation), np.asarray(pose.position))
         out = []
         for model in self.legs:
-            if model.leg is self.design.constraining_leg:
-                out.append((np.asarray(constraining_q), model.forward_batch(constraining_q)[2][0]))
+            if model.leg.name in constraining_q:
+                q = np.asarray(constraining_q[model.leg.name])
+                out.append((q, model.forward_batch(q)[2][0]))
                 continue
             seed_q, _, _ = close_leg(
                 model.leg, self.design.reference_pose, pose.position[None], pose.rotation[None]

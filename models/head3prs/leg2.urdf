@@ -1,0 +1,295 @@
+<?xml version="1.0"?>
+<robot name="head3prs_leg2">
+  <material name="base">
+    <color rgba="0.55 0.57 0.6 1.0" />
+  </material>
+  <material name="actuator">
+    <color rgba="0.15 0.15 0.18 1.0" />
+  </material>
+  <material name="link1">
+    <color rgba="0.16 0.4 0.8 1.0" />
+  </material>
+  <material name="link2">
+    <color rgba="0.95 0.55 0.1 1.0" />
+  </material>
+  <material name="joint">
+    <color rgba="0.2 0.2 0.22 1.0" />
+  </material>
+  <material name="platform">
+    <color rgba="0.2 0.7 0.35 1.0" />
+  </material>
+  <material name="constraint">
+    <color rgba="0.55 0.35 0.7 1.0" />
+  </material>
+  <link name="base">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
+  <link name="leg2_body1">
+    <inertial>
+      <origin xyz="0.0 0.0 0.11519237886466836" rpy="0.0 0.0 0.0" />
+      <mass value="0.031918480251026296" />
+      <inertia ixx="1.607749708823044e-05" ixy="0.0" ixz="0.0" iyy="1.607749708823044e-05" iyz="0.0" izz="7.820027661501444e-07" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.11519237886466836" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <cylinder radius="0.007" length="0.07679491924311224" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_actuated_slide" type="prismatic">
+    <origin xyz="-0.3031088913245535 -0.17500000000000002 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="base" />
+    <child link="leg2_body1" />
+    <axis xyz="0.0 0.0 1.0" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body2">
+    <inertial>
+      <origin xyz="0.00107920469498144 0.0006230791211582427 0.002158409389962881" rpy="0.0 0.0 0.0" />
+      <mass value="0.06678963149678827" />
+      <inertia ixx="3.534321161284537e-05" ixy="-3.5591703343284806e-06" ixz="-1.2329327703697667e-05" iyy="3.945298751407792e-05" iyz="-7.118340668656964e-06" izz="1.6849220057298854e-05" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="0.08671079355391689 0.05006250000000002 0.17342158710783384" rpy="0.0 0.5235987755982987 0.5235987755982989" />
+      <geometry>
+        <cylinder radius="0.014" length="0.0005" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_r" type="revolute">
+    <origin xyz="0.0 0.0 0.15358983848622448" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body1" />
+    <child link="leg2_body2" />
+    <axis xyz="0.5000000000000001 -0.8660254037844386 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body3">
+    <inertial>
+      <origin xyz="4.2591225508834994e-05 0.00023114916731037082 8.518245101767e-05" rpy="0.0 0.0 0.0" />
+      <mass value="0.0010390817701748244" />
+      <inertia ixx="4.4368078789349146e-08" ixy="-4.129177880612654e-09" ixz="1.92953469534318e-09" iyy="8.173167471720493e-08" iyz="-8.258355761225303e-09" izz="4.726238083236392e-08" />
+    </inertial>
+    <visual>
+      <origin xyz="0.00032475952641916443 0.0001875 0.0006495190528383291" rpy="0.0 0.5235987755982987 0.5235987755982989" />
+      <geometry>
+        <cylinder radius="0.007" length="0.0005" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-2.7950849718747365e-05 0.00024206145913796353 -5.5901699437494744e-05" rpy="0.0 1.7963097326930277 1.685757247295603" />
+      <geometry>
+        <cylinder radius="0.014" length="0.0005" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_link_tx" type="prismatic">
+    <origin xyz="0.08660254037844384 0.05000000000000002 0.17320508075688773" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body2" />
+    <child link="leg2_body3" />
+    <axis xyz="0.43301270189221924 0.25 0.8660254037844387" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body4">
+    <inertial>
+      <origin xyz="-0.0001956559480312316 0.0001452368754827781 5.5901699437494724e-05" rpy="0.0 0.0 0.0" />
+      <mass value="0.0010390817701748244" />
+      <inertia ixx="7.600358196059535e-08" ixy="-2.919894601920754e-10" ixz="-1.6215845162737672e-08" iyy="4.5698220945024615e-08" iyz="-5.164885796655879e-10" izz="5.166033143329805e-08" />
+    </inertial>
+    <visual>
+      <origin xyz="-8.38525491562421e-05 0.0007261843774138906 -0.00016770509831248422" rpy="0.0 1.7963097326930277 1.685757247295603" />
+      <geometry>
+        <cylinder radius="0.007" length="0.0005" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.000223606797749979 0.0 0.00011180339887498946" rpy="0.0 1.1071487177940906 3.141592653589793" />
+      <geometry>
+        <cylinder radius="0.014" length="0.0005" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_link_ty" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body3" />
+    <child link="leg2_body4" />
+    <axis xyz="-0.11180339887498945 0.9682458365518541 -0.22360679774997896" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body5">
+    <inertial>
+      <origin xyz="-0.000670820393249937 0.0 0.0003354101966249684" rpy="0.0 0.0 0.0" />
+      <mass value="0.00020781635403496485" />
+      <inertia ixx="4.583216507946122e-09" ixy="-2.489874307358394e-25" ixz="-1.0165683318210364e-09" iyy="2.5500798443040483e-09" iyz="1.2449371536791966e-25" izz="3.0583640102145666e-09" />
+    </inertial>
+    <visual>
+      <origin xyz="-0.000670820393249937 0.0 0.0003354101966249684" rpy="0.0 1.1071487177940906 3.141592653589793" />
+      <geometry>
+        <cylinder radius="0.007" length="0.0005" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_link_tz" type="prismatic">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body4" />
+    <child link="leg2_body5" />
+    <axis xyz="-0.894427190999916 0.0 0.4472135954999578" />
+    <limit lower="-1.0" upper="1.0" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body6">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_link_rx" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body5" />
+    <child link="leg2_body6" />
+    <axis xyz="0.43301270189221924 0.25 0.8660254037844387" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body7">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_link_ry" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body6" />
+    <child link="leg2_body7" />
+    <axis xyz="-0.11180339887498945 0.9682458365518541 -0.22360679774997896" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body8">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="7.601958366080649" />
+      <inertia ixx="0.08408204820424407" ixy="-0.010632540292423066" ixz="-0.0373346" iyy="0.09535464820424407" iyz="-0.021265080584846136" izz="0.028080148204244048" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_virtual_link_rz" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body7" />
+    <child link="leg2_body8" />
+    <axis xyz="-0.894427190999916 0.0 0.4472135954999578" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body9">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s1" type="revolute">
+    <origin xyz="0.08660254037844387 0.04999999999999999 0.17320508075688779" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body8" />
+    <child link="leg2_body9" />
+    <axis xyz="0.43301270189221924 0.25 0.8660254037844387" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body10">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s2" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body9" />
+    <child link="leg2_body10" />
+    <axis xyz="0.5000000000000001 -0.8660254037844386 0.0" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_body11">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.06595836608064841" />
+      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+    </inertial>
+    <visual>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <geometry>
+        <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+  </link>
+  <joint name="leg2_passive_s3" type="revolute">
+    <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body10" />
+    <child link="leg2_body11" />
+    <axis xyz="0.75 0.43301270189221946 -0.4999999999999999" />
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="1000" velocity="10" />
+  </joint>
+  <link name="leg2_platform">
+    <inertial>
+      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
+      <mass value="0.01" />
+      <inertia ixx="1.0000000000000001e-07" ixy="0.0" ixz="0.0" iyy="1.0000000000000001e-07" iyz="0.0" izz="1.0000000000000001e-07" />
+    </inertial>
+  </link>
+  <joint name="leg2_platform_frame" type="fixed">
+    <origin xyz="0.12990381056766578 0.07500000000000001 0.0" rpy="0.0 0.0 0.0" />
+    <parent link="leg2_body11" />
+    <child link="leg2_platform" />
+  </joint>
+</robot>
