@@ -17,8 +17,8 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
-from ..core.validate import check_option
 from ..analysis.parasitic import PARASITIC_UNITS
+from ..core.validate import check_option
 from ..spatial.task_space import task_text
 from ..statics.result import QUANTITY_UNITS
 from .maps import WorkspaceMap
