@@ -9,12 +9,15 @@ theme:
 nav:
   - Home: index.md
   - Getting started: getting-started.md
+  - Your own machine: own-machine.md
+  - User guide: guide.md
   - Design files: design-format.md
   - Design studies: study-format.md
   - Models and equations: models.md
   - Routes: routes.md
   - Command line: cli.md
   - Reading the figures: figures.md
+  - Performance: performance.md
   - API reference: api.md
   - Conventions: design-notes.md
   - Architecture: architecture.md

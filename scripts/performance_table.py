@@ -1,8 +1,8 @@
-"""Write the README's performance tables from a benchmark's JSON (scripts/benchmark.py
---json), so that the README and the measurement cannot disagree.
+"""Write the performance page's tables from a benchmark's JSON (scripts/benchmark.py
+--json), so that the page and the measurement cannot disagree.
 
-Usage: python scripts/performance_table.py [--json docs/benchmark.json] [--readme README.md]
-Without --readme it prints the tables.
+Usage: python scripts/performance_table.py [--json docs/benchmark.json] [--page docs/performance.md]
+Without --page it prints the tables.
 """
 
 from __future__ import annotations
@@ -90,9 +90,9 @@ def tables(figures: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def replaced(readme: str, figures: dict) -> str:
-    """``readme`` with its performance block replaced by :func:`tables`."""
-    head, rest = readme.split(BEGIN, 1)
+def replaced(page: str, figures: dict) -> str:
+    """``page`` with its performance block replaced by :func:`tables`."""
+    head, rest = page.split(BEGIN, 1)
     _, tail = rest.split(END, 1)
     return f"{head}{BEGIN}\n{tables(figures)}{END}{tail}"
 
@@ -100,16 +100,16 @@ def replaced(readme: str, figures: dict) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=ROOT / "docs" / "benchmark.json")
-    parser.add_argument("--readme", type=Path, help="rewrite this README's block in place")
+    parser.add_argument("--page", type=Path, help="rewrite this page's block in place")
     args = parser.parse_args()
     figures = json.loads(args.json.read_text(encoding="utf-8"))
-    if args.readme is None:
+    if args.page is None:
         print(tables(figures))
         return
-    args.readme.write_text(
-        replaced(args.readme.read_text(encoding="utf-8"), figures), encoding="utf-8"
+    args.page.write_text(
+        replaced(args.page.read_text(encoding="utf-8"), figures), encoding="utf-8"
     )
-    print(args.readme)
+    print(args.page)
 
 
 if __name__ == "__main__":

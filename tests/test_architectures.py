@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import copy
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -228,3 +229,44 @@ def test_the_tricept_architecture_is_the_bundled_tricept(k_link):
         design_from_dict(
             {**TRICEPT, "architecture": {**TRICEPT["architecture"], "kind": "tricpet"}}
         )
+
+
+def test_a_study_of_the_platform_radius_is_the_redesigned_machines(tmp_path):
+    """architecture.platform_radius in a study gives the machines redesigned with those
+    radii: the same compliance at their home poses, and the study's trend of the weakest
+    rotational stiffness is theirs (a wider platform holds rotations better)."""
+    from pkmkit.study import evaluate_design
+
+    path = tmp_path / "radii.toml"
+    path.write_text(
+        STUDY.format(design="hexapod", key="architecture.platform_radius").replace(
+            "[0.5, 0.7]", "[0.15, 0.25]"
+        )
+    )
+    study = load_study(path)
+    weakest = []
+    for radius in (0.15, 0.25):
+        redesigned = copy.deepcopy(HEXAPOD)
+        redesigned["architecture"]["platform_radius"] = radius
+        by_hand = pkmkit.stiffness(design_from_dict(redesigned)).compliance
+        assert np.array_equal(pkmkit.stiffness(study.design_for([radius])).compliance, by_hand)
+        weakest.append(1.0 / np.linalg.eigvalsh(by_hand[:3, :3]).max())
+    rows = [evaluate_design(study, row, [r]) for row, r in enumerate((0.15, 0.25))]
+    trend = rows[1]["worst_rotational_stiffness"] - rows[0]["worst_rotational_stiffness"]
+    assert np.sign(trend) == np.sign(weakest[1] - weakest[0]) == 1
+
+
+def test_the_bundled_hexapod_study_varies_the_architecture():
+    """studies/hexapod-layout.toml loads, has 16 designs, and each is the hexapod
+    redesigned with its platform radius and home height."""
+    from pkmkit.study.sampling import sample_parameters
+
+    root = Path(__file__).resolve().parents[1]
+    study = load_study(root / "studies" / "hexapod-layout.toml")
+    rows = sample_parameters(study)
+    assert len(rows) == 16
+    radius, height = rows[5]
+    redesigned = copy.deepcopy(HEXAPOD)
+    redesigned["architecture"].update(platform_radius=radius, home_height=height)
+    expected = pkmkit.stiffness(design_from_dict(redesigned)).compliance
+    assert np.array_equal(pkmkit.stiffness(study.design_for([radius, height])).compliance, expected)

@@ -73,9 +73,9 @@ def test_constrained_panels_are_replaced_by_a_note():
     for ax in panels:
         if not ax.axison:
             text = " ".join(t.get_text() for t in ax.texts)
-            assert "≡ 0" in text and "passive leg" in text
+            assert "≡ 0" in text and "constraints hold" in text
     assert len(_colorbars(figure)) == 4
-    assert "y, yaw set by the passive leg" in figure.get_suptitle()
+    assert "y, yaw set by the legs' constraints" in figure.get_suptitle()
 
 
 def test_colour_scale_is_robust():

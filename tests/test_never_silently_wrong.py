@@ -243,7 +243,8 @@ def test_k_link_is_refused_where_no_joint_takes_it(command, capsys):
     assert main(command) == 0
     out = capsys.readouterr().out
     if command[0] == "stiffness":
-        assert "no lumped link stiffness" in out and "rigid links" not in out
+        assert "no lumped link stiffness" in out
+        assert ("rigid links" in out) == ("beams" not in command[1])
 
 
 def test_designs_without_lumped_links_get_a_one_row_table():

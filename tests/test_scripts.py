@@ -39,18 +39,20 @@ def test_script_runs(script, tmp_path):
     assert proc.stdout.strip()
 
 
-@pytest.mark.parametrize("page", ["README.md", "docs/getting-started.md"])
+@pytest.mark.parametrize(
+    "page", ["README.md", "docs/getting-started.md", "docs/guide.md", "docs/own-machine.md"]
+)
 def test_python_examples_run(page):
-    """The Python examples of the README and of the site's getting-started page, as
-    written, in order (later blocks build on the names of earlier ones, as a reader's
-    session would)."""
+    """The Python examples of the README and of the site's pages, as written, in order
+    (later blocks build on the names of earlier ones, as a reader's session would); each
+    page ends with a batch whose every pose was computed."""
     text = (SCRIPTS.parent / page).read_text(encoding="utf-8")
     blocks = text.split("```python\n")[1:]
     assert blocks
     namespace: dict = {}
     for block in blocks:
         exec(compile(block.split("```")[0], page, "exec"), namespace)
-    assert namespace["batch"].status.tolist() == [0, 0]
+    assert (namespace["batch"].status == 0).all()
 
 
 def test_every_subpackage_is_packaged():
@@ -69,17 +71,17 @@ def test_every_subpackage_is_packaged():
     assert found <= listed, sorted(found - listed)
 
 
-def test_readme_performance_table_is_the_benchmarks():
-    """The README's performance block is what scripts/performance_table.py makes of the
+def test_the_performance_page_is_the_benchmarks():
+    """The performance page's block is what scripts/performance_table.py makes of the
     benchmark's JSON in docs/ (regenerate both with scripts/benchmark.py --json
-    docs/benchmark.json, then scripts/performance_table.py --readme README.md)."""
+    docs/benchmark.json, then scripts/performance_table.py --page docs/performance.md)."""
     import json
 
     sys.path.insert(0, str(SCRIPTS))
     from performance_table import replaced
 
     root = SCRIPTS.parent
-    readme = (root / "README.md").read_text(encoding="utf-8")
+    readme = (root / "docs" / "performance.md").read_text(encoding="utf-8")
     figures = json.loads((root / "docs" / "benchmark.json").read_text(encoding="utf-8"))
     assert replaced(readme, figures) == readme
     assert set(figures["machines"]) >= {"rus6", "rus5p", "rus4p", "rus3p", "stewart"}

@@ -79,14 +79,21 @@
   </joint>
   <link name="leg1_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="-0.22981338247078054 -0.09266228141937664 0.22163120567375885" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857142" />
+      <inertia ixx="0.016929379839927313" ixy="-0.00623645609608223" ixz="0.014916460749013422" iyy="0.02988194571561291" iyz="0.0060144159963439305" izz="0.018011144716018185" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.25922949542704044 -0.10452305344105686 0.25" rpy="0.0 0.8410686705679303 -2.75832499325652" />
+      <geometry>
+        <cylinder radius="0.009" length="0.75" />
       </geometry>
       <material name="link1" />
     </visual>
@@ -217,14 +224,21 @@
   </joint>
   <link name="leg2_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="0.22981338247078054 -0.09266228141937664 0.22163120567375885" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857142" />
+      <inertia ixx="0.01692937983992731" ixy="0.006236456096082229" ixz="-0.014916460749013422" iyy="0.02988194571561291" iyz="0.006014415996343928" izz="0.018011144716018185" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="0.25922949542704044 -0.10452305344105686 0.25" rpy="0.0 0.8410686705679303 -0.3832676603332729" />
+      <geometry>
+        <cylinder radius="0.009" length="0.75" />
       </geometry>
       <material name="link1" />
     </visual>
@@ -355,14 +369,21 @@
   </joint>
   <link name="leg3_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="-0.2475220892516275 -0.011545756493811862 0.22163120567375882" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857143" />
+      <inertia ixx="0.014453838851088181" ixy="-0.0008369430775386143" ixz="0.016065876970002543" iyy="0.03235748670445206" iyz="0.0007493985846516512" izz="0.0180111447160182" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.2792049166758358 -0.01302361332501978 0.24999999999999997" rpy="0.0 0.8410686705679304 -3.094981081540874" />
+      <geometry>
+        <cylinder radius="0.009" length="0.7500000000000001" />
       </geometry>
       <material name="link1" />
     </visual>
@@ -493,14 +514,21 @@
   </joint>
   <link name="leg4_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="0.2475220892516275 -0.011545756493811865 0.22163120567375882" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857143" />
+      <inertia ixx="0.014453838851088181" ixy="0.0008369430775386147" ixz="-0.016065876970002543" iyy="0.03235748670445206" iyz="0.0007493985846516514" izz="0.0180111447160182" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="0.2792049166758358 -0.013023613325019785 0.24999999999999997" rpy="0.0 0.8410686705679304 -0.046611572048919435" />
+      <geometry>
+        <cylinder radius="0.009" length="0.7500000000000001" />
       </geometry>
       <material name="link1" />
     </visual>
@@ -631,14 +659,21 @@
   </joint>
   <link name="leg5_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="0.2248136428128606 0.10420803791318851 0.22163120567375885" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857142" />
+      <inertia ixx="0.017595054775996165" ixy="-0.006860937252232787" ixz="-0.014591943440400507" iyy="0.029216270779544057" iyz="-0.00676381458099558" izz="0.018011144716018185" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="0.25358978909290675 0.11754666676607664 0.25" rpy="0.0 0.8410686705679303 0.43404895849473474" />
+      <geometry>
+        <cylinder radius="0.009" length="0.75" />
       </geometry>
       <material name="link1" />
     </visual>
@@ -769,14 +804,21 @@
   </joint>
   <link name="leg6_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="-0.2248136428128606 0.10420803791318851 0.22163120567375885" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857142" />
+      <inertia ixx="0.01759505477599617" ixy="0.006860937252232785" ixz="0.014591943440400507" iyy="0.029216270779544057" iyz="-0.006763814580995578" izz="0.018011144716018185" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.25358978909290675 0.11754666676607664 0.25" rpy="0.0 0.8410686705679303 2.7075436950950587" />
+      <geometry>
+        <cylinder radius="0.009" length="0.75" />
       </geometry>
       <material name="link1" />
     </visual>

@@ -72,14 +72,21 @@
   </joint>
   <link name="leg1_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="-0.22981338247078054 -0.09266228141937664 0.22163120567375885" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857142" />
+      <inertia ixx="0.016929379839927313" ixy="-0.00623645609608223" ixz="0.014916460749013422" iyy="0.02988194571561291" iyz="0.0060144159963439305" izz="0.018011144716018185" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.25922949542704044 -0.10452305344105686 0.25" rpy="0.0 0.8410686705679303 -2.75832499325652" />
+      <geometry>
+        <cylinder radius="0.009" length="0.75" />
       </geometry>
       <material name="link1" />
     </visual>

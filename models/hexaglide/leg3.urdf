@@ -72,14 +72,21 @@
   </joint>
   <link name="leg3_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="-0.2475220892516275 -0.011545756493811862 0.22163120567375882" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857143" />
+      <inertia ixx="0.014453838851088181" ixy="-0.0008369430775386143" ixz="0.016065876970002543" iyy="0.03235748670445206" iyz="0.0007493985846516512" izz="0.0180111447160182" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.2792049166758358 -0.01302361332501978 0.24999999999999997" rpy="0.0 0.8410686705679304 -3.094981081540874" />
+      <geometry>
+        <cylinder radius="0.009" length="0.7500000000000001" />
       </geometry>
       <material name="link1" />
     </visual>

@@ -72,14 +72,21 @@
   </joint>
   <link name="leg6_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="-0.2248136428128606 0.10420803791318851 0.22163120567375885" rpy="0.0 0.0 0.0" />
+      <mass value="0.5812581010857142" />
+      <inertia ixx="0.01759505477599617" ixy="0.006860937252232785" ixz="0.014591943440400507" iyy="0.029216270779544057" iyz="-0.006763814580995578" izz="0.018011144716018185" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.25358978909290675 0.11754666676607664 0.25" rpy="0.0 0.8410686705679303 2.7075436950950587" />
+      <geometry>
+        <cylinder radius="0.009" length="0.75" />
       </geometry>
       <material name="link1" />
     </visual>

@@ -72,14 +72,21 @@
   </joint>
   <link name="leg5_body3">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="-0.02457731703934097 0.07980555626256099 0.17098673634585004" rpy="0.0 0.0 0.0" />
+      <mass value="0.3820088702170888" />
+      <inertia ixx="0.008333699485267486" ixy="0.0004579053626099503" ixz="0.0009810813579238112" iyy="0.006987843551939732" iyz="-0.003185691236460444" izz="0.001649241820415306" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="-0.029706496247551256 0.09646062887387806 0.20667092480063612" rpy="0.0 0.45429816202242096 1.8695443348587657" />
+      <geometry>
+        <cylinder radius="0.009" length="0.46" />
       </geometry>
       <material name="link1" />
     </visual>
@@ -114,14 +121,21 @@
   </joint>
   <link name="leg5_body5">
     <inertial>
-      <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-      <mass value="0.06595836608064841" />
-      <inertia ixx="8.548204244052034e-06" ixy="0.0" ixz="0.0" iyy="8.548204244052034e-06" iyz="0.0" izz="8.548204244052034e-06" />
+      <origin xyz="0.06129072469124352 -0.07319650391802102 0.10525979621002413" rpy="0.0 0.0 0.0" />
+      <mass value="0.31330223888307984" />
+      <inertia ixx="0.003562169620262148" ixy="0.0009671601586245778" ixz="-0.0013908189018603345" iyy="0.0032169844160100883" iyz="0.0016609867432979151" izz="0.001983444231657331" />
     </inertial>
     <visual>
       <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
       <geometry>
         <sphere radius="0.018" />
+      </geometry>
+      <material name="link1" />
+    </visual>
+    <visual>
+      <origin xyz="0.0776349179422418 -0.0927155716294933 0.1333290751993639" rpy="0.0 0.7366592151142687 -0.8736951909705971" />
+      <geometry>
+        <cylinder radius="0.009" length="0.35999999999999976" />
       </geometry>
       <material name="link1" />
     </visual>

@@ -18,7 +18,7 @@ from ..analysis.parasitic import PARASITIC_UNITS, parasitic_motion
 from ..analysis.workspace import MAX_RESOLUTION
 from ..core.files import write_text
 from ..core.validate import check_flag_limit, check_stiffness
-from ..design.base import Design
+from ..design.base import Design, links_label
 from ..design.loader import load_design
 from ..errors import InvalidParameter, OutputError
 from ..registry import route, stiffness
@@ -316,13 +316,7 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
             }
         print(json.dumps(document, allow_nan=False))
         return
-    links = (
-        "no lumped link stiffness"
-        if not design.lumped_links
-        else "rigid links"
-        if k_link is None
-        else f"k_link = {k_link:g} N·m/rad"
-    )
+    links = links_label(design, k_link)
     print(f"{result.mechanism} ({result.method}, {links})")
     print(f"task coordinates: {task_text(design.task_coordinates, result.task, 6, si=True)}")
     full = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -543,7 +537,10 @@ def cmd_fk(args: argparse.Namespace) -> None:
         f"{design.name}: platform pose x={x:.6g} y={y:.6g} z={z:.6g} m, roll={math.degrees(roll):.6g} pitch={math.degrees(pitch):.6g} yaw={math.degrees(yaw):.6g} deg"
     )
     if parasitic:
-        parts = [f"{n} = {v * 1e6:.4g} {PARASITIC_UNITS[n]}" for n, v in parasitic.items()]
+        parts = [
+            f"{n} = {v * 1e6 if abs(v) > 1e-12 else 0.0:.4g} {PARASITIC_UNITS[n]}"
+            for n, v in parasitic.items()
+        ]
         print("parasitic motion from the reference pose: " + ", ".join(parts))
     print(f"closure residual {residual:.3g} (m and rad)")
 

@@ -19,7 +19,14 @@ from .inertia import PlatformMass
 from .tool import Tool
 from .workspace import Workspace
 
-__all__ = ["DESIGN_KINDS", "KIND_FAMILIES", "Design", "DesignKind", "require_kind"]
+__all__ = [
+    "DESIGN_KINDS",
+    "KIND_FAMILIES",
+    "Design",
+    "DesignKind",
+    "links_label",
+    "require_kind",
+]
 
 DesignKind = Literal["rus", "chain", "arm", "imported"]
 """The kinds of design: R-U-S machines, chain designs, serial arms, imported models."""
@@ -165,3 +172,19 @@ def require_kind(design: object, *kinds: DesignKind, what: str = "this route") -
             f"{_KIND_NAMES[kind]}; {what} is for {wanted} (pkmkit.stiffness takes any design)",
         )
     return design  # type: ignore[return-value]  # its class declares a kind
+
+
+def links_label(design: Design, k_link: float | None) -> str:
+    """How a result treats the links, for headers and titles: ``rigid links``,
+    ``k_link = … N·m/rad``, or, where no joint takes k_link, ``links as beams`` or
+    ``rigid links (no lumped link stiffness)``.
+
+    Args:
+        design: Any design.
+        k_link: The lumped link stiffness of the result (N·m/rad), or None.
+    """
+    if design.lumped_links:
+        return "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
+    if any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ())):
+        return "links as beams (no lumped link stiffness)"
+    return "rigid links (no lumped link stiffness)"

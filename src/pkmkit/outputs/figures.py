@@ -53,11 +53,11 @@ def _label(quantity: str, axis: str) -> str:
 
 def map_setting(m: WorkspaceMap) -> str:
     """The map's links, the fixed task coordinates and the dependent ones, for titles."""
-    links = "rigid links" if m.k_link is None else f"k_link = {m.k_link:g} N·m/rad"
+    links = m.links or ("rigid links" if m.k_link is None else f"k_link = {m.k_link:g} N·m/rad")
     fixed = task_text(tuple(m.fixed), tuple(m.fixed.values()))
     parts = [links] + ([fixed] if fixed else [])
     if m.dependent:
-        parts.append(f"{', '.join(m.dependent)} set by the passive leg")
+        parts.append(f"{', '.join(m.dependent)} set by the legs' constraints")
     return "; ".join(parts)
 
 

@@ -24,6 +24,7 @@ from ..analysis.indices import stiffness_indices_batch
 from ..analysis.parasitic import parasitic_batch, parasitic_names
 from ..analysis.workspace import workspace_grid
 from ..core.validate import check_flag_limit
+from ..design.base import links_label
 from ..design.rus import RusDesign
 from ..registry import iter_batches, route
 from ..spatial.task_space import TASK_UNITS
@@ -78,6 +79,7 @@ class WorkspaceMap:
             and the tool's displacement per metre of machine
             (:func:`pkmkit.analysis.deflection.machine_size`) under it: above
             :data:`pkmkit.analysis.deflection.LINEAR_LIMIT` the linear model does not hold.
+        links: How the links are treated (:func:`pkmkit.design.base.links_label`).
         parasitic: For a machine of lower mobility, each parasitic motion from the
             reference pose (m or rad; :mod:`pkmkit.analysis.parasitic`), shape (nv, nu);
             NaN at gaps.
@@ -106,6 +108,7 @@ class WorkspaceMap:
     tool_deflection_um: dict[str, np.ndarray] = field(default_factory=dict)
     tool_nonlinearity: dict[str, np.ndarray] = field(default_factory=dict)
     parasitic: dict[str, np.ndarray] = field(default_factory=dict)
+    links: str = ""
 
     def task_at(self, row: int, column: int, design: RusDesign) -> np.ndarray:
         """Task coordinates of grid point (row, column), in the design's order."""
@@ -269,6 +272,7 @@ def compute_map(
         {name: values[f"deflection:{name}"].reshape(shape) for name in loads or {}},
         {name: values[f"nonlinearity:{name}"].reshape(shape) for name in loads or {}},
         {name: values[f"parasitic:{name}"].reshape(shape) for name in parasitic_names(design)},
+        links_label(design, k_link),
     )
 
 

@@ -51,6 +51,8 @@ REPORT_MACHINES = (
     "rus6_beams",
     "hexaglide",
     "tricept",
+    "head3prs",
+    "exechon",
 )
 SWEEP_K_LINKS = np.logspace(3, 10, 57)
 DEFAULT_RESOLUTION = 61

@@ -168,7 +168,8 @@ class MachineScene(Scene):
         if chain:
             first = (first[0], "legs (joints at their ends and midpoints)")
         self.legend = [first, *([] if chain else [second])]
-        self.legend += [constraining] if design.constrained else []
+        drawn_apart = design.constraining_leg is not None if chain else design.constrained
+        self.legend += [constraining] if drawn_apart else []  # a passive leg, in purple
         self.legend += [platform, *([] if chain else [joints]), base, closures]
 
     def configuration(self, pose: PoseInput = None, joints=None) -> np.ndarray:

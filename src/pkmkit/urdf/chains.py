@@ -39,6 +39,26 @@ def _specs(leg: Chain) -> list[tuple]:
     return specs
 
 
+def _segments(leg: Chain) -> dict[int, np.ndarray]:
+    """The links of fixed length to draw: from each joint to the next one where that is
+    elsewhere and no real slide of the leg runs along the segment (a slide draws its own
+    rod and housing)."""
+    slides = [j for j in leg.joints if j.type == "prismatic" and j.role != "virtual"]
+    out = {}
+    for k, (joint, after) in enumerate(zip(leg.joints, leg.joints[1:])):
+        start, end = np.array(joint.location), np.array(after.location)
+        if np.linalg.norm(end - start) < 1e-6 or joint in slides or after in slides:
+            continue
+        on_slide = any(
+            np.linalg.norm(np.cross(s.axis, start - np.array(s.location))) < 1e-9
+            and np.linalg.norm(np.cross(s.axis, end - np.array(s.location))) < 1e-9
+            for s in slides
+        )
+        if not on_slide:
+            out[k] = end - start
+    return out
+
+
 def _carrier(design: ChainDesign) -> Chain:
     return design.constraining_leg or design.legs[0]
 
@@ -62,6 +82,7 @@ def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
         design.reference_pose,
         colour,
         _beam_bodies(leg),
+        _segments(leg),
     )
 
 

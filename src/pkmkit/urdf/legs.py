@@ -140,6 +140,7 @@ def add_joint_chain(
     reference,
     colour: str,
     bodies: dict[int, list] | None = None,
+    segments: dict[int, np.ndarray] | None = None,
 ) -> None:
     """Append a chain of joints below ``base``; its last frame is ``platform_frame``, at
     the platform frame of the reference pose.
@@ -148,7 +149,8 @@ def add_joint_chain(
     Every joint frame is parallel to the world frame at the reference pose, at the
     joint's location, so that the axes can be written as they are. ``bodies`` adds, to
     the link after joint k, rigid bodies (mass, centre, inertia; world frame at the
-    reference pose).
+    reference pose). ``segments`` draws, on the link after joint k, a bar from the joint
+    to a point (world offset at the reference pose): a link of fixed length.
     """
     parent, previous = "base", np.zeros(3)
     for index, (name, kind, axis, location, length) in enumerate(joints):
@@ -159,6 +161,10 @@ def add_joint_chain(
             visuals = [cylinder_along(axis, half, length / 2, 0.007, colour)]
         else:
             visuals = [sphere(0.018, colour)]
+        if segments and index in segments:
+            bar = np.asarray(segments[index], dtype=float)
+            size = float(np.linalg.norm(bar))
+            visuals.append(cylinder_along(bar / size, np.zeros(3), size, 0.009, colour))
         following = joints[index + 1] if index + 1 < len(joints) else None
         if following is not None and following[1] == "prismatic":  # its housing
             start = np.array(following[3]) - location
