@@ -106,9 +106,7 @@ def main() -> None:
     if args.page is None:
         print(tables(figures))
         return
-    args.page.write_text(
-        replaced(args.page.read_text(encoding="utf-8"), figures), encoding="utf-8"
-    )
+    args.page.write_text(replaced(args.page.read_text(encoding="utf-8"), figures), encoding="utf-8")
     print(args.page)
 
 

@@ -251,3 +251,36 @@ def test_a_redundantly_actuated_tricept_is_accepted():
     free = pkmkit.stiffness(base, k_link=1e6).compliance
     both = pkmkit.stiffness(driven, k_link=1e6).compliance
     assert np.linalg.eigvalsh(free - both).min() >= -1e-12 * np.abs(free).max()
+
+
+def test_a_cone_bounds_the_tilt_of_its_link():
+    """A U joint's tilt by the cone formula (its revolutes' rotation applied to the
+    strut's home direction) is the angle between the strut's directions at home and at
+    the pose, from the geometry alone; past the cone a pose is refused (every route),
+    and a batch marks it out of range (the compiled kernel steps aside for cones)."""
+    document = _document("hexapod")
+    document["architecture"]["joint_cone_deg"] = 20.0
+    design = design_from_dict(document)
+    task = np.array([[0.1, 0.0, 0.6, 0.0, 0.0, 0.0]])
+    solution = close_chains(design, task)
+    leg = design.legs[0]
+    home = np.array(leg.joints[-1].location) - np.array(leg.joints[0].location)
+    reference = design.reference_pose
+    tip = solution.rotations[0] @ (np.array(leg.joints[-1].location) - reference.position)
+    now = tip + solution.positions[0] - np.array(leg.joints[0].location)
+    geometric = np.degrees(np.arccos(home @ now / np.linalg.norm(home) / np.linalg.norm(now)))
+    _, group, direction = leg.cones[0]
+    rotation = np.eye(3)
+    for k in group:
+        rotation = rotation @ pkmkit.spatial.pose.rodrigues(
+            np.array(leg.joints[k].axis), solution.q[0][0, k]
+        )
+    assert np.degrees(np.arccos(direction @ rotation @ direction)) == pytest.approx(
+        geometric, abs=1e-9
+    )
+    tilted = [0.0, 0.0, 0.6, np.radians(25.0), 0.0, 0.0]
+    for method in ("screw", "msa", "pinocchio"):
+        with pytest.raises(JointOutOfRange, match=r"tilt = [\d.]+ deg > 20"):
+            pkmkit.stiffness(design, tilted, method=method)
+    batch = pkmkit.batch_stiffness(design, np.array([[0, 0, 0.6, 0, 0, 0], tilted]))
+    assert batch.status.tolist() == [OK, OUT_OF_RANGE]

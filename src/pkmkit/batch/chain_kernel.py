@@ -51,8 +51,8 @@ __all__ = ["chain_kernel_applies", "chain_kernel_evaluate"]
 
 def chain_kernel_applies(design: ChainDesign) -> bool:
     """True for a chain design the kernel handles (module docstring), with numba."""
-    if numba is None or design.constrained or design.dof != 6:
-        return False
+    if numba is None or design.constrained or design.dof != 6 or design.has_cones:
+        return False  # cones are checked by the NumPy route
     return all(
         len(leg.closing) == 6
         and len(leg.indices("passive")) == 5

@@ -53,7 +53,7 @@ def prismatic(
     name: str, axis, at, role: str = "actuated", home: float | None = None, limits=None
 ) -> Joint:
     """A prismatic joint's table, with its reading at home (m) and its range."""
-    joint = {"name": name, "type": "prismatic", "axis": _unit(axis), "location": _point(at)}
+    joint: Joint = {"name": name, "type": "prismatic", "axis": _unit(axis), "location": _point(at)}
     joint["role"] = role
     if home is not None:
         joint["home"] = float(home)
@@ -113,7 +113,7 @@ def ups_leg(name: str, base, tip, limits, link=None, actuated: bool = True) -> d
     joints = [
         revolute("u1", u1, base),
         revolute("u2", np.cross(d, u1), base),
-        prismatic("slide", d, base, role, np.linalg.norm(tip - base), limits),
+        prismatic("slide", d, base, role, float(np.linalg.norm(tip - base)), limits),
         *_spherical(tip, d, u1),
     ]
     return {"name": name, "joints": joints, **_strut(link, "u2", base, tip)}
@@ -127,7 +127,7 @@ def rps_leg(name: str, base, tip, limits, link=None) -> dict:
     axis = _across(d)
     joints = [
         revolute("r", axis, base),
-        prismatic("slide", d, base, "actuated", np.linalg.norm(tip - base), limits),
+        prismatic("slide", d, base, "actuated", float(np.linalg.norm(tip - base)), limits),
         *_spherical(tip, d, axis),
     ]
     return {"name": name, "joints": joints, **_strut(link, "r", base, tip)}
@@ -158,7 +158,7 @@ def pus_leg(name: str, slider, rail, tip, limits, link=None) -> dict:
     u1 = np.cross(rail, d)
     u1 = u1 / np.linalg.norm(u1)
     joints = [
-        prismatic("slide", rail, slider, "actuated", slider @ rail, limits),
+        prismatic("slide", rail, slider, "actuated", float(slider @ rail), limits),
         revolute("u1", u1, slider),
         revolute("u2", np.cross(d, u1), slider),
         *_spherical(tip, d, u1),
@@ -175,7 +175,7 @@ def upr_leg(name: str, base, tip, plane_normal, hinge_axis, limits, link=None) -
     joints = [
         revolute("u1", hinge_axis, base),
         revolute("u2", plane_normal, base),
-        prismatic("slide", d, base, "actuated", np.linalg.norm(tip - base), limits),
+        prismatic("slide", d, base, "actuated", float(np.linalg.norm(tip - base)), limits),
         revolute("r", plane_normal, tip),
     ]
     return {"name": name, "joints": joints, **_strut(link, "u2", base, tip)}
@@ -189,7 +189,7 @@ def spr_leg(name: str, base, tip, hinge_axis, limits, link=None) -> dict:
     sphere = _spherical(base, d, hinge_axis)
     joints = [
         *sphere,
-        prismatic("slide", d, base, "actuated", np.linalg.norm(tip - base), limits),
+        prismatic("slide", d, base, "actuated", float(np.linalg.norm(tip - base)), limits),
         revolute("r", hinge_axis, tip),
     ]
     return {"name": name, "joints": joints, **_strut(link, "s3", base, tip)}

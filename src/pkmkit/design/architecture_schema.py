@@ -36,6 +36,18 @@ _STROKE = Key(
 )
 
 
+_CONE = Key(
+    "joint_cone_deg",
+    "number",
+    "deg",
+    "The cone half-angle of every U and S joint: the largest tilt of a link through it "
+    "from its direction at the home pose. Default: no limit.",
+    False,
+    None,
+    (0.0, 180.0),
+)
+
+
 def _radius(name: str, what: str) -> Key:
     return Key(name, "number", "m", what, range=_RADIUS)
 
@@ -124,6 +136,7 @@ _PARAMETERS: dict[str, tuple[Key, ...]] = {
         _STROKE,
     ),
 }
+_PARAMETERS = {kind: (*keys, _CONE) for kind, keys in _PARAMETERS.items()}
 """The keys of ``[architecture]`` for each kind."""
 
 

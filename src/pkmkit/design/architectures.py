@@ -261,6 +261,12 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
             link["rod"] = check.table(
                 rod, check.by_name["architecture.link.rod"], "architecture.link.rod"
             )
+    built = _EXPANSIONS[kind](check, spec, link)
+    if spec.get("joint_cone_deg") is not None:
+        for leg in built:
+            for joint in leg["joints"]:
+                if joint["name"] in ("u1", "s1"):  # the first revolute of a U or S joint
+                    joint["cone"] = spec["joint_cone_deg"]
     kept = ("stiffness", "workspace", "tool", "platform_mass")
     document = {key: data[key] for key in kept if key in data}
     document.update(
@@ -268,6 +274,6 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
         description=top["description"],
         task_coordinates=_TASKS[kind],
         reference_pose={"position": [0.0, 0.0, spec["home_height"]], "rpy_deg": [0.0, 0.0, 0.0]},
-        leg=_EXPANSIONS[kind](check, spec, link),
+        leg=built,
     )
     return document

@@ -105,6 +105,9 @@ class ChainJoint:
             the chain's kinematics is 0: a slide's length there, for example.
         range: Allowed readings ``(low, high)`` (m or rad, the same reading as
             ``home``), or ``None`` for no limit.
+        cone: On the first revolute of a universal or spherical joint (two or three
+            revolutes at one centre), the largest tilt of the link through it from its
+            direction at the reference pose (rad), or ``None``.
     """
 
     name: str
@@ -115,6 +118,7 @@ class ChainJoint:
     stiffness: float | None = None
     home: float = 0.0
     range: tuple[float, float] | None = None
+    cone: float | None = None
 
     def __post_init__(self) -> None:
         key = f"joints[{self.name}]"
@@ -137,6 +141,10 @@ class ChainJoint:
                     f"the reference pose (reading {self.home:.6g}) must lie within it",
                 )
             object.__setattr__(self, "range", (low, high))
+        if self.cone is not None:
+            if not is_real_number(self.cone) or not 0 < self.cone < math.pi:
+                raise InvalidDesign(f"{key}.cone", self.cone, "must lie in (0°, 180°)")
+            object.__setattr__(self, "cone", float(self.cone))
         if not isinstance(self.name, str) or not self.name.isidentifier():
             raise InvalidDesign(f"{key}.name", self.name, "must be an identifier")
         if self.type not in ("revolute", "prismatic"):
@@ -183,11 +191,50 @@ class Chain:
         if len(set(names)) != len(names):
             raise InvalidDesign(f"leg[{self.name}].joints", names, "joint names must be unique")
         object.__setattr__(self, "joints", joints)
+        _ = self.cones  # checked at loading
 
     @cached_property
     def screws(self) -> tuple[np.ndarray, ...]:
         """The joints' unit screws at the reference pose."""
         return tuple(joint.screw for joint in self.joints)
+
+    @cached_property
+    def cones(self) -> tuple[tuple[int, tuple[int, ...], np.ndarray], ...]:
+        """Each cone: the index of its first revolute, the revolutes of its U or S joint,
+        and the link's unit direction through it at the reference pose (from the centre
+        to the next joint elsewhere, or along the slide next to it; at the chain's end,
+        from the last joint elsewhere)."""
+        out = []
+        for k, joint in enumerate(self.joints):
+            if joint.cone is None:
+                continue
+            centre = np.array(joint.location)
+            group = [k]
+            for other in self.joints[k + 1 :]:
+                here = np.linalg.norm(np.array(other.location) - centre) < 1e-9
+                if other.type != "revolute" or other.role == "virtual" or not here:
+                    break
+                group.append(group[-1] + 1)
+            if len(group) < 2:
+                raise InvalidDesign(
+                    f"leg[{self.name}].joints[{joint.name}].cone",
+                    math.degrees(joint.cone),
+                    "a cone belongs to the first revolute of a U or S joint (two or three "
+                    "revolutes at one centre)",
+                )
+            out.append((k, tuple(group), self._link_direction(group, centre)))
+        return tuple(out)
+
+    def _link_direction(self, group: list[int], centre: np.ndarray) -> np.ndarray:
+        after, before = self.joints[group[-1] + 1 :], self.joints[: group[0]][::-1]
+        for joints, sign in ((after, 1.0), (before, -1.0)):
+            for other in joints:
+                if other.type == "prismatic" and other.role != "virtual":
+                    return np.array(other.axis)
+                gap = np.array(other.location) - centre
+                if np.linalg.norm(gap) > 1e-9:
+                    return sign * gap / np.linalg.norm(gap)
+        raise InvalidDesign(f"leg[{self.name}].joints", "…", "a cone needs a link through it")
 
     def indices(self, role: Role) -> list[int]:
         """Indices of the joints of ``role``, chain order."""
@@ -407,6 +454,11 @@ class ChainDesign:
         """The pose coordinates (``x y z roll pitch yaw``) that follow from the legs'
         constraints: all but the task coordinates."""
         return tuple(name for name in TASK_NAMES if name not in self.task_coordinates)
+
+    @property
+    def has_cones(self) -> bool:
+        """True when some U or S joint has a cone."""
+        return any(leg.cones for leg in self.legs)
 
     @cached_property
     def ranged_joints(self) -> tuple[tuple[int, int], ...]:

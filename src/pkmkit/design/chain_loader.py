@@ -48,6 +48,8 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
                 values["home"] = math.radians(values["home"])
                 if values["range"] is not None:
                     values["range"] = [math.radians(v) for v in values["range"]]
+            if values["cone"] is not None:
+                values["cone"] = math.radians(values["cone"])
             try:
                 joints.append(
                     ChainJoint(

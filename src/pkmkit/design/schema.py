@@ -377,6 +377,17 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
                 _COORDINATE,
                 length=2,
             ),
+            Key(
+                "cone",
+                "number",
+                "deg",
+                "On the first revolute of a U or S joint: the largest tilt of the link "
+                "through the joint from its direction at the reference pose (the cone "
+                "half-angle of the joint). Default: no limit.",
+                False,
+                None,
+                (0.0, 180.0),
+            ),
         ),
         array=True,
     ),

@@ -18,11 +18,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..design.chain import Chain, ChainDesign
-from ..errors import InvalidParameter, JointOutOfRange, UnreachablePose
+from ..errors import InvalidParameter, UnreachablePose
 from ..numerics.linalg import safe_inverse
 from ..spatial.pose import Pose, rodrigues, rotation_log, rotation_rpy
 from ..spatial.task_space import task_array, task_values
 from .constraining import PoseInput, check_allowed
+from .limits import check_above_base, check_ranges, error_of, limit_error, new_marks
 from .lower_mobility import solve_constrained_platform
 from .screws import chain_forward_batch
 
@@ -123,66 +124,7 @@ class ChainSolution:
         """The :class:`UnreachablePose` (:class:`JointOutOfRange` for a joint outside
         its range) of ``row``, or None where every leg closes within range."""
         marks = (self.failed_leg, self.quantity, self.value, self.out_of_range, self.bound)
-        return _error_of(marks, row)
-
-
-def _error_of(marks, row: int) -> UnreachablePose | None:
-    failed, quantity, value, out_of_range, bound = marks
-    if failed[row] == "":
-        return None
-    leg = str(failed[row])
-    if out_of_range[row]:
-        joint, unit = str(quantity[row]).split(" ")
-        return JointOutOfRange(leg, joint, float(value[row]), float(bound[row]), unit)
-    return UnreachablePose(leg, str(quantity[row]), float(value[row]), "the chain cannot close")
-
-
-def _new_marks(N: int):
-    """Per row: failed leg, quantity, value, out of range, bound (all unset)."""
-    return (
-        np.full(N, "", dtype=object),
-        np.full(N, "", dtype=object),
-        np.full(N, np.nan),
-        np.zeros(N, bool),
-        np.full(N, np.nan),
-    )
-
-
-def _readings(joint, values: np.ndarray) -> tuple[np.ndarray, str]:
-    """A joint's readings (m, or degrees for a revolute) for its values in the chain."""
-    readings = joint.home + values
-    if joint.type == "revolute":
-        return np.degrees(readings), "deg"
-    return readings, "m"
-
-
-def _check_ranges(design: ChainDesign, q: list[np.ndarray], ok: np.ndarray, marks) -> None:
-    """Mark the rows of ``ok`` where a joint leaves its range (the first one per row)."""
-    failed, quantity, value, out_of_range, bound = marks
-    for i, k in design.ranged_joints:
-        joint = design.legs[i].joints[k]
-        readings, unit = _readings(joint, q[i][:, k])
-        scale = np.degrees(1.0) if unit == "deg" else 1.0
-        low, high = (b * scale for b in joint.range)
-        slack = 1e-9 * max(abs(low), abs(high), 1.0)
-        for outside, limit in ((readings < low - slack, low), (readings > high + slack, high)):
-            rows = ok & (failed == "") & outside
-            failed[rows], quantity[rows] = design.legs[i].name, f"{joint.name} {unit}"
-            value[rows], bound[rows], out_of_range[rows] = readings[rows], limit, True
-
-
-def _check_above_base(design: ChainDesign, positions, rotations, marks) -> None:
-    """Mark the rows where the platform centre, or a leg's platform joint, is not above
-    the base plane (z = 0 of the base frame): never a result."""
-    failed, quantity, value, _, _ = marks
-    rows = (failed == "") & ~(positions[:, 2] > 0)
-    failed[rows], quantity[rows], value[rows] = "platform", "z", positions[rows, 2]
-    reference = design.reference_pose
-    for leg in design.legs:
-        local = reference.rotation.T @ (np.array(leg.joints[-1].location) - reference.position)
-        z = (rotations @ local)[:, 2] + positions[:, 2]
-        rows = (failed == "") & ~(z > 0)
-        failed[rows], quantity[rows], value[rows] = leg.name, "z of its platform joint", z[rows]
+        return error_of(marks, row)
 
 
 def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
@@ -192,7 +134,7 @@ def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
     other leg closes on the pose. Poses below the base, and joints outside their range,
     are marked."""
     tasks = np.asarray(tasks, dtype=float).reshape(-1, design.dof)
-    marks = _new_marks(len(tasks))
+    marks = new_marks(len(tasks))
     failed, quantity, value, out_of_range, bound = marks
     constraining = design.constraining_legs
     solved: dict[str, tuple[np.ndarray, np.ndarray]] = {}
@@ -209,7 +151,7 @@ def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
             failed[row], quantity[row], value[row] = error.leg, error.quantity, error.value
         for leg, q, J in zip(constraining, solution.q, solution.jacobians):
             solved[leg.name] = (q, J)
-    _check_above_base(design, positions, rotations, marks)
+    check_above_base(design, positions, rotations, marks)
     for leg in design.legs:
         if leg.name in solved:
             continue
@@ -218,7 +160,7 @@ def close_chains(design: ChainDesign, tasks: np.ndarray) -> ChainSolution:
         failed[bad], quantity[bad], value[bad] = leg.name, "closure residual", np.inf
         solved[leg.name] = (q, J)
     q_all = [solved[leg.name][0] for leg in design.legs]
-    _check_ranges(design, q_all, failed == "", marks)
+    check_ranges(design, q_all, failed == "", marks)
     return ChainSolution(
         positions,
         rotations,
@@ -316,10 +258,7 @@ def forward_kinematics(
             column += size
     if not residual <= CLOSURE_TOLERANCE:
         raise UnreachablePose(None, "closure residual", residual, "forward kinematics diverged")
-    marks = _new_marks(1)
-    _check_above_base(design, position[None], rotation[None], marks)
-    _check_ranges(design, [values[None] for values in q], marks[0] == "", marks)
-    error = _error_of(marks, 0)
+    error = limit_error(design, position, rotation, q)
     if error is not None:
         raise error
     return Pose(position, rotation), residual

@@ -22,6 +22,7 @@ from ..design.chain import Chain, ChainDesign
 from ..errors import ModelFileError
 from ..kinematics.chains import chain_task, close_leg
 from ..kinematics.constraining import check_allowed
+from ..kinematics.limits import limit_error
 from ..kinematics.lower_mobility import solve_constrained_platform
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, PoseInput, rotation_rpy
@@ -193,6 +194,9 @@ class PinocchioChains:
         k_link = check_stiffness("k_link", k_link, allow_none=True)
         pose, task, constraining_q = self.platform(pose)
         closed = self.close(pose, constraining_q)
+        error = limit_error(self.design, pose.position, pose.rotation, [q for q, _ in closed])
+        if error is not None:
+            raise error
         legs = leg_terms(self.design, [J for _, J in closed], k_link)
         K, C, cond_A, cond_B = machine_stiffness(self.design, legs, self.limit)
         return StiffnessResult(  # mechanism, method, pose, task, k_link, K, C, conditions
