@@ -110,7 +110,7 @@ def test_deflection_cli_json_and_text(tmp_path, capsys):
     assert main(["deflection", "stewart", *pose, *wrench, "--at", "platform"]) == 0
     out = capsys.readouterr().out
     assert "µm" in out and "µrad" in out and "platform centre" in out and "holds" in out
-    big = ["--wrench", "0", "0", "-1e7", "0", "0", "0"]  # far beyond what it holds
+    big = ["--wrench", "0", "0", "-1e9", "0", "0", "0"]  # far beyond what it holds
     assert main(["deflection", "stewart", *pose, *big, "--json"]) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.count("\n") == 1 and "load" in captured.err

@@ -39,7 +39,7 @@ def _jacobian_fd(machine: ImportedMachine, q_act: np.ndarray, h: float = 1e-6) -
 @pytest.mark.parametrize("name", ["five_bar_3d", "five_bar_6d", "delta_like"])
 def test_imported_models_close_and_match_finite_differences(name, tmp_path):
     path, frame = imported_models(tmp_path)[name]
-    design = pkmkit.load_design(path).with_platform(frame)
+    design = pkmkit.load_design(path).with_platform(frame).with_actuator_stiffness(1000.0)
     machine = ImportedMachine(design)
     closed = machine.close(machine.neutral)  # from the neutral configuration
     error, _ = machine.residual(closed)
@@ -106,3 +106,49 @@ def test_imported_through_the_cli(tmp_path, capsys):
     assert "imported models run on the pinocchio route" in capsys.readouterr().err
     assert main(["stiffness", str(path), "--joints", "0", "0", "--models", str(tmp_path)]) == 2
     assert "--models" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("name", "k_link"),
+    [("stewart_beams", None), ("head3prs", None), ("tricept", 1e6), ("rus5p_chain", 1e5)],
+)
+def test_written_models_keep_the_physics(name, k_link, tmp_path):
+    """``pkmkit urdf`` writes the model's options beside it (platform frame, k_act, every
+    joint's own stiffness, tool, platform mass), so that the model read back gives the
+    design's stiffness (1e-10: one closed-tree route against the screw route), its tool
+    and its mass."""
+    design = pkmkit.load_design(name)
+    assert main(["urdf", name, "--out", str(tmp_path / name)]) == 0
+    imported = pkmkit.load_design(tmp_path / name / f"{name}.urdf")
+    ours, theirs = (
+        pkmkit.stiffness(imported, k_link=k_link),
+        pkmkit.stiffness(design, k_link=k_link),
+    )
+    assert _rel(ours.compliance, theirs.compliance) < 1e-10
+    assert imported.tool == design.tool and imported.platform_mass == design.platform_mass
+
+
+def test_a_model_without_actuator_stiffness_is_refused(tmp_path, capsys):
+    """No stiffness is guessed: a model with no k_act is refused, naming the joint and
+    the two ways to give it; --k-act gives it."""
+    path = five_bar(tmp_path, "3d")
+    (tmp_path / "five_bar_3d.pkmkit.toml").write_text('platform_frame = "tip_a"\n')
+    assert main(["stiffness", str(path), "--joints", "2", "-3"]) == 2
+    err = capsys.readouterr().err
+    assert "no stiffness for its actuated joint" in err and "--k-act" in err
+    assert main(["stiffness", str(path), "--joints", "2", "-3", "--k-act", "500"]) == 0
+
+
+def test_a_platform_frame_fixed_to_the_base_is_refused(tmp_path):
+    """A platform frame that no joint moves (the base's own) is refused by name."""
+    design = pkmkit.load_design(ROOT / "models" / "stewart" / "stewart.urdf").with_platform("base")
+    with pytest.raises(pkmkit.InvalidDesign, match="fixed to the base"):
+        ImportedMachine(design)
+
+
+def test_an_overconstrained_model_is_refused_with_its_reason():
+    """The imported-model route works in the closed tree's spring coordinates, which an
+    overconstrained machine's redundant closures do not give: it says so."""
+    imported = pkmkit.load_design(ROOT / "models" / "exechon" / "exechon.urdf")
+    with pytest.raises(pkmkit.SingularConfiguration, match="redundant"):
+        pkmkit.stiffness(imported)

@@ -284,3 +284,47 @@ def test_a_cone_bounds_the_tilt_of_its_link():
             pkmkit.stiffness(design, tilted, method=method)
     batch = pkmkit.batch_stiffness(design, np.array([[0, 0, 0.6, 0, 0, 0], tilted]))
     assert batch.status.tolist() == [OK, OUT_OF_RANGE]
+
+
+def test_maps_hatch_poses_out_of_range_and_studies_leave_them_out(tmp_path):
+    """A map of the hexapod whose workspace reaches past the stroke counts those poses
+    as out of range (its own hatching and legend entry), not unreachable; a study's
+    workspace share is the share of poses within every range."""
+    from pkmkit.outputs.maps import compute_map
+    from pkmkit.outputs.panels import legend_handles
+    from pkmkit.study import load_study
+    from pkmkit.study.evaluate import evaluate_design
+
+    document = _document("hexapod")
+    document["workspace"] = {"x": [-0.05, 0.05], "z": [0.5, 0.95]}
+    design = design_from_dict(document)
+    m = compute_map(design, resolution=9, show_progress=False)
+    out = int(np.sum(m.status == OUT_OF_RANGE))
+    assert out > 0 and m.gaps["out of range"] == out and "unreachable" not in m.gaps
+    labels = [handle.get_label() for handle in legend_handles(m)]
+    assert f"joint out of range: {out} points" in labels
+    path = tmp_path / "design.toml"
+    text = (models_dir() / "hexapod.toml").read_text(encoding="utf-8")
+    head, tail = text.split("[workspace]", 1)
+    path.write_text(
+        head
+        + "[workspace]\nx = [-0.05, 0.05]\nz = [0.5, 0.95]\n\n[tool]"
+        + tail.split("[tool]", 1)[1]
+    )
+    study_path = tmp_path / "study.toml"
+    study_path.write_text(
+        f'name = "s"\ndesign = "{path}"\n[parameters]\n'
+        '"architecture.home_height" = { values = [0.6] }\n[evaluation]\nresolution = 9\n'
+    )
+    row = evaluate_design(load_study(study_path), 0, [0.6])
+    assert row["workspace_share"] == pytest.approx(1 - out / 81)
+
+
+@pytest.mark.parametrize("name", ["head3prs", "head3rps", "exechon", "hexaglide"])
+def test_heads_are_drawn_written_and_reported(name, tmp_path):
+    """show (a Meshcat page), urdf and report accept the new architectures."""
+    assert main(["show", name, "--html", str(tmp_path / "scene.html")]) == 0
+    assert main(["urdf", name, "--out", str(tmp_path / "urdf")]) == 0
+    assert (tmp_path / "urdf" / f"{name}.urdf").exists()
+    assert main(["report", name, "--out", str(tmp_path / "report"), "--resolution", "5"]) == 0
+    assert (tmp_path / "report" / name / "table.md").exists()

@@ -239,7 +239,12 @@ def closure_null_space(G: np.ndarray, n_free: int, limit: float) -> np.ndarray:
     if rank != G.shape[1] - n_free:
         lost = singular[-1] if singular.size else 0.0
         condition = np.inf if lost == 0 else float(singular[0] / lost)
-        raise SingularConfiguration("constraint Jacobian (rank)", condition, limit)
+        raise SingularConfiguration(
+            f"constraint Jacobian (rank {rank}, needs {G.shape[1] - n_free}: a closure is "
+            "redundant, as in an overconstrained machine, or lost at this pose)",
+            condition,
+            limit,
+        )
     return vt[rank:].T
 
 

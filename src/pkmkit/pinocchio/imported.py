@@ -91,6 +91,14 @@ class ImportedMachine:
                 raise ModelFileError(design.sidecar, f"joint '{name}' is not in the model")
         self.actuated = [index[n] for n in sidecar.motors]
         self.virtual = [index[n] for n in sidecar.virtual]
+        self.motor_names, self.virtual_names = list(sidecar.motors), list(sidecar.virtual)
+        self.own_stiffness = dict(design.joint_stiffness)
+        for name in self.own_stiffness:
+            if name not in (*sidecar.motors, *sidecar.virtual):
+                raise ModelFileError(
+                    design.urdf,
+                    f"[stiffness.joints] names '{name}', not an actuated or virtual joint",
+                )
         self.passive = [i for i in range(model.nv) if i not in self.actuated + self.virtual]
         if not design.platform_frame or not model.existFrame(design.platform_frame):
             raise InvalidDesign(
@@ -100,6 +108,13 @@ class ImportedMachine:
                 design.urdf,
             )
         self.platform = model.getFrameId(design.platform_frame)
+        if model.frames[self.platform].parentJoint == 0:
+            raise InvalidDesign(
+                "platform_frame",
+                design.platform_frame,
+                "is fixed to the base (no joint moves it): name the moving platform's frame",
+                design.urdf,
+            )
         self.neutral = pin.neutral(model)
 
     def residual(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -210,12 +225,25 @@ class ImportedMachine:
             )
         k_link = check_stiffness("k_link", k_link, allow_none=True)
         q = self.close(self.neutral) if joints is None else self.configuration(joints)
-        springs = self.actuated + (self.virtual if k_link is not None else [])
+        springs, stiffnesses = [], []
+        for index, name in zip(self.actuated, self.motor_names):
+            value = self.own_stiffness.get(name, self.design.k_act)
+            if value is None:
+                raise InvalidParameter(
+                    "k_act",
+                    None,
+                    f"{self.design.urdf}: the model gives no stiffness for its actuated joint "
+                    f"'{name}': pass --k-act, or give [stiffness] k_act in its .pkmkit.toml",
+                )
+            springs.append(index)
+            stiffnesses.append(value)
+        for index, name in zip(self.virtual, self.virtual_names):
+            value = self.own_stiffness.get(name, k_link)
+            if value is not None:  # else rigid
+                springs.append(index)
+                stiffnesses.append(value)
         J_s = self.input_jacobian(springs, q)
-        compliances = np.array(
-            [1.0 / self.design.k_act] * len(self.actuated)
-            + ([1.0 / k_link] * len(self.virtual) if k_link is not None else [])
-        )
+        compliances = 1.0 / np.array(stiffnesses, dtype=float)
         K, C = spring_compliance(J_s, compliances)
         placement = self.data.oMf[self.platform]
         pose = Pose(placement.translation.copy(), placement.rotation.copy())

@@ -35,6 +35,7 @@ from .names import (
     passive_joint_names,
     sphere_centre_frame,
 )
+from .options import model_options
 from .xml import UrdfBuilder
 
 __all__ = [
@@ -134,7 +135,10 @@ def model_files(design: RusDesign | ChainDesign) -> dict[str, str]:
     Raises:
         InvalidParameter: for a design whose models pkmkit does not write.
     """
-    return _FORMATS[require_kind(design, "rus", "chain", what="the model writer").kind][0](design)
+    files = _FORMATS[require_kind(design, "rus", "chain", what="the model writer").kind][0](design)
+    urdf_name, _ = assembled_files(design)
+    files[urdf_name.removesuffix(".urdf") + ".pkmkit.toml"] = model_options(design)
+    return files
 
 
 def assembled_model(design: RusDesign | ChainDesign) -> tuple[str, str]:
