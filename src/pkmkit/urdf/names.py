@@ -8,6 +8,7 @@ needs a writer. A joint's name gives its role: ``leg3_actuated``,
 
 from __future__ import annotations
 
+from ..design.base import Design
 from ..design.passive_leg import PassiveJoint
 from ..design.rus import RusDesign
 
@@ -39,7 +40,7 @@ def leg_file(number: int) -> str:
     return f"leg{number}.urdf"
 
 
-def assembled_files(design: RusDesign) -> tuple[str, str]:
+def assembled_files(design: Design) -> tuple[str, str]:
     """File names of the assembled model and of its loop-closure sidecar."""
     return f"{design.name}.urdf", f"{design.name}.yaml"
 
