@@ -444,3 +444,66 @@ def test_a_sidecar_list_that_is_not_a_list_of_names_is_one_line(tmp_path, capsys
 def test_fk_of_an_arm_counts_its_joints(capsys):
     assert main(["fk", "ur5", "--joints", "0", "0", "0"]) == 2
     assert "need 6 finite values" in capsys.readouterr().err
+
+
+def test_a_design_or_a_tool_in_millimetres_warns_with_its_size(tmp_path, capsys):
+    """Lengths are in metres: a chain file written in millimetres (every location ×1000)
+    and a tool point in millimetres each give one warning line with the size, in the text
+    and in the JSON document; a plausible design gives none."""
+    import json
+    import re
+
+    text = (CHAIN_FIXTURES / "stewart.toml").read_text()
+
+    def scaled(match: re.Match) -> str:
+        values = [float(v) * 1000 for v in match.group(2).split(",")]
+        return f"{match.group(1)}[{', '.join(map(repr, values))}]"
+
+    path = tmp_path / "stewart_mm.toml"
+    path.write_text(re.sub(r"^(location = |position = )\[([^\]]*)\]", scaled, text, flags=re.M))
+    design = pkmkit.load_design(path)
+    assert "spans 9" in design.size_warning and "millimetres" in design.size_warning
+    assert main(["stiffness", str(path), "--pose", "0", "0", "700", "0", "0", "0", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert any("implausible size" in w for w in document["warnings"])
+    hexapod = (pkmkit.design.models_dir() / "hexapod.toml").read_text()
+    path.write_text(hexapod.replace("point = [0.0, 0.0, -0.1]", "point = [0.0, 0.0, -100.0]"))
+    assert "100 m from the platform centre" in pkmkit.load_design(path).size_warning
+    assert (
+        main(
+            [
+                "deflection",
+                str(path),
+                "--pose",
+                "0",
+                "0",
+                "0.6",
+                "0",
+                "0",
+                "0",
+                "--wrench",
+                "0",
+                "0",
+                "-10",
+                "0",
+                "0",
+                "0",
+            ]
+        )
+        == 0
+    )
+    captured = capsys.readouterr()
+    assert captured.err.count("implausible tool") == 1
+    for name in pkmkit.available_designs():
+        assert getattr(pkmkit.load_design(name), "size_warning", None) is None, name
+
+
+def test_a_near_constant_field_has_a_plain_colour_bar():
+    """A field constant to rounding gets one colour and says its value, with no offset
+    notation ("1e7 + 9.375e12") on the colour bar."""
+    from pkmkit.outputs.panels import colour_scale
+
+    _, note, _ = colour_scale(np.array([1e7, 1e7 * (1 + 1e-12), 1e7 * (1 - 1e-12)]))
+    assert note == "constant over the map: 1e+07"
+    _, note, _ = colour_scale(np.array([1.0, 2.0, 3.0, 4.0]))
+    assert "percentile" in note

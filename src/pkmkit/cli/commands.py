@@ -179,7 +179,7 @@ def cmd_deflection(args: argparse.Namespace) -> None:
             raise InvalidParameter("--at", args.at, "the self-weight is measured at the tool")
         wrench = weight_at_tool(design, result.pose)
     moved = deflection_of(result, wrench, tool, machine_size(design, result), args.at)
-    conditions, warnings = _conditions(result, DEFAULT_FLAG_LIMIT)
+    conditions, warnings = _conditions(result, DEFAULT_FLAG_LIMIT, design)
     if not moved.linear:
         moved = with_equilibrium(moved, design, result.k_link, tool)
         solved = (
@@ -275,11 +275,13 @@ def _clean(values: np.ndarray) -> np.ndarray:
     return np.where(np.abs(values) <= 1e-12 * scale, 0.0, values) + 0.0
 
 
-def _conditions(result, limit: float) -> tuple[dict, list[str]]:
+def _conditions(result, limit: float, design: Design) -> tuple[dict, list[str]]:
     """The JSON keys of a result's condition numbers and flag, and the warnings the text
-    output prints for it."""
+    output prints for it (and the design's, of an implausible size)."""
     flagged = bool(result.near_singular(limit))
     warnings = [f"near a singularity (a condition number exceeds {limit:g})"] if flagged else []
+    size = getattr(design, "size_warning", None)
+    warnings += [size] if size else []
     keys = {
         "condition_A": _finite_or_none(result.condition_A),
         "condition_B": _finite_or_none(result.condition_B),
@@ -293,7 +295,7 @@ def _print_stiffness(args: argparse.Namespace, design, result) -> None:
     k_link = result.k_link
     K, C = result.stiffness_in(CARTESIAN_AXES), result.compliance_in(CARTESIAN_AXES)
     limit = check_flag_limit("--flag-limit", args.flag_limit)
-    conditions, warnings = _conditions(result, limit)
+    conditions, warnings = _conditions(result, limit, design)
     if args.json:
         document = {
             "mechanism": result.mechanism,

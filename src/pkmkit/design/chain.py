@@ -25,6 +25,7 @@ from ..spatial.task_space import task_jacobian_batch
 from .base import DesignKind
 from .beam import Beam
 from .inertia import PlatformMass
+from .numbers import size_warning
 from .tool import Tool
 from .workspace import Workspace
 
@@ -300,6 +301,7 @@ class ChainDesign:
         object.__setattr__(self, "legs", legs)
         if not any(leg.indices("actuated") for leg in legs):
             raise fail("leg.joints.role", "actuated", "no joint of the machine is actuated")
+
         self._check_mobility()
 
     def _check_mobility(self) -> None:
@@ -392,6 +394,16 @@ class ChainDesign:
             np.linalg.norm(centre - np.array(leg.joints[-1].location)) for leg in self.legs
         ]
         return max([1e-3, *map(float, distances)])
+
+    @property
+    def size_warning(self) -> str | None:
+        """One line if the machine's size is implausible (:func:`~pkmkit.design.numbers.
+        size_warning`; its span: the widest distance between two joints, or the platform's
+        height)."""
+        points = np.array([j.location for leg in self.legs for j in leg.joints])
+        span = float(np.max(np.linalg.norm(points[:, None] - points[None], axis=2)))
+        span = max(span, float(np.linalg.norm(self.reference_pose.position)))
+        return size_warning(span, self.tool.point)
 
     @property
     def dof(self) -> int:

@@ -7,7 +7,13 @@ import math
 from ..core.validate import LENGTH_RANGE, in_range, is_real_number
 from ..errors import InvalidDesign
 
-__all__ = ["check_finite", "check_positive"]
+__all__ = [
+    "MAX_MACHINE_SPAN",
+    "MIN_MACHINE_SPAN",
+    "check_finite",
+    "check_positive",
+    "size_warning",
+]
 
 
 def check_positive(
@@ -36,3 +42,30 @@ def check_finite(key: str, value: float, source: str | None = None) -> None:
         raise InvalidDesign(key, value, "must be a number", source)
     if not math.isfinite(value):
         raise InvalidDesign(key, value, "must be finite", source)
+
+
+MAX_MACHINE_SPAN = 50.0
+"""Above this span (m) a machine is implausible: parallel machines of every kind, the
+largest telescope hexapods included, are smaller, and a design written in millimetres is
+1000 times too large."""
+MIN_MACHINE_SPAN = 5e-3
+"""Below this span (m) a machine is implausible too (a design written in km, or a
+micro-positioner given in the wrong unit)."""
+
+
+def size_warning(span: float, tool_point) -> str | None:
+    """One line on an implausible size, or None: a machine spanning more than
+    :data:`MAX_MACHINE_SPAN` or less than :data:`MIN_MACHINE_SPAN`, or a tool point
+    farther from the platform centre than the machine is wide (``span``, m)."""
+    if not MIN_MACHINE_SPAN <= span <= MAX_MACHINE_SPAN:
+        return (
+            f"implausible size: the machine spans {span:.4g} m (lengths are in metres; "
+            f"written in {'millimetres' if span > MAX_MACHINE_SPAN else 'another unit'}?)"
+        )
+    reach = math.sqrt(sum(float(v) ** 2 for v in tool_point))
+    if reach > span:
+        return (
+            f"implausible tool: its point is {reach:.4g} m from the platform centre, "
+            f"farther than the machine is wide ({span:.4g} m; lengths are in metres)"
+        )
+    return None

@@ -19,7 +19,7 @@ from ..errors import InvalidDesign
 from ..spatial.pose import Pose
 from .base import DesignKind
 from .inertia import PlatformMass
-from .numbers import check_finite, check_positive
+from .numbers import check_finite, check_positive, size_warning
 from .passive_leg import PassiveLeg
 from .tool import Tool
 from .workspace import Workspace
@@ -138,6 +138,7 @@ class RusDesign:
         object.__setattr__(self, "legs", legs)
         if not isinstance(self.reference_pose, Pose):
             raise InvalidDesign("reference_pose", self.reference_pose, "must be a Pose")
+
         if self.passive_leg is not None:
             self._check_passive_leg()
         elif len(legs) != 6:
@@ -256,6 +257,14 @@ class RusDesign:
         axes = np.stack([-np.sin(angle), np.cos(angle), 0 * angle], axis=1)
         axes.setflags(write=False)
         return axes
+
+    @property
+    def size_warning(self) -> str | None:
+        """One line if the machine's size is implausible (:func:`~pkmkit.design.numbers.
+        size_warning`; its span: the base and platform radii and the platform's height)."""
+        position = self.reference_pose.position
+        span = max(float(np.linalg.norm(position)), 2 * self.base_radius, 2 * self.platform_radius)
+        return size_warning(span, self.tool.point)
 
     def with_actuator_stiffness(self, k_act: float) -> RusDesign:
         """A copy of the design in which every actuator has stiffness ``k_act`` (N·m/rad)."""

@@ -29,6 +29,10 @@ __all__ = ["LOG_SPAN", "colour_scale", "draw_panel", "legend_handles"]
 LOG_SPAN = 30.0
 """Ratio of the 98th to the 2nd percentile above which positive data is drawn in log."""
 
+NEAR_CONSTANT = 1e-6
+"""Relative spread of the 2–98th percentiles below which a field is drawn as constant
+(its colour bar would otherwise show rounding noise around an offset)."""
+
 PERCENTILES = (2.0, 98.0)
 """The colour scale's ends, as percentiles of the valid points."""
 
@@ -53,9 +57,14 @@ def colour_scale(values: np.ndarray):
         (False, True): "max",
         (True, True): "both",
     }[(bool(finite.min() < low), bool(finite.max() > high))]
-    if not high > low:  # constant (to rounding) over the map
-        pad = max(abs(low) * 1e-3, 1e-300)
-        return Normalize(low - pad, high + pad), "constant over the map", "neither"
+    if not high - low > NEAR_CONSTANT * max(abs(low), abs(high)):  # constant to rounding
+        centre = 0.5 * (low + high)
+        pad = max(abs(centre) * 1e-3, 1e-300)
+        return (
+            Normalize(centre - pad, centre + pad),
+            f"constant over the map: {centre:.6g}",
+            "neither",
+        )
     if low > 0 and high / low > LOG_SPAN:
         return LogNorm(low, high), "log scale, 2–98th percentile", extend
     return Normalize(low, high), "2–98th percentile", extend
@@ -110,6 +119,9 @@ def draw_panel(
         _gaps(ax, m)
         _decorate(ax, m)
         return None
+    from matplotlib.colors import LogNorm, Normalize
+    from matplotlib.ticker import ScalarFormatter
+
     norm, note, extend = colour_scale(finite)
     cmap = plt.get_cmap("viridis").with_extremes(bad=(0.0, 0.0, 0.0, 0.0))
     shown = np.ma.masked_where(~(m.valid & np.isfinite(values)), values)
@@ -117,6 +129,10 @@ def draw_panel(
     _gaps(ax, m)
     _decorate(ax, m)
     colorbar = fig.colorbar(image, ax=ax, extend=extend)
+    if isinstance(norm, Normalize) and not isinstance(norm, LogNorm):
+        colorbar.formatter = ScalarFormatter(useOffset=False)  # no "1e7 + 9.4e12" offsets
+        colorbar.formatter.set_powerlimits((-3, 4))
+        colorbar.update_ticks()
     colorbar.set_label(f"{unit} ({note})")
     ax.set_xlabel(f"{u_name} ({_unit(u_name)})")
     ax.set_ylabel(f"{v_name} ({_unit(v_name)})")
