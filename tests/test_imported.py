@@ -108,24 +108,28 @@ def test_imported_through_the_cli(tmp_path, capsys):
     assert "--models" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize(
-    ("name", "k_link"),
-    [("stewart_beams", None), ("head3prs", None), ("tricept", 1e6), ("rus5p_chain", 1e5)],
-)
-def test_written_models_keep_the_physics(name, k_link, tmp_path):
+_ROUND_TRIP = [n for n in pkmkit.available_designs() if n != "exechon"]
+
+
+@pytest.mark.parametrize("name", _ROUND_TRIP)
+def test_written_models_keep_the_physics(name, tmp_path):
     """``pkmkit urdf`` writes the model's options beside it (platform frame, k_act, every
-    joint's own stiffness, tool, platform mass), so that the model read back gives the
-    design's stiffness (1e-10: one closed-tree route against the screw route), its tool
-    and its mass."""
+    joint's own stiffness, tool, platform mass), so that every bundled design's model read
+    back gives the design's stiffness (1e-10: the closed tree's route against the
+    design's), its tool and its mass, rigid and with k_link where joints take it. (The
+    Exechon is overconstrained: its own test below.)"""
     design = pkmkit.load_design(name)
     assert main(["urdf", name, "--out", str(tmp_path / name)]) == 0
     imported = pkmkit.load_design(tmp_path / name / f"{name}.urdf")
-    ours, theirs = (
-        pkmkit.stiffness(imported, k_link=k_link),
-        pkmkit.stiffness(design, k_link=k_link),
-    )
-    assert _rel(ours.compliance, theirs.compliance) < 1e-10
     assert imported.tool == design.tool and imported.platform_mass == design.platform_mass
+    machine = ImportedMachine(imported)
+    joints = None
+    if design.kind == "rus":  # its tree's zero is not the reference: the actuators' angles
+        joints = pkmkit.inverse_kinematics(design, design.reference_pose).theta1
+    for k_link in (None, 1e5) if design.lumped_links else (None,):
+        ours = machine.stiffness(None, k_link, joints)
+        theirs = pkmkit.stiffness(design, k_link=k_link)
+        assert _rel(ours.compliance, theirs.compliance) < 1e-10, k_link
 
 
 def test_a_model_without_actuator_stiffness_is_refused(tmp_path, capsys):

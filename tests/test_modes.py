@@ -88,9 +88,19 @@ def test_spatial_inertia_is_the_kinetic_energy():
 
 def test_modes_cli(tmp_path, capsys):
     pose = ["--pose", "0", "0", "0.7", "0", "0", "0"]
-    assert main(["modes", "stewart_beams", *pose, "--json"]) == 0
+    assert main(["modes", "stewart_beams", *pose, "--model", "platform", "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
-    assert list(document) == ["mechanism", "pose", "axes", "frequencies_hz", "shapes"]
+    assert list(document) == [
+        "mechanism",
+        "pose",
+        "model",
+        "axes",
+        "modes",
+        "frequencies_hz",
+        "shapes",
+        "masses",
+        "total_mass_kg",
+    ]
     found = natural_modes(pkmkit.load_design("stewart_beams"), [0, 0, 0.7, 0, 0, 0])
     np.testing.assert_allclose(document["frequencies_hz"], found.frequencies, rtol=1e-12)
     assert main(["modes", "stewart_beams", *pose]) == 0

@@ -18,7 +18,7 @@ ARGUMENTS = {
     "benchmark_machines.py": ["--quick", "--json", "{tmp}/machines.json"],
     "performance_table.py": [],
     "profile_kernel.py": ["--poses", "2000"],
-    "chain_models.py": ["--out", "{tmp}"],
+    "chain_models.py": ["--out", "{tmp}", "--fixtures", "{tmp}/fixtures"],
     "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
 }
 

@@ -20,6 +20,7 @@ their elastic deformation are not modelled.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -30,7 +31,23 @@ from ..registry import Method, stiffness
 from ..spatial.pose import Pose, PoseInput
 from ..statics.result import StiffnessResult
 
-__all__ = ["Modes", "modes_of", "natural_modes"]
+__all__ = ["ModeModel", "Modes", "default_mode_model", "modes_of", "natural_modes"]
+
+
+ModeModel = Literal["structure", "platform", "rigid-legs"]
+"""The models of natural modes: the whole structure (:mod:`pkmkit.msa.structure`), the
+rigid platform on the machine's stiffness, or rigid legs with their URDF masses."""
+
+
+def default_mode_model(design: Design) -> ModeModel:
+    """``structure`` for a chain design with beams (their mass and bending count),
+    ``platform`` otherwise.
+
+    Args:
+        design: Any design.
+    """
+    beams = any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ()))
+    return "structure" if design.kind == "chain" and beams else "platform"
 
 
 @dataclass(frozen=True, eq=False)

@@ -22,7 +22,7 @@ from ..design.base import Design, links_label
 from ..design.loader import load_design
 from ..errors import InvalidParameter, OutputError
 from ..registry import route, stiffness
-from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
+from ..spatial.pose import CARTESIAN_AXES
 from ..spatial.task_space import TASK_UNITS, task_text
 from ..statics.result import DEFAULT_FLAG_LIMIT
 
@@ -40,7 +40,6 @@ __all__ = [
     "cmd_check",
     "cmd_deflection",
     "cmd_fk",
-    "cmd_modes",
     "cmd_report",
     "cmd_show",
     "cmd_stiffness",
@@ -233,34 +232,6 @@ def cmd_deflection(args: argparse.Namespace) -> None:
     if moved.equilibrium is not None:
         holds += f"; loaded equilibrium after {moved.equilibrium.iterations} Newton steps"
     print(f"  linear model: {holds}")
-
-
-def cmd_modes(args: argparse.Namespace) -> None:
-    """``pkmkit modes``: natural frequencies of the platform on the machine's stiffness."""
-    from ..analysis.modes import natural_modes
-
-    design = design_from_args(args)
-    found = natural_modes(design, result=_stiffness_from_args(args, design), legs=args.with_legs)
-    shapes = found.shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]  # rows
-    if args.json:
-        document = {
-            "mechanism": found.mechanism,
-            "pose": [float(v) + 0.0 for v in found.task],
-            "axes": list(CARTESIAN_AXES),
-            "frequencies_hz": [float(f) for f in found.frequencies],
-            "shapes": [[float(v) + 0.0 for v in shape] for shape in shapes.T],
-        }
-        print(json.dumps(document, allow_nan=False))
-        return
-    legs = "legs with their URDF masses" if args.with_legs else "legs massless"
-    print(
-        f"{design.name}: natural modes of the platform (mass "
-        f"{design.platform_mass.mass:g} kg) on the machine's stiffness; {legs}"
-    )
-    print("  mode  frequency (Hz)  shape x y z (m/√kg), rx ry rz (rad/√kg)")
-    for number, (frequency, shape) in enumerate(zip(found.frequencies, shapes.T), 1):
-        values = " ".join(f"{v:9.3g}" for v in _clean(shape))
-        print(f"  {number:4d}  {frequency:14.4g}  {values}")
 
 
 def _finite_or_none(value: float) -> float | None:

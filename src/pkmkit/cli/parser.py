@@ -20,7 +20,7 @@ from .. import __version__
 from ..analysis.workspace import MAX_RESOLUTION
 from ..errors import PkmError, SingularConfiguration, UnreachablePose
 from ..outputs.report import DEFAULT_RESOLUTION
-from . import commands
+from . import commands, dynamics
 
 __all__ = ["build_parser", "cli_reference", "main"]
 
@@ -182,15 +182,21 @@ def _single_pose_commands(sub) -> None:
     bend.set_defaults(run=commands.cmd_deflection)
 
     modes = sub.add_parser(
-        "modes", help="natural frequencies and mode shapes of the rigid platform at one pose"
+        "modes", help="natural frequencies and mode shapes at one pose (the whole structure)"
     )
     add_evaluation(modes)
     modes.add_argument(
-        "--with-legs",
-        action="store_true",
-        help="count the legs' mass too (CRBA of the assembled URDF on the closed loops)",
+        "--model",
+        choices=list(dynamics.MODELS),
+        help="structure: every beam with its mass, the platform rigid, only declared mass "
+        "(default for chain designs with beams); platform: the rigid platform on the "
+        "machine's stiffness, legs massless (default otherwise); rigid-legs: the legs "
+        "as rigid bodies with their URDF link masses",
     )
-    modes.set_defaults(run=commands.cmd_modes)
+    modes.add_argument("--with-legs", action="store_true", help="the same as --model rigid-legs")
+    modes.add_argument("--count", type=int, default=12, help="the lowest N modes (default 12)")
+    modes.add_argument("--below", type=float, help="only the modes below this frequency (Hz)")
+    modes.set_defaults(run=dynamics.cmd_modes)
 
 
 def _viewer_commands(sub) -> None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["beam_element_stiffness"]
+__all__ = ["beam_element_mass", "beam_element_stiffness"]
 
 
 def beam_element_stiffness(
@@ -65,3 +65,39 @@ def beam_element_stiffness(
     put(th[1, 1], th[1, 1], (4 + shear_z) * b * L**2)
     put(th[0, 1], th[1, 1], (2 - shear_z) * b * L**2)
     return K
+
+
+def beam_element_mass(length: float, rho_A: float, rho_Ip: float) -> np.ndarray:
+    """The consistent mass matrix M (12×12) of a beam element, in the node order and
+    local axes of :func:`beam_element_stiffness`: the cubic bending shapes and linear
+    axial and torsional shapes (Przemieniecki, §11), without the sections' rotary
+    inertia in bending.
+
+    Args:
+        length: L (m).
+        rho_A: Mass per length ρA (kg/m).
+        rho_Ip: Polar mass moment per length ρ(Iy + Iz) (kg·m).
+    """
+    L = length
+    M = np.zeros((12, 12))
+    th = {(n, a): 6 * n + a for n in (0, 1) for a in range(3)}
+    de = {(n, a): 6 * n + 3 + a for n in (0, 1) for a in range(3)}
+    for n, m, value in ((0, 0, 2.0), (1, 1, 2.0), (0, 1, 1.0), (1, 0, 1.0)):
+        M[de[n, 0], de[m, 0]] = rho_A * L * value / 6  # axial
+        M[th[n, 0], th[m, 0]] = rho_Ip * L * value / 6  # torsion
+    c = rho_A * L / 420
+    shapes = np.array(
+        [
+            [156, 22 * L, 54, -13 * L],
+            [22 * L, 4 * L**2, 13 * L, -3 * L**2],
+            [54, 13 * L, 156, -22 * L],
+            [-13 * L, -3 * L**2, -22 * L, 4 * L**2],
+        ]
+    )
+    for plane, sign in (
+        ((de[0, 1], th[0, 2], de[1, 1], th[1, 2]), 1.0),
+        ((de[0, 2], th[0, 1], de[1, 2], th[1, 1]), -1.0),
+    ):
+        flip = np.array([1.0, sign, 1.0, sign])  # x-z: θy = −dw/dx
+        M[np.ix_(plane, plane)] = c * shapes * np.outer(flip, flip)
+    return M

@@ -30,128 +30,15 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.validate import check_stiffness
-from ..design.chain import Chain, ChainDesign
+from ..design.chain import ChainDesign
 from ..errors import SingularConfiguration
 from ..kinematics.chains import chain_pose
-from ..kinematics.screws import chain_forward_batch
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
-from ..spatial.pose import Pose, PoseInput
-from ..spatial.reference_point import twist_transfer
+from ..spatial.pose import PoseInput
 from ..statics.result import StiffnessResult
-from .elements import beam_element_stiffness
+from .assembly import Assembly, add_leg
 
 __all__ = ["msa_stiffness"]
-
-_IDENTITY = Pose(np.zeros(3), np.eye(3))
-
-
-class _Prefix:
-    """The first joints of a chain, for the placement of a body along it."""
-
-    def __init__(self, leg: Chain, count: int) -> None:
-        self.screws = leg.screws[:count]
-
-
-class _Assembly:
-    """Stiffness rows and constraint rows over the nodes (node 0 is the platform)."""
-
-    def __init__(self) -> None:
-        self.nodes = 1
-        self.stiffness: list[tuple[list[int], np.ndarray]] = []
-        self.constraints: list[tuple[list[int], np.ndarray]] = []
-
-    def node(self) -> int:
-        self.nodes += 1
-        return self.nodes - 1
-
-    def joint(self, a: int | None, b: int, screw: np.ndarray, stiffness: float | None, lock):
-        """Joint from node ``a`` (None: the base) to ``b``; ``stiffness`` None: free."""
-        nodes, sign = ([b], [1.0]) if a is None else ([a, b], [-1.0, 1.0])
-        difference = np.hstack([s * np.eye(6) for s in sign])  # Δ = u_b − u_a
-        if lock:
-            self.constraints.append((nodes, difference))
-            return
-        _, _, vt = np.linalg.svd(screw[None, :])
-        self.constraints.append((nodes, vt[1:] @ difference))
-        if stiffness is not None:
-            motion = (screw / (screw @ screw)) @ difference
-            self.stiffness.append((nodes, stiffness * np.outer(motion, motion)))
-
-    def beam(self, a: int | None, b: int, K_local: np.ndarray, axes, start, end, centre):
-        """Beam element from node ``a`` (its start) to ``b`` (its end)."""
-        rotate = np.kron(np.eye(2), axes.T)  # world → local, for θ and δ
-        maps = [rotate @ twist_transfer(point - centre) for point in (start, end)]
-        T = np.zeros((12, 12))
-        T[:6, :6], T[6:, 6:] = maps
-        K = T.T @ K_local @ T
-        if a is None:  # fixed start: only the end's block
-            self.stiffness.append(([b], K[6:, 6:]))
-        else:
-            self.stiffness.append(([a, b], K))
-
-    def matrices(self) -> tuple[np.ndarray, np.ndarray]:
-        n = 6 * self.nodes
-        K = np.zeros((n, n))
-        for nodes, block in self.stiffness:
-            index = np.concatenate([np.arange(6 * i, 6 * i + 6) for i in nodes])
-            K[np.ix_(index, index)] += block
-        rows = sum(block.shape[0] for _, block in self.constraints)
-        G = np.zeros((rows, n))
-        row = 0
-        for nodes, block in self.constraints:
-            index = np.concatenate([np.arange(6 * i, 6 * i + 6) for i in nodes])
-            G[row : row + block.shape[0], index] = block
-            row += block.shape[0]
-        return K, G
-
-
-def _add_leg(
-    assembly: _Assembly, design: ChainDesign, leg: Chain, q: np.ndarray, J: np.ndarray, k_link
-) -> None:
-    centre = None
-    beam_joints = {name for beam in leg.beams for name in beam.spring_names}
-    after = {}
-    for beam in leg.beams:
-        after.setdefault(beam.after, []).append(beam)
-    steps = []  # ("joint", index) and ("beam", beam), base to platform
-    for k, joint in enumerate(leg.joints):
-        if joint.name in beam_joints:
-            continue
-        steps.append(("joint", k))
-        steps.extend(("beam", beam) for beam in after.get(joint.name, []))
-    position, _, _ = chain_forward_batch(leg, q, design.reference_pose)
-    centre = position
-    node = None
-    for i, (kind, item) in enumerate(steps):
-        target = 0 if i == len(steps) - 1 else assembly.node()
-        if kind == "joint":
-            joint = leg.joints[item]
-            if joint.role == "passive":
-                stiffness, lock = None, False
-            else:
-                compliance = design.joint_compliances(leg, k_link)[design.springs(leg).index(item)]
-                stiffness, lock = (1.0 / compliance, False) if compliance > 0 else (None, True)
-            assembly.joint(node, target, J[:, item], stiffness, lock)
-        else:
-            k = leg.joints.index(next(j for j in leg.joints if j.name == item.after))
-            p, R, _ = chain_forward_batch(_Prefix(leg, k + 1), q[: k + 1], _IDENTITY)
-            start, end = R @ np.array(item.start) + p, R @ np.array(item.end) + p
-            props = item.section_properties
-            shear = 0.0
-            if item.theory == "timoshenko":
-                shear_base = 12 * item.E / (props["kappa"] * item.G * props["A"] * item.length**2)
-                shear = shear_base
-            K_local = beam_element_stiffness(
-                item.length,
-                item.E * props["A"],
-                item.G * props["J"],
-                item.E * props["Iy"],
-                item.E * props["Iz"],
-                shear * props["Iz"],
-                shear * props["Iy"],
-            )
-            assembly.beam(node, target, K_local, R @ item.axes, start, end, centre)
-        node = target
 
 
 def msa_stiffness(
@@ -171,9 +58,9 @@ def msa_stiffness(
     """
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     solved, task, solution = chain_pose(design, pose)
-    assembly = _Assembly()
+    assembly = Assembly()
     for leg, q, J in zip(design.legs, solution.q, solution.jacobians):
-        _add_leg(assembly, design, leg, q[0], J[0], k_link)
+        add_leg(assembly, design, leg, q[0], J[0], k_link)
     K_all, G = assembly.matrices()
     _, values, vt = np.linalg.svd(G)
     rank = int(np.sum(values > 1e-12 * values[0]))

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.deflection import LINEAR_LIMIT
-from ..analysis.modes import natural_modes
+from ..analysis.modes import default_mode_model, natural_modes
 from ..core.files import output_folder
 from ..core.validate import check_stiffness
 from ..design.loader import load_design
@@ -326,20 +326,42 @@ def _sweep(section, folder: Path, design) -> None:
 
 
 def _modes(section, folder: Path, design, k_link: float | None) -> None:
+    if default_mode_model(design) == "structure":
+        from ..msa.structure import structure_modes
 
-    modes = natural_modes(design, k_link=k_link)
-    lines = [
-        f"# {design.name}: natural modes at the reference pose",
-        "",
-        f"Rigid platform of {design.platform_mass.mass:g} kg on the machine's stiffness "
-        "(legs massless).",
-        "",
-        "| mode | frequency (Hz) |",
-        "|---:|---:|",
-        *(f"| {i} | {f:.4g} |" for i, f in enumerate(modes.frequencies, 1)),
-    ]
+        found = structure_modes(design, k_link=k_link, count=12)
+        masses = ", ".join(f"{part} {kg:.4g} kg" for part, kg in found.masses)
+        lines = [
+            f"# {design.name}: natural modes at the reference pose",
+            "",
+            "The whole structure: every beam with its consistent mass, the platform rigid, "
+            f"only declared mass ({found.total_mass:.4g} kg in all: {masses}).",
+            "",
+            "| mode | frequency (Hz) | platform energy | most energy in |",
+            "|---:|---:|---:|---|",
+            *(
+                f"| {i} | {f:.4g} | {100 * s:.1f} % | {d} |"
+                for i, (f, s, d) in enumerate(
+                    zip(found.frequencies, found.platform_share, found.dominant), 1
+                )
+            ),
+        ]
+        frequencies = found.frequencies
+    else:
+        modes = natural_modes(design, k_link=k_link)
+        lines = [
+            f"# {design.name}: natural modes at the reference pose",
+            "",
+            f"Rigid platform of {design.platform_mass.mass:g} kg on the machine's stiffness "
+            "(legs massless; the only declared mass).",
+            "",
+            "| mode | frequency (Hz) |",
+            "|---:|---:|",
+            *(f"| {i} | {f:.4g} |" for i, f in enumerate(modes.frequencies, 1)),
+        ]
+        frequencies = modes.frequencies
     section.add(folder / "modes.md", "\n".join(lines) + "\n")
-    section.modes = [float(f) for f in modes.frequencies]
+    section.modes = [float(f) for f in frequencies]
 
 
 def _page(section, folder: Path, design, settings: ReportSettings) -> None:

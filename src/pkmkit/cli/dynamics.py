@@ -1,0 +1,119 @@
+"""The ``modes`` command: natural frequencies of the whole structure, or of the platform
+on the machine's stiffness (``--model``)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from ..analysis.modes import default_mode_model
+from ..errors import InvalidParameter
+from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
+from .commands import (
+    _stiffness_from_args,
+    design_from_args,
+    link_stiffness_from_args,
+    task_from_args,
+)
+
+__all__ = ["MODELS", "cmd_modes"]
+
+MODELS = ("structure", "platform", "rigid-legs")
+_TITLES = {
+    "structure": "the whole structure (beams with their consistent mass, the platform "
+    "rigid; only declared mass)",
+    "platform": "the rigid platform on the machine's stiffness, legs massless",
+    "rigid-legs": "the platform and rigid legs with their URDF link masses (the drawing "
+    "shapes' too), on the machine's stiffness",
+}
+
+
+def _found(args: argparse.Namespace, design, model: str):
+    """Frequencies, platform shapes (book order), platform shares, dominant parts,
+    masses (part, kg) and the pose's task of the chosen model."""
+    if model == "structure":
+        from ..msa.structure import structure_modes
+
+        if design.kind != "chain":
+            raise InvalidParameter("--model", model, "is for chain designs (their beams)")
+        if args.joints is not None:
+            raise InvalidParameter("--joints", args.joints, "give the pose with --pose")
+        task = None if args.pose is None else task_from_args(design, args.pose)
+        k_link = link_stiffness_from_args(args, design)
+        whole = structure_modes(design, task, k_link, count=args.count, below=args.below)
+        return (
+            whole.frequencies,
+            whole.shapes,
+            whole.platform_share,
+            whole.dominant,
+            whole.masses,
+            whole.task,
+        )
+    from ..analysis.modes import natural_modes
+
+    found = natural_modes(
+        design, result=_stiffness_from_args(args, design), legs=model == "rigid-legs"
+    )
+    keep = np.arange(len(found.frequencies))[: args.count]
+    if args.below is not None:
+        keep = keep[found.frequencies[keep] < args.below]
+    shapes = found.shapes[:, keep]
+    M = found.mass_matrix
+    share = np.einsum("im,ij,jm->m", shapes, M, shapes) if model == "platform" else None
+    masses = (("platform", float(design.platform_mass.mass)),)
+    if model == "rigid-legs":
+        share = np.full(len(keep), np.nan)  # the legs' energy is not split by part
+        masses = (("platform and legs (URDF links, drawing shapes included)", float("nan")),)
+    dominant = ("platform",) * len(keep) if model == "platform" else ("",) * len(keep)
+    return found.frequencies[keep], shapes, share, dominant, masses, found.task
+
+
+def cmd_modes(args: argparse.Namespace) -> None:
+    """``pkmkit modes``: natural frequencies and mode shapes at one pose."""
+    design = design_from_args(args)
+    model = args.model or ("rigid-legs" if args.with_legs else default_mode_model(design))
+    if args.with_legs and model != "rigid-legs":
+        raise InvalidParameter("--with-legs", True, f"is --model rigid-legs, not {model}")
+    if args.below is not None and not args.below > 0:
+        raise InvalidParameter("--below", args.below, "must be a positive frequency (Hz)")
+    frequencies, shapes, share, dominant, masses, task = _found(args, design, model)
+    rows = shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]
+    total = float(sum(kg for _, kg in masses))
+    if args.json:
+        document = {
+            "mechanism": design.name,
+            "pose": [float(v) + 0.0 for v in task],
+            "model": model,
+            "axes": list(CARTESIAN_AXES),
+            "modes": [
+                {
+                    "frequency_hz": float(f),
+                    "platform_energy_share": None if np.isnan(s) else float(s),
+                    "dominant": d or None,
+                    "shape": [float(v) + 0.0 for v in shape],
+                }
+                for f, s, d, shape in zip(frequencies, share, dominant, rows.T)
+            ],
+            "frequencies_hz": [float(f) for f in frequencies],
+            "shapes": [[float(v) + 0.0 for v in shape] for shape in rows.T],
+            "masses": [{"part": part, "kg": None if np.isnan(kg) else kg} for part, kg in masses],
+            "total_mass_kg": None if np.isnan(total) else total,
+        }
+        print(json.dumps(document, allow_nan=False))
+        return
+    print(f"{design.name}: natural modes of {_TITLES[model]}")
+    known = "" if np.isnan(total) else f"{total:.4g} kg in all: "
+    print(f"masses: {known}" + ", ".join(f"{p} {kg:.4g} kg" for p, kg in masses if kg == kg))
+    print(
+        "  mode  frequency (Hz)  platform energy  most energy in   "
+        "platform shape x y z (m/√kg), rx ry rz (rad/√kg)"
+    )
+    for number, (f, s, d, shape) in enumerate(zip(frequencies, share, dominant, rows.T), 1):
+        scale = float(np.abs(shape).max(initial=0.0))
+        values = " ".join(
+            f"{v:9.3g}" for v in np.where(abs(shape) < 1e-9 * scale, 0.0, shape) + 0.0
+        )
+        energy = "—" if np.isnan(s) else f"{100 * s:.1f} %"
+        print(f"  {number:4d}  {f:14.4g}  {energy:>15}  {d or '—':<15}  {values}")

@@ -1,0 +1,189 @@
+"""Natural modes of the whole structure of a chain design, by matrix structural analysis.
+
+The assembly of :mod:`pkmkit.msa.assembly` with every beam subdivided into elements,
+each with its consistent mass (:func:`~pkmkit.msa.elements.beam_element_mass`), and the
+platform as a rigid body of its declared ``[platform_mass]``: joints are constraints,
+actuators and virtual joints springs. With Z a basis of the constrained displacements,
+the modes solve Zᵀ K Z y = ω² Zᵀ M Z y. Massless bodies (the crosses of U joints, a
+slide's carriage) have no inertia, so the system is solved through the stiffness:
+with Zᵀ K Z = L Lᵀ, the eigenpairs (μ, ψ) of L⁻¹ Zᵀ M Z L⁻ᵀ give ω² = 1/μ and
+y = L⁻ᵀ ψ / √μ (unit modal mass); directions without mass (μ = 0) have no finite
+frequency and are dropped.
+
+Only declared mass counts: the beams (section × density × length) and the platform with
+what it carries. Each mode reports the platform's share of its kinetic energy and the
+part (a beam, or the platform) that carries most of it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.validate import check_stiffness
+from ..design.chain import ChainDesign
+from ..design.inertia import platform_mass_of
+from ..errors import InvalidParameter, SingularConfiguration
+from ..kinematics.chains import chain_pose
+from ..spatial.pose import Pose, PoseInput
+from .assembly import Assembly, add_leg
+
+__all__ = [
+    "ELEMENTS_PER_BEAM",
+    "StructureModes",
+    "modes_of_system",
+    "reduced_system",
+    "structure_modes",
+]
+
+ELEMENTS_PER_BEAM = 8
+"""Elements of each beam: with consistent masses, the first bending modes of a
+cantilever converge to 1e-4 with eight (the tests hold the first three to their closed
+forms)."""
+
+
+@dataclass(frozen=True, eq=False)
+class StructureModes:
+    """The lowest modes of the whole structure at one pose.
+
+    Attributes:
+        mechanism: Design name.
+        task: The pose's task coordinates (SI).
+        pose: The platform pose.
+        frequencies: Natural frequencies (Hz), ascending.
+        shapes: The platform's motion in each mode (6 × n, book order [θ; δ] at its
+            centre, world axes), of a mode of unit modal mass (rad and m per √kg).
+        platform_share: The platform's share of each mode's kinetic energy, (n,).
+        dominant: The part carrying most of each mode's kinetic energy.
+        masses: Every mass used, (part, kg), and nothing else.
+        reduced: The modes in the constrained coordinates y (columns), with the reduced
+            stiffness and mass matrices (:func:`structure_system`), for checks.
+    """
+
+    mechanism: str
+    task: np.ndarray
+    pose: Pose
+    frequencies: np.ndarray
+    shapes: np.ndarray
+    platform_share: np.ndarray
+    dominant: tuple[str, ...]
+    masses: tuple[tuple[str, float], ...]
+    reduced: tuple[np.ndarray, np.ndarray, np.ndarray]
+
+    @property
+    def total_mass(self) -> float:
+        """The sum of the declared masses (kg)."""
+        return float(sum(kg for _, kg in self.masses))
+
+
+def reduced_system(assembly: Assembly) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Z (a basis of the displacements that respect every constraint), Zᵀ K Z and
+    Zᵀ M Z of an assembly."""
+    K_all, G = assembly.matrices()
+    if G.shape[0] == 0:
+        Z = np.eye(K_all.shape[0])
+    else:
+        _, values, vt = np.linalg.svd(G)
+        rank = int(np.sum(values > 1e-12 * values[0]))
+        Z = vt[rank:].T
+    return Z, Z.T @ K_all @ Z, Z.T @ assembly.mass_matrix() @ Z
+
+
+def modes_of_system(K_r: np.ndarray, M_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Frequencies (Hz, ascending) and unit-modal-mass shapes (columns) of
+    K_r y = ω² M_r y, through the stiffness (module docstring): massless directions are
+    dropped.
+
+    Raises:
+        SingularConfiguration: if K_r is not positive definite (a mechanism).
+    """
+    try:
+        L = np.linalg.cholesky(0.5 * (K_r + K_r.T))
+    except np.linalg.LinAlgError as err:
+        raise SingularConfiguration("structural stiffness (a mechanism)", np.inf, 0.0) from err
+    inverse = np.linalg.inv(L)
+    A = inverse @ M_r @ inverse.T
+    mu, psi = np.linalg.eigh(0.5 * (A + A.T))
+    keep = mu > 1e-12 * mu.max()
+    mu, psi = mu[keep][::-1], psi[:, keep][:, ::-1]  # largest μ: lowest frequency
+    return 1.0 / np.sqrt(mu) / (2 * np.pi), inverse.T @ psi / np.sqrt(mu)
+
+
+def structure_modes(
+    design: ChainDesign,
+    pose: PoseInput = None,
+    k_link: float | None = None,
+    count: int = 12,
+    below: float | None = None,
+    elements: int = ELEMENTS_PER_BEAM,
+    leg_masses: bool = True,
+) -> StructureModes:
+    """The lowest ``count`` modes (or all below ``below`` Hz) of ``design`` at ``pose``.
+
+    Args:
+        design: A chain design with a ``[platform_mass]``.
+        pose: ``None`` (the reference pose), a Pose, or task coordinates (SI).
+        k_link: Stiffness of virtual joints without their own (N·m/rad), or None.
+        count: How many modes, lowest first.
+        below: Only the modes below this frequency (Hz), if given.
+        elements: Elements per beam.
+        leg_masses: Whether the beams carry their mass (False: the platform alone, on
+            massless legs).
+
+    Raises:
+        InvalidDesign: for a design without ``[platform_mass]``.
+        SingularConfiguration: where the structure has a mechanism.
+    """
+    k_link = check_stiffness("k_link", k_link, allow_none=True)
+    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 1000:
+        raise InvalidParameter("count", count, "must be an integer in 1 … 1000")
+    mass = platform_mass_of(design)
+    solved, task, solution = chain_pose(design, pose)
+    assembly = Assembly(elements=elements, masses=leg_masses)
+    for leg, q, J in zip(design.legs, solution.q, solution.jacobians):
+        add_leg(assembly, design, leg, q[0], J[0], k_link)
+    assembly.rigid_body(0, mass.spatial_inertia(solved), "platform")
+    Z, K_r, M_r = reduced_system(assembly)
+    frequencies, shapes = modes_of_system(K_r, M_r)
+    chosen = np.arange(min(count, len(frequencies)))
+    if below is not None:
+        chosen = chosen[frequencies[chosen] < below]
+    modes = Z @ shapes[:, chosen]  # every node's [θ; δ]
+    energies = _part_energies(assembly, modes)
+    parts = sorted(energies)
+    table = np.array([energies[p] for p in parts])  # parts × modes
+    dominant = tuple(parts[i] for i in np.argmax(table, axis=0))
+    return StructureModes(
+        design.name,
+        task,
+        solved,
+        frequencies[chosen],
+        modes[:6],
+        energies["platform"],
+        dominant,
+        _declared(design, mass.mass, leg_masses),
+        (shapes[:, chosen], K_r, M_r),
+    )
+
+
+def _part_energies(assembly: Assembly, modes: np.ndarray) -> dict[str, np.ndarray]:
+    """Each part's share of each mode's kinetic energy (unit modal mass: the shares sum
+    to 1)."""
+    out: dict[str, np.ndarray] = {}
+    for (nodes, block), label in zip(assembly.masses, assembly.labels):
+        index = np.concatenate([np.arange(6 * i, 6 * i + 6) for i in nodes])
+        part = modes[index]
+        share = np.einsum("im,ij,jm->m", part, block, part)
+        out[label] = out.get(label, 0.0) + share
+    return out
+
+
+def _declared(design: ChainDesign, platform_kg: float, leg_masses: bool) -> tuple:
+    parts: list[tuple[str, float]] = [("platform", float(platform_kg))]
+    if leg_masses:
+        for leg in design.legs:
+            for beam in leg.beams:
+                kg = beam.density * beam.section_properties["A"] * beam.length
+                parts.append((f"{leg.name}.{beam.name}", float(kg)))
+    return tuple(parts)

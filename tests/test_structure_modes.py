@@ -1,0 +1,146 @@
+"""Modes of the whole structure (matrix structural analysis with consistent beam masses)
+against closed forms, against the rigid-platform model, and against the frame model of
+stewart_beams that issue #25 quotes; and the ``modes`` command's outputs."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import pkmkit
+from helpers.machines import CHAIN_FIXTURES
+from pkmkit.analysis.modes import natural_modes
+from pkmkit.cli import main
+from pkmkit.design.beam import Beam
+from pkmkit.msa.assembly import Assembly
+from pkmkit.msa.structure import modes_of_system, reduced_system, structure_modes
+
+E, G, RHO, D, L = 210e9, 80e9, 7850.0, 0.03, 1.2
+A, I = math.pi * D**2 / 4, math.pi * D**4 / 64
+BETA_L = (1.8751040687, 4.6940911330, 7.8547574382)  # clamped-free bending roots
+
+
+def _rod(start=(0.1, -0.2, 0.3), direction=(0.48, -0.6, 0.64)) -> Beam:
+    end = np.array(start) + L * np.array(direction)
+    return Beam(
+        "b", "j", tuple(start), tuple(end), E=E, G=G, density=RHO,
+        section="solid", dimensions=(("diameter", D),),
+    )  # fmt: skip
+
+
+def _frequencies(assembly: Assembly) -> np.ndarray:
+    _, K_r, M_r = reduced_system(assembly)
+    return modes_of_system(K_r, M_r)[0]
+
+
+def _near(found: np.ndarray, target: float) -> float:
+    return float(np.min(np.abs(found / target - 1)))
+
+
+@pytest.mark.parametrize("elements", [8, 16])
+def test_a_clamped_free_beam_has_its_closed_form_frequencies(elements):
+    """Bending (βL = 1.8751, 4.6941, 7.8548; each twice, a round section), axial
+    (c/4L) and torsional (√(G/ρ)/4L) frequencies of a cantilever in a slanted direction:
+    bending within 0.1 % with eight elements (cubic shapes), axial and torsion within
+    0.2 % (linear shapes: an error of about (πh/2L)²/12 of element length h), and four
+    times closer with sixteen."""
+    beam = _rod()
+    assembly = Assembly(elements=elements, masses=True)
+    centre = np.array(beam.end)
+    assembly.beam(None, 0, beam, "b", beam.axes, np.array(beam.start), centre, centre)
+    found = _frequencies(assembly)
+    tolerance = 1e-3 if elements == 8 else 2e-4
+    for root in BETA_L:
+        bending = root**2 / (2 * math.pi * L**2) * math.sqrt(E * I / (RHO * A))
+        assert _near(found, bending) < tolerance
+        assert np.sum(np.abs(found / bending - 1) < tolerance) == 2  # two planes
+    linear = 2e-3 if elements == 8 else 5e-4
+    assert _near(found, math.sqrt(E / RHO) / (4 * L)) < linear
+    assert _near(found, math.sqrt(G / RHO) / (4 * L)) < linear
+
+
+def test_a_pinned_pinned_strut_has_its_closed_form_frequencies():
+    """f_k = k² π / (2 L²) √(EI / ρA) for a strut pinned at both ends (its end points
+    held, one end's spin about the axis held)."""
+    beam = _rod()
+    start, end = np.array(beam.start), np.array(beam.end)
+    assembly = Assembly(elements=16, masses=True)
+    first = assembly.node()
+    assembly.beam(first, 0, beam, "b", beam.axes, start, end, end)
+    for node, point in ((first, start), (0, end)):
+        r = point - end  # from P (the end) to the pinned point
+        rows = np.hstack(
+            [-np.array([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]]), np.eye(3)]
+        )
+        assembly.constraints.append(([node], rows))
+    assembly.constraints.append(([first], np.concatenate([beam.axes[:, 0], np.zeros(3)])[None]))
+    found = _frequencies(assembly)
+    for k in (1, 2, 3):
+        pinned = k**2 * math.pi / (2 * L**2) * math.sqrt(E * I / (RHO * A))
+        assert _near(found, pinned) < 1e-3
+
+
+@pytest.mark.parametrize("name", ["stewart_beams", "head3prs", "exechon", "hexapod"])
+def test_the_platform_on_massless_legs_is_the_rigid_platform_model(name):
+    """Without the beams' mass, the structure's modes are the platform's on the
+    machine's compliance (the rigid-platform model): to 1e-9."""
+    design = pkmkit.load_design(name)
+    massless = structure_modes(design, count=6, leg_masses=False)
+    platform = natural_modes(design)
+    assert np.abs(massless.frequencies / platform.frequencies[:6] - 1).max() < 1e-9
+
+
+@pytest.mark.parametrize("name", ["stewart_beams", "head3prs", "exechon"])
+def test_modes_are_mass_orthogonal_and_shares_add_up(name):
+    """Yᵀ M Y = I and Yᵀ K Y = diag(ω²) to 1e-9; each mode's energy shares sum to one;
+    the total mass is the sum of the declared parts (beams ρAL and the platform)."""
+    design = pkmkit.load_design(name)
+    found = structure_modes(design, count=12)
+    Y, K_r, M_r = found.reduced
+    assert np.abs(Y.T @ M_r @ Y - np.eye(len(found.frequencies))).max() < 1e-9
+    omega2 = (2 * np.pi * found.frequencies) ** 2
+    assert np.abs(Y.T @ K_r @ Y / omega2[None, :] - np.eye(len(omega2))).max() < 1e-9
+    declared = design.platform_mass.mass + sum(
+        b.density * b.section_properties["A"] * b.length for leg in design.legs for b in leg.beams
+    )
+    assert found.total_mass == pytest.approx(declared, rel=1e-12)
+    assert np.all((found.platform_share >= -1e-12) & (found.platform_share <= 1 + 1e-12))
+
+
+def test_the_old_stewart_beams_matches_the_frame_model():
+    """Issue #25 quotes an independent finite-element frame model of the (old) bundled
+    stewart_beams: first mode 30.24 Hz, twelve strut bending modes from 119.6 to 155 Hz,
+    a platform mode of 190.0 Hz next. The structure model gives them within 1 %."""
+    design = pkmkit.load_design(CHAIN_FIXTURES / "stewart_beams.toml")
+    found = structure_modes(design, count=20)
+    f = found.frequencies
+    assert f[0] == pytest.approx(30.24, rel=0.01)
+    struts = f[(f > 110) & (f < 160)]
+    assert len(struts) == 12 and struts[0] == pytest.approx(119.6, rel=0.01)
+    assert struts[-1] == pytest.approx(155.0, rel=0.01)
+    assert all(found.platform_share[(f > 110) & (f < 160)] < 0.2)
+    platform = f[(f > 160) & (f < 260)]
+    assert platform[0] == pytest.approx(190.0, rel=0.01)
+
+
+def test_the_modes_command_lists_modes_masses_and_shares(capsys):
+    pose = ["--pose", "0", "0", "0.7", "0", "0", "0"]
+    assert main(["modes", "stewart_beams", *pose, "--json", "--below", "200"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["model"] == "structure"
+    assert all(m["frequency_hz"] < 200 for m in document["modes"])
+    assert {"frequency_hz", "platform_energy_share", "dominant", "shape"} <= set(
+        document["modes"][0]
+    )
+    parts = {m["part"] for m in document["masses"]}
+    assert "platform" in parts and "leg1.rod" in parts
+    assert document["total_mass_kg"] == pytest.approx(sum(m["kg"] for m in document["masses"]))
+    assert main(["modes", "stewart_beams", *pose, "--count", "3"]) == 0
+    out = capsys.readouterr().out
+    assert "kg in all" in out and out.count("platform ") >= 3
+    assert main(["modes", "stewart_beams", *pose, "--model", "platform", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["masses"] == [{"part": "platform", "kg": 60.0}]
+    assert main(["modes", "stewart_beams", *pose, "--below", "-3"]) == 2
