@@ -99,7 +99,7 @@ def test_modes_are_mass_orthogonal_and_shares_add_up(name):
     the total mass is the sum of the declared parts (beams ρAL and the platform)."""
     design = pkmkit.load_design(name)
     found = structure_modes(design, count=12)
-    Y, K_r, M_r = found.reduced
+    Y, K_r, M_r, _ = found.reduced
     assert np.abs(Y.T @ M_r @ Y - np.eye(len(found.frequencies))).max() < 1e-9
     omega2 = (2 * np.pi * found.frequencies) ** 2
     assert np.abs(Y.T @ K_r @ Y / omega2[None, :] - np.eye(len(omega2))).max() < 1e-9
@@ -144,3 +144,55 @@ def test_the_modes_command_lists_modes_masses_and_shares(capsys):
     assert main(["modes", "stewart_beams", *pose, "--model", "platform", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["masses"] == [{"part": "platform", "kg": 60.0}]
     assert main(["modes", "stewart_beams", *pose, "--below", "-3"]) == 2
+
+
+@pytest.mark.parametrize("name", ["stewart_beams", "head3prs"])
+def test_the_undamped_frf_is_the_direct_dynamic_solve(name):
+    """With ζ → 0 the modal receptance (every finite mode plus the static residual)
+    equals the platform block of Z (K − ω² M)⁻¹ Zᵀ solved directly, to 1e-9, off
+    resonance; at ω → 0 it is the screw route's compliance, to 1e-9."""
+    from pkmkit.analysis.frf import platform_receptance
+
+    design = pkmkit.load_design(name)
+    found = structure_modes(design, count=1000)
+    _, K_r, M_r, Z_p = found.reduced
+    C = found.static_compliance()
+    for f in (0.37 * found.frequencies[0], 0.5 * (found.frequencies[2] + found.frequencies[3])):
+        omega = 2 * np.pi * f
+        direct = Z_p @ np.linalg.solve(K_r - omega**2 * M_r, Z_p.T)
+        modal = platform_receptance(found.frequencies, found.shapes, C, [f], 1e-12)[0]
+        assert np.abs(modal - direct).max() <= 1e-9 * np.abs(direct).max()
+    static = platform_receptance(found.frequencies, found.shapes, C, [1e-9], 0.02)[0]
+    screw = pkmkit.stiffness(design).compliance
+    assert np.abs(static - screw).max() <= 1e-9 * np.abs(screw).max()
+
+
+def test_the_frf_at_the_tool_is_the_deflection_at_zero_frequency():
+    """The tool's receptance at ω → 0 is the deflection of ``deflection`` per newton in
+    each direction, to 1e-9; it is symmetric (reciprocity)."""
+    from pkmkit.analysis.deflection import deflection
+    from pkmkit.analysis.response import frequency_response
+
+    design = pkmkit.load_design("stewart_beams")
+    response = frequency_response(design, band=(1e-6, 1.0), points=10)
+    H0 = response.H[0]
+    for j in range(3):
+        wrench = np.zeros(6)
+        wrench[j] = 1.0
+        moved = deflection(design, None, wrench)
+        assert np.abs(H0[:, j].real - moved.translation).max() <= 1e-9 * np.abs(H0).max()
+    assert np.abs(H0 - H0.T).max() <= 1e-12 * np.abs(H0).max()
+
+
+def test_the_frf_command_writes_its_csv_and_figure(tmp_path, capsys):
+    out = tmp_path / "frf"
+    assert main(["frf", "head3prs", "--out", str(out), "--damping", "0.03", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["model"] == "structure" and document["damping"] == 0.03
+    header = (out / "frf.csv").read_text().splitlines()[0].split(",")
+    assert header[0] == "frequency_hz" and header[1:3] == ["H_xx_re", "H_xx_im"]
+    assert len(header) == 19 and (out / "frf.png").stat().st_size > 10_000
+    assert set(document["minimum_dynamic_stiffness_N_per_m"]) == {"x", "y", "z"}
+    for bad in (["--band", "10:5"], ["--band", "x"], ["--damping", "1.5"]):
+        assert main(["frf", "head3prs", "--out", str(tmp_path / "b"), *bad]) == 2
+    assert main(["frf", "rus6", "--out", str(tmp_path / "c")]) == 2  # no platform mass

@@ -18,7 +18,7 @@ from .commands import (
     task_from_args,
 )
 
-__all__ = ["MODELS", "cmd_modes"]
+__all__ = ["MODELS", "cmd_frf", "cmd_modes"]
 
 MODELS = ("structure", "platform", "rigid-legs")
 _TITLES = {
@@ -117,3 +117,53 @@ def cmd_modes(args: argparse.Namespace) -> None:
         )
         energy = "—" if np.isnan(s) else f"{100 * s:.1f} %"
         print(f"  {number:4d}  {f:14.4g}  {energy:>15}  {d or '—':<15}  {values}")
+
+
+def cmd_frf(args: argparse.Namespace) -> None:
+    """``pkmkit frf``: the tool-point receptance at one pose, as frf.csv and frf.png."""
+    from pathlib import Path
+
+    from ..analysis.response import frequency_response
+    from ..core.files import output_folder
+    from ..outputs.response_figure import frf_figure
+
+    design = design_from_args(args)
+    task = None if args.pose is None else task_from_args(design, args.pose)
+    band = None
+    if args.band is not None:
+        parts = args.band.split(":")
+        try:
+            band = tuple(float(v) for v in parts)
+        except ValueError as err:
+            raise InvalidParameter("--band", args.band, "give LOW:HIGH in Hz") from err
+        if len(band) != 2:
+            raise InvalidParameter("--band", args.band, "give LOW:HIGH in Hz")
+    k_link = link_stiffness_from_args(args, design)
+    response = frequency_response(design, task, k_link, args.damping, band)
+    folder = Path(args.out or f"frf-{design.name}")
+    with output_folder(folder, args.force) as staging:
+        (staging / "frf.csv").write_text(response.csv_text(), encoding="utf-8")
+        figure = frf_figure(response)
+        figure.savefig(staging / "frf.png", dpi=120)
+    minimum = response.minimum_dynamic_stiffness()
+    if args.json:
+        document = {
+            "mechanism": design.name,
+            "model": response.model,
+            "damping": response.damping,
+            "band_hz": [float(response.frequencies_hz[0]), float(response.frequencies_hz[-1])],
+            "mode_frequencies_hz": [float(f) for f in response.mode_frequencies_hz[:50]],
+            "minimum_dynamic_stiffness_N_per_m": {a: v for a, (v, _) in minimum.items()},
+            "at_hz": {a: f for a, (_, f) in minimum.items()},
+            "files": [str(folder / "frf.csv"), str(folder / "frf.png")],
+        }
+        print(json.dumps(document, allow_nan=False))
+        return
+    print(
+        f"{design.name}: tool-point receptance, {response.model} model, modal damping "
+        f"{response.damping:g}, {response.frequencies_hz[0]:.4g} … "
+        f"{response.frequencies_hz[-1]:.4g} Hz"
+    )
+    for axis, (value, at) in minimum.items():
+        print(f"  minimum dynamic stiffness {axis}: {value:.4g} N/m at {at:.4g} Hz")
+    print(f"wrote {folder / 'frf.csv'} (frequency_hz, H_<i><j>_re/_im in m/N) and frf.png")

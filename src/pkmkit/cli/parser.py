@@ -197,6 +197,18 @@ def _single_pose_commands(sub) -> None:
     modes.add_argument("--count", type=int, default=12, help="the lowest N modes (default 12)")
     modes.add_argument("--below", type=float, help="only the modes below this frequency (Hz)")
     modes.set_defaults(run=dynamics.cmd_modes)
+    frf = sub.add_parser("frf", help="the tool-point frequency response (receptance) at one pose")
+    add_mechanism(frf)
+    add_pose(frf, False, "task coordinates as for 'stiffness' (default: reference pose)")
+    frf.add_argument("--k-link", type=float, help="lumped link stiffness (N·m/rad)")
+    frf.add_argument("--damping", type=float, default=0.02, help="modal damping ratio (0.02)")
+    frf.add_argument(
+        "--band", help="LOW:HIGH in Hz (default: a tenth of the first mode to twice the twelfth)"
+    )
+    frf.add_argument("--out", help="folder for frf.csv and frf.png (default frf-MECH)")
+    frf.add_argument("--force", action="store_true", help="overwrite files in --out")
+    frf.add_argument("--json", action="store_true", help="print a JSON document")
+    frf.set_defaults(run=dynamics.cmd_frf)
 
 
 def _viewer_commands(sub) -> None:

@@ -57,8 +57,9 @@ class StructureModes:
         platform_share: The platform's share of each mode's kinetic energy, (n,).
         dominant: The part carrying most of each mode's kinetic energy.
         masses: Every mass used, (part, kg), and nothing else.
-        reduced: The modes in the constrained coordinates y (columns), with the reduced
-            stiffness and mass matrices (:func:`structure_system`), for checks.
+        reduced: The modes in the constrained coordinates y (columns), the reduced
+            stiffness and mass matrices, and the platform's rows of the basis Z
+            (:func:`reduced_system`): for checks and the frequency response.
     """
 
     mechanism: str
@@ -69,7 +70,12 @@ class StructureModes:
     platform_share: np.ndarray
     dominant: tuple[str, ...]
     masses: tuple[tuple[str, float], ...]
-    reduced: tuple[np.ndarray, np.ndarray, np.ndarray]
+    reduced: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+    def static_compliance(self) -> np.ndarray:
+        """The structure's compliance at the platform centre (6×6, book order)."""
+        _, K_r, _, Z_p = self.reduced
+        return Z_p @ np.linalg.solve(K_r, Z_p.T)
 
     @property
     def total_mass(self) -> float:
@@ -163,7 +169,7 @@ def structure_modes(
         energies["platform"],
         dominant,
         _declared(design, mass.mass, leg_masses),
-        (shapes[:, chosen], K_r, M_r),
+        (shapes[:, chosen], K_r, M_r, Z[:6]),
     )
 
 

@@ -219,6 +219,8 @@ def _write_into(
             _sweep(section, folder, design)
         if getattr(design, "platform_mass", None) is not None:
             _modes(section, folder, design, settings.k_link)
+            with step(design.name, "frequency response"):
+                _frf(section, folder, design, settings.k_link)
         if html:
             with step(design.name, "meshcat page"):
                 _page(section, folder, design, settings)
@@ -323,6 +325,22 @@ def _sweep(section, folder: Path, design) -> None:
         design.actuator_unit,
     )
     _save(section, figure, folder / "k_link_sweep.png", f"{quantity} against k_link ({pose})")
+
+
+def _frf(section, folder: Path, design, k_link: float | None) -> None:
+    from ..analysis.response import frequency_response
+    from .response_figure import frf_figure
+
+    response = frequency_response(design, k_link=k_link)
+    section.add(folder / "frf.csv", response.csv_text())
+    low = min(value for value, _ in response.minimum_dynamic_stiffness().values())
+    _save(
+        section,
+        frf_figure(response),
+        folder / "frf.png",
+        f"tool-point receptance at the reference pose (modal damping {response.damping:g}; "
+        f"smallest dynamic stiffness {low:.4g} N/m)",
+    )
 
 
 def _modes(section, folder: Path, design, k_link: float | None) -> None:
