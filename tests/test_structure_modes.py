@@ -19,7 +19,7 @@ from pkmkit.msa.assembly import Assembly
 from pkmkit.msa.structure import modes_of_system, reduced_system, structure_modes
 
 E, G, RHO, D, L = 210e9, 80e9, 7850.0, 0.03, 1.2
-A, I = math.pi * D**2 / 4, math.pi * D**4 / 64
+A, I_AREA = math.pi * D**2 / 4, math.pi * D**4 / 64
 BETA_L = (1.8751040687, 4.6940911330, 7.8547574382)  # clamped-free bending roots
 
 
@@ -54,7 +54,7 @@ def test_a_clamped_free_beam_has_its_closed_form_frequencies(elements):
     found = _frequencies(assembly)
     tolerance = 1e-3 if elements == 8 else 2e-4
     for root in BETA_L:
-        bending = root**2 / (2 * math.pi * L**2) * math.sqrt(E * I / (RHO * A))
+        bending = root**2 / (2 * math.pi * L**2) * math.sqrt(E * I_AREA / (RHO * A))
         assert _near(found, bending) < tolerance
         assert np.sum(np.abs(found / bending - 1) < tolerance) == 2  # two planes
     linear = 2e-3 if elements == 8 else 5e-4
@@ -79,7 +79,7 @@ def test_a_pinned_pinned_strut_has_its_closed_form_frequencies():
     assembly.constraints.append(([first], np.concatenate([beam.axes[:, 0], np.zeros(3)])[None]))
     found = _frequencies(assembly)
     for k in (1, 2, 3):
-        pinned = k**2 * math.pi / (2 * L**2) * math.sqrt(E * I / (RHO * A))
+        pinned = k**2 * math.pi / (2 * L**2) * math.sqrt(E * I_AREA / (RHO * A))
         assert _near(found, pinned) < 1e-3
 
 

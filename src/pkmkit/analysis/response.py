@@ -51,14 +51,14 @@ def frequency_response(
     if model == "structure":
         from ..msa.structure import structure_modes
 
-        found = structure_modes(design, pose, k_link, count=1000)
+        found = structure_modes(design, pose, k_link, count=1000)  # type: ignore[arg-type]
         frequencies, shapes, compliance = found.frequencies, found.shapes, found.static_compliance()
         pose_found = found.pose
     else:
         result = stiffness(design, pose, k_link=k_link)
         modes = natural_modes(design, result=result)
         frequencies, shapes, pose_found = modes.frequencies, modes.shapes, modes.pose
-        compliance = result.compliance
+        compliance = np.asarray(result.compliance)
     if band is None:
         band = (0.1 * frequencies[0], 2.0 * frequencies[min(11, len(frequencies) - 1)])
     low, high = (float(v) for v in band)

@@ -129,15 +129,14 @@ def cmd_frf(args: argparse.Namespace) -> None:
 
     design = design_from_args(args)
     task = None if args.pose is None else task_from_args(design, args.pose)
-    band = None
+    band: tuple[float, float] | None = None
     if args.band is not None:
         parts = args.band.split(":")
         try:
-            band = tuple(float(v) for v in parts)
+            low, high = (float(v) for v in parts)
         except ValueError as err:
             raise InvalidParameter("--band", args.band, "give LOW:HIGH in Hz") from err
-        if len(band) != 2:
-            raise InvalidParameter("--band", args.band, "give LOW:HIGH in Hz")
+        band = (low, high)
     k_link = link_stiffness_from_args(args, design)
     response = frequency_response(design, task, k_link, args.damping, band)
     folder = Path(args.out or f"frf-{design.name}")
