@@ -108,16 +108,17 @@ def test_imported_through_the_cli(tmp_path, capsys):
     assert "--models" in capsys.readouterr().err
 
 
-_ROUND_TRIP = [n for n in pkmkit.available_designs() if n != "exechon"]
+_ROUND_TRIP = list(pkmkit.available_designs())
 
 
 @pytest.mark.parametrize("name", _ROUND_TRIP)
 def test_written_models_keep_the_physics(name, tmp_path):
     """``pkmkit urdf`` writes the model's options beside it (platform frame, k_act, every
     joint's own stiffness, tool, platform mass), so that every bundled design's model read
-    back gives the design's stiffness (1e-10: the closed tree's route against the
-    design's), its tool and its mass, rigid and with k_link where joints take it. (The
-    Exechon is overconstrained: its own test below.)"""
+    back gives the design's stiffness, its tool and its mass, rigid and with k_link where
+    joints take it; the overconstrained Exechon too, whose closures are redundant.
+    Tolerance 1e-11 relative (Frobenius): both sides close their loops by Newton to
+    1e-12, and the worst gap seen is 2.3e-12 (rus4p_chain, k_link = 1e5)."""
     design = pkmkit.load_design(name)
     assert main(["urdf", name, "--out", str(tmp_path / name)]) == 0
     imported = pkmkit.load_design(tmp_path / name / f"{name}.urdf")
@@ -129,7 +130,7 @@ def test_written_models_keep_the_physics(name, tmp_path):
     for k_link in (None, 1e5) if design.lumped_links else (None,):
         ours = machine.stiffness(None, k_link, joints)
         theirs = pkmkit.stiffness(design, k_link=k_link)
-        assert _rel(ours.compliance, theirs.compliance) < 1e-10, k_link
+        assert _rel(ours.compliance, theirs.compliance) < 1e-11, k_link
 
 
 def test_a_model_without_actuator_stiffness_is_refused(tmp_path, capsys):
@@ -148,11 +149,3 @@ def test_a_platform_frame_fixed_to_the_base_is_refused(tmp_path):
     design = pkmkit.load_design(ROOT / "models" / "stewart" / "stewart.urdf").with_platform("base")
     with pytest.raises(pkmkit.InvalidDesign, match="fixed to the base"):
         ImportedMachine(design)
-
-
-def test_an_overconstrained_model_is_refused_with_its_reason():
-    """The imported-model route works in the closed tree's spring coordinates, which an
-    overconstrained machine's redundant closures do not give: it says so."""
-    imported = pkmkit.load_design(ROOT / "models" / "exechon" / "exechon.urdf")
-    with pytest.raises(pkmkit.SingularConfiguration, match="redundant"):
-        pkmkit.stiffness(imported)

@@ -328,3 +328,20 @@ def test_heads_are_drawn_written_and_reported(name, tmp_path):
     assert (tmp_path / "urdf" / f"{name}.urdf").exists()
     assert main(["report", name, "--out", str(tmp_path / "report"), "--resolution", "5"]) == 0
     assert (tmp_path / "report" / name / "table.md").exists()
+
+
+def test_maps_show_the_parasitic_motion():
+    """The map of a 3-PRS head holds its parasitic x, y and yaw at every grid point: zero
+    at the reference pose, and each the pose solver's value at a corner."""
+    from pkmkit.outputs.maps import compute_map
+
+    design = pkmkit.load_design("head3rps")
+    m = compute_map(design, resolution=5, show_progress=False)
+    assert set(m.parasitic) == {"x", "y", "yaw"}
+    centre = (2, 2)
+    assert all(abs(values[centre]) < 1e-12 for values in m.parasitic.values())
+    pose, _ = pkmkit.platform_pose(design, m.task_at(0, 4, design))
+    x, y, _, _, _, yaw = pose.xyz_rpy()
+    assert m.parasitic["x"][0, 4] == pytest.approx(x, abs=1e-12)
+    assert m.parasitic["yaw"][0, 4] == pytest.approx(yaw, abs=1e-12)
+    assert abs(m.parasitic["yaw"][0, 4]) > 1e-4  # of second order in the tilt, not zero

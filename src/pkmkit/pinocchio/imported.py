@@ -26,10 +26,10 @@ from ..numerics.linalg import (
     check_condition,
     closure_null_space,
     condition_2norm,
+    symmetric,
 )
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, rotation_log
 from ..statics.result import StiffnessResult
-from ..statics.vjm import spring_compliance
 from .models import PRISMATIC_JOINTS, REVOLUTE_JOINTS, build_model, read_model_file
 from .sidecar import parse_sidecar
 
@@ -210,6 +210,36 @@ class ImportedMachine:
         twists = frame[BOOK_FROM_PINOCCHIO][:, columns] @ null
         return np.linalg.solve(part.T, twists.T).T
 
+    def _spring_network(self, springs: list[int], k: np.ndarray, q: np.ndarray):
+        """K (None where C has not full rank), C and the condition of the springs' map,
+        by the springs' energy on the closed loops' motions: with N a basis of the joint
+        rates that keep every loop closed (spring and passive joints; the others held),
+        S its spring rows and T the platform twists, K_y = Sᵀ diag(k) S and
+        C = T K_y⁻¹ Tᵀ. Without redundant closures S is square and this is
+        C = J_s diag(1/k) J_sᵀ; with them (an overconstrained machine) the springs are
+        not independent coordinates, and only this form holds."""
+        _, G = self.residual(q)
+        columns = np.array(springs + self.passive)
+        _, singular, vt = np.linalg.svd(G[:, columns])
+        rank = int(np.sum(singular > singular[0] * 1e-12)) if singular.size else 0
+        N = vt[rank:].T
+        S = N[: len(springs)]
+        frame = pin.getFrameJacobian(self.model, self.data, self.platform, pin.LOCAL_WORLD_ALIGNED)
+        T = frame[BOOK_FROM_PINOCCHIO][:, columns] @ N
+        K_y = (S.T * k) @ S
+        scale = 1.0 / np.sqrt(np.abs(np.diag(K_y)))
+        check_condition(
+            "springs on the closed loops' motions",
+            condition_2norm(scale[:, None] * K_y * scale[None, :]),
+            self.limit**2,
+        )
+        C = symmetric(T @ np.linalg.solve(K_y, T.T))
+        values = np.linalg.svd(C, compute_uv=False)
+        K = symmetric(np.linalg.inv(C)) if values[-1] > values[0] * 1e-12 else None
+        square = S.shape[0] == S.shape[1] == 6
+        condition = condition_2norm(T @ np.linalg.inv(S)) if square else float("nan")
+        return K, C, condition
+
     def stiffness(
         self, pose=None, k_link: float | None = None, joints: np.ndarray | None = None
     ) -> StiffnessResult:
@@ -242,11 +272,8 @@ class ImportedMachine:
             if value is not None:  # else rigid
                 springs.append(index)
                 stiffnesses.append(value)
-        J_s = self.input_jacobian(springs, q)
-        compliances = 1.0 / np.array(stiffnesses, dtype=float)
-        K, C = spring_compliance(J_s, compliances)
+        K, C, condition = self._spring_network(springs, np.array(stiffnesses, dtype=float), q)
         placement = self.data.oMf[self.platform]
         pose = Pose(placement.translation.copy(), placement.rotation.copy())
-        condition = condition_2norm(J_s) if J_s.shape[1] == 6 else float("nan")
         name, task = self.design.name, pose.xyz_rpy()
         return StiffnessResult(name, "pinocchio", pose, task, k_link, K, C, condition, 1.0)
