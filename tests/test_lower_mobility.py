@@ -343,5 +343,6 @@ def test_maps_show_the_parasitic_motion():
     pose, _ = pkmkit.platform_pose(design, m.task_at(0, 4, design))
     x, y, _, _, _, yaw = pose.xyz_rpy()
     assert m.parasitic["x"][0, 4] == pytest.approx(x, abs=1e-12)
+    assert m.parasitic["y"][0, 4] == pytest.approx(y, abs=1e-12)
     assert m.parasitic["yaw"][0, 4] == pytest.approx(yaw, abs=1e-12)
     assert abs(m.parasitic["yaw"][0, 4]) > 1e-4  # of second order in the tilt, not zero

@@ -196,3 +196,38 @@ def test_the_frf_command_writes_its_csv_and_figure(tmp_path, capsys):
     for bad in (["--band", "10:5"], ["--band", "x"], ["--damping", "1.5"]):
         assert main(["frf", "head3prs", "--out", str(tmp_path / "b"), *bad]) == 2
     assert main(["frf", "rus6", "--out", str(tmp_path / "c")]) == 2  # no platform mass
+
+
+def test_masses_declared_on_joints_count_and_are_listed(tmp_path):
+    """Point masses declared on the spherical joints' first revolute (their crosses, which
+    translate with the platform's joint centres) of a rigid-link hexapod give the modes
+    of the platform with those masses added at those points (modes_of on C and the
+    summed spatial inertia, 1e-9), and are listed with the total."""
+    from pkmkit.analysis.modes import modes_of
+    from pkmkit.spatial.pose import skew
+
+    text = (pkmkit.design.models_dir() / "hexapod.toml").read_text()
+    head, tail = text.split("[architecture.link]", 1)
+    path = tmp_path / "massive.toml"
+    path.write_text(head + "[stiffness]" + tail.split("[stiffness]", 1)[1])
+    base = pkmkit.load_design(path)
+    from dataclasses import replace
+
+    legs = tuple(
+        replace(
+            leg,
+            joints=tuple(replace(j, mass=2.5) if j.name == "s1" else j for j in leg.joints),
+        )
+        for leg in base.legs
+    )
+    design = replace(base, legs=legs)
+    found = structure_modes(design, count=6)
+    M = base.platform_mass.spatial_inertia(base.reference_pose)
+    centre = base.reference_pose.position
+    for leg in base.legs:
+        c = skew(np.array(leg.joints[-1].location) - centre)
+        M = M + np.block([[-2.5 * c @ c, 2.5 * c], [-2.5 * c, 2.5 * np.eye(3)]])
+    expected, _ = modes_of(pkmkit.stiffness(base).compliance, M)
+    assert np.abs(found.frequencies / expected - 1).max() < 1e-9
+    assert found.total_mass == pytest.approx(base.platform_mass.mass + 6 * 2.5)
+    assert sum(1 for part, _ in found.masses if part.endswith(".s1")) == 6

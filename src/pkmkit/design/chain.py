@@ -109,6 +109,10 @@ class ChainJoint:
         cone: On the first revolute of a universal or spherical joint (two or three
             revolutes at one centre), the largest tilt of the link through it from its
             direction at the reference pose (rad), or ``None``.
+        mass: A body carried by the link after the joint (a motor, a slide's
+            carriage, a housing): its mass (kg) at the joint's location, or ``None``.
+        inertia: Its inertia about that point (ixx, iyy, izz, ixy, ixz, iyz; world axes
+            at the reference pose, kg·m²); ``None``: a point mass.
     """
 
     name: str
@@ -120,6 +124,8 @@ class ChainJoint:
     home: float = 0.0
     range: tuple[float, float] | None = None
     cone: float | None = None
+    mass: float | None = None
+    inertia: tuple[float, float, float, float, float, float] | None = None
 
     def __post_init__(self) -> None:
         key = f"joints[{self.name}]"
@@ -142,6 +148,18 @@ class ChainJoint:
                     f"the reference pose (reading {self.home:.6g}) must lie within it",
                 )
             object.__setattr__(self, "range", (low, high))
+        if self.mass is not None:
+            if not is_real_number(self.mass) or not 0 < self.mass < math.inf:
+                raise InvalidDesign(f"{key}.mass", self.mass, "must be a positive mass (kg)")
+            object.__setattr__(self, "mass", float(self.mass))
+        if self.inertia is not None:
+            if self.mass is None:
+                raise InvalidDesign(f"{key}.inertia", self.inertia, "an inertia needs its mass")
+            try:  # a body's inertia: positive definite, the triangle inequality
+                body = PlatformMass(self.mass, (0.0, 0.0, 0.0), tuple(self.inertia))
+            except InvalidDesign as err:
+                raise InvalidDesign(f"{key}.inertia", self.inertia, err.reason) from err
+            object.__setattr__(self, "inertia", body.inertia)
         if self.cone is not None:
             if not is_real_number(self.cone) or not 0 < self.cone < math.pi:
                 raise InvalidDesign(f"{key}.cone", self.cone, "must lie in (0°, 180°)")

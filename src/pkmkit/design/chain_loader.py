@@ -50,6 +50,7 @@ def chain_design_from_dict(data: dict[str, Any], source: str | None = None) -> C
                     values["range"] = [math.radians(v) for v in values["range"]]
             if values["cone"] is not None:
                 values["cone"] = math.radians(values["cone"])
+
             try:
                 joints.append(
                     ChainJoint(

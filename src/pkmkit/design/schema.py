@@ -388,6 +388,27 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
                 None,
                 (0.0, 180.0),
             ),
+            Key(
+                "mass",
+                "number",
+                "kg",
+                "A body on the link after the joint (a motor, a carriage, a housing) at "
+                "the joint's location; it counts in the modes and the frequency response.",
+                False,
+                None,
+                (1e-9, 1e6),
+            ),
+            Key(
+                "inertia",
+                "numbers",
+                "kg·m²",
+                "That body's inertia about the joint's location, world axes at the "
+                "reference pose: ixx, iyy, izz, ixy, ixz, iyz. Default: a point mass.",
+                False,
+                None,
+                (-1e6, 1e6),
+                length=6,
+            ),
         ),
         array=True,
     ),

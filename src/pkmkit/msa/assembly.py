@@ -17,7 +17,7 @@ import numpy as np
 from ..design.beam import Beam
 from ..design.chain import Chain, ChainDesign
 from ..kinematics.screws import chain_forward_batch
-from ..spatial.pose import Pose
+from ..spatial.pose import Pose, skew
 from ..spatial.reference_point import twist_transfer
 from .elements import beam_element_mass, beam_element_stiffness
 
@@ -140,6 +140,19 @@ class Assembly:
         return K, G
 
 
+def _body_inertia(joint, rotation: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """The spatial inertia (6×6, book order, at the platform centre) of a joint's body
+    at ``offset`` from the centre, its inertia turned by ``rotation``."""
+    m = float(joint.mass)
+    inertia = np.zeros((3, 3))
+    if joint.inertia is not None:
+        ixx, iyy, izz, ixy, ixz, iyz = joint.inertia
+        inertia = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    c = skew(offset)
+    world = rotation @ inertia @ rotation.T
+    return np.block([[world - m * c @ c, m * c], [-m * c, m * np.eye(3)]])
+
+
 def add_leg(
     assembly: Assembly, design: ChainDesign, leg: Chain, q: np.ndarray, J: np.ndarray, k_link
 ) -> None:
@@ -169,6 +182,12 @@ def add_leg(
                 compliance = design.joint_compliances(leg, k_link)[design.springs(leg).index(item)]
                 stiffness, lock = (1.0 / compliance, False) if compliance > 0 else (None, True)
             assembly.joint(node, target, J[:, item], stiffness, lock)
+            if joint.mass is not None and assembly.with_masses:
+                p, R, _ = chain_forward_batch(_Prefix(leg, item + 1), q[: item + 1], _IDENTITY)
+                at = R @ np.array(joint.location) + p
+                assembly.rigid_body(
+                    target, _body_inertia(joint, R, at - centre), f"{leg.name}.{joint.name}"
+                )
         else:
             k = leg.joints.index(next(j for j in leg.joints if j.name == item.after))
             p, R, _ = chain_forward_batch(_Prefix(leg, k + 1), q[: k + 1], _IDENTITY)

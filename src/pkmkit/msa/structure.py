@@ -10,7 +10,8 @@ with Zᵀ K Z = L Lᵀ, the eigenpairs (μ, ψ) of L⁻¹ Zᵀ M Z L⁻ᵀ give 
 y = L⁻ᵀ ψ / √μ (unit modal mass); directions without mass (μ = 0) have no finite
 frequency and are dropped.
 
-Only declared mass counts: the beams (section × density × length) and the platform with
+Only declared mass counts: the beams (section × density × length), the bodies declared
+on joints (``mass`` and ``inertia``: motors, carriages, housings) and the platform with
 what it carries. Each mode reports the platform's share of its kinetic energy and the
 part (a beam, or the platform) that carries most of it.
 """
@@ -192,4 +193,7 @@ def _declared(design: ChainDesign, platform_kg: float, leg_masses: bool) -> tupl
             for beam in leg.beams:
                 kg = beam.density * beam.section_properties["A"] * beam.length
                 parts.append((f"{leg.name}.{beam.name}", float(kg)))
+            for joint in leg.joints:
+                if joint.mass is not None:
+                    parts.append((f"{leg.name}.{joint.name}", float(joint.mass)))
     return tuple(parts)
