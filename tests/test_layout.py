@@ -226,3 +226,25 @@ def test_version_has_one_source():
     assert pkmkit.__version__ == project["project"]["version"]
     init = (SRC / "__init__.py").read_text(encoding="utf-8")
     assert project["project"]["version"] not in init
+
+
+def test_import_pkmkit_is_light():
+    """``import pkmkit`` loads neither numba nor Pinocchio (nor matplotlib, Dask,
+    meshcat): they load with the work that needs them. (Its time is measured in the
+    benchmark, not here.)"""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, pkmkit; heavy = [m for m in ('numba', 'pinocchio', 'matplotlib', "
+        "'dask', 'meshcat', 'scipy') if m in sys.modules]; print(','.join(heavy))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == ""
+    lazy = subprocess.run(
+        [sys.executable, "-c", "import pkmkit; print(pkmkit.PinocchioMachine.__name__)"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert lazy.stdout.strip() == "PinocchioMachine"

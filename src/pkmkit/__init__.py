@@ -31,7 +31,6 @@ from .errors import (
     UnreachablePose,
 )
 from .kinematics import LegKinematics, inverse_kinematics
-from .pinocchio import ConstraintMachine, PinocchioMachine, pinocchio_stiffness
 from .registry import (
     Route,
     batch_stiffness,
@@ -88,8 +87,18 @@ __all__ = [
 ]
 
 
+_LAZY = {"ConstraintMachine", "PinocchioMachine", "pinocchio_stiffness"}
+"""Names from :mod:`pkmkit.pinocchio`, imported when first asked for, so that
+``import pkmkit`` does not load Pinocchio."""
+
+
 def __getattr__(name: str) -> Any:
-    """``MachineDesign``, the R-U-S design class's name before 0.2, with a warning."""
+    """The Pinocchio names on first use; ``MachineDesign``, the R-U-S design class's
+    name before 0.2, with a warning."""
+    if name in _LAZY:
+        from . import pinocchio
+
+        return getattr(pinocchio, name)
     if name == "MachineDesign":
         warnings.warn(
             "pkmkit.MachineDesign is now pkmkit.RusDesign; the old name goes in 0.3",

@@ -18,13 +18,27 @@ from ..core.progress import progress
 from ..errors import InvalidParameter, JointOutOfRange, SingularConfiguration, UnreachablePose
 from ..statics.result import NOT_FINITE, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE, BatchResult
 
-__all__ = ["ENGINES", "Engine", "Evaluator", "empty_result", "pose_by_pose", "run_chunks"]
+__all__ = [
+    "ENGINES",
+    "SMALL_BATCH",
+    "Engine",
+    "Evaluator",
+    "empty_result",
+    "pose_by_pose",
+    "run_chunks",
+]
 
 Engine = Literal["auto", "numpy", "kernel"]
 """How a batched route computes: its compiled kernel, its NumPy stacks, or the first
 that applies (``"auto"``)."""
 
 ENGINES: tuple[Engine, ...] = ("auto", "numpy", "kernel")
+
+SMALL_BATCH = 10_000
+"""Below this many poses, ``engine="auto"`` takes the NumPy route: small work (a table, a
+few poses, a small map, a study's workspace grid) never waits for a compile. The rule
+depends on the number of poses alone, so that the same work gives the same numbers in
+every process (a study's workers and its serial run); the two routes agree to 1e-12."""
 
 Evaluator = Callable[[Any, np.ndarray, "float | None", float], tuple]
 """``(design, tasks, k_link, limit) -> (K | None, C, status, condition, cond_B)``."""

@@ -13,8 +13,7 @@ from ..design.arm import ArmDesign
 from ..design.chain import ChainDesign
 from ..design.rus import RusDesign
 from ..errors import InvalidParameter
-from .chunks import ENGINES, Engine, Evaluator
-from .scaffold import SMALL_BATCH
+from .chunks import ENGINES, SMALL_BATCH, Engine, Evaluator
 
 __all__ = [
     "arm_evaluator",

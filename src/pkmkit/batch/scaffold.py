@@ -50,11 +50,7 @@ the first Newton step at q = 0: truncation O(step²) ≈ 1e-6 and rounding ≈ �
 1e-10 of the second-order term, which only shift the first Newton iterate; Newton then
 removes them."""
 
-SMALL_BATCH = 10_000
-"""Below this many poses, ``engine="auto"`` takes the NumPy route: small work (a table, a
-few poses, a small map, a study's workspace grid) never waits for a compile. The rule
-depends on the number of poses alone, so that the same work gives the same numbers in
-every process (a study's workers and its serial run); the two routes agree to 1e-12."""
+from .chunks import SMALL_BATCH  # noqa: E402  (where the rule lives, numba-free)
 
 _KERNELS: dict[Hashable, Callable[..., Any]] = {}
 

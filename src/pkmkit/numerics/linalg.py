@@ -163,11 +163,12 @@ def left_null_vector(P: np.ndarray) -> np.ndarray:
     spanned by the columns, 0 when they lose rank.
     """
     P = np.asarray(P, dtype=float)
-    if _null3 is None or P.ndim < 3:
+    kernel = _null3() if P.ndim >= 3 else None
+    if kernel is None:
         return _SIGNS * np.linalg.det(P[..., _MINOR_ROWS, :])
     flat = np.ascontiguousarray(P.reshape(-1, 6, 5))
     out = np.empty((len(flat), 6))
-    _null3(flat, out)
+    kernel(flat, out)
     return out.reshape(*P.shape[:-2], 6)
 
 
@@ -248,10 +249,22 @@ def closure_null_space(G: np.ndarray, n_free: int, limit: float) -> np.ndarray:
     return vt[rank:].T
 
 
-try:
-    import numba as _numba
+_prange = range
+_COMPILED: list = []
 
-    _prange = _numba.prange
-    _null3 = _numba.njit(parallel=True, cache=True, error_model="numpy")(_left_null_vectors)
-except ImportError:  # pragma: no cover - numba is a dependency
-    _prange, _null3 = range, None
+
+def _null3():
+    """The compiled :func:`_left_null_vectors` (numba, imported at the first stack, so
+    that ``import pkmkit`` does not load it), or None without numba."""
+    global _prange
+    if not _COMPILED:
+        try:
+            import numba
+        except ImportError:  # pragma: no cover - numba is a dependency
+            _COMPILED.append(None)
+        else:
+            _prange = numba.prange
+            _COMPILED.append(
+                numba.njit(parallel=True, cache=True, error_model="numpy")(_left_null_vectors)
+            )
+    return _COMPILED[0]
