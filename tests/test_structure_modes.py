@@ -231,3 +231,30 @@ def test_masses_declared_on_joints_count_and_are_listed(tmp_path):
     assert np.abs(found.frequencies / expected - 1).max() < 1e-9
     assert found.total_mass == pytest.approx(base.platform_mass.mass + 6 * 2.5)
     assert sum(1 for part, _ in found.masses if part.endswith(".s1")) == 6
+
+
+def test_the_minimum_dynamic_stiffness_is_a_study_index(tmp_path):
+    """A study may ask for min_dynamic_stiffness (only asked for, and only of a design
+    with masses): each row is the frequency response's own minimum for that design."""
+    from pkmkit.analysis.response import frequency_response
+    from pkmkit.errors import InvalidStudy
+    from pkmkit.study import evaluate_design, load_study
+
+    text = (
+        'name = "s"\ndesign = "head3prs"\n[parameters]\n'
+        '"architecture.link_length" = { values = [0.4, 0.45] }\n'
+        '[evaluation]\nresolution = 3\nindices = ["min_dynamic_stiffness", "workspace_share"]\n'
+    )
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    study = load_study(path)
+    row = evaluate_design(study, 1, [0.45])
+    expected = frequency_response(study.design_for([0.45])).minimum_dynamic_stiffness()
+    assert row["min_dynamic_stiffness"] == pytest.approx(min(v for v, _ in expected.values()))
+    path.write_text(
+        text.replace("head3prs", "rus6")
+        .replace("architecture.link_length", "geometry.base_radius")
+        .replace("[0.4, 0.45]", "[0.15, 0.16]")
+    )
+    with pytest.raises(InvalidStudy, match="platform_mass"):
+        load_study(path)

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..analysis.deflection import tool_deflections
 from ..analysis.indices import stiffness_indices_batch
+from ..analysis.response import frequency_response
 from ..analysis.workspace import workspace_grid
 from ..errors import PkmError
 from ..registry import iter_batches
@@ -70,7 +71,7 @@ def workspace_indices(design, tasks: np.ndarray, study: Study) -> tuple[dict[str
     }
     if evaluated == 0:
         values = {name: (0.0 if name == "workspace_share" else math.nan) for name in values}
-    return {name: values[name] for name in study.indices}, evaluated / len(tasks)
+    return {name: values[name] for name in study.indices if name in values}, evaluated / len(tasks)
 
 
 def _row(study: Study, number: int, values, indices: dict, status: str, reason: str) -> dict:
@@ -97,6 +98,11 @@ def evaluate_design(study: Study, number: int, values: Sequence[float]) -> dict:
         return _row(study, number, values, {}, "invalid", str(err))
     try:
         indices, share = workspace_indices(design, tasks, study)
+        if "min_dynamic_stiffness" in study.indices:
+            response = frequency_response(design, k_link=study.k_link)
+            indices["min_dynamic_stiffness"] = min(
+                value for value, _ in response.minimum_dynamic_stiffness().values()
+            )
     except PkmError as err:
         return _row(study, number, values, {}, "invalid", str(err))
     except Exception as err:  # a bug must not stop a study of 10⁵ designs: it is a row

@@ -40,6 +40,12 @@ INDICES = {
         "1",
         "the largest condition number of the dimensionless Jacobian over the evaluated points",
     ),
+    "min_dynamic_stiffness": (
+        "N/m",
+        "the smallest dynamic stiffness min |1/H_ii| of the tool's receptance in x, y or z at "
+        "the reference pose (modal damping 0.02; the whole structure where the design has "
+        "beams); needs a [platform_mass], and is computed only when asked for",
+    ),
 }
 """Index name → (unit, meaning). A design is evaluated on every point of its workspace
 grid; an index is NaN when no point could be evaluated."""
@@ -50,6 +56,7 @@ BETTER = {
     "worst_tool_deflection": "lower",
     "workspace_share": "higher",
     "worst_condition": "lower",
+    "min_dynamic_stiffness": "higher",
 }
 """Which way each index is better (for Pareto fronts)."""
 

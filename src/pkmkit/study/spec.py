@@ -302,10 +302,12 @@ def study_from_dict(data: dict, source: str | None = None, folder: Path | None =
         raise check.fail("sampling.samples", samples, "sobol needs a power of 2 (its balance)")
     wrench = evaluation["wrench"]
     possible = tuple(i for i in INDICES if wrench is not None or i != "worst_tool_deflection")
-    indices = evaluation["indices"] or list(possible)
+    indices = evaluation["indices"] or [i for i in possible if i != "min_dynamic_stiffness"]
     for index in indices:
         if index not in possible:
             raise check.fail("evaluation.indices", index, "needs [evaluation] wrench")
+        if index == "min_dynamic_stiffness" and "platform_mass" not in document:
+            raise check.fail("evaluation.indices", index, "needs the design's [platform_mass]")
     constraints = []
     for k, row in enumerate(tables.get("constraints", [])):
         if row["index"] not in indices:
