@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.deflection import LINEAR_LIMIT
-from ..analysis.modes import default_mode_model, natural_modes
 from ..core.files import output_folder
 from ..core.validate import check_stiffness
 from ..design.loader import load_design
@@ -30,7 +29,8 @@ from ..spatial.pose import PoseInput
 from ..spatial.task_space import task_text
 from ..statics.result import DISPLAY_AXES, reported_quantity
 from .maps import WorkspaceMap, compute_map, save_map
-from .report_page import MachineSection, index_html
+from .report_modes import write_frf, write_modes
+from .report_page import MachineSection, index_html, save_figure
 from .tables import render_html, render_markdown, stiffness_table, table_json
 
 __all__ = [
@@ -218,9 +218,9 @@ def _write_into(
         with step(design.name, "k_link sweep"):
             _sweep(section, folder, design)
         if getattr(design, "platform_mass", None) is not None:
-            _modes(section, folder, design, settings.k_link)
+            write_modes(section, folder, design, settings.k_link)
             with step(design.name, "frequency response"):
-                _frf(section, folder, design, settings.k_link)
+                write_frf(section, folder, design, settings.k_link)
         if html:
             with step(design.name, "meshcat page"):
                 _page(section, folder, design, settings)
@@ -231,21 +231,12 @@ def _write_into(
     return [index, *(path for section in sections for path in section.files)]
 
 
-def _save(section: MachineSection, figure, path: Path, caption: str) -> None:
-    import matplotlib.pyplot as plt
-
-    figure.savefig(path, dpi=100)
-    plt.close(figure)
-    section.figures.append((path, caption))
-    section.files.append(path)
-
-
 def _map_figures(section, folder: Path, design, workspace_map, settings) -> None:
     from .figures import deflection_figure, indices_figure, map_figure, parasitic_figure
 
     m = workspace_map
     quantity = m.quantity
-    _save(
+    save_figure(
         section,
         map_figure(m),
         folder / f"map_{quantity}_diagonal.png",
@@ -255,7 +246,7 @@ def _map_figures(section, folder: Path, design, workspace_map, settings) -> None
     if settings.wrench is not None:
         cutting = tool_deflection_grid(m, "cutting", linear_only=True)
         text = "fx fy fz mx my mz = " + " ".join(f"{v:g}" for v in settings.wrench) + " N, N·m"
-    _save(
+    save_figure(
         section,
         indices_figure(m, cutting, text),
         folder / "map_indices.png",
@@ -263,7 +254,7 @@ def _map_figures(section, folder: Path, design, workspace_map, settings) -> None
         + (": weakest stiffness, condition number, tool deflection" if cutting is not None else ""),
     )
     if m.parasitic:
-        _save(
+        save_figure(
             section,
             parasitic_figure(m),
             folder / "map_parasitic_motion.png",
@@ -271,7 +262,7 @@ def _map_figures(section, folder: Path, design, workspace_map, settings) -> None
         )
     if getattr(design, "platform_mass", None) is not None:
         weight = f"its {design.platform_mass.mass:g} kg platform's weight"
-        _save(
+        save_figure(
             section,
             deflection_figure(m, tool_deflection_grid(m, "weight"), weight),
             folder / "map_tool_self_weight_um.png",
@@ -324,62 +315,7 @@ def _sweep(section, folder: Path, design) -> None:
         pose,
         design.actuator_unit,
     )
-    _save(section, figure, folder / "k_link_sweep.png", f"{quantity} against k_link ({pose})")
-
-
-def _frf(section, folder: Path, design, k_link: float | None) -> None:
-    from ..analysis.response import frequency_response
-    from .response_figure import frf_figure
-
-    response = frequency_response(design, k_link=k_link)
-    section.add(folder / "frf.csv", response.csv_text())
-    low = min(value for value, _ in response.minimum_dynamic_stiffness().values())
-    _save(
-        section,
-        frf_figure(response),
-        folder / "frf.png",
-        f"tool-point receptance at the reference pose (modal damping {response.damping:g}; "
-        f"smallest dynamic stiffness {low:.4g} N/m)",
-    )
-
-
-def _modes(section, folder: Path, design, k_link: float | None) -> None:
-    if default_mode_model(design) == "structure":
-        from ..msa.structure import structure_modes
-
-        found = structure_modes(design, k_link=k_link, count=12)
-        masses = ", ".join(f"{part} {kg:.4g} kg" for part, kg in found.masses)
-        lines = [
-            f"# {design.name}: natural modes at the reference pose",
-            "",
-            "The whole structure: every beam with its consistent mass, the platform rigid, "
-            f"only declared mass ({found.total_mass:.4g} kg in all: {masses}).",
-            "",
-            "| mode | frequency (Hz) | platform energy | most energy in |",
-            "|---:|---:|---:|---|",
-            *(
-                f"| {i} | {f:.4g} | {100 * s:.1f} % | {d} |"
-                for i, (f, s, d) in enumerate(
-                    zip(found.frequencies, found.platform_share, found.dominant), 1
-                )
-            ),
-        ]
-        frequencies = found.frequencies
-    else:
-        modes = natural_modes(design, k_link=k_link)
-        lines = [
-            f"# {design.name}: natural modes at the reference pose",
-            "",
-            f"Rigid platform of {design.platform_mass.mass:g} kg on the machine's stiffness "
-            "(legs massless; the only declared mass).",
-            "",
-            "| mode | frequency (Hz) |",
-            "|---:|---:|",
-            *(f"| {i} | {f:.4g} |" for i, f in enumerate(modes.frequencies, 1)),
-        ]
-        frequencies = modes.frequencies
-    section.add(folder / "modes.md", "\n".join(lines) + "\n")
-    section.modes = [float(f) for f in frequencies]
+    save_figure(section, figure, folder / "k_link_sweep.png", f"{quantity} against k_link ({pose})")
 
 
 def _page(section, folder: Path, design, settings: ReportSettings) -> None:

@@ -11,7 +11,11 @@ from dataclasses import dataclass, field
 from html import escape
 from pathlib import Path
 
-__all__ = ["MachineSection", "index_html"]
+__all__ = [
+    "MachineSection",
+    "index_html",
+    "save_figure",
+]
 
 
 @dataclass(eq=False)
@@ -44,6 +48,16 @@ class MachineSection:
         """Write ``text`` to ``path`` and list it among the machine's files."""
         path.write_text(text, encoding="utf-8")
         self.files.append(path)
+
+
+def save_figure(section: MachineSection, figure, path: Path, caption: str) -> None:
+    """Write ``figure`` to ``path`` (PNG), close it, and list it with its caption."""
+    import matplotlib.pyplot as plt
+
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+    section.figures.append((path, caption))
+    section.files.append(path)
 
 
 _STYLE = """

@@ -1,0 +1,68 @@
+"""The report's dynamics of a design with masses: its modes table (the whole structure
+where it has beams, else the rigid platform) and its tool-point frequency response."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..analysis.modes import default_mode_model, natural_modes
+from .report_page import save_figure
+
+__all__ = ["write_frf", "write_modes"]
+
+
+def write_frf(section, folder: Path, design, k_link: float | None) -> None:
+    """``frf.csv`` and ``frf.png``: the tool-point receptance at the reference pose."""
+    from ..analysis.response import frequency_response
+    from .response_figure import frf_figure
+
+    response = frequency_response(design, k_link=k_link)
+    section.add(folder / "frf.csv", response.csv_text())
+    low = min(value for value, _ in response.minimum_dynamic_stiffness().values())
+    save_figure(
+        section,
+        frf_figure(response),
+        folder / "frf.png",
+        f"tool-point receptance at the reference pose (modal damping {response.damping:g}; "
+        f"smallest dynamic stiffness {low:.4g} N/m)",
+    )
+
+
+def write_modes(section, folder: Path, design, k_link: float | None) -> None:
+    """``modes.md``: the natural modes at the reference pose, with the masses used."""
+    if default_mode_model(design) == "structure":
+        from ..msa.structure import structure_modes
+
+        found = structure_modes(design, k_link=k_link, count=12)
+        masses = ", ".join(f"{part} {kg:.4g} kg" for part, kg in found.masses)
+        lines = [
+            f"# {design.name}: natural modes at the reference pose",
+            "",
+            "The whole structure: every beam with its consistent mass, the platform rigid, "
+            f"only declared mass ({found.total_mass:.4g} kg in all: {masses}).",
+            "",
+            "| mode | frequency (Hz) | platform energy | most energy in |",
+            "|---:|---:|---:|---|",
+            *(
+                f"| {i} | {f:.4g} | {100 * s:.1f} % | {d} |"
+                for i, (f, s, d) in enumerate(
+                    zip(found.frequencies, found.platform_share, found.dominant), 1
+                )
+            ),
+        ]
+        frequencies = found.frequencies
+    else:
+        modes = natural_modes(design, k_link=k_link)
+        lines = [
+            f"# {design.name}: natural modes at the reference pose",
+            "",
+            f"Rigid platform of {design.platform_mass.mass:g} kg on the machine's stiffness "
+            "(legs massless; the only declared mass).",
+            "",
+            "| mode | frequency (Hz) |",
+            "|---:|---:|",
+            *(f"| {i} | {f:.4g} |" for i, f in enumerate(modes.frequencies, 1)),
+        ]
+        frequencies = modes.frequencies
+    section.add(folder / "modes.md", "\n".join(lines) + "\n")
+    section.modes = [float(f) for f in frequencies]
