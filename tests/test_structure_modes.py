@@ -188,7 +188,7 @@ def test_the_frf_command_writes_its_csv_and_figure(tmp_path, capsys):
     out = tmp_path / "frf"
     assert main(["frf", "head3prs", "--out", str(out), "--damping", "0.03", "--json"]) == 0
     document = json.loads(capsys.readouterr().out)
-    assert document["model"] == "structure" and document["damping"] == 0.03
+    assert document["model"] == "structure" and set(document["damping"]) == {0.03}
     header = (out / "frf.csv").read_text().splitlines()[0].split(",")
     assert header[0] == "frequency_hz" and header[1:3] == ["H_xx_re", "H_xx_im"]
     assert len(header) == 19 and (out / "frf.png").stat().st_size > 10_000
@@ -258,3 +258,21 @@ def test_the_minimum_dynamic_stiffness_is_a_study_index(tmp_path):
     )
     with pytest.raises(InvalidStudy, match="platform_mass"):
         load_study(path)
+
+
+def test_a_damping_table_sets_each_mode(tmp_path):
+    """[damping] gives ζ of the lowest modes and of the rest, an out-of-range ratio is
+    refused by key, and an explicit damping overrides the table."""
+    from pkmkit.analysis.response import frequency_response
+
+    text = (pkmkit.design.models_dir() / "head3prs.toml").read_text()
+    path = tmp_path / "damped.toml"
+    path.write_text(text + "\n[damping]\nratio = 0.05\nmodes = [0.01, 0.02]\n")
+    design = pkmkit.load_design(path)
+    assert design.damping == (0.05, (0.01, 0.02))
+    response = frequency_response(design)
+    assert list(response.damping[:3]) == [0.01, 0.02, 0.05]
+    assert set(frequency_response(design, damping=0.03).damping) == {0.03}
+    with pytest.raises(pkmkit.InvalidDesign, match=r"damping\.ratio"):
+        path.write_text(text + "\n[damping]\nratio = 1.5\n")
+        pkmkit.load_design(path)

@@ -62,7 +62,7 @@ class FrequencyResponse:
         H: Receptance (N, 3, 3), complex, m/N: row the displacement, column the force
             (x y z, world axes), both at the tool point.
         mode_frequencies_hz: The modes used, for marking them.
-        damping: The modal damping ratio.
+        damping: The modal damping ratio of each mode.
         model: The modes' model (``structure`` or ``platform``).
     """
 
@@ -70,8 +70,14 @@ class FrequencyResponse:
     frequencies_hz: np.ndarray
     H: np.ndarray
     mode_frequencies_hz: np.ndarray
-    damping: float
+    damping: np.ndarray
     model: str
+
+    @property
+    def damping_text(self) -> str:
+        """The damping in words: one ratio, or the range over the modes."""
+        low, high = float(np.min(self.damping)), float(np.max(self.damping))
+        return f"ζ = {low:g}" if low == high else f"ζ = {low:g} … {high:g} (per mode)"
 
     def minimum_dynamic_stiffness(self) -> dict[str, tuple[float, float]]:
         """For each direction, min over the band of 1/|H_ii| (N/m) and where (Hz)."""

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..design.base import Design
 from ..design.inertia import platform_mass_of
+from ..design.parts import mode_damping
 from ..errors import InvalidParameter
 from ..registry import stiffness
 from ..spatial.pose import PoseInput
@@ -24,7 +25,7 @@ def frequency_response(
     design: Design,
     pose: PoseInput = None,
     k_link: float | None = None,
-    damping: float = DEFAULT_DAMPING,
+    damping: float | None = None,
     band: tuple[float, float] | None = None,
     points: int = 1500,
 ) -> FrequencyResponse:
@@ -35,14 +36,15 @@ def frequency_response(
         design: A design with a ``[platform_mass]``.
         pose: ``None`` (the reference pose), a Pose, or task coordinates (SI).
         k_link: Stiffness of virtual joints without their own (N·m/rad), or None.
-        damping: Modal damping ratio ζ of every mode, in (0, 1).
+        damping: Modal damping ratio ζ of every mode, in (0, 1); None: the design's
+            ``[damping]`` (per mode), else :data:`DEFAULT_DAMPING`.
         band: The lowest and highest frequency (Hz).
         points: Frequencies of the band.
 
     Raises:
         InvalidParameter: for a damping ratio or band out of range.
     """
-    if not 0 < damping < 1:
+    if damping is not None and not 0 < damping < 1:
         raise InvalidParameter("damping", damping, "must lie in (0, 1)")
     if not isinstance(points, int) or not 10 <= points <= 100_000:
         raise InvalidParameter("points", points, "must be an integer in 10 … 100000")
@@ -67,8 +69,11 @@ def frequency_response(
     grid = np.geomspace(low, high, points)
     inside = frequencies[(frequencies >= low) & (frequencies <= high)]
     grid = np.unique(np.concatenate([grid, inside]))
-    H = platform_receptance(frequencies, shapes, compliance, grid, damping)
-    r = pose_found.rotation @ np.asarray(design.tool.point, dtype=float)
-    return FrequencyResponse(
-        design.name, grid, tool_receptance(H, r), frequencies, float(damping), model
+    ratios = (
+        np.full(len(frequencies), damping)
+        if damping is not None
+        else np.array(mode_damping(design, len(frequencies), DEFAULT_DAMPING))
     )
+    H = platform_receptance(frequencies, shapes, compliance, grid, ratios)
+    r = pose_found.rotation @ np.asarray(design.tool.point, dtype=float)
+    return FrequencyResponse(design.name, grid, tool_receptance(H, r), frequencies, ratios, model)

@@ -149,7 +149,7 @@ def cmd_frf(args: argparse.Namespace) -> None:
         document = {
             "mechanism": design.name,
             "model": response.model,
-            "damping": response.damping,
+            "damping": [float(v) for v in response.damping[:50]],
             "band_hz": [float(response.frequencies_hz[0]), float(response.frequencies_hz[-1])],
             "mode_frequencies_hz": [float(f) for f in response.mode_frequencies_hz[:50]],
             "minimum_dynamic_stiffness_N_per_m": {a: v for a, (v, _) in minimum.items()},
@@ -160,7 +160,7 @@ def cmd_frf(args: argparse.Namespace) -> None:
         return
     print(
         f"{design.name}: tool-point receptance, {response.model} model, modal damping "
-        f"{response.damping:g}, {response.frequencies_hz[0]:.4g} … "
+        f"{response.damping_text}, {response.frequencies_hz[0]:.4g} … "
         f"{response.frequencies_hz[-1]:.4g} Hz"
     )
     for axis, (value, at) in minimum.items():

@@ -201,7 +201,11 @@ def _single_pose_commands(sub) -> None:
     add_mechanism(frf)
     add_pose(frf, False, "task coordinates as for 'stiffness' (default: reference pose)")
     frf.add_argument("--k-link", type=float, help="lumped link stiffness (N·m/rad)")
-    frf.add_argument("--damping", type=float, default=0.02, help="modal damping ratio (0.02)")
+    frf.add_argument(
+        "--damping",
+        type=float,
+        help="modal damping ratio of every mode (default: the design's [damping], else 0.02)",
+    )
     frf.add_argument(
         "--band", help="LOW:HIGH in Hz (default: a tenth of the first mode to twice the twelfth)"
     )

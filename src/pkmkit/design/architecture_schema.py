@@ -174,6 +174,7 @@ def _schema(kind: str) -> tuple[Table, ...]:
         _TABLES["workspace"],
         _TABLES["tool"],
         _TABLES["platform_mass"],
+        _TABLES["damping"],
     )
 
 

@@ -267,7 +267,7 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
             for joint in leg["joints"]:
                 if joint["name"] in ("u1", "s1"):  # the first revolute of a U or S joint
                     joint["cone"] = spec["joint_cone_deg"]
-    kept = ("stiffness", "workspace", "tool", "platform_mass")
+    kept = ("stiffness", "workspace", "tool", "platform_mass", "damping")
     document = {key: data[key] for key in kept if key in data}
     document.update(
         name=top["name"],

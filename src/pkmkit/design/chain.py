@@ -49,6 +49,7 @@ class ChainDesign:
         workspace: Region used by maps.
         tool: The tool centre point and axis (platform frame).
         platform_mass: The platform as a rigid body, for natural frequencies.
+        damping: ``[damping]``: (ζ of every mode, ζ of the lowest modes), or None.
     """
 
     kind: ClassVar[DesignKind] = "chain"
@@ -62,6 +63,7 @@ class ChainDesign:
     workspace: Workspace = field(default_factory=Workspace)
     tool: Tool = field(default_factory=Tool)
     platform_mass: PlatformMass | None = None
+    damping: tuple[float, tuple[float, ...]] | None = None
     source: str | None = None
 
     def __post_init__(self) -> None:

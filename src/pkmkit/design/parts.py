@@ -12,9 +12,33 @@ from .inertia import PlatformMass
 from .tool import Tool
 from .workspace import Workspace
 
-__all__ = ["COMMON_TABLES", "common_parts"]
+__all__ = ["COMMON_TABLES", "common_parts", "mode_damping"]
 
-COMMON_TABLES = ("reference_pose", "workspace", "tool", "platform_mass")
+
+def _damping(table: dict | None) -> tuple[float, tuple[float, ...]] | None:
+    """(ratio, ratios of the lowest modes) of a ``[damping]`` table, or None."""
+    if table is None:
+        return None
+    return float(table["ratio"]), tuple(float(v) for v in table["modes"] or ())
+
+
+def mode_damping(design: Any, count: int, default: float = 0.02) -> list[float]:
+    """ζ of each of ``count`` modes, lowest first: the design's ``[damping]`` (its
+    ``modes``, then its ``ratio``), else ``default``.
+
+    Args:
+        design: Any design.
+        count: How many modes.
+        default: ζ without a ``[damping]`` table.
+    """
+    table = getattr(design, "damping", None)
+    if table is None:
+        return [default] * count
+    ratio, lowest = table
+    return [lowest[k] if k < len(lowest) else ratio for k in range(count)]
+
+
+COMMON_TABLES = ("reference_pose", "workspace", "tool", "platform_mass", "damping")
 """The tables of both formats that :func:`common_parts` reads."""
 
 
@@ -35,4 +59,5 @@ def common_parts(tables: dict[str, Any]) -> dict[str, Any]:
         ),
         "tool": Tool.from_table(tables.get("tool")),
         "platform_mass": PlatformMass.from_table(tables.get("platform_mass")),
+        "damping": _damping(tables.get("damping")),
     }

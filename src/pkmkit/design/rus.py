@@ -94,6 +94,7 @@ class RusDesign:
         tool: The tool centre point and axis in the platform frame (after
             ``platform_offset``); deflections are taken there.
         platform_mass: The platform as a rigid body, for natural frequencies.
+        damping: ``[damping]``: (ζ of every mode, ζ of the lowest modes), or None.
         source: File the design was read from, if any.
     """
 
@@ -111,6 +112,7 @@ class RusDesign:
     passive_leg: PassiveLeg | None = None
     tool: Tool = field(default_factory=Tool)
     platform_mass: PlatformMass | None = None
+    damping: tuple[float, tuple[float, ...]] | None = None
     source: str | None = None
 
     def __post_init__(self) -> None:

@@ -68,6 +68,25 @@ _PLATFORM_MASS = Table(
     required=False,
 )
 
+_DAMPING = Table(
+    "damping",
+    "Modal damping of the machine, for its frequency response (pkmkit frf, the report). "
+    "Without it every mode takes 0.02.",
+    (
+        Key("ratio", "number", "", "The damping ratio ζ of every mode.", False, 0.02, (1e-6, 0.99)),
+        Key(
+            "modes",
+            "numbers",
+            "",
+            "ζ of the lowest modes, lowest first; the others take ratio.",
+            False,
+            None,
+            (1e-6, 0.99),
+        ),
+    ),
+    required=False,
+)
+
 SCHEMA: tuple[Table, ...] = (
     Table(
         "",
@@ -270,6 +289,7 @@ SCHEMA: tuple[Table, ...] = (
     ),
     _TOOL,
     _PLATFORM_MASS,
+    _DAMPING,
     Table(
         "notes",
         "Notes of the bundled designs on the chapter's numbers; in any other file they "
@@ -330,6 +350,7 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
     _WORKSPACE_TABLE,
     _TOOL,
     _PLATFORM_MASS,
+    _DAMPING,
     Table(
         "leg",
         "A leg: a serial chain from the base to the platform; with every joint value at "

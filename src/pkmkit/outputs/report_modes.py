@@ -23,7 +23,7 @@ def write_frf(section, folder: Path, design, k_link: float | None) -> None:
         section,
         frf_figure(response),
         folder / "frf.png",
-        f"tool-point receptance at the reference pose (modal damping {response.damping:g}; "
+        f"tool-point receptance at the reference pose (modal damping {response.damping_text}; "
         f"smallest dynamic stiffness {low:.4g} N/m)",
     )
 

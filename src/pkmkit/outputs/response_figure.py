@@ -41,7 +41,7 @@ def frf_figure(response: FrequencyResponse) -> Figure:
     bottom.grid(True, alpha=0.3)
     fig.suptitle(
         f"{response.mechanism}: tool-point receptance (direct terms, force and displacement "
-        f"at the tool, world axes)\nmodal damping ζ = {response.damping:g}; "
+        f"at the tool, world axes)\nmodal damping {response.damping_text}; "
         f"{response.model} model"
     )
     return fig
