@@ -166,7 +166,7 @@ def _merged(rounds: list[dict]) -> dict:
 def all_machines(quick: bool) -> dict:
     """Every machine's figures, keyed by name: :data:`ROUNDS` rounds over all machines
     (one with ``quick``), merged by :func:`_merged`."""
-    poses, single = (2_000, 50) if quick else (10_000, 300)
+    poses, single = (400, 10) if quick else (10_000, 300)
     rounds = [
         {name: machine_rates(name, poses, single, quick) for name in FAMILY + CHAINS}
         for _ in range(1 if quick else ROUNDS)

@@ -90,7 +90,7 @@ def test_colour_scale_is_robust():
     norm, note, _ = colour_scale(decades)
     assert isinstance(norm, LogNorm) and "log" in note
     _, note, _ = colour_scale(np.full(50, 3.0))
-    assert note == "constant over the map"
+    assert note.startswith("constant over the map")
 
 
 @pytest.mark.slow

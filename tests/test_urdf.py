@@ -53,7 +53,7 @@ def test_comparison_detects_a_change(design6):
 def test_cli_regenerates_models(design, tmp_path, capsys):
     assert main(["urdf", design.name, "--out", str(tmp_path)]) == 0
     written = capsys.readouterr().out.split()
-    assert len(written) == design.n_legs + 2 + (design.passive_leg is not None)
+    assert len(written) == design.n_legs + 3 + (design.passive_leg is not None)  # + options
     for path in map(Path, written):
         expected = (REPO_MODELS / design.name / path.name).read_text(encoding="utf-8")
         assert_same_model_text(expected, path.read_text(encoding="utf-8"))
