@@ -111,7 +111,7 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
             "pinocchio_gap": _gap(np.array(by_pinocchio[: len(few)]), reference),
         }
     if name in FAMILY:
-        sizes = (10_000, 100_000) if quick else (10_000, 100_000, 1_000_000)
+        sizes = (10_000,) if quick else (10_000, 100_000, 1_000_000)
         rng = np.random.default_rng(7)
         scaling = {}
         for size in sizes:
@@ -163,15 +163,16 @@ def _merged(rounds: list[dict]) -> dict:
     return merged
 
 
-def all_machines(quick: bool) -> dict:
+def all_machines(quick: bool, names: tuple[str, ...] | None = None) -> dict:
     """Every machine's figures, keyed by name: :data:`ROUNDS` rounds over all machines
-    (one with ``quick``), merged by :func:`_merged`."""
+    (one with ``quick``), merged by :func:`_merged`; ``names`` chooses the machines."""
     poses, single = (400, 10) if quick else (10_000, 300)
+    chosen = names or FAMILY + CHAINS
     rounds = [
-        {name: machine_rates(name, poses, single, quick) for name in FAMILY + CHAINS}
+        {name: machine_rates(name, poses, single, quick) for name in chosen}
         for _ in range(1 if quick else ROUNDS)
     ]
-    return {name: _merged([r[name] for r in rounds]) for name in FAMILY + CHAINS}
+    return {name: _merged([r[name] for r in rounds]) for name in chosen}
 
 
 def main() -> None:
