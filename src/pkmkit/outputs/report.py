@@ -181,7 +181,8 @@ def _write_into(
     from tqdm import tqdm
 
     bar = tqdm(
-        total=(5 if html else 4) * len(designs),
+        total=(5 if html else 4) * len(designs)  # table, map, figures, sweep (and page)
+        + sum(getattr(d, "platform_mass", None) is not None for d in designs),  # response
         unit="step",
         disable=not show_progress,
         bar_format="{desc:<22} {bar} {n_fmt}/{total_fmt} [{elapsed}]",
