@@ -29,6 +29,7 @@ import numpy as np
 
 from ..design.chain import ChainDesign
 from ..errors import InvalidParameter
+from ..kinematics.limits import allowed_readings, platform_joints
 from ..kinematics.screws import chain_forward_batch
 from ..spatial.pose import rotation_log
 from ..statics.result import OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
@@ -250,23 +251,17 @@ def _first_steps(design: ChainDesign) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _limits(design: ChainDesign, width: int) -> tuple[np.ndarray, np.ndarray]:
-    """Each joint's (home, low, high) reading with a slack of 1e-9 of the bound, as
-    :func:`~pkmkit.kinematics.chains.close_chains` (±inf where it has no range), and each
-    leg's platform joint in the platform's reference frame."""
+    """Each joint's home reading and the readings allowed (±inf where it has no range),
+    as :func:`~pkmkit.kinematics.limits.check_ranges` takes them, and each leg's platform
+    joint in the platform's reference frame."""
     readings = np.empty((len(design.legs), width, 3))
     readings[..., 0], readings[..., 1], readings[..., 2] = 0.0, -np.inf, np.inf
-    reference = design.reference_pose
-    tips = np.empty((len(design.legs), 3))
     for i, leg in enumerate(design.legs):
         for k, joint in enumerate(leg.joints):
             readings[i, k, 0] = joint.home
             if joint.range is not None:
-                low, high = joint.range
-                degree = np.radians(1.0) if joint.type == "revolute" else 1.0
-                slack = 1e-9 * max(abs(low) / degree, abs(high) / degree, 1.0) * degree
-                readings[i, k, 1:] = low - slack, high + slack
-        tips[i] = reference.rotation.T @ (np.array(leg.joints[-1].location) - reference.position)
-    return readings, tips
+                readings[i, k, 1:] = allowed_readings(joint)
+    return readings, platform_joints(design)
 
 
 def chain_kernel_evaluate(

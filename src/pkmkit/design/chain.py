@@ -171,12 +171,6 @@ class ChainDesign:
         return None
 
     @property
-    def parasitic_coordinates(self) -> tuple[str, ...]:
-        """The pose coordinates (``x y z roll pitch yaw``) that follow from the legs'
-        constraints: all but the task coordinates."""
-        return tuple(name for name in TASK_NAMES if name not in self.task_coordinates)
-
-    @property
     def has_cones(self) -> bool:
         """True when some U or S joint has a cone."""
         return any(leg.cones for leg in self.legs)

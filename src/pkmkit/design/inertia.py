@@ -16,10 +16,26 @@ from ..core.validate import finite_vector3, is_real_number
 from ..errors import InvalidDesign
 from ..spatial.pose import Pose, skew
 
-__all__ = ["GRAVITY", "PlatformMass", "platform_mass_of"]
+__all__ = ["GRAVITY", "PlatformMass", "inertia_matrix", "platform_mass_of", "spatial_inertia"]
 
 GRAVITY = 9.80665
 """Standard gravity (m/s²), along −z of the world frame."""
+
+
+def inertia_matrix(values) -> np.ndarray:
+    """The symmetric 3×3 matrix of ``ixx, iyy, izz, ixy, ixz, iyz`` (kg·m²)."""
+    ixx, iyy, izz, ixy, ixz, iyz = values
+    return np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+
+
+def spatial_inertia(mass: float, offset: np.ndarray, inertia: np.ndarray) -> np.ndarray:
+    """M (6×6, book order) with kinetic energy ½ tᵀ M t for the twist t = [ω; v] at a
+    point, of a body of ``mass`` whose centre of mass is ``offset`` from that point and
+    whose inertia about its centre of mass is ``inertia`` (3×3), all in world axes:
+    [[I − m [c]×², m [c]×], [−m [c]×, m 1]]."""
+    c = skew(np.asarray(offset, dtype=float))
+    m = float(mass)
+    return np.block([[inertia - m * c @ c, m * c], [-m * c, m * np.eye(3)]])
 
 
 @dataclass(frozen=True)
@@ -73,19 +89,15 @@ class PlatformMass:
     @property
     def inertia_matrix(self) -> np.ndarray:
         """I_c (3×3, kg·m², platform axes)."""
-        ixx, iyy, izz, ixy, ixz, iyz = self.inertia
-        return np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+        return inertia_matrix(self.inertia)
 
     def spatial_inertia(self, pose: Pose) -> np.ndarray:
         """M (6×6, book order) with kinetic energy ½ tᵀ M t for the platform twist
         t = [ω; v] at the platform centre, world axes, at ``pose``:
-        [[I_c − m [c]×², m [c]×], [−m [c]×, m 1]] with c the centre of mass from the
-        platform centre."""
+        :func:`spatial_inertia` with c the centre of mass from the platform centre."""
         R = pose.rotation
-        c = skew(R @ np.asarray(self.centre, dtype=float))
-        I_world = R @ self.inertia_matrix @ R.T
-        m = self.mass
-        return np.block([[I_world - m * c @ c, m * c], [-m * c, m * np.eye(3)]])
+        offset = R @ np.asarray(self.centre, dtype=float)
+        return spatial_inertia(self.mass, offset, R @ self.inertia_matrix @ R.T)
 
     def weight_at(self, pose: Pose, point_world) -> np.ndarray:
         """The platform's weight as ``fx fy fz mx my mz`` (N, N·m, world axes) about the

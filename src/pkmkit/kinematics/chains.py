@@ -20,12 +20,12 @@ import numpy as np
 from ..design.chain import Chain, ChainDesign
 from ..errors import InvalidParameter, UnreachablePose
 from ..numerics.linalg import safe_inverse
-from ..spatial.pose import Pose, rodrigues, rotation_log, rotation_rpy
+from ..spatial.pose import Pose, rodrigues, rotation_rpy
 from ..spatial.task_space import task_array, task_values
 from .constraining import PoseInput, check_allowed
 from .limits import check_above_base, check_ranges, error_of, limit_error, new_marks
 from .lower_mobility import solve_constrained_platform
-from .screws import chain_forward_batch
+from .screws import chain_forward_batch, pose_error
 
 __all__ = [
     "CLOSURE_TOLERANCE",
@@ -40,12 +40,6 @@ __all__ = [
 CLOSURE_TOLERANCE = 1e-12
 """Largest accepted closure error of a leg (m and rad)."""
 ITERATIONS = 40
-
-
-def _pose_error(position, rotation, target_position, target_rotation) -> np.ndarray:
-    """[δθ; δp] (..., 6), book order: what moves the chain's end onto the target."""
-    rotation_error = rotation_log(target_rotation @ np.swapaxes(rotation, -1, -2))
-    return np.concatenate([rotation_error, target_position - position], axis=-1)
 
 
 def close_leg(
@@ -67,7 +61,7 @@ def close_leg(
         if rows.size == 0:
             break
         p, R, J = chain_forward_batch(leg, q[rows], reference)
-        error = _pose_error(p, R, positions[rows], rotations[rows])
+        error = pose_error(p, R, positions[rows], rotations[rows])
         residual[rows] = np.abs(error).max(axis=1)
         done = ~(residual[rows] > 1e-15)
         active[rows[done]] = False
@@ -233,7 +227,7 @@ def forward_kinematics(
         rows, errors = [], []
         for leg, values, unknown in zip(design.legs, q, free):
             p, R, J = chain_forward_batch(leg, values, design.reference_pose)
-            errors.append(_pose_error(p, R, position, rotation))  # leg end → platform
+            errors.append(pose_error(p, R, position, rotation))  # leg end → platform
             rows.append((J, unknown))
         e = np.concatenate(errors)
         residual = float(np.abs(e).max())

@@ -22,7 +22,16 @@ from ..design.chain import ChainDesign
 from ..errors import JointOutOfRange, UnreachablePose
 from ..spatial.pose import rodrigues
 
-__all__ = ["check_above_base", "check_ranges", "error_of", "limit_error", "new_marks"]
+__all__ = [
+    "allowed_readings",
+    "check_above_base",
+    "check_ranges",
+    "error_of",
+    "limit_error",
+    "new_marks",
+    "platform_joints",
+    "reading_unit",
+]
 
 _SLACK = 1e-9
 """Relative slack of a limit: a pose on the limit to rounding is within it."""
@@ -58,18 +67,34 @@ def _mark(marks, rows, leg: str, what: str, unit: str, values, limit: float) -> 
     value[rows], bound[rows], out_of_range[rows] = values[rows], limit, True
 
 
+def reading_unit(joint) -> tuple[float, str]:
+    """The factor from a joint's SI reading to the unit it is shown in, and that unit."""
+    return (float(np.degrees(1.0)), "deg") if joint.type == "revolute" else (1.0, "m")
+
+
+def allowed_readings(joint) -> tuple[float, float]:
+    """A ranged joint's lowest and highest reading (SI) that count as within its range:
+    the range widened by :data:`_SLACK` of its larger bound in the unit it is shown in
+    (at least 1 m or 1°)."""
+    scale, _ = reading_unit(joint)
+    low, high = joint.range
+    slack = _SLACK * max(abs(low) * scale, abs(high) * scale, 1.0) / scale
+    return low - slack, high + slack
+
+
 def check_ranges(design: ChainDesign, q: list[np.ndarray], ok: np.ndarray, marks) -> None:
     """Mark the rows of ``ok`` where a joint leaves its range or a U or S joint its cone
     (the first such joint per row); ``q`` holds each leg's joint values (N, n_leg)."""
     for i, k in design.ranged_joints:
         leg, joint = design.legs[i], design.legs[i].joints[k]
         assert joint.range is not None  # ranged_joints lists only those
-        scale, unit = (np.degrees(1.0), "deg") if joint.type == "revolute" else (1.0, "m")
-        readings = (joint.home + q[i][:, k]) * scale
+        scale, unit = reading_unit(joint)
+        readings = joint.home + q[i][:, k]
+        lowest, highest = allowed_readings(joint)
+        shown = readings * scale
         low, high = (b * scale for b in joint.range)
-        slack = _SLACK * max(abs(low), abs(high), 1.0)
-        _mark(marks, ok & (readings < low - slack), leg.name, joint.name, unit, readings, low)
-        _mark(marks, ok & (readings > high + slack), leg.name, joint.name, unit, readings, high)
+        _mark(marks, ok & (readings < lowest), leg.name, joint.name, unit, shown, low)
+        _mark(marks, ok & (readings > highest), leg.name, joint.name, unit, shown, high)
     for i, leg in enumerate(design.legs):
         for first, group, direction in leg.cones:
             rotation = np.eye(3)
@@ -82,15 +107,20 @@ def check_ranges(design: ChainDesign, q: list[np.ndarray], ok: np.ndarray, marks
             _mark(marks, outside, leg.name, f"{leg.joints[first].name}_tilt", "deg", tilt, limit)
 
 
+def platform_joints(design: ChainDesign) -> np.ndarray:
+    """Each leg's last joint (its platform joint) in the platform frame, (n_legs, 3)."""
+    reference = design.reference_pose
+    points = np.array([leg.joints[-1].location for leg in design.legs]) - reference.position
+    return points @ reference.rotation
+
+
 def check_above_base(design: ChainDesign, positions, rotations, marks) -> None:
     """Mark the rows where the platform centre, or a leg's platform joint, is not above
     the base plane (z = 0 of the base frame): never a result."""
     failed, quantity, value, _, _ = marks
     rows = (failed == "") & ~(positions[:, 2] > 0)
     failed[rows], quantity[rows], value[rows] = "platform", "z", positions[rows, 2]
-    reference = design.reference_pose
-    for leg in design.legs:
-        local = reference.rotation.T @ (np.array(leg.joints[-1].location) - reference.position)
+    for leg, local in zip(design.legs, platform_joints(design)):
         z = (rotations @ local)[:, 2] + positions[:, 2]
         rows = (failed == "") & ~(z > 0)
         failed[rows], quantity[rows], value[rows] = leg.name, "z of its platform joint", z[rows]

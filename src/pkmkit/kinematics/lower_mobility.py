@@ -24,9 +24,9 @@ import numpy as np
 
 from ..errors import UnreachablePose
 from ..numerics.linalg import safe_inverse
-from ..spatial.pose import Pose, rodrigues_batch, rotation_log, rotation_rpy
+from ..spatial.pose import Pose, rodrigues_batch, rotation_rpy
 from ..spatial.task_space import task_jacobian_batch, task_values_batch
-from .screws import chain_forward_batch
+from .screws import chain_forward_batch, pose_error
 
 __all__ = ["ConstrainedSolution", "solve_constrained_platform"]
 
@@ -77,12 +77,6 @@ class ConstrainedSolution:
                 leg, "closure residual", value, "its constraints cannot be met there"
             )
         return None
-
-
-def _pose_error(position, rotation, target_position, target_rotation) -> np.ndarray:
-    """[δθ; δp] (..., 6): what moves the frame (position, rotation) onto the target."""
-    rotation_error = rotation_log(target_rotation @ np.swapaxes(rotation, -1, -2))
-    return np.concatenate([rotation_error, target_position - position], axis=-1)
 
 
 def _start(reference: Pose, names: Sequence[str], tasks: np.ndarray):
@@ -149,7 +143,7 @@ def solve_constrained_platform(
             r = slice(n + 6 * i, n + 6 * i + 6)
             M[:, r, :6] = np.eye(6)
             M[:, r, columns[i] : columns[i + 1]] = -J[..., real]
-            rhs[:, r] = -_pose_error(p, R, position[rows], rotation[rows])
+            rhs[:, r] = -pose_error(p, R, position[rows], rotation[rows])
         residual[rows] = np.abs(rhs).max(axis=1)
         moving = residual[rows] > 1e-15
         active[rows[~moving]] = False
@@ -174,7 +168,7 @@ def solve_constrained_platform(
     for i, forward in enumerate(forwards):
         p, R, J = forward(q[i])
         jacobians.append(J)
-        error = _pose_error(p, R, position, rotation)
+        error = pose_error(p, R, position, rotation)
         gaps[:, i] = np.abs(error).max(axis=1)
     labels = np.array([leg.name for leg in legs], dtype=object)
     worst[failed] = labels[np.argmax(np.nan_to_num(gaps[failed], nan=np.inf), axis=1)]

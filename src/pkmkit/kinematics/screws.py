@@ -13,9 +13,9 @@ from typing import Protocol
 
 import numpy as np
 
-from ..spatial.pose import Pose, rodrigues
+from ..spatial.pose import Pose, rodrigues, rotation_log
 
-__all__ = ["ScrewChain", "chain_forward", "chain_forward_batch"]
+__all__ = ["ScrewChain", "chain_forward", "chain_forward_batch", "pose_error"]
 
 
 class ScrewChain(Protocol):
@@ -77,3 +77,10 @@ def chain_forward(leg: ScrewChain, q: np.ndarray, reference: Pose) -> tuple[Pose
     """
     position, rotation, J = chain_forward_batch(leg, q, reference)
     return Pose(position, rotation), J
+
+
+def pose_error(position, rotation, target_position, target_rotation) -> np.ndarray:
+    """[δθ; δp] (..., 6), book order: the small displacement that moves the frame
+    (``position``, ``rotation``) onto the target (a chain's end onto the platform)."""
+    rotation_error = rotation_log(target_rotation @ np.swapaxes(rotation, -1, -2))
+    return np.concatenate([rotation_error, target_position - position], axis=-1)

@@ -16,8 +16,9 @@ import numpy as np
 
 from ..design.beam import Beam
 from ..design.chain import Chain, ChainDesign
+from ..design.inertia import inertia_matrix, spatial_inertia
 from ..kinematics.screws import chain_forward_batch
-from ..spatial.pose import Pose, skew
+from ..spatial.pose import Pose
 from ..spatial.reference_point import twist_transfer
 from .elements import beam_element_mass, beam_element_stiffness
 
@@ -143,14 +144,8 @@ class Assembly:
 def _body_inertia(joint, rotation: np.ndarray, offset: np.ndarray) -> np.ndarray:
     """The spatial inertia (6×6, book order, at the platform centre) of a joint's body
     at ``offset`` from the centre, its inertia turned by ``rotation``."""
-    m = float(joint.mass)
-    inertia = np.zeros((3, 3))
-    if joint.inertia is not None:
-        ixx, iyy, izz, ixy, ixz, iyz = joint.inertia
-        inertia = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-    c = skew(offset)
-    world = rotation @ inertia @ rotation.T
-    return np.block([[world - m * c @ c, m * c], [-m * c, m * np.eye(3)]])
+    own = np.zeros((3, 3)) if joint.inertia is None else inertia_matrix(joint.inertia)
+    return spatial_inertia(joint.mass, offset, rotation @ own @ rotation.T)
 
 
 def add_leg(

@@ -267,7 +267,7 @@ def compute_map(
         values["translational"].reshape(*shape, 2),
         values["rotational"].reshape(*shape, 2),
         reference,
-        tuple(n for n in TASK_UNITS if n not in design.task_coordinates),
+        parasitic_names(design),
         flag_limit,
         {name: values[f"deflection:{name}"].reshape(shape) for name in loads or {}},
         {name: values[f"nonlinearity:{name}"].reshape(shape) for name in loads or {}},
