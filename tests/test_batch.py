@@ -9,7 +9,7 @@ from helpers.machines import random_reachable_tasks
 from helpers.singular_poses import rus6_singular_yaw
 from pkmkit import PinocchioMachine, analytic_stiffness, batch_stiffness, load_design, platform_pose
 from pkmkit.batch.kernel import kernel_available
-from pkmkit.statics.result import SINGULAR, UNREACHABLE
+from pkmkit.statics.result import FREE_MOTION, UNREACHABLE
 
 ENGINES = ["numpy", "kernel"]
 
@@ -52,8 +52,8 @@ def test_bad_poses_are_masked_not_spread(engine):
     tasks[3] = [0, 0, 0.68, 0, 0, np.radians(rus6_singular_yaw())]  # singular A
     tasks[4, 2] = np.nan  # not a pose
     batch = batch_stiffness(design, tasks, 1e5, engine=engine)
-    assert batch.status.tolist() == [0, UNREACHABLE, 0, SINGULAR, UNREACHABLE, 0]
-    assert batch.failures() == {"unreachable": 2, "singular": 1}
+    assert batch.status.tolist() == [0, UNREACHABLE, 0, FREE_MOTION, UNREACHABLE, 0]
+    assert batch.failures() == {"unreachable": 2, "free motion": 1}
     assert np.isnan(batch.compliance[~batch.valid]).all()
     assert np.isnan(batch.stiffness[~batch.valid]).all()
     for i in np.flatnonzero(batch.valid):

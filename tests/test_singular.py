@@ -16,7 +16,8 @@ from pkmkit import (
 )
 from pkmkit.batch.kernel import kernel_available
 from pkmkit.batch.pinocchio import PinocchioBatch
-from pkmkit.statics.result import DEFAULT_FLAG_LIMIT, SINGULAR
+from pkmkit.errors import FreeMotion
+from pkmkit.statics.result import DEFAULT_FLAG_LIMIT, FREE_MOTION, SINGULAR
 
 K_LINK = 1e5
 
@@ -69,8 +70,9 @@ def _paths():
 
 def test_all_routes_flag_and_refuse_the_same_poses(rus6):
     """Along paths into B and A singularities, the single-pose analytic and Pinocchio
-    routes and the three batched routes agree pose by pose on refused and flagged
-    (condition numbers above 10³), except where a measure is within 10⁻⁶ of a limit."""
+    routes and the three batched routes agree pose by pose on refused (a leg's
+    singularity: SINGULAR; A's: FREE_MOTION) and flagged (condition numbers above 10³),
+    except where a measure is within 10⁻⁶ of a limit."""
     design, machine = rus6
     tasks = _paths()
     verdicts = {}
@@ -84,7 +86,7 @@ def test_all_routes_flag_and_refuse_the_same_poses(rus6):
             try:
                 result = route(task)
             except SingularConfiguration as err:
-                verdict.append("refused")
+                verdict.append("free motion" if isinstance(err, FreeMotion) else "refused")
                 margin[row] |= abs(err.condition_number / err.threshold - 1) < 1e-6
                 continue
             verdict.append("flagged" if result.near_singular(DEFAULT_FLAG_LIMIT) else "ok")
@@ -94,11 +96,17 @@ def test_all_routes_flag_and_refuse_the_same_poses(rus6):
     for name, result in _batched(design, machine, tasks).items():
         flagged = result.flagged(DEFAULT_FLAG_LIMIT)
         verdicts[name] = [
-            "refused" if s == SINGULAR else "flagged" if f else "ok"
+            "refused"
+            if s == SINGULAR
+            else "free motion"
+            if s == FREE_MOTION
+            else "flagged"
+            if f
+            else "ok"
             for s, f in zip(result.status, flagged)
         ]
     reference = verdicts["analytic"]
-    assert {"ok", "flagged", "refused"} <= set(reference)
+    assert set(reference) == {"ok", "flagged", "refused", "free motion"}
     for name, verdict in verdicts.items():
         disagree = [r for r in range(len(tasks)) if verdict[r] != reference[r] and not margin[r]]
         assert not disagree, (

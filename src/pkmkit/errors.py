@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 __all__ = [
+    "FreeMotion",
     "InvalidDesign",
     "InvalidParameter",
     "InvalidStudy",
@@ -153,6 +154,35 @@ class SingularConfiguration(PkmError):
         super().__init__(
             f"singular configuration: {matrix}{who} has condition number "
             f"{condition_number:.3g} (threshold {threshold:.3g})"
+        )
+
+
+class FreeMotion(SingularConfiguration):
+    """The actuated and constraint wrenches do not span the platform's task space at
+    this pose: the platform moves with every actuator held (a parallel, or direct,
+    singularity; a mechanism where the pose is the design's reference).
+
+    Attributes:
+        twist: The free twist [ω; v] (rad, m per unit), v of the world origin, unit
+            norm; ``None`` where a compiled route could not name it.
+        description: That motion in words (an axis through a point, or a direction).
+    """
+
+    def __init__(
+        self,
+        matrix: str,
+        condition_number: float,
+        threshold: float,
+        twist: Any = None,
+        description: str | None = None,
+    ) -> None:
+        super().__init__(matrix, condition_number, threshold)
+        self.twist, self.description = twist, description
+        where = f": {description}" if description else ""
+        Exception.__init__(
+            self,
+            f"free motion at this pose{where} ({matrix} has condition number "
+            f"{condition_number:.3g}, threshold {threshold:.3g})",
         )
 
 

@@ -18,7 +18,7 @@ import numpy as np
 from ..kinematics.legs import LegKinematics
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
-    check_condition,
+    check_free_motion,
     check_transmission,
     condition_A,
 )
@@ -104,7 +104,9 @@ def checked_velocity_jacobian(
     A = jacobian_A(kin)
     cond_A = float("nan")
     if A.shape[0] == A.shape[1]:
-        cond_A = check_condition("A of (6.4)", condition_A(A, kin.design.platform_radius), limit)
+        radius = kin.design.platform_radius
+        centre = None if kin.pose is None else kin.pose.position
+        cond_A = check_free_motion("A of (6.4)", condition_A(A, radius), limit, A, centre, radius)
     return A / leg_b1(kin)[:, None], cond_A, cond_B
 
 

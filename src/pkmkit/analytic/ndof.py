@@ -26,7 +26,7 @@ import numpy as np
 
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
-    check_condition,
+    check_free_motion,
     condition_AJ,
     safe_inverse,
     symmetric,
@@ -59,7 +59,7 @@ def closed_loop_jacobian(
     Raises:
         SingularConfiguration: if A·J_{n+1} is closer to singular than ``limit``.
     """
-    check_condition("A·J_{n+1}", condition_AJ(A, J_real), limit)
+    check_free_motion("A·J_{n+1}", condition_AJ(A, J_real), limit)
     return mobility_map(A, J_real)[0] @ B
 
 

@@ -22,7 +22,7 @@ from ..kinematics.legs import inverse_kinematics
 from ..kinematics.platform import passive_jacobian, rus_pose
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
-    check_condition,
+    check_free_motion,
     condition_A,
     condition_AJ,
 )
@@ -61,14 +61,29 @@ def analytic_stiffness(
     A = jacobian_A(kin)
     legs = leg_compliances(leg_b1(kin), leg_b2(kin), design.actuator_stiffnesses, k_link)
     if q is None:
-        cond_A = check_condition("A of (6.4)", condition_A(A, design.platform_radius), limit)
+        cond_A = check_free_motion(
+            "A of (6.4)",
+            condition_A(A, design.platform_radius),
+            limit,
+            A,
+            pose.position,
+            design.platform_radius,
+        )
         K = stiffness_from_legs(A, legs)
         C = compliance_from_legs(np.linalg.inv(A), legs)
     else:
         leg = design.passive_leg
         J_prime = passive_jacobian(design, q)
         J_real, J_virtual = J_prime[:, leg.real], J_prime[:, leg.virtual]
-        cond_A = check_condition("A·J_{n+1}", condition_AJ(A, J_real), limit)
+        cond_A = check_free_motion(
+            "A·J_{n+1}",
+            condition_AJ(A, J_real),
+            limit,
+            A,
+            pose.position,
+            design.platform_radius,
+            J_real,
+        )
         G, _ = mobility_map(A, J_real)
         if k_link is None:
             K, C = None, compliance_ndof(G, legs)

@@ -32,7 +32,7 @@ from ..errors import InvalidParameter
 from ..kinematics.limits import allowed_readings, platform_joints
 from ..kinematics.screws import chain_forward_batch
 from ..spatial.pose import rotation_log
-from ..statics.result import OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
+from ..statics.result import FREE_MOTION, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
 from .chain_forward import below_base, forward_into, out_of_range, rotation_error, sincos_step
 from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
 from .first_step import packed_curvature, second_order_step
@@ -42,9 +42,9 @@ from .scaffold import (
     CURVATURE_STEP,
     NEWTON_ITERATIONS,
     NEWTON_TOLERANCE,
-    compile_kernel,
+    kernel,
     mark_failed,
-    thread_chunks,
+    run_in_threads,
 )
 
 __all__ = ["chain_kernel_applies", "chain_kernel_evaluate"]
@@ -62,7 +62,9 @@ def chain_kernel_applies(design: ChainDesign) -> bool:
     )
 
 
-def _kernel(
+def _poses(
+    lo,
+    hi,
     tasks,
     screws,
     counts,
@@ -75,7 +77,6 @@ def _kernel(
     ref_R,
     first_step,
     curvature,
-    n_chunks,
     scale,
     limit,
     readings,
@@ -88,130 +89,129 @@ def _kernel(
 ):  # pragma: no cover
     n_legs, width = screws.shape[0], screws.shape[1]
     inverse_scale = 1.0 / scale
-    N = tasks.shape[0]
-    for chunk in numba.prange(n_chunks):  # scratch space once per chunk of poses
-        Rt, Kp, Wm = np.empty((3, 3)), np.empty((6, 6)), np.empty((6, 6))
-        M, A6, inv6 = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
-        e, e0, w, step = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
-        piv6, pt = np.empty(6, np.int64), np.empty(3)
-        end3, D3, J = np.empty((3, 3)), np.empty((3, 3)), np.empty((6, width))
-        q, sin_q, cos_q = np.empty(width), np.empty(width), np.empty(width)
-        for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
-            rotation_rpy_into(Rt, tasks[p, 3], tasks[p, 4], tasks[p, 5])
-            for i in range(3):
-                pt[i] = tasks[p, i]
-            Kp[:, :] = 0.0
-            # Every chain ends on the platform's reference frame at q = 0, so the first
-            # Newton step of every leg starts from one error e0, and needs no forward pass.
-            rotation_error(Rt, ref_R, e0, D3)
-            for i in range(3):
-                e0[3 + i] = pt[i] - ref_p[i]
-            first, worst_B = np.nan, 1.0
-            state = UNREACHABLE if below_base(pt, Rt, tips) else OK  # never a result
-            for leg in range(n_legs if state == OK else 0):
-                n = counts[leg]
-                q[:] = 0.0
-                sin_q[:] = 0.0
-                cos_q[:] = 1.0
-                second_order_step(first_step[leg], curvature[leg], e0, 6, w, step)
+    # scratch space once per chunk of poses
+    Rt, Kp, Wm = np.empty((3, 3)), np.empty((6, 6)), np.empty((6, 6))
+    M, A6, inv6 = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+    e, e0, w, step = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    piv6, pt = np.empty(6, np.int64), np.empty(3)
+    end3, D3, J = np.empty((3, 3)), np.empty((3, 3)), np.empty((6, width))
+    q, sin_q, cos_q = np.empty(width), np.empty(width), np.empty(width)
+    for p in range(lo, hi):
+        rotation_rpy_into(Rt, tasks[p, 3], tasks[p, 4], tasks[p, 5])
+        for i in range(3):
+            pt[i] = tasks[p, i]
+        Kp[:, :] = 0.0
+        # Every chain ends on the platform's reference frame at q = 0, so the first
+        # Newton step of every leg starts from one error e0, and needs no forward pass.
+        rotation_error(Rt, ref_R, e0, D3)
+        for i in range(3):
+            e0[3 + i] = pt[i] - ref_p[i]
+        first, worst_B = np.nan, 1.0
+        state = UNREACHABLE if below_base(pt, Rt, tips) else OK  # never a result
+        for leg in range(n_legs if state == OK else 0):
+            n = counts[leg]
+            for k in range(q.size):  # q = 0 (an explicit loop: no slice views)
+                q[k], sin_q[k], cos_q[k] = 0.0, 0.0, 1.0
+            second_order_step(first_step[leg], curvature[leg], e0, 6, w, step)
+            for c in range(6):
+                sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
+            residual = np.inf
+            for _ in range(NEWTON_ITERATIONS):
+                forward_into(screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3)
+                residual = 0.0
+                for k in range(6):
+                    residual = max(residual, abs(e[k]))
+                if residual <= CLOSURE_EXACT:
+                    break
+                for r in range(6):
+                    for c in range(6):
+                        M[r, c] = J[r, closing[leg, c]]
+                if not lu_factor6(M, piv6):
+                    break
+                lu_solve6(M, piv6, e, step)
                 for c in range(6):
                     sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
-                residual = np.inf
-                for _ in range(NEWTON_ITERATIONS):
-                    forward_into(
-                        screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3
-                    )
-                    residual = 0.0
-                    for k in range(6):
-                        residual = max(residual, abs(e[k]))
-                    if residual <= CLOSURE_EXACT:
-                        break
-                    for r in range(6):
-                        for c in range(6):
-                            M[r, c] = J[r, closing[leg, c]]
-                    if not lu_factor6(M, piv6):
-                        break
-                    lu_solve6(M, piv6, e, step)
-                    for c in range(6):
-                        sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
-                if not residual <= NEWTON_TOLERANCE:
-                    state = UNREACHABLE
-                    break
-                if out_of_range(readings[leg], n, q):
-                    state = OUT_OF_RANGE
-                    break
-                if residual > CLOSURE_EXACT:  # J is from before the last step
-                    forward_into(
-                        screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3
-                    )
-                for c in range(6):  # closing joints as rows [ω; v/L] of unit length
-                    norm = 0.0
-                    for r in range(6):
-                        value = J[r, closing[leg, c]] * (inverse_scale if r >= 3 else 1.0)
-                        M[c, r] = value
-                        norm += value * value
-                    inverse_norm = 1.0 / math.sqrt(norm)
-                    for r in range(6):
-                        M[c, r] *= inverse_norm
-                value = frobenius_inverse6(M, A6, piv6, inv6)
-                if not value <= limit:
-                    state, first = SINGULAR, value
-                    break
-                # The free wrench is reciprocal to the five passive twists: the actuated
-                # joint's column of M⁻¹ (rows [ω; v/L] of the closing joints), back in
-                # [m; f] units. Its scale and sign drop out of everything below.
-                for r in range(6):
-                    w[r] = inv6[r, actuated[leg]] * (inverse_scale if r >= 3 else 1.0)
-                wn, an, dot = 0.0, 0.0, 0.0
-                for r in range(6):  # transmission: [m/L; f] against the actuator's [ω; v/L]
-                    wr = w[r] * inverse_scale if r < 3 else w[r]
-                    ar = M[actuated[leg], r]
-                    wn += wr * wr
-                    an += ar * ar
-                    dot += wr * ar
-                cosine = abs(dot) / math.sqrt(wn * an) if wn * an > 0 else 0.0
-                value = np.inf if cosine == 0 else 1.0 / (cosine * cosine)
-                worst_B = max(worst_B, value)
-                if not value <= limit:
-                    state, first = SINGULAR, value
-                    break
-                energy = 0.0
-                for s in range(n_springs[leg]):
-                    work = 0.0
-                    for r in range(6):
-                        work += w[r] * J[r, springs[leg, s]]
-                    energy += c_springs[leg, s] * work * work
-                if not energy > 0:
-                    state, first = SINGULAR, np.inf
-                    break
-                weight = 1.0 / energy
-                for r in range(6):
-                    for c in range(6):
-                        Kp[r, c] += w[r] * w[c] * weight
+            if not residual <= NEWTON_TOLERANCE:
+                state = UNREACHABLE
+                break
+            if out_of_range(readings[leg], n, q):
+                state = OUT_OF_RANGE
+                break
+            if residual > CLOSURE_EXACT:  # J is from before the last step
+                forward_into(screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3)
+            for c in range(6):  # closing joints as rows [ω; v/L] of unit length
                 norm = 0.0
                 for r in range(6):
-                    Wm[leg, r] = w[r] * inverse_scale if r < 3 else w[r]
-                    norm += Wm[leg, r] * Wm[leg, r]
+                    value = J[r, closing[leg, c]] * (inverse_scale if r >= 3 else 1.0)
+                    M[c, r] = value
+                    norm += value * value
                 inverse_norm = 1.0 / math.sqrt(norm)
                 for r in range(6):
-                    Wm[leg, r] *= inverse_norm
-            status[p] = state
-            reached = state != UNREACHABLE and state != OUT_OF_RANGE
-            cond_B[p] = worst_B if reached else np.nan
-            condition[p] = first if reached else np.nan
-            if state == OK:
-                value = frobenius_inverse6(Wm, A6, piv6, inv6)
-                condition[p] = value
-                if not value <= limit:
-                    state = SINGULAR
-            if state != OK:
-                mark_failed(status, K, C, p, state, True)
-                continue
-            frobenius_inverse6(Kp, A6, piv6, inv6)
+                    M[c, r] *= inverse_norm
+            value = frobenius_inverse6(M, A6, piv6, inv6)
+            if not value <= limit:
+                state, first = SINGULAR, value
+                break
+            # The free wrench is reciprocal to the five passive twists: the actuated
+            # joint's column of M⁻¹ (rows [ω; v/L] of the closing joints), back in
+            # [m; f] units. Its scale and sign drop out of everything below.
+            for r in range(6):
+                w[r] = inv6[r, actuated[leg]] * (inverse_scale if r >= 3 else 1.0)
+            wn, an, dot = 0.0, 0.0, 0.0
+            for r in range(6):  # transmission: [m/L; f] against the actuator's [ω; v/L]
+                wr = w[r] * inverse_scale if r < 3 else w[r]
+                ar = M[actuated[leg], r]
+                wn += wr * wr
+                an += ar * ar
+                dot += wr * ar
+            cosine = abs(dot) / math.sqrt(wn * an) if wn * an > 0 else 0.0
+            value = np.inf if cosine == 0 else 1.0 / (cosine * cosine)
+            worst_B = max(worst_B, value)
+            if not value <= limit:
+                state, first = SINGULAR, value
+                break
+            energy = 0.0
+            for s in range(n_springs[leg]):
+                work = 0.0
+                for r in range(6):
+                    work += w[r] * J[r, springs[leg, s]]
+                energy += c_springs[leg, s] * work * work
+            if not energy > 0:
+                state, first = SINGULAR, np.inf
+                break
+            weight = 1.0 / energy
             for r in range(6):
                 for c in range(6):
-                    K[p, r, c] = 0.5 * (Kp[r, c] + Kp[c, r])
-                    C[p, r, c] = 0.5 * (inv6[r, c] + inv6[c, r])
+                    Kp[r, c] += w[r] * w[c] * weight
+            norm = 0.0
+            for r in range(6):
+                Wm[leg, r] = w[r] * inverse_scale if r < 3 else w[r]
+                norm += Wm[leg, r] * Wm[leg, r]
+            inverse_norm = 1.0 / math.sqrt(norm)
+            for r in range(6):
+                Wm[leg, r] *= inverse_norm
+        status[p] = state
+        reached = state != UNREACHABLE and state != OUT_OF_RANGE
+        cond_B[p] = worst_B if reached else np.nan
+        condition[p] = first if reached else np.nan
+        if state == OK:
+            value = frobenius_inverse6(Wm, A6, piv6, inv6)
+            condition[p] = value
+            if not value <= limit:
+                state = FREE_MOTION
+        if state != OK:
+            mark_failed(status, K, C, p, state, True)
+            continue
+        frobenius_inverse6(Kp, A6, piv6, inv6)
+        for r in range(6):
+            for c in range(6):
+                K[p, r, c] = 0.5 * (Kp[r, c] + Kp[c, r])
+                C[p, r, c] = 0.5 * (inv6[r, c] + inv6[c, r])
+
+
+_poses_compiled = kernel(_poses)
+"""The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
+:mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 
 
 @per_design
@@ -290,7 +290,9 @@ def chain_kernel_evaluate(
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, cond_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    compile_kernel("chain", lambda: _kernel)(
+    run_in_threads(
+        _poses_compiled,
+        N,
         np.ascontiguousarray(tasks, dtype=float),
         screws,
         counts,
@@ -303,7 +305,6 @@ def chain_kernel_evaluate(
         np.array(design.reference_pose.rotation),
         first_step,
         curvature,
-        thread_chunks(N),
         float(design.length_scale),
         float(limit),
         readings,

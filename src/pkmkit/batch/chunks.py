@@ -15,8 +15,22 @@ from typing import Any, Literal
 import numpy as np
 
 from ..core.progress import progress
-from ..errors import InvalidParameter, JointOutOfRange, SingularConfiguration, UnreachablePose
-from ..statics.result import NOT_FINITE, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE, BatchResult
+from ..errors import (
+    FreeMotion,
+    InvalidParameter,
+    JointOutOfRange,
+    SingularConfiguration,
+    UnreachablePose,
+)
+from ..statics.result import (
+    FREE_MOTION,
+    NOT_FINITE,
+    OK,
+    OUT_OF_RANGE,
+    SINGULAR,
+    UNREACHABLE,
+    BatchResult,
+)
 
 __all__ = [
     "ENGINES",
@@ -142,7 +156,8 @@ def pose_by_pose(single: Callable[[Any, np.ndarray, float | None], Any]) -> Eval
             try:
                 result = single(design, task, k_link)
             except SingularConfiguration as err:
-                status[row], condition[row] = SINGULAR, err.condition_number
+                code = FREE_MOTION if isinstance(err, FreeMotion) else SINGULAR
+                status[row], condition[row] = code, err.condition_number
                 continue
             except JointOutOfRange:
                 status[row] = OUT_OF_RANGE

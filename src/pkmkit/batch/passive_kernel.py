@@ -24,7 +24,7 @@ from ..design.rus import RusDesign
 from ..errors import InvalidParameter
 from ..kinematics.screws import chain_forward_batch
 from ..spatial.task_space import task_jacobian_batch, task_values_batch
-from ..statics.result import NOT_FINITE, OK, SINGULAR, UNREACHABLE
+from ..statics.result import FREE_MOTION, NOT_FINITE, OK, SINGULAR, UNREACHABLE
 from .chain_forward import forward_into, sincos_step
 from .compiled import inverse_n, lu_factor6, lu_factor_n, lu_solve6, lu_solve_n, numba
 from .first_step import packed_curvature, second_order_step
@@ -34,9 +34,9 @@ from .scaffold import (
     CURVATURE_STEP,
     NEWTON_ITERATIONS,
     NEWTON_TOLERANCE,
-    compile_kernel,
+    kernel,
     mark_failed,
-    thread_chunks,
+    run_in_threads,
 )
 
 __all__ = ["passive_kernel_applies", "passive_kernel_evaluate"]
@@ -50,12 +50,14 @@ def passive_kernel_applies(design: RusDesign) -> bool:
     return numba is not None and leg is not None and len(leg.joints) == 6
 
 
-# One function, past the complexity limit: numba compiles the prange loop with its
-# scratch space as one unit, and calls out of it would cost more than their arithmetic.
+# One function, past the complexity limit: the poses of a chunk with their scratch space
+# as one unit, since calls out of the pose loop would cost more than their arithmetic.
 # The leg's structure comes in as arrays (``n`` task coordinates and their codes
 # ``names``, the ``real`` and ``virtual`` joints), so that one compiled kernel serves
 # every passive leg: compiled once, and cached on disk, rather than once per structure.
-def _kernel(  # noqa: C901
+def _poses(  # noqa: C901
+    lo,
+    hi,
     n,
     nv,
     names,
@@ -75,226 +77,221 @@ def _kernel(  # noqa: C901
     reference_task,
     iterations,
     tolerance,
-    n_chunks,
     K,
     C,
     status,
     condition,
     condition_B,
 ):  # pragma: no cover - compiled by numba
-    N = tasks.shape[0]
     flexible = k_link > 0.0
-    for chunk in numba.prange(n_chunks):
-        # scratch space, once per chunk of poses
-        J, T, S, S_inv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
-        LU, A, G, Nv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
-        J_inv, Rt, end3, D3 = np.empty((6, 6)), np.eye(3), np.empty((3, 3)), np.empty((3, 3))
-        q, sin_q, cos_q = np.empty(6), np.empty(6), np.empty(6)
-        e, error, step, legs = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
-        values, pt, piv = np.empty(5), np.zeros(3), np.empty(6, np.int64)
-        T_inv, rows, columns, unit = np.empty((6, 6)), np.empty(6), np.empty(6), np.empty(6)
-        for p in range(chunk * N // n_chunks, (chunk + 1) * N // n_chunks):
-            state = OK
-            for k in range(n):
-                if not math.isfinite(tasks[p, k]) or (names[k] == 2 and tasks[p, k] <= 0.0):
-                    state = UNREACHABLE
-            # The passive leg: Newton on its real joints, the others held at 0.
-            q[:] = 0.0
-            sin_q[:] = 0.0
-            cos_q[:] = 1.0
-            residual, fresh = np.inf, False
-            if state == OK:  # at q = 0 the leg is at the reference: its first step is known
-                for k in range(n):
-                    error[k] = tasks[p, k] - reference_task[k]
-                second_order_step(first_step, curvature, error, n, unit, step)
-                for k in range(n):
-                    sincos_step(q, sin_q, cos_q, real[k], step[k])
-            for _ in range(iterations - 1 if state == OK else 0):
-                forward_into(
-                    screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
-                )
-                fresh = True
-                ax, ay, az = end3[0, 2], end3[1, 2], end3[2, 2]
-                rho = math.hypot(ax, az)
-                values[0], values[1], values[2] = -e[3], -e[4], -e[5]
-                values[3], values[4] = math.atan2(-ay, rho), math.atan2(ax, az)
-                residual = 0.0
-                for k in range(n):
-                    error[k] = tasks[p, k] - values[names[k]]
-                    residual = max(residual, abs(error[k]))
-                if residual <= 1e-15:
-                    break
-                # d(task)/dt (rows of T), with ȧ = ω × a for the tool axis a: for
-                # an angle its ω part T[k, :3]; a position's row is a unit one.
-                for k in range(n):
-                    name = names[k]
-                    if name >= 3:
-                        if name == 3:
-                            g0, g1, g2 = ay * ax / rho, -rho, ay * az / rho
-                        else:
-                            r2 = rho * rho
-                            g0, g1, g2 = az / r2, 0.0, -ax / r2
-                        T[k, 0] = -g1 * az + g2 * ay
-                        T[k, 1] = g0 * az - g2 * ax
-                        T[k, 2] = -g0 * ay + g1 * ax
-                for k in range(n):  # S = T J_real; a position's row of T is a unit one
-                    for c in range(n):
-                        if names[k] < 3:
-                            S[k, c] = J[3 + names[k], real[c]]
-                        else:
-                            S[k, c] = T[k, 0] * J[0, real[c]] + T[k, 1] * J[1, real[c]]
-                            S[k, c] += T[k, 2] * J[2, real[c]]
-                if not lu_factor_n(S, n, piv):
-                    break
-                lu_solve_n(S, n, piv, error, step)
-                finite = True
-                for k in range(n):
-                    finite = finite and math.isfinite(step[k])
-                if not finite:
-                    break
-                for k in range(n):
-                    sincos_step(q, sin_q, cos_q, real[k], step[k])
-                fresh = False
-            if state == OK and not residual <= tolerance:
+    # scratch space, once per chunk of poses
+    J, T, S, S_inv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+    LU, A, G, Nv = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+    J_inv, Rt, end3, D3 = np.empty((6, 6)), np.eye(3), np.empty((3, 3)), np.empty((3, 3))
+    q, sin_q, cos_q = np.empty(6), np.empty(6), np.empty(6)
+    e, error, step, legs = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+    values, pt, piv = np.empty(5), np.zeros(3), np.empty(6, np.int64)
+    T_inv, rows, columns, unit = np.empty((6, 6)), np.empty(6), np.empty(6), np.empty(6)
+    for p in range(lo, hi):
+        state = OK
+        for k in range(n):
+            if not math.isfinite(tasks[p, k]) or (names[k] == 2 and tasks[p, k] <= 0.0):
                 state = UNREACHABLE
-            if state == OK:
-                for j in range(6):
-                    if lengths[j] + q[j] <= 0.0:
-                        state = UNREACHABLE
-            if state == OK and not fresh:  # J' and the pose at the final q
-                forward_into(
-                    screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False
-                )
-            # The actuated legs at the pose the passive leg reached.
-            worst_B = 0.0
-            for i in range(n if state == OK else 0):
-                reached, transmission = leg_row(
-                    i, end3, -e[3], -e[4], -e[5], geometry, link, A, legs
-                )
-                if not reached:
-                    state = UNREACHABLE
-                    break
-                worst_B = max(worst_B, transmission)
-            if state == UNREACHABLE:
-                condition[p], condition_B[p] = np.nan, np.nan
-                mark_failed(status, K, C, p, UNREACHABLE, flexible)
-                continue
-            condition_B[p] = worst_B
-            if not worst_B <= limit:
-                condition[p] = np.inf
-                mark_failed(status, K, C, p, SINGULAR, flexible)
-                continue
-            # A·J_{n+1} (n×n) in S; its condition with rows, then columns, of unit length.
+        # The passive leg: Newton on its real joints, the others held at 0.
+        for k in range(q.size):  # q = 0 (an explicit loop: no slice views)
+            q[k], sin_q[k], cos_q[k] = 0.0, 0.0, 1.0
+        residual, fresh = np.inf, False
+        if state == OK:  # at q = 0 the leg is at the reference: its first step is known
             for k in range(n):
+                error[k] = tasks[p, k] - reference_task[k]
+            second_order_step(first_step, curvature, error, n, unit, step)
+            for k in range(n):
+                sincos_step(q, sin_q, cos_q, real[k], step[k])
+        for _ in range(iterations - 1 if state == OK else 0):
+            forward_into(screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False)
+            fresh = True
+            ax, ay, az = end3[0, 2], end3[1, 2], end3[2, 2]
+            rho = math.hypot(ax, az)
+            values[0], values[1], values[2] = -e[3], -e[4], -e[5]
+            values[3], values[4] = math.atan2(-ay, rho), math.atan2(ax, az)
+            residual = 0.0
+            for k in range(n):
+                error[k] = tasks[p, k] - values[names[k]]
+                residual = max(residual, abs(error[k]))
+            if residual <= 1e-15:
+                break
+            # d(task)/dt (rows of T), with ȧ = ω × a for the tool axis a: for
+            # an angle its ω part T[k, :3]; a position's row is a unit one.
+            for k in range(n):
+                name = names[k]
+                if name >= 3:
+                    if name == 3:
+                        g0, g1, g2 = ay * ax / rho, -rho, ay * az / rho
+                    else:
+                        r2 = rho * rho
+                        g0, g1, g2 = az / r2, 0.0, -ax / r2
+                    T[k, 0] = -g1 * az + g2 * ay
+                    T[k, 1] = g0 * az - g2 * ax
+                    T[k, 2] = -g0 * ay + g1 * ax
+            for k in range(n):  # S = T J_real; a position's row of T is a unit one
                 for c in range(n):
-                    value = 0.0
-                    for r in range(6):
-                        value += A[k, r] * J[r, real[c]]
-                    S[k, c] = value
-            for k in range(n):  # T = diag(rows) S diag(columns), 1/norms
-                norm = 0.0
-                for c in range(n):
-                    norm += S[k, c] * S[k, c]
-                rows[k] = 1.0 / math.sqrt(norm) if norm > 0.0 else 1.0
-                for c in range(n):
-                    T[k, c] = S[k, c] * rows[k]
-            for c in range(n):
-                norm = 0.0
-                for k in range(n):
-                    norm += T[k, c] * T[k, c]
-                columns[c] = 1.0 / math.sqrt(norm) if norm > 0.0 else 1.0
-                for k in range(n):
-                    T[k, c] *= columns[c]
-            cond, invertible = np.inf, inverse_n(T, n, LU, piv, T_inv)
-            if invertible:
-                a, b = 0.0, 0.0
-                for k in range(n):
-                    for c in range(n):
-                        a += T[k, c] * T[k, c]
-                        b += T_inv[k, c] * T_inv[k, c]
-                cond = math.sqrt(a * b)
-                if cond != cond:
-                    cond = np.inf
-            condition[p] = cond
-            if invertible:  # S⁻¹ = diag(columns) T⁻¹ diag(rows), the scales applied
-                for k in range(n):
-                    for c in range(n):
-                        S_inv[k, c] = T_inv[k, c] * columns[k] * rows[c]
-            if not cond <= limit:
-                mark_failed(status, K, C, p, SINGULAR, flexible)
-                continue
-            status[p] = OK
-            # G = J_{n+1} (A J_{n+1})⁻¹, 6×n; C = G diag(c) Gᵀ (6.78).
-            for r in range(6):
-                for c in range(n):
-                    value = 0.0
-                    for k in range(n):
-                        value += J[r, real[k]] * S_inv[k, c]
-                    G[r, c] = value
-            if flexible:  # N = J_v − G A J_v, 6×(6−n); C += N Nᵀ / k_link
-                for v in range(nv):
-                    for k in range(n):
-                        value = 0.0
-                        for r in range(6):
-                            value += A[k, r] * J[r, virtual[v]]
-                        T[k, v] = value  # A J_v
-                    for r in range(6):
-                        value = J[r, virtual[v]]
-                        for k in range(n):
-                            value -= G[r, k] * T[k, v]
-                        Nv[r, v] = value
-            for r in range(6):
-                for k in range(n):
-                    T[r, k] = G[r, k] * legs[k]  # G diag(c)
-                for v in range(nv):
-                    S[r, v] = Nv[r, v] * link  # N / k_link
+                    if names[k] < 3:
+                        S[k, c] = J[3 + names[k], real[c]]
+                    else:
+                        S[k, c] = T[k, 0] * J[0, real[c]] + T[k, 1] * J[1, real[c]]
+                        S[k, c] += T[k, 2] * J[2, real[c]]
+            if not lu_factor_n(S, n, piv):
+                break
+            lu_solve_n(S, n, piv, error, step)
             finite = True
-            for r in range(6):
-                for c in range(r, 6):
-                    value = 0.0
-                    for k in range(n):
-                        value += T[r, k] * G[c, k]
-                    if flexible:
-                        for v in range(nv):
-                            value += S[r, v] * Nv[c, v]
-                    C[p, r, c] = value
-                    C[p, c, r] = value
-                    finite = finite and math.isfinite(value)
-            if not flexible:
-                if not finite:  # as the NumPy route marks it
-                    mark_failed(status, K, C, p, NOT_FINITE, False)
-                continue
-            # K of (6.97): J'⁻ᵀ diag(k at virtual joints) J'⁻¹ + Aᵀ diag(1/c) A.
-            # Rows v of J'⁻¹ for the virtual joints only: J'ᵀ x = e_v, by one LU of J'ᵀ.
-            for r in range(6):
-                for c in range(6):
-                    LU[r, c] = J[c, r]
-            if not lu_factor6(LU, piv):  # J' singular: K is not finite
-                mark_failed(status, K, C, p, NOT_FINITE, True)
-                continue
-            for v in range(nv):
-                for r in range(6):
-                    unit[r] = 1.0 if r == virtual[v] else 0.0
-                lu_solve6(LU, piv, unit, step)
-                for r in range(6):
-                    J_inv[v, r] = step[r]
             for k in range(n):
-                weight = 1.0 / legs[k]
-                for r in range(6):
-                    T[k, r] = A[k, r] * weight  # diag(1/c) A
-            for r in range(6):
-                for c in range(r, 6):
-                    value = 0.0
-                    for v in range(nv):
-                        value += J_inv[v, r] * J_inv[v, c]
-                    value *= k_link
-                    for k in range(n):
-                        value += T[k, r] * A[k, c]
-                    K[p, r, c] = value
-                    K[p, c, r] = value
-                    finite = finite and math.isfinite(value)
+                finite = finite and math.isfinite(step[k])
             if not finite:
-                mark_failed(status, K, C, p, NOT_FINITE, True)
+                break
+            for k in range(n):
+                sincos_step(q, sin_q, cos_q, real[k], step[k])
+            fresh = False
+        if state == OK and not residual <= tolerance:
+            state = UNREACHABLE
+        if state == OK:
+            for j in range(6):
+                if lengths[j] + q[j] <= 0.0:
+                    state = UNREACHABLE
+        if state == OK and not fresh:  # J' and the pose at the final q
+            forward_into(screws, 6, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3, False)
+        # The actuated legs at the pose the passive leg reached.
+        worst_B = 0.0
+        for i in range(n if state == OK else 0):
+            reached, transmission = leg_row(i, end3, -e[3], -e[4], -e[5], geometry, link, A, legs)
+            if not reached:
+                state = UNREACHABLE
+                break
+            worst_B = max(worst_B, transmission)
+        if state == UNREACHABLE:
+            condition[p], condition_B[p] = np.nan, np.nan
+            mark_failed(status, K, C, p, UNREACHABLE, flexible)
+            continue
+        condition_B[p] = worst_B
+        if not worst_B <= limit:
+            condition[p] = np.inf
+            mark_failed(status, K, C, p, SINGULAR, flexible)
+            continue
+        # A·J_{n+1} (n×n) in S; its condition with rows, then columns, of unit length.
+        for k in range(n):
+            for c in range(n):
+                value = 0.0
+                for r in range(6):
+                    value += A[k, r] * J[r, real[c]]
+                S[k, c] = value
+        for k in range(n):  # T = diag(rows) S diag(columns), 1/norms
+            norm = 0.0
+            for c in range(n):
+                norm += S[k, c] * S[k, c]
+            rows[k] = 1.0 / math.sqrt(norm) if norm > 0.0 else 1.0
+            for c in range(n):
+                T[k, c] = S[k, c] * rows[k]
+        for c in range(n):
+            norm = 0.0
+            for k in range(n):
+                norm += T[k, c] * T[k, c]
+            columns[c] = 1.0 / math.sqrt(norm) if norm > 0.0 else 1.0
+            for k in range(n):
+                T[k, c] *= columns[c]
+        cond, invertible = np.inf, inverse_n(T, n, LU, piv, T_inv)
+        if invertible:
+            a, b = 0.0, 0.0
+            for k in range(n):
+                for c in range(n):
+                    a += T[k, c] * T[k, c]
+                    b += T_inv[k, c] * T_inv[k, c]
+            cond = math.sqrt(a * b)
+            if cond != cond:
+                cond = np.inf
+        condition[p] = cond
+        if invertible:  # S⁻¹ = diag(columns) T⁻¹ diag(rows), the scales applied
+            for k in range(n):
+                for c in range(n):
+                    S_inv[k, c] = T_inv[k, c] * columns[k] * rows[c]
+        if not cond <= limit:
+            mark_failed(status, K, C, p, FREE_MOTION, flexible)
+            continue
+        status[p] = OK
+        # G = J_{n+1} (A J_{n+1})⁻¹, 6×n; C = G diag(c) Gᵀ (6.78).
+        for r in range(6):
+            for c in range(n):
+                value = 0.0
+                for k in range(n):
+                    value += J[r, real[k]] * S_inv[k, c]
+                G[r, c] = value
+        if flexible:  # N = J_v − G A J_v, 6×(6−n); C += N Nᵀ / k_link
+            for v in range(nv):
+                for k in range(n):
+                    value = 0.0
+                    for r in range(6):
+                        value += A[k, r] * J[r, virtual[v]]
+                    T[k, v] = value  # A J_v
+                for r in range(6):
+                    value = J[r, virtual[v]]
+                    for k in range(n):
+                        value -= G[r, k] * T[k, v]
+                    Nv[r, v] = value
+        for r in range(6):
+            for k in range(n):
+                T[r, k] = G[r, k] * legs[k]  # G diag(c)
+            for v in range(nv):
+                S[r, v] = Nv[r, v] * link  # N / k_link
+        finite = True
+        for r in range(6):
+            for c in range(r, 6):
+                value = 0.0
+                for k in range(n):
+                    value += T[r, k] * G[c, k]
+                if flexible:
+                    for v in range(nv):
+                        value += S[r, v] * Nv[c, v]
+                C[p, r, c] = value
+                C[p, c, r] = value
+                finite = finite and math.isfinite(value)
+        if not flexible:
+            if not finite:  # as the NumPy route marks it
+                mark_failed(status, K, C, p, NOT_FINITE, False)
+            continue
+        # K of (6.97): J'⁻ᵀ diag(k at virtual joints) J'⁻¹ + Aᵀ diag(1/c) A.
+        # Rows v of J'⁻¹ for the virtual joints only: J'ᵀ x = e_v, by one LU of J'ᵀ.
+        for r in range(6):
+            for c in range(6):
+                LU[r, c] = J[c, r]
+        if not lu_factor6(LU, piv):  # J' singular: K is not finite
+            mark_failed(status, K, C, p, NOT_FINITE, True)
+            continue
+        for v in range(nv):
+            for r in range(6):
+                unit[r] = 1.0 if r == virtual[v] else 0.0
+            lu_solve6(LU, piv, unit, step)
+            for r in range(6):
+                J_inv[v, r] = step[r]
+        for k in range(n):
+            weight = 1.0 / legs[k]
+            for r in range(6):
+                T[k, r] = A[k, r] * weight  # diag(1/c) A
+        for r in range(6):
+            for c in range(r, 6):
+                value = 0.0
+                for v in range(nv):
+                    value += J_inv[v, r] * J_inv[v, c]
+                value *= k_link
+                for k in range(n):
+                    value += T[k, r] * A[k, c]
+                K[p, r, c] = value
+                K[p, c, r] = value
+                finite = finite and math.isfinite(value)
+        if not finite:
+            mark_failed(status, K, C, p, NOT_FINITE, True)
+
+
+_poses_compiled = kernel(_poses)
+"""The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
+:mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 
 
 @per_design
@@ -340,12 +337,13 @@ def passive_kernel_evaluate(
         )
     leg = design.passive_leg
     names = tuple(_TASKS[name] for name in design.task_coordinates)
-    compiled = compile_kernel("passive", lambda: _kernel)
     N = len(tasks)
     K = None if k_link is None else np.empty((N, 6, 6))
     C = np.empty((N, 6, 6))
     status, condition, condition_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
-    compiled(
+    run_in_threads(
+        _poses_compiled,
+        N,
         len(names),
         len(leg.virtual),
         np.array(names, dtype=np.int64),
@@ -363,7 +361,6 @@ def passive_kernel_evaluate(
         *_first_step(design),
         NEWTON_ITERATIONS,
         NEWTON_TOLERANCE,
-        thread_chunks(N),
         np.empty((0, 6, 6)) if K is None else K,
         C,
         status,

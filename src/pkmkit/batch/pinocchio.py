@@ -34,7 +34,7 @@ from ..numerics.linalg import (
 )
 from ..pinocchio import CLOSURE_TOLERANCE, PinocchioMachine, seed_joints
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, rotation_rpy
-from ..statics.result import OK, SINGULAR, UNREACHABLE, BatchResult
+from ..statics.result import FREE_MOTION, OK, SINGULAR, UNREACHABLE, BatchResult
 from ..statics.vjm import free_wrench, rank_one_stiffness
 
 __all__ = ["CHUNK", "PinocchioBatch"]
@@ -177,7 +177,7 @@ class PinocchioBatch:
                 J_real = J_prime[..., constraining.real]
                 J_virtual = J_prime[..., constraining.virtual]
                 condition = condition_AJ(wrench, J_real, status == OK)
-            status[(status == OK) & ~(condition <= limit)] = SINGULAR
+            status[(status == OK) & ~(condition <= limit)] = FREE_MOTION
             ok = status == OK
             if constraining is None:
                 C, _ = safe_inverse(K, ok)

@@ -41,7 +41,7 @@ from ..numerics.linalg import (
     transmission_condition,
 )
 from ..spatial.pose import rotation_rpy
-from ..statics.result import OK, SINGULAR, UNREACHABLE
+from ..statics.result import FREE_MOTION, OK, SINGULAR, UNREACHABLE
 
 __all__ = ["rus_evaluate"]
 
@@ -70,7 +70,7 @@ def rus_evaluate(design: RusDesign, tasks: np.ndarray, k_link: float | None, lim
         else:
             J_real, J_virtual = J_prime[..., passive.real], J_prime[..., passive.virtual]
             condition = condition_AJ(A, J_real, status == OK)
-        status[(status == OK) & ~(condition <= limit)] = SINGULAR
+        status[(status == OK) & ~(condition <= limit)] = FREE_MOTION
         ok = status == OK
         if passive is None:
             A_inv, _ = safe_inverse(A, ok)

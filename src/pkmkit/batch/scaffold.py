@@ -1,6 +1,13 @@
-"""What every compiled kernel shares: one way to compile it, one set of numba flags, the
-Newton limits, the step of the second-order first Newton step, and how a failed pose is
-marked.
+"""What every compiled kernel shares: one way to compile it and to spread its poses over
+threads, one set of numba flags, the Newton limits, the step of the second-order first
+Newton step, and how a failed pose is marked.
+
+A kernel is a function ``poses(lo, hi, *arrays)`` that computes the poses ``lo`` to
+``hi`` - 1 in series. It is compiled once per kind of kernel (the structure of legs
+comes in as arrays), without numba's ``parallel``, and releases the GIL, so that
+:func:`run_in_threads` runs chunks of poses on Python threads. A ``prange`` over the
+whole body made numba compile it twice and took it three times as long (58 s against
+16 s for the passive-leg kernel on this 2-core machine).
 
 The status codes are those of :mod:`pkmkit.statics.result` (OK, UNREACHABLE, SINGULAR,
 NOT_FINITE): numba reads module globals as compile-time constants, so the kernels use
@@ -9,7 +16,8 @@ the names, not the numbers.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Hashable
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -24,19 +32,19 @@ __all__ = [
     "NEWTON_ITERATIONS",
     "NEWTON_TOLERANCE",
     "SMALL_BATCH",
-    "compile_kernel",
+    "kernel",
     "mark_failed",
-    "thread_chunks",
+    "run_in_threads",
 ]
 
 KERNEL_FLAGS: dict[str, Any] = {
-    "parallel": True,
+    "nogil": True,
     "cache": True,
     "error_model": "numpy",
     "fastmath": False,
 }
-"""numba's flags for every kernel: poses in parallel (``prange``), compiled code cached
-on disk, NumPy's error model (a division by zero gives inf or nan, which the kernels
+"""numba's flags for every kernel: the GIL released (threads run chunks of poses side by
+side), compiled code cached on disk, NumPy's error model (a division by zero gives inf or nan, which the kernels
 test, rather than a Python exception), and no fast-math rewrite, not even fused
 multiply-adds: a kernel then rounds as the NumPy route does, so that a pose on the edge
 of the workspace (a discriminant of exactly 0) is refused alike by both."""
@@ -52,28 +60,36 @@ removes them."""
 
 from .chunks import SMALL_BATCH  # noqa: E402  (where the rule lives, numba-free)
 
-_KERNELS: dict[Hashable, Callable[..., Any]] = {}
+THREADED_BATCH = 256
+"""Poses below which a kernel runs on the calling thread alone."""
+
+_POOL: list[ThreadPoolExecutor] = []
 
 
-def compile_kernel(key: Hashable, build: Callable[[], Callable[..., Any]]) -> Callable[..., Any]:
-    """The kernel ``build()`` compiled with :data:`KERNEL_FLAGS`, once per ``key`` per
-    process (numba's own cache then keeps it on disk across processes).
-
-    Args:
-        key: What identifies the kernel: its name, and for a kernel built per structure
-            the structure's constants.
-        build: Returns the Python function to compile.
-    """
-    kernel = _KERNELS.get(key)
-    if kernel is None:
-        kernel = _KERNELS.setdefault(key, numba.njit(**KERNEL_FLAGS)(build()))
-    return kernel
+def kernel(function: Callable[..., Any]) -> Callable[..., Any]:
+    """``function(lo, hi, *arrays)`` compiled by numba with :data:`KERNEL_FLAGS` on
+    first use (plain Python without numba)."""
+    if numba is None:  # pragma: no cover
+        return function
+    return numba.njit(**KERNEL_FLAGS)(function)
 
 
-def thread_chunks(poses: int) -> int:
-    """Chunks of poses a kernel's ``prange`` spreads over the threads: 64 per thread (for
-    load balance), at most one per pose."""
-    return min(poses, 64 * numba.get_num_threads())
+def run_in_threads(poses: Callable[..., Any], N: int, *arrays: Any) -> None:
+    """Run the kernel ``poses(lo, hi, *arrays)`` over the poses 0 to N - 1: in chunks
+    (8 per thread, for load balance) on numba's number of threads
+    (``NUMBA_NUM_THREADS``), or on this thread for fewer than :data:`THREADED_BATCH`
+    poses. A chunk's error is raised here."""
+    threads = numba.get_num_threads() if numba is not None else 1
+    if threads == 1 or N < THREADED_BATCH:
+        poses(0, N, *arrays)
+        return
+    if not _POOL or _POOL[0]._max_workers != threads:
+        _POOL[:] = [ThreadPoolExecutor(threads, thread_name_prefix="pkmkit-kernel")]
+    chunks = min(N, 8 * threads)
+    bounds = [(c * N // chunks, (c + 1) * N // chunks) for c in range(chunks)]
+    futures = [_POOL[0].submit(poses, lo, hi, *arrays) for lo, hi in bounds]
+    for future in futures:
+        future.result()
 
 
 @inlined

@@ -11,26 +11,10 @@ import numpy as np
 
 from ..errors import InvalidDesign
 from ..spatial.task_space import task_jacobian_batch
+from ..spatial.twists import describe_twist
 from .chain_joint import Chain
 
 __all__ = ["check_mobility"]
-
-
-def _describe_twist(twist: np.ndarray) -> str:
-    """A twist [ω; v] about the world origin in words: a rotation about an axis through
-    a point, a translation along a direction, or a screw motion with its pitch."""
-    omega, v = twist[:3], twist[3:]
-    size = float(np.linalg.norm(omega))
-    if size < 1e-9 * max(float(np.linalg.norm(v)), 1e-300):
-        direction = v / np.linalg.norm(v)
-        return "translation along ({:.2f} {:.2f} {:.2f})".format(*direction + 0.0)
-    axis = omega / size
-    point = np.cross(omega, v) / size**2
-    pitch = float(omega @ v) / size**2
-    text = "rotation about ({:.2f} {:.2f} {:.2f}) through ({:.3g}, {:.3g}, {:.3g})".format(
-        *axis + 0.0, *point + 0.0
-    )
-    return text if abs(pitch) < 1e-9 else f"{text}, pitch {pitch:.3g} m/rad"
 
 
 def _scaled(leg: Chain, joints: list[int], scale: float) -> np.ndarray:
@@ -129,6 +113,6 @@ def _check_free_motion(self: Any, scale: float) -> None:
         [leg.name for leg in self.legs],
         f"a mechanism, not a machine: {len(W)} actuated and constraint wrenches span "
         f"{rank} of 6 directions, so that the platform moves with every actuator held; "
-        f"free motion at the reference pose: {_describe_twist(twist)}",
+        f"free motion at the reference pose: {describe_twist(twist, self.reference_pose.position)}",
         self.source,
     )

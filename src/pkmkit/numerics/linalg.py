@@ -26,11 +26,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import SingularConfiguration
+from ..errors import FreeMotion, SingularConfiguration
+from ..spatial.twists import describe_twist, free_twist
 
 __all__ = [
     "DEFAULT_CONDITION_LIMIT",
     "check_condition",
+    "check_free_motion",
     "check_transmission",
     "closure_null_space",
     "condition_2norm",
@@ -134,6 +136,38 @@ def check_condition(matrix: str, condition: float, limit: float, leg: int | None
     if not condition <= limit:
         raise SingularConfiguration(matrix, float(condition), limit, leg=leg)
     return float(condition)
+
+
+def check_free_motion(
+    matrix: str,
+    condition: float,
+    limit: float,
+    wrenches: np.ndarray | None = None,
+    point: np.ndarray | None = None,
+    length: float = 1.0,
+    basis: np.ndarray | None = None,
+) -> float:
+    """Return ``condition`` of a wrench system (A, A·J_{n+1}, the legs' wrenches), or
+    raise :class:`~pkmkit.errors.FreeMotion` if it exceeds ``limit`` (or is NaN),
+    naming the free twist when the wrenches and their reference point are given.
+
+    Args:
+        matrix: The matrix's name, for the message.
+        condition: Its (dimensionless) condition number.
+        limit: The refusal limit, the same as every singularity check's.
+        wrenches: Rows [m; f] (N·m, N) about ``point``, paired with twists [ω; v].
+        point: The reference point of the wrenches (m, world).
+        length: A length of the machine (m), to make the twist's parts comparable.
+        basis: The platform motions allowed by a constraining leg (6 × n, [ω; v]
+            about ``point``), where the wrench system is A·J_{n+1}.
+    """
+    if condition <= limit:
+        return float(condition)
+    twist, text = None, None
+    if wrenches is not None and point is not None and np.all(np.isfinite(wrenches)):
+        twist = free_twist(wrenches, point, length, basis)
+        text = describe_twist(twist, point)
+    raise FreeMotion(matrix, float(condition), limit, twist, text)
 
 
 def transmission_condition(b1: np.ndarray, l1: np.ndarray, l2: np.ndarray) -> np.ndarray:

@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..spatial.task_space import TASK_UNITS
-from ..statics.result import OUT_OF_RANGE, SINGULAR, UNREACHABLE
+from ..statics.result import FREE_MOTION, OUT_OF_RANGE, SINGULAR, UNREACHABLE
 from .maps import WorkspaceMap
 
 __all__ = ["LOG_SPAN", "colour_scale", "draw_panel", "legend_handles"]
@@ -40,7 +40,9 @@ _GAP_STYLES = {
     UNREACHABLE: ("unreachable", (0.85, 0.85, 0.85), "///"),
     SINGULAR: ("singular (refused)", (0.98, 0.80, 0.84), "xx"),
     OUT_OF_RANGE: ("joint out of range", (0.80, 0.88, 0.98), "\\\\"),
+    FREE_MOTION: ("free motion (refused)", (0.99, 0.88, 0.70), "++"),
 }
+_SHOWN_WHEN_PRESENT = (OUT_OF_RANGE, FREE_MOTION)
 _FLAG_COLOUR = "red"
 
 
@@ -176,7 +178,7 @@ def legend_handles(m: WorkspaceMap) -> list:
             label=f"{label}: {int(np.sum(status == code))} points",
         )
         for code, (label, colour, hatch) in _GAP_STYLES.items()
-        if code != OUT_OF_RANGE or np.any(status == code)
+        if code not in _SHOWN_WHEN_PRESENT or np.any(status == code)
     ]
     handles.append(
         Line2D(

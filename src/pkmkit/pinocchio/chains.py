@@ -198,7 +198,7 @@ class PinocchioChains:
         if error is not None:
             raise error
         legs = leg_terms(self.design, [J for _, J in closed], k_link)
-        K, C, cond_A, cond_B = machine_stiffness(self.design, legs, self.limit)
+        K, C, cond_A, cond_B = machine_stiffness(self.design, legs, self.limit, pose.position)
         return StiffnessResult(  # mechanism, method, pose, task, k_link, K, C, conditions
             self.design.name,
             "pinocchio",

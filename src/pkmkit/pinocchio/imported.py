@@ -20,7 +20,14 @@ import yaml
 
 from ..core.validate import check_stiffness
 from ..design.imported import ImportedDesign
-from ..errors import InvalidDesign, InvalidParameter, ModelFileError, UnreachablePose
+from ..errors import (
+    FreeMotion,
+    InvalidDesign,
+    InvalidParameter,
+    ModelFileError,
+    SingularConfiguration,
+    UnreachablePose,
+)
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
@@ -29,6 +36,7 @@ from ..numerics.linalg import (
     symmetric,
 )
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, rotation_log
+from ..spatial.twists import describe_twist
 from ..statics.result import StiffnessResult
 from .models import PRISMATIC_JOINTS, REVOLUTE_JOINTS, build_model, read_model_file
 from .sidecar import parse_sidecar
@@ -205,9 +213,23 @@ class ImportedMachine:
         columns = np.array(inputs + self.passive)
         null = closure_null_space(G[:, columns], len(inputs), self.limit)
         part = null[: len(inputs)]
-        check_condition("inputs of the closed loops", condition_2norm(part), self.limit)
         frame = pin.getFrameJacobian(self.model, self.data, self.platform, pin.LOCAL_WORLD_ALIGNED)
         twists = frame[BOOK_FROM_PINOCCHIO][:, columns] @ null
+        condition = condition_2norm(part)
+        if not condition <= self.limit:  # the loops move with every input held
+            free = twists @ np.linalg.svd(part)[2][-1]
+            centre = self.data.oMf[self.platform].translation.copy()
+            free[3:] -= np.cross(free[:3], centre)
+            if not np.linalg.norm(free) > 1e-9 * max(float(np.abs(twists).max()), 1e-300):
+                # joints of the loops move and the platform does not: a leg's singularity
+                raise SingularConfiguration("inputs of the closed loops", condition, self.limit)
+            raise FreeMotion(
+                "inputs of the closed loops",
+                condition,
+                self.limit,
+                free,
+                describe_twist(free, centre),
+            )
         return np.linalg.solve(part.T, twists.T).T
 
     def _spring_network(self, springs: list[int], k: np.ndarray, q: np.ndarray):

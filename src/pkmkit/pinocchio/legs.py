@@ -32,6 +32,7 @@ from ..kinematics.platform import rus_pose
 from ..numerics.linalg import (
     DEFAULT_CONDITION_LIMIT,
     check_condition,
+    check_free_motion,
     check_transmission,
     condition_A,
     condition_AJ,
@@ -292,13 +293,23 @@ class PinocchioMachine:
         )
         if q is None:
             cond_A = condition_A(A, design.platform_radius)
-            check_condition("A of (6.4)", cond_A, self.limit)
+            check_free_motion(
+                "A of (6.4)", cond_A, self.limit, A, pose.position, design.platform_radius
+            )
             C = np.linalg.inv(K)
         else:
             leg = design.passive_leg
             J_prime = self.passive.forward(q)[1]
             J_real, J_virtual = J_prime[:, leg.real], J_prime[:, leg.virtual]
-            cond_A = check_condition("A·J_{n+1}", condition_AJ(A, J_real), self.limit)
+            cond_A = check_free_motion(
+                "A·J_{n+1}",
+                condition_AJ(A, J_real),
+                self.limit,
+                A,
+                pose.position,
+                design.platform_radius,
+                J_real,
+            )
             if k_link is None:
                 C = constrained_compliance(K, J_real)
                 K = None

@@ -32,7 +32,7 @@ def screw_stiffness(
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     pose, task, solution = chain_pose(design, pose)
     legs = leg_terms(design, [J[0] for J in solution.jacobians], k_link)
-    K, C, cond_A, cond_B = machine_stiffness(design, legs, limit)
+    K, C, cond_A, cond_B = machine_stiffness(design, legs, limit, pose.position)
     return StiffnessResult(  # mechanism, method, pose, task, k_link, K, C, conditions
         design.name,
         "screw",

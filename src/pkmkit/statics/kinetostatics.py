@@ -23,6 +23,7 @@ from ..design.chain import Chain, ChainDesign
 from ..errors import SingularConfiguration
 from ..numerics.linalg import (
     check_condition,
+    check_free_motion,
     condition_2norm,
     condition_A,
     condition_AJ,
@@ -84,15 +85,35 @@ def _check_legs(design: ChainDesign, legs: list[LegTerms], limit: float) -> floa
     return worst
 
 
-def _wrench_condition(W: np.ndarray, limit: float, name: str) -> float:
-    """The checked condition of the dimensionless wrenches W (rows)."""
-    square = W.shape[0] == 6
-    value = condition_A(W, 1.0) if square else condition_2norm(equilibrate(W, False))
-    return check_condition(name, value, limit)
+def _wrench_condition(
+    W: np.ndarray,
+    design: ChainDesign,
+    limit: float,
+    name: str,
+    centre: np.ndarray | None,
+    basis: np.ndarray | None = None,
+) -> float:
+    """The checked condition of the legs' wrenches W (6 × R columns [m; f] about the
+    platform centre), made dimensionless, or of W·J_real with a constraining leg's
+    motions ``basis``; past ``limit`` the platform has a free motion
+    (:func:`~pkmkit.numerics.linalg.check_free_motion`, named where ``centre`` is
+    given)."""
+    L = design.length_scale
+    rows = _dimensionless(W, L, True).T
+    if basis is not None:
+        value = condition_AJ(rows, _dimensionless(basis, L, False))
+    elif rows.shape[0] == 6:
+        value = condition_A(rows, 1.0)
+    else:
+        value = condition_2norm(equilibrate(rows, False))
+    return check_free_motion(name, value, limit, W.T, centre, L, basis)
 
 
 def network_stiffness(
-    design: ChainDesign, legs: list[LegTerms], limit: float
+    design: ChainDesign,
+    legs: list[LegTerms],
+    limit: float,
+    centre: np.ndarray | None = None,
 ) -> tuple[np.ndarray | None, np.ndarray, float]:
     """K (None where some leg is rigid along a wrench it transmits), C and the condition
     of the legs' wrenches, for any legs in parallel.
@@ -112,9 +133,7 @@ def network_stiffness(
     N = [t.wrenches for t in legs]
     G = [n.T @ (t.springs * t.compliances) @ t.springs.T @ n for n, t in zip(N, legs)]
     W = np.concatenate(N, axis=1)
-    cond_A = _wrench_condition(
-        _dimensionless(W, design.length_scale, True).T, limit, "wrenches of the legs (A)"
-    )
+    cond_A = _wrench_condition(W, design, limit, "wrenches of the legs (A)", centre)
     flexible = all(
         g.size == 0 or np.linalg.eigvalsh(g)[0] > 1e-12 * np.linalg.eigvalsh(g)[-1] for g in G
     )
@@ -148,13 +167,19 @@ def network_stiffness(
 
 
 def machine_stiffness(
-    design: ChainDesign, legs: list[LegTerms], limit: float
+    design: ChainDesign,
+    legs: list[LegTerms],
+    limit: float,
+    centre: np.ndarray | None = None,
 ) -> tuple[np.ndarray | None, np.ndarray, float, float]:
     """K (None where the machine is rigid in a constrained direction), C, and the
-    condition numbers of the legs' wrenches (A) and of their transmission (B)."""
+    condition numbers of the legs' wrenches (A) and of their transmission (B).
+
+    Raises :class:`~pkmkit.errors.FreeMotion` where the legs' wrenches do not hold the
+    platform, naming the free twist when the platform ``centre`` (m, world) is given."""
     cond_B = _check_legs(design, legs, limit)
     if design.constraining_legs and design.constraining_leg is None:
-        K, C, cond_A = network_stiffness(design, legs, limit)
+        K, C, cond_A = network_stiffness(design, legs, limit, centre)
         return K, C, cond_A, cond_B
     constraining = design.constraining_leg
     acting = [t for t in legs if t.leg is not constraining]
@@ -162,16 +187,14 @@ def machine_stiffness(
         leg_stiffness(t.springs, t.compliances, t.passive, limit**2, t.wrenches) for t in acting
     )
     wrenches = np.concatenate([t.wrenches for t in acting], axis=1)
-    W = _dimensionless(wrenches, design.length_scale, True).T
     if constraining is None:
-        square = W.shape[0] == 6
-        cond_A = condition_A(W, 1.0) if square else condition_2norm(equilibrate(W, False))
-        check_condition("wrenches of the legs (A)", cond_A, limit)
+        cond_A = _wrench_condition(wrenches, design, limit, "wrenches of the legs (A)", centre)
         return symmetric(K_legs), symmetric(np.linalg.inv(K_legs)), cond_A, cond_B
     terms = next(t for t in legs if t.leg is constraining)
     J_real = terms.J[:, constraining.closing]
-    J_real_scaled = _dimensionless(J_real, design.length_scale, False)
-    cond_A = check_condition("A·J_{n+1} of the legs", condition_AJ(W, J_real_scaled), limit)
+    cond_A = _wrench_condition(
+        wrenches, design, limit, "A·J_{n+1} of the legs", centre, basis=J_real
+    )
     virtual = constraining.indices("virtual")
     c_virtual = terms.compliances[[design.springs(constraining).index(i) for i in virtual]]
     J_virtual = terms.J[:, virtual]

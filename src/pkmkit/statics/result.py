@@ -19,6 +19,7 @@ from ..spatial.reference_point import compliance_at, stiffness_at
 __all__ = [
     "DEFAULT_FLAG_LIMIT",
     "DISPLAY_AXES",
+    "FREE_MOTION",
     "NOT_FINITE",
     "OK",
     "OUT_OF_RANGE",
@@ -41,15 +42,18 @@ QUANTITIES = ("stiffness", "compliance")
 DEFAULT_FLAG_LIMIT = 1e3
 """Condition number above which a computed pose is flagged as near-singular."""
 
-OK, UNREACHABLE, SINGULAR, NOT_FINITE, OUT_OF_RANGE = 0, 1, 2, 3, 4
-"""Status codes of the batched routes: computed, unreachable, refused as singular,
-refused because the result would not be finite, and reached only with a joint outside
-its range."""
+OK, UNREACHABLE, SINGULAR, NOT_FINITE, OUT_OF_RANGE, FREE_MOTION = 0, 1, 2, 3, 4, 5
+"""Status codes of the batched routes: computed, unreachable, refused as singular (a
+leg's joints or its transmission), refused because the result would not be finite,
+reached only with a joint outside its range, and refused because the actuated and
+constraint wrenches do not hold the platform (a free motion: A, A·J_{n+1} or the legs'
+wrenches past the limit, the same limit as every singularity check's)."""
 STATUS_NAMES = {
     UNREACHABLE: "unreachable",
     SINGULAR: "singular",
     NOT_FINITE: "not finite",
     OUT_OF_RANGE: "out of range",
+    FREE_MOTION: "free motion",
 }
 
 
@@ -196,8 +200,8 @@ class BatchResult:
         stiffness: Shape (N, 6, 6), NaN where masked; ``None`` where K is infinite
             (rigid links with a passive leg).
         compliance: Shape (N, 6, 6), NaN where masked.
-        status: :data:`OK`, :data:`UNREACHABLE`, :data:`SINGULAR` or :data:`NOT_FINITE`,
-            shape (N,).
+        status: :data:`OK`, :data:`UNREACHABLE`, :data:`SINGULAR`, :data:`NOT_FINITE`,
+            :data:`OUT_OF_RANGE` or :data:`FREE_MOTION`, shape (N,).
         condition: Condition number of the dimensionless A or A·J_{n+1} (NaN where
             unreachable), shape (N,).
         condition_B: Worst transmission condition of the legs (NaN where unreachable).
