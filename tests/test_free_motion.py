@@ -162,3 +162,48 @@ def test_free_twist_of_known_wrench_systems():
     )
     assert describe_twist([0, 0, 0, 0, 0, 2.0]) == "translation along (0.00 0.00 1.00)"
     assert describe_twist([0, 0, 1.0, 0, 0, 0.5]).endswith("pitch 0.5 m/rad")
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["modes", "stewart_beams"],
+        ["modes", "stewart_beams", "--model", "platform"],
+        ["modes", "stewart_beams", "--model", "rigid-legs"],
+        ["frf", "stewart_beams"],
+        ["deflection", "stewart", "--wrench", "0", "0", "100", "0", "0", "0"],
+    ],
+)
+def test_modes_frf_and_deflection_refuse_a_free_motion(capsys, argv):
+    """No zero frequency is printed and no deflection is divided by zero: every
+    dynamic and static command refuses the singular pose in one line, exit 2."""
+    code = main([*argv, "--pose", "0", "0", "0.7", "0", "0", "90"])
+    out, err = capsys.readouterr()
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert "free motion at this pose: rotation about (0.00 0.00 1.00)" in err
+
+
+def test_the_structure_model_finds_the_same_free_motion():
+    """The assembled beam structure of stewart_beams at yaw 90° (matrix structural
+    analysis, with no use of the legs' wrenches) has a singular stiffness whose
+    softest motion moves the platform by the kinetostatic route's free twist (1e-6)."""
+    from pkmkit.kinematics.chains import chain_pose
+    from pkmkit.msa.assembly import Assembly, add_leg
+    from pkmkit.msa.structure import _mechanism, modes_of_system, reduced_system
+
+    design = load_design("stewart_beams")
+    task = [0, 0, 0.7, 0, 0, STEWART_SINGULAR_YAW]
+    with pytest.raises(FreeMotion) as info:
+        stiffness(design, task, method="screw")
+    solved, _, solution = chain_pose(design, task)
+    assembly = Assembly(elements=2, masses=True)
+    for leg, q, J in zip(design.legs, solution.q, solution.jacobians):
+        add_leg(assembly, design, leg, q[0], J[0], None)
+    assembly.rigid_body(0, np.eye(6), "platform")
+    Z, K_r, M_r = reduced_system(assembly)
+    with pytest.raises(SingularConfiguration):
+        modes_of_system(K_r, M_r)
+    found = _mechanism(Z, K_r, solved.position)
+    assert isinstance(found, FreeMotion)
+    expected = info.value.twist / np.linalg.norm(info.value.twist)
+    assert abs(found.twist @ expected) == pytest.approx(1.0, abs=1e-6)

@@ -117,8 +117,13 @@ def test_written_models_keep_the_physics(name, tmp_path):
     joint's own stiffness, tool, platform mass), so that every bundled design's model read
     back gives the design's stiffness, its tool and its mass, rigid and with k_link where
     joints take it; the overconstrained Exechon too, whose closures are redundant.
-    Tolerance 1e-11 relative (Frobenius): both sides close their loops by Newton to
-    1e-12, and the worst gap seen is 2.3e-12 (rus4p_chain, k_link = 1e5)."""
+
+    K to 1e-12 relative (Frobenius; the worst seen is 4.7e-14, rus6_beams); where K does
+    not exist (rigid links and a constraining leg) C to 1e-12 (worst 2.2e-14). Where K
+    exists, C = K⁻¹ carries K's rounding times its condition (up to 6e4 here): C then
+    agrees to 1e-11 (worst 2.9e-12, rus5p_chain, k_link = 1e5), and so does the energy
+    norm ‖Lᵀ ΔC L‖ (K = L Lᵀ). Closing the loops to 1e-15 instead of 1e-12 changes
+    none of these gaps: they are rounding, not the closures' tolerance."""
     design = pkmkit.load_design(name)
     assert main(["urdf", name, "--out", str(tmp_path / name)]) == 0
     imported = pkmkit.load_design(tmp_path / name / f"{name}.urdf")
@@ -130,7 +135,14 @@ def test_written_models_keep_the_physics(name, tmp_path):
     for k_link in (None, 1e5) if design.lumped_links else (None,):
         ours = machine.stiffness(None, k_link, joints)
         theirs = pkmkit.stiffness(design, k_link=k_link)
+        assert (ours.stiffness is None) == (theirs.stiffness is None), k_link
+        if theirs.stiffness is None:
+            assert _rel(ours.compliance, theirs.compliance) < 1e-12, k_link
+            continue
+        assert _rel(ours.stiffness, theirs.stiffness) < 1e-12, k_link
         assert _rel(ours.compliance, theirs.compliance) < 1e-11, k_link
+        L = np.linalg.cholesky(theirs.stiffness)
+        assert np.linalg.norm(L.T @ (ours.compliance - theirs.compliance) @ L, 2) < 1e-11
 
 
 def test_a_model_without_actuator_stiffness_is_refused(tmp_path, capsys):

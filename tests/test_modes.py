@@ -14,6 +14,7 @@ from pkmkit.cli import main
 from pkmkit.design.inertia import PlatformMass
 from pkmkit.design.loader import models_dir
 from pkmkit.errors import InvalidDesign
+from pkmkit.msa.structure import structure_modes
 from pkmkit.registry import stiffness
 from pkmkit.spatial.pose import rotation_log
 
@@ -127,7 +128,9 @@ def test_bad_platform_mass(tmp_path):
 def test_closed_loop_mass_matrix_is_the_kinetic_energy_of_every_link(name):
     """M_y = Nᵀ M N (Pinocchio's CRBA on the closed-loop motions) against the kinetic
     energy of every body, Σ ½ m |v_G|² + ½ ωᵀ I ω, from central differences of the
-    bodies' placements along the same motion; the legs' mass lowers the frequencies."""
+    bodies' placements along the same motion; the legs' mass lowers the frequencies.
+    The bodies carry the declared masses only: their sum is that of the parts the
+    structure model lists (1e-12), and below the written URDF's (drawing shapes)."""
     import pinocchio as pin
 
     from pkmkit.pinocchio import ConstraintMachine
@@ -137,7 +140,8 @@ def test_closed_loop_mass_matrix_is_the_kinetic_energy_of_every_link(name):
     q = machine.closed_configuration(None)
     M_y, _ = machine.closed_mass_matrix(q)
     columns, null, _ = machine._closed_motions(q)
-    model, data = machine.model, machine.model.createData()
+    model = machine.mass_model
+    data = model.createData()
     rng = np.random.default_rng(8)
     for _ in range(3):
         y = rng.normal(size=null.shape[1])
@@ -162,3 +166,36 @@ def test_closed_loop_mass_matrix_is_the_kinetic_energy_of_every_link(name):
     rigid = natural_modes(design).frequencies
     with_legs = natural_modes(design, legs=True).frequencies
     assert np.all(with_legs < rigid)
+    declared = sum(inertia.mass for inertia in model.inertias)
+    parts = structure_modes(design, count=1).total_mass
+    assert declared == pytest.approx(parts, rel=1e-12)
+    assert declared < sum(inertia.mass for inertia in machine.model.inertias)
+
+
+def test_actuator_masses_of_an_architecture_count_in_every_mass_model(tmp_path, capsys):
+    """`[architecture.actuator] mass` puts a body on every actuated joint: the structure
+    model lists it part by part and its total is the sum of the declared parts; the
+    rigid-legs model's Pinocchio bodies carry the same total (1e-12); the platform-first
+    frequencies fall. A misspelt key is refused by name."""
+    from pkmkit.pinocchio import ConstraintMachine
+
+    text = (models_dir() / "stewart_beams.toml").read_text()
+    path = tmp_path / "heavy.toml"
+    path.write_text(
+        text.replace('name = "stewart_beams"', 'name = "heavy"')
+        + ("\n[architecture.actuator]\nmass = 3.0\ninertia = [0.01, 0.01, 0.002, 0, 0, 0]\n")
+    )
+    light, heavy = pkmkit.load_design("stewart_beams"), pkmkit.load_design(path)
+    assert main(["modes", str(path), "--pose", "0", "0", "0.7", "0", "0", "0", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    slides = [m for m in document["masses"] if m["part"].endswith(".slide")]
+    assert [m["kg"] for m in slides] == [3.0] * 6
+    parts = sum(m["kg"] for m in document["masses"])
+    assert document["total_mass_kg"] == pytest.approx(parts, rel=1e-12)
+    assert parts == pytest.approx(structure_modes(light, count=1).total_mass + 18.0, rel=1e-12)
+    pinocchio_total = sum(i.mass for i in ConstraintMachine(heavy).mass_model.inertias)
+    assert pinocchio_total == pytest.approx(parts, rel=1e-12)
+    assert document["modes"][0]["frequency_hz"] < structure_modes(light, count=1).frequencies[0]
+    path.write_text(text + "\n[architecture.actuator]\nmas = 3.0\n")
+    with pytest.raises(InvalidDesign, match=r"architecture\.actuator\.mas"):
+        pkmkit.load_design(path)

@@ -10,11 +10,13 @@ positive semi-definite, and each of its eigenpairs (μ, ψ) with μ > 0 is a mod
 ω² = 1/μ, φ = L⁻ᵀ ψ; the directions held rigidly (μ = 0) have no finite frequency.
 
 This model holds while the legs are light against the platform. With ``legs=True`` the
-legs' mass counts too: Pinocchio's CRBA of the assembled tree (every link with the mass
-of its URDF: beams, payload, and the joints' small shapes) on the machine's closed-loop
+legs' declared mass counts too: Pinocchio's CRBA of the assembled tree whose bodies carry
+the declared masses only (the ``[platform_mass]``, each beam, each joint's own ``mass``;
+:func:`pkmkit.pinocchio.constraints.declared_mass_model`: the drawing shapes that give
+the written URDF's links their inertia never count) on the machine's closed-loop
 motions, M_y = Nᵀ M N, with the stiffness on the same coordinates (t = T y):
 C_y = T⁺ C T⁺ᵀ. The legs then move as the rigid kinematics carry them; the masses of
-their elastic deformation are not modelled.
+their elastic deformation are not modelled (the ``structure`` model has them).
 """
 
 from __future__ import annotations
@@ -36,7 +38,7 @@ __all__ = ["ModeModel", "Modes", "default_mode_model", "modes_of", "natural_mode
 
 ModeModel = Literal["structure", "platform", "rigid-legs"]
 """The models of natural modes: the whole structure (:mod:`pkmkit.msa.structure`), the
-rigid platform on the machine's stiffness, or rigid legs with their URDF masses."""
+rigid platform on the machine's stiffness, or rigid legs with their declared masses."""
 
 
 def default_mode_model(design: Design) -> ModeModel:

@@ -9,6 +9,7 @@ import json
 import numpy as np
 
 from ..analysis.modes import default_mode_model
+from ..design.inertia import declared_masses
 from ..errors import InvalidParameter
 from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
 from .commands import (
@@ -25,8 +26,8 @@ _TITLES = {
     "structure": "the whole structure (beams with their consistent mass, the platform "
     "rigid; only declared mass)",
     "platform": "the rigid platform on the machine's stiffness, legs massless",
-    "rigid-legs": "the platform and rigid legs with their URDF link masses (the drawing "
-    "shapes' too), on the machine's stiffness",
+    "rigid-legs": "the platform and rigid legs with their declared masses (beams, joints' "
+    "masses), on the machine's stiffness",
 }
 
 
@@ -62,10 +63,9 @@ def _found(args: argparse.Namespace, design, model: str):
     shapes = found.shapes[:, keep]
     M = found.mass_matrix
     share = np.einsum("im,ij,jm->m", shapes, M, shapes) if model == "platform" else None
-    masses = (("platform", float(design.platform_mass.mass)),)
+    masses = declared_masses(design, legs=model == "rigid-legs")
     if model == "rigid-legs":
         share = np.full(len(keep), np.nan)  # the legs' energy is not split by part
-        masses = (("platform and legs (URDF links, drawing shapes included)", float("nan")),)
     dominant = ("platform",) * len(keep) if model == "platform" else ("",) * len(keep)
     return found.frequencies[keep], shapes, share, dominant, masses, found.task
 

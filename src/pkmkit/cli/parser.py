@@ -191,7 +191,7 @@ def _single_pose_commands(sub) -> None:
         help="structure: every beam with its mass, the platform rigid, only declared mass "
         "(default for chain designs with beams); platform: the rigid platform on the "
         "machine's stiffness, legs massless (default otherwise); rigid-legs: the legs "
-        "as rigid bodies with their URDF link masses",
+        "as rigid bodies with their declared masses (beams, joints' masses)",
     )
     modes.add_argument("--with-legs", action="store_true", help="the same as --model rigid-legs")
     modes.add_argument("--count", type=int, default=12, help="the lowest N modes (default 12)")

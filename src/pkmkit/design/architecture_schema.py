@@ -4,6 +4,8 @@ angles in degrees) and the tables such a file may hold; the kinds' geometry is i
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..core.schema import Key, Table
 from .schema import CHAIN_SCHEMA
 
@@ -168,6 +170,19 @@ def _schema(kind: str) -> tuple[Table, ...]:
             "The rod of a strut with a slide, where its section differs from the body's: "
             "the keys of `[architecture.link]`, all of them.",
             tuple(k for k in _TABLES["leg.beams"].keys if k.name not in _BEAM_PLACEMENT),
+            required=False,
+        ),
+        Table(
+            "architecture.actuator",
+            "A body on every actuated joint (a motor, a carriage, a slide's moving part): "
+            "on the link after the joint, at its location, as a joint's `mass` and "
+            "`inertia` of a `[[leg.joints]]` entry; it counts in the modes and the "
+            "frequency response. Without it the actuators are massless.",
+            tuple(
+                replace(k, required=k.name == "mass")
+                for k in _TABLES["leg.joints"].keys
+                if k.name in ("mass", "inertia")
+            ),
             required=False,
         ),
         _TABLES["stiffness"],

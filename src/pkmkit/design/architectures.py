@@ -262,6 +262,15 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
                 rod, check.by_name["architecture.link.rod"], "architecture.link.rod"
             )
     built = _EXPANSIONS[kind](check, spec, link)
+    actuator = data["architecture"].get("actuator")
+    if actuator is not None:
+        body = check.table(
+            actuator, check.by_name["architecture.actuator"], "architecture.actuator"
+        )
+        for leg in built:
+            for joint in leg["joints"]:
+                if joint.get("role") == "actuated":
+                    joint.update({k: v for k, v in body.items() if v is not None})
     if spec.get("joint_cone_deg") is not None:
         for leg in built:
             for joint in leg["joints"]:

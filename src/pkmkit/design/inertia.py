@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -16,7 +17,14 @@ from ..core.validate import finite_vector3, is_real_number
 from ..errors import InvalidDesign
 from ..spatial.pose import Pose, skew
 
-__all__ = ["GRAVITY", "PlatformMass", "inertia_matrix", "platform_mass_of", "spatial_inertia"]
+__all__ = [
+    "GRAVITY",
+    "PlatformMass",
+    "declared_masses",
+    "inertia_matrix",
+    "platform_mass_of",
+    "spatial_inertia",
+]
 
 GRAVITY = 9.80665
 """Standard gravity (m/s²), along −z of the world frame."""
@@ -120,3 +128,23 @@ def platform_mass_of(design) -> PlatformMass:
             "platform_mass", None, f"'{design.name}' gives no [platform_mass] (kg, kg·m²)"
         )
     return mass
+
+
+def declared_masses(design: Any, legs: bool = True) -> tuple[tuple[str, float], ...]:
+    """Every declared mass of ``design``, part by part (name, kg): the platform with
+    what it carries, and with ``legs`` each beam (section × density × length) and each
+    joint's own ``mass``. Drawing shapes never count.
+
+    Args:
+        design: A design with a ``[platform_mass]``.
+        legs: Whether the legs' masses count.
+    """
+    parts: list[tuple[str, float]] = [("platform", float(platform_mass_of(design).mass))]
+    for leg in getattr(design, "legs", ()) if legs and design.kind == "chain" else ():
+        parts.extend((f"{leg.name}.{beam.name}", float(beam.mass)) for beam in leg.beams)
+        parts.extend(
+            (f"{leg.name}.{joint.name}", float(joint.mass))
+            for joint in leg.joints
+            if joint.mass is not None
+        )
+    return tuple(parts)

@@ -42,7 +42,7 @@ def format_reference() -> str:
         "instead of its legs: pkmkit expands it into `[[leg]]` chains, which every route,",
         "command and output then uses, and a study may vary its keys",
         "(`architecture.home_height`). Such a file holds only the tables below and the",
-        "name, description, `[stiffness]`, `[workspace]`, `[tool]` and `[platform_mass]` of",
+        "name, description, `[stiffness]`, `[workspace]`, `[tool]`, `[platform_mass]` and `[damping]` of",
         "a chain design: the architecture sets the legs, the task coordinates and the",
         "reference pose (`home_height` above the base frame). Each kind has its own keys;",
         "`stroke` is checked at the home pose.",
@@ -56,6 +56,6 @@ def format_reference() -> str:
                 *reference_tables(ARCHITECTURE_SCHEMAS[kind][1:2], "####"),
             ]
         ],
-        *reference_tables(ARCHITECTURE_SCHEMAS[ARCHITECTURE_KINDS[0]][2:3], "###"),
+        *reference_tables(ARCHITECTURE_SCHEMAS[ARCHITECTURE_KINDS[0]][2:5], "###"),
     ]
     return "\n".join(lines)

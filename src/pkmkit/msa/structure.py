@@ -24,10 +24,13 @@ import numpy as np
 
 from ..core.validate import check_stiffness
 from ..design.chain import ChainDesign
-from ..design.inertia import platform_mass_of
-from ..errors import InvalidParameter, SingularConfiguration
+from ..design.inertia import declared_masses, platform_mass_of
+from ..errors import FreeMotion, InvalidParameter, SingularConfiguration
 from ..kinematics.chains import chain_pose
+from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
 from ..spatial.pose import Pose, PoseInput
+from ..spatial.twists import describe_twist
+from ..statics.kinetostatics import leg_terms, machine_stiffness
 from .assembly import Assembly, add_leg
 
 __all__ = [
@@ -103,18 +106,45 @@ def modes_of_system(K_r: np.ndarray, M_r: np.ndarray) -> tuple[np.ndarray, np.nd
     dropped.
 
     Raises:
-        SingularConfiguration: if K_r is not positive definite (a mechanism).
+        SingularConfiguration: if K_r is not positive definite, or its condition number
+            exceeds 10¹² (the square of the singularity limit: a mechanism to rounding).
     """
+    K_r = 0.5 * (K_r + K_r.T)
+    values = np.linalg.eigvalsh(K_r)
+    condition = float(values[-1] / values[0]) if values[0] > 0 else float("inf")
+    limit = DEFAULT_CONDITION_LIMIT**2  # a stiffness: the square of a wrench system's
+    if not condition <= limit:
+        raise SingularConfiguration("structural stiffness (a mechanism)", condition, limit)
     try:
-        L = np.linalg.cholesky(0.5 * (K_r + K_r.T))
+        L = np.linalg.cholesky(K_r)
     except np.linalg.LinAlgError as err:
-        raise SingularConfiguration("structural stiffness (a mechanism)", np.inf, 0.0) from err
+        raise SingularConfiguration("structural stiffness (a mechanism)", np.inf, limit) from err
     inverse = np.linalg.inv(L)
     A = inverse @ M_r @ inverse.T
     mu, psi = np.linalg.eigh(0.5 * (A + A.T))
     keep = mu > 1e-12 * mu.max()
     mu, psi = mu[keep][::-1], psi[:, keep][:, ::-1]  # largest μ: lowest frequency
     return 1.0 / np.sqrt(mu) / (2 * np.pi), inverse.T @ psi / np.sqrt(mu)
+
+
+def _mechanism(Z: np.ndarray, K_r: np.ndarray, centre: np.ndarray) -> SingularConfiguration:
+    """The refusal of a structure whose stiffness is singular: its softest motion moves
+    the platform (node 0, [θ; δ] at its centre), a :class:`FreeMotion` naming that
+    motion, or only parts of a leg."""
+    values, vectors = np.linalg.eigh(0.5 * (K_r + K_r.T))
+    condition = float(values[-1] / values[0]) if values[0] > 0 else float("inf")
+    limit = DEFAULT_CONDITION_LIMIT**2
+    motion = Z @ vectors[:, 0]
+    platform = motion[:6].copy()
+    if not np.linalg.norm(platform) > 1e-6 * np.linalg.norm(motion):
+        return SingularConfiguration(
+            "structural stiffness (a leg moves inside itself)", condition, limit
+        )
+    platform[3:] -= np.cross(platform[:3], centre)  # δ of the world origin
+    platform /= np.linalg.norm(platform)
+    return FreeMotion(
+        "structural stiffness", condition, limit, platform, describe_twist(platform, centre)
+    )
 
 
 def structure_modes(
@@ -140,19 +170,29 @@ def structure_modes(
 
     Raises:
         InvalidDesign: for a design without ``[platform_mass]``.
-        SingularConfiguration: where the structure has a mechanism.
+        FreeMotion: where the legs' wrenches do not hold the platform (the same check
+            and limit as the stiffness routes), or the assembled structure lets the
+            platform move freely; the message names the motion.
+        SingularConfiguration: where a leg is singular, or moves inside itself freely.
     """
     k_link = check_stiffness("k_link", k_link, allow_none=True)
     if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 1000:
         raise InvalidParameter("count", count, "must be an integer in 1 … 1000")
     mass = platform_mass_of(design)
     solved, task, solution = chain_pose(design, pose)
+    jacobians = [J[0] for J in solution.jacobians]
+    machine_stiffness(
+        design, leg_terms(design, jacobians, k_link), DEFAULT_CONDITION_LIMIT, solved.position
+    )
     assembly = Assembly(elements=elements, masses=leg_masses)
     for leg, q, J in zip(design.legs, solution.q, solution.jacobians):
         add_leg(assembly, design, leg, q[0], J[0], k_link)
     assembly.rigid_body(0, mass.spatial_inertia(solved), "platform")
     Z, K_r, M_r = reduced_system(assembly)
-    frequencies, shapes = modes_of_system(K_r, M_r)
+    try:
+        frequencies, shapes = modes_of_system(K_r, M_r)
+    except SingularConfiguration as err:
+        raise _mechanism(Z, K_r, solved.position) from err
     chosen = np.arange(min(count, len(frequencies)))
     if below is not None:
         chosen = chosen[frequencies[chosen] < below]
@@ -169,7 +209,7 @@ def structure_modes(
         modes[:6],
         energies["platform"],
         dominant,
-        _declared(design, mass.mass, leg_masses),
+        declared_masses(design, leg_masses),
         (shapes[:, chosen], K_r, M_r, Z[:6]),
     )
 
@@ -184,16 +224,3 @@ def _part_energies(assembly: Assembly, modes: np.ndarray) -> dict[str, np.ndarra
         share = np.einsum("im,ij,jm->m", part, block, part)
         out[label] = out.get(label, 0.0) + share
     return out
-
-
-def _declared(design: ChainDesign, platform_kg: float, leg_masses: bool) -> tuple:
-    parts: list[tuple[str, float]] = [("platform", float(platform_kg))]
-    if leg_masses:
-        for leg in design.legs:
-            for beam in leg.beams:
-                kg = beam.density * beam.section_properties["A"] * beam.length
-                parts.append((f"{leg.name}.{beam.name}", float(kg)))
-            for joint in leg.joints:
-                if joint.mass is not None:
-                    parts.append((f"{leg.name}.{joint.name}", float(joint.mass)))
-    return tuple(parts)

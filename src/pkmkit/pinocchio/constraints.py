@@ -25,6 +25,7 @@ from ..numerics.linalg import (
 )
 from ..spatial.pose import BOOK_FROM_PINOCCHIO, PoseInput
 from ..urdf.assembly import assembled_model
+from ..urdf.chains import chain_link_name, declared_bodies
 from ..urdf.names import PLATFORM_FRAME, assembled_files, chain_joint_name
 from .chains import PinocchioChains
 from .legs import CLOSURE_TOLERANCE, LegSolution, PinocchioMachine
@@ -32,7 +33,7 @@ from .models import build_model, read_model_file
 from .second_parser import compare_parsers
 from .sidecar import Sidecar, check_sidecar, joint_velocity_indices, load_sidecar, parse_sidecar
 
-__all__ = ["ConstraintMachine"]
+__all__ = ["ConstraintMachine", "declared_mass_model"]
 
 _KINDS = {"3d": pin.ContactType.CONTACT_3D, "6d": pin.ContactType.CONTACT_6D}
 
@@ -153,13 +154,23 @@ class ConstraintMachine:
         )
         return np.linalg.solve(actuated_part.T, twists.T).T
 
+    @property
+    def mass_model(self) -> pin.Model:
+        """The assembled tree with only the declared masses (:func:`declared_mass_model`):
+        the written URDF's links also weigh their drawing shapes, which never count."""
+        if getattr(self, "_mass_model", None) is None:
+            self._mass_model = declared_mass_model(self.model, self.design)
+            self._mass_data = self._mass_model.createData()
+        return self._mass_model
+
     def closed_mass_matrix(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The machine's mass matrix on its closed-loop motions, and those motions'
         platform twists: M_y = Nᵀ M N with M Pinocchio's CRBA of the assembled tree
-        (every link's inertia) and N a basis of the joint velocities that keep the
-        loops closed with the virtual joints held; T (6 × dof) with t = T y."""
+        with the declared masses (:attr:`mass_model`) and N a basis of the joint
+        velocities that keep the loops closed with the virtual joints held; T (6 × dof)
+        with t = T y."""
         columns, null, twists = self._closed_motions(q)
-        M = pin.crba(self.model, self.data, q)
+        M = pin.crba(self.mass_model, self._mass_data, q)
         M = np.triu(M) + np.triu(M, 1).T  # CRBA fills the upper triangle
         block = M[np.ix_(columns, columns)]
         return null.T @ block @ null, twists
@@ -210,3 +221,28 @@ class ConstraintMachine:
     ) -> np.ndarray:
         """Close the machine on ``pose`` and return J_c of :meth:`platform_jacobian`."""
         return self.platform_jacobian(self.closed_configuration(pose, legs))
+
+
+def declared_mass_model(model: pin.Model, design) -> pin.Model:
+    """A copy of the assembled ``model`` of ``design`` whose bodies carry only the
+    declared masses: the ``[platform_mass]`` on the platform frame, and on a chain
+    design's links each beam and each joint's own ``mass`` (see
+    :func:`pkmkit.urdf.chains.declared_bodies`); every other body is massless."""
+    out = pin.Model(model)
+    for j in range(out.njoints):
+        out.inertias[j] = pin.Inertia.Zero()
+
+    def add(link: str, mass: float, centre, inertia) -> None:
+        frame = out.frames[out.getFrameId(link)]
+        body = pin.Inertia(float(mass), np.asarray(centre, float), np.asarray(inertia, float))
+        out.inertias[frame.parentJoint] += frame.placement.act(body)
+
+    payload = design.platform_mass
+    if payload is not None:
+        add(PLATFORM_FRAME, payload.mass, payload.centre, payload.inertia_matrix)
+    for leg in design.legs if design.kind == "chain" else ():
+        for index, bodies in declared_bodies(leg).items():
+            location = np.array(leg.joints[index].location)
+            for mass, centre, inertia in bodies:  # link frames: world axes at the joint
+                add(chain_link_name(leg, index), mass, np.asarray(centre) - location, inertia)
+    return out

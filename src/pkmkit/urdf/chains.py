@@ -12,11 +12,19 @@ from __future__ import annotations
 import numpy as np
 
 from ..design.chain import Chain, ChainDesign
+from ..design.inertia import inertia_matrix
 from .legs import add_joint_chain
 from .names import PLATFORM_FRAME, chain_joint_name, chain_platform_frame
 from .xml import UrdfBuilder
 
-__all__ = ["chain_assembled_urdf", "chain_leg_urdf", "chain_model_files", "chain_sidecar"]
+__all__ = [
+    "chain_assembled_urdf",
+    "chain_leg_urdf",
+    "chain_link_name",
+    "chain_model_files",
+    "chain_sidecar",
+    "declared_bodies",
+]
 
 
 def _specs(leg: Chain) -> list[tuple]:
@@ -63,13 +71,26 @@ def _carrier(design: ChainDesign) -> Chain:
     return design.constraining_leg or design.legs[0]
 
 
-def _beam_bodies(leg: Chain) -> dict[int, list]:
-    """Each beam's mass and inertia, on the link after its last midpoint spring."""
+def declared_bodies(leg: Chain) -> dict[int, list]:
+    """The declared masses of ``leg`` by the joint whose following link carries them:
+    each beam (its section × density × length, on the link after its last midpoint
+    spring) and each joint's own ``mass`` and ``inertia`` (a motor, a carriage, at the
+    joint's location). Each is (mass kg, centre m and inertia kg·m² about it, world at
+    the reference pose)."""
     names = [joint.name for joint in leg.joints]
     bodies: dict[int, list] = {}
     for beam in leg.beams:
         bodies.setdefault(names.index(beam.spring_names[-1]), []).append(beam.inertia())
+    for k, joint in enumerate(leg.joints):
+        if joint.mass is not None:
+            own = np.zeros((3, 3)) if joint.inertia is None else inertia_matrix(joint.inertia)
+            bodies.setdefault(k, []).append((joint.mass, np.array(joint.location), own))
     return bodies
+
+
+def chain_link_name(leg: Chain, index: int) -> str:
+    """The URDF link after joint ``index`` of ``leg``."""
+    return f"{leg.name}_body{index + 1}"
 
 
 def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
@@ -81,7 +102,7 @@ def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
         chain_platform_frame(leg.name),
         design.reference_pose,
         colour,
-        _beam_bodies(leg),
+        declared_bodies(leg),
         _segments(leg),
     )
 
