@@ -20,6 +20,11 @@ __all__ = ["DEFAULT_DAMPING", "frequency_response"]
 DEFAULT_DAMPING = 0.02
 """Modal damping ratio when none is given: a bolted steel machine structure."""
 
+MODES = 48
+"""Modes of the whole structure in its frequency response: the lowest 48, the others'
+static part kept by the residual compliance (:func:`pkmkit.analysis.frf.platform_receptance`),
+which is exact at ω = 0 and leaves an error of order (f / f₄₉)² below f₄₉."""
+
 
 def frequency_response(
     design: Design,
@@ -53,7 +58,7 @@ def frequency_response(
     if model == "structure":
         from ..msa.structure import structure_modes
 
-        found = structure_modes(design, pose, k_link, count=1000)  # type: ignore[arg-type]
+        found = structure_modes(design, pose, k_link, count=MODES)  # type: ignore[arg-type]
         frequencies, shapes, compliance = found.frequencies, found.shapes, found.static_compliance()
         pose_found = found.pose
     else:

@@ -21,6 +21,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
 from ..core.validate import check_stiffness
 from ..design.chain import ChainDesign
@@ -100,10 +101,13 @@ def reduced_system(assembly: Assembly) -> tuple[np.ndarray, np.ndarray, np.ndarr
     return Z, Z.T @ K_all @ Z, Z.T @ assembly.mass_matrix() @ Z
 
 
-def modes_of_system(K_r: np.ndarray, M_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def modes_of_system(
+    K_r: np.ndarray, M_r: np.ndarray, count: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Frequencies (Hz, ascending) and unit-modal-mass shapes (columns) of
     K_r y = ω² M_r y, through the stiffness (module docstring): massless directions are
-    dropped.
+    dropped. With ``count``, only the lowest ``count`` modes (LAPACK's subset solver,
+    several times faster than the whole spectrum of a subdivided machine).
 
     Raises:
         SingularConfiguration: if K_r is not positive definite, or its condition number
@@ -121,7 +125,12 @@ def modes_of_system(K_r: np.ndarray, M_r: np.ndarray) -> tuple[np.ndarray, np.nd
         raise SingularConfiguration("structural stiffness (a mechanism)", np.inf, limit) from err
     inverse = np.linalg.inv(L)
     A = inverse @ M_r @ inverse.T
-    mu, psi = np.linalg.eigh(0.5 * (A + A.T))
+    A = 0.5 * (A + A.T)
+    n = A.shape[0]
+    if count is not None and count < n:
+        mu, psi = scipy.linalg.eigh(A, subset_by_index=[n - count, n - 1])
+    else:
+        mu, psi = np.linalg.eigh(A)
     keep = mu > 1e-12 * mu.max()
     mu, psi = mu[keep][::-1], psi[:, keep][:, ::-1]  # largest μ: lowest frequency
     return 1.0 / np.sqrt(mu) / (2 * np.pi), inverse.T @ psi / np.sqrt(mu)
@@ -190,7 +199,7 @@ def structure_modes(
     assembly.rigid_body(0, mass.spatial_inertia(solved), "platform")
     Z, K_r, M_r = reduced_system(assembly)
     try:
-        frequencies, shapes = modes_of_system(K_r, M_r)
+        frequencies, shapes = modes_of_system(K_r, M_r, None if below is not None else count)
     except SingularConfiguration as err:
         raise _mechanism(Z, K_r, solved.position) from err
     chosen = np.arange(min(count, len(frequencies)))

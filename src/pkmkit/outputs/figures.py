@@ -193,6 +193,24 @@ def parasitic_figure(workspace_map: WorkspaceMap) -> Figure:
     return fig
 
 
+def dynamic_stiffness_figure(dynamic_map, damping_text: str) -> Figure:
+    """The minimum dynamic stiffness at the tool (N/m) over a coarse workspace grid, one
+    panel per direction x, y, z (:mod:`pkmkit.analysis.dynamic_map`)."""
+    plt = _pyplot()
+    m = dynamic_map
+    fig, axes = plt.subplots(1, 3, figsize=(13.8, 5.0), layout="constrained", squeeze=False)
+    for k, (ax, axis) in enumerate(zip(axes[0], "xyz")):
+        draw_panel(fig, ax, m, m.values[..., k], f"min |1/H_{axis}{axis}|", "N/m", "", 0.0)
+    fig.suptitle(
+        f"{m.mechanism}: minimum dynamic stiffness at the tool ({m.model} model, "
+        f"{damping_text}; {len(m.u)} × {len(m.v)} points)",
+        fontsize=10,
+    )
+    handles = [h for h in legend_handles(m) if not h.get_label().startswith("flagged")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=8)
+    return fig
+
+
 def k_link_figure(
     mechanism: str,
     k_links: np.ndarray,

@@ -29,7 +29,7 @@ from ..spatial.pose import PoseInput
 from ..spatial.task_space import task_text
 from ..statics.result import DISPLAY_AXES, reported_quantity
 from .maps import WorkspaceMap, compute_map, save_map
-from .report_modes import write_frf, write_modes
+from .report_modes import write_dynamic_map, write_frf, write_modes
 from .report_page import MachineSection, index_html, save_figure
 from .tables import render_html, render_markdown, stiffness_table, table_json
 
@@ -182,7 +182,7 @@ def _write_into(
 
     bar = tqdm(
         total=(5 if html else 4) * len(designs)  # table, map, figures, sweep (and page)
-        + sum(getattr(d, "platform_mass", None) is not None for d in designs),  # response
+        + 2 * sum(getattr(d, "platform_mass", None) is not None for d in designs),  # dynamics
         unit="step",
         disable=not show_progress,
         bar_format="{desc:<22} {bar} {n_fmt}/{total_fmt} [{elapsed}]",
@@ -222,6 +222,8 @@ def _write_into(
             write_modes(section, folder, design, settings.k_link)
             with step(design.name, "frequency response"):
                 write_frf(section, folder, design, settings.k_link)
+            with step(design.name, "dynamic stiffness map"):
+                write_dynamic_map(section, folder, design, settings.k_link)
         if html:
             with step(design.name, "meshcat page"):
                 _page(section, folder, design, settings)

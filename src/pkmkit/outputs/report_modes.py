@@ -5,10 +5,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from ..analysis.modes import default_mode_model, natural_modes
 from .report_page import save_figure
 
-__all__ = ["write_frf", "write_modes"]
+__all__ = ["write_dynamic_map", "write_frf", "write_modes"]
 
 
 def write_frf(section, folder: Path, design, k_link: float | None) -> None:
@@ -25,6 +27,27 @@ def write_frf(section, folder: Path, design, k_link: float | None) -> None:
         folder / "frf.png",
         f"tool-point receptance at the reference pose (modal damping {response.damping_text}; "
         f"smallest dynamic stiffness {low:.4g} N/m)",
+    )
+
+
+def write_dynamic_map(section, folder: Path, design, k_link: float | None) -> None:
+    """``map_dynamic_stiffness.png``: the minimum dynamic stiffness at the tool over a
+    coarse grid of the workspace (:mod:`pkmkit.analysis.dynamic_map`)."""
+    from ..analysis.dynamic_map import dynamic_stiffness_map
+    from ..analysis.response import DEFAULT_DAMPING
+    from ..design.parts import mode_damping
+    from .figures import dynamic_stiffness_figure
+
+    found = dynamic_stiffness_map(design, k_link)
+    ratios = mode_damping(design, 12, DEFAULT_DAMPING)
+    low, high = min(ratios), max(ratios)
+    damping = f"ζ = {low:g}" if low == high else f"ζ = {low:g} … {high:g} (per mode)"
+    worst = float(np.nanmin(found.values)) if found.valid.any() else float("nan")
+    save_figure(
+        section,
+        dynamic_stiffness_figure(found, damping),
+        folder / "map_dynamic_stiffness.png",
+        f"minimum dynamic stiffness at the tool over the workspace (N/m; lowest {worst:.4g})",
     )
 
 
