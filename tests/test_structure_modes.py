@@ -276,3 +276,46 @@ def test_a_damping_table_sets_each_mode(tmp_path):
     with pytest.raises(pkmkit.InvalidDesign, match=r"damping\.ratio"):
         path.write_text(text + "\n[damping]\nratio = 1.5\n")
         pkmkit.load_design(path)
+
+
+def test_beam_shapes_pin_the_struts_at_their_joints():
+    """Each beam's nodes move as its element nodes' [θ; δ] say: at the U centre a strut
+    body starts from, every mode moves it by nothing (a U joint turns about its centre,
+    1e-12 of the largest motion); at the S centre a rod ends on, it moves with the
+    platform (δ + θ × (s − c)); and the struts' bending modes bow the middle most."""
+    design = pkmkit.load_design("stewart_beams")
+    found = structure_modes(design, count=12)
+    beams = {label: (points, moved) for label, points, moved in found.beams}
+    assert len(beams) == 12
+    largest = max(np.abs(moved).max() for _, moved in beams.values())
+    centre = found.pose.position
+    for leg in design.legs:
+        _, body = beams[f"{leg.name}.body"]
+        rod_points, rod = beams[f"{leg.name}.rod"]
+        assert np.abs(body[:, 0]).max() < 1e-12 * largest
+        theta, delta = found.shapes[:3], found.shapes[3:]
+        expected = delta + np.cross(theta.T, rod_points[-1] - centre).T
+        np.testing.assert_allclose(rod[:, -1], expected.T, atol=1e-12 * largest)
+    bending = int(np.argmax(found.platform_share < 0.01))  # the first strut mode
+    middle = np.abs(beams["leg1.rod"][1][bending, 0]).max()
+    assert middle > np.abs(beams["leg1.rod"][1][bending, -1]).max()
+
+
+def test_show_mode_bends_the_beams(tmp_path, capsys):
+    """`show --mode N` on a design with beams animates the whole structure: it says so,
+    and the magnified frames reach the amplitude on the largest node motion."""
+    from pkmkit.cli import main
+    from pkmkit.outputs.mode_animation import AMPLITUDE, structure_mode_frames
+
+    page = tmp_path / "mode.html"
+    assert main(["show", "stewart_beams", "--mode", "7", "--html", str(page)]) == 0
+    assert "(the whole structure)" in capsys.readouterr().out
+    design = pkmkit.load_design("stewart_beams")
+    found = structure_modes(design, count=12)
+    assert f"centre lines in mode 7 ({found.frequencies[6]:.4g} Hz)" in page.read_text("utf-8")
+    _, lines, _ = structure_mode_frames(design.task_coordinates, found, 7, frames=8)
+    rest = {label: points for label, points, _ in found.beams}
+    reach = max(np.abs(lines[2][label] - rest[label]).max() for label in rest)  # sin = 1
+    size = float(np.linalg.norm(found.pose.position))
+    assert reach == pytest.approx(AMPLITUDE * size, rel=1e-9)
+    assert main(["show", "stewart_beams", "--mode", "0", "--html", str(page)]) == 2

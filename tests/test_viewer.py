@@ -298,17 +298,27 @@ def test_show_on_arms_and_imports_cli(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_show_animates_a_mode(tmp_path, capsys):
-    """`show --mode N` animates natural mode N about the pose: its frames follow the mode
-    shape with the largest excursion the amplitude asked for."""
+    """`show --mode N` on a design without beams animates the rigid platform's mode N
+    about the pose: its frames follow the mode shape with the largest excursion the
+    amplitude asked for (a design with beams animates its whole structure:
+    tests/test_structure_modes.py)."""
     import pkmkit
     from pkmkit.analysis.modes import natural_modes
     from pkmkit.outputs.scenes import mode_path
     from pkmkit.spatial.pose import Pose, rotation_log
 
+    design_file = tmp_path / "stewart_mass.toml"
+    mass = (pkmkit.design.models_dir() / "stewart_beams.toml").read_text().split("[platform_mass]")
+    design_file.write_text(
+        (pkmkit.design.models_dir() / "stewart.toml").read_text()
+        + "\n[platform_mass]"
+        + mass[1].split("\n[")[0]
+    )
     page = tmp_path / "mode.html"
-    assert main(["show", "stewart_beams", "--mode", "2", "--html", str(page)]) == 0
-    assert "mode 2:" in capsys.readouterr().out and page.stat().st_size > 500_000
-    design = pkmkit.load_design("stewart_beams")
+    assert main(["show", str(design_file), "--mode", "2", "--html", str(page)]) == 0
+    out = capsys.readouterr().out
+    assert "mode 2:" in out and "(the rigid platform)" in out and page.stat().st_size > 500_000
+    design = pkmkit.load_design(design_file)
     modes = natural_modes(design)
     path = mode_path(design, modes, 1, amplitude=0.02, frames=8)
     reference = Pose.from_xyz_rpy(*modes.task)
@@ -320,7 +330,7 @@ def test_show_animates_a_mode(tmp_path, capsys):
     shape = modes.shapes[:, 0]
     np.testing.assert_allclose(np.cross(turned, shape[:3]), 0.0, atol=1e-9)
     for command in (["--mode", "7"], ["--mode", "1", "--animate"]):
-        assert main(["show", "stewart_beams", *command, "--html", str(tmp_path / "x.html")]) == 2
+        assert main(["show", str(design_file), *command, "--html", str(tmp_path / "x.html")]) == 2
         assert capsys.readouterr().err.count("\n") == 1
 
 

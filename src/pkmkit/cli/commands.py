@@ -358,6 +358,29 @@ def cmd_show(args: argparse.Namespace) -> None:
         _show(viewer, task, k_link, args)
 
 
+def _show_mode(viewer, task, k_link: float | None, args) -> None:
+    """``show --mode N``: the whole structure's mode where the design has beams (beams
+    bend, legs move), else the rigid platform's on the machine's stiffness."""
+    from ..analysis.modes import default_mode_model
+
+    if default_mode_model(viewer.design) == "structure":
+        from ..msa.structure import structure_modes
+        from ..outputs.mode_animation import animate_structure_mode
+
+        count = max(12, args.mode) if isinstance(args.mode, int) else 12
+        found = structure_modes(viewer.design, task, k_link, count=min(count, 1000))
+        frames = animate_structure_mode(viewer, found, args.mode, fps=args.fps)
+        frequency, what = found.frequencies[args.mode - 1], "the whole structure"
+    else:
+        from ..analysis.modes import natural_modes
+        from ..outputs.scenes import mode_path
+
+        modes = natural_modes(viewer.design, task, k_link)
+        frames = viewer.animate(mode_path(viewer.design, modes, args.mode), fps=args.fps)
+        frequency, what = modes.frequencies[args.mode - 1], "the rigid platform"
+    print(f"mode {args.mode}: {frequency:.4g} Hz ({what}), {frames} frames (amplitude exaggerated)")
+
+
 def _show(viewer, task, k_link: float | None, args) -> None:
 
     joints = args.joints
@@ -377,13 +400,7 @@ def _show(viewer, task, k_link: float | None, args) -> None:
         frames = viewer.animate(viewer.scene.path(), fps=args.fps)
         print(f"animation: {frames} frames along the workspace")
     if args.mode is not None:
-        from ..analysis.modes import natural_modes
-        from ..outputs.scenes import mode_path
-
-        modes = natural_modes(viewer.design, task, k_link)
-        frames = viewer.animate(mode_path(viewer.design, modes, args.mode), fps=args.fps)
-        frequency = modes.frequencies[args.mode - 1]
-        print(f"mode {args.mode}: {frequency:.4g} Hz, {frames} frames (amplitude exaggerated)")
+        _show_mode(viewer, task, k_link, args)
     if args.html is not None:
         print(viewer.save_html(args.html, force=args.force))
         return

@@ -41,6 +41,8 @@ class Assembly:
         elements: Beam elements per beam (1 for statics: a beam element is exact there).
         masses: Whether to assemble the beams' consistent masses.
         labels: For each mass block, the part it belongs to (``leg1.body``, ``platform``).
+        beam_nodes: For each beam, its label, its nodes from start to end (None: the
+            base) and their points (m, world), for drawing its deformed shape.
     """
 
     def __init__(self, elements: int = 1, masses: bool = False) -> None:
@@ -50,6 +52,7 @@ class Assembly:
         self.constraints: list[tuple[list[int], np.ndarray]] = []
         self.masses: list[tuple[list[int], np.ndarray]] = []
         self.labels: list[str] = []
+        self.beam_nodes: list[tuple[str, list[int | None], np.ndarray]] = []
 
     def rigid_body(self, node: int, spatial_inertia: np.ndarray, label: str) -> None:
         """A rigid body's spatial inertia (6×6, book order, at the platform centre) on
@@ -100,6 +103,7 @@ class Assembly:
         rotate = np.kron(np.eye(2), axes.T)  # world → local, for θ and δ
         points = [start + (end - start) * k / n for k in range(n + 1)]
         nodes = [a, *[self.node() for _ in range(n - 1)], b]
+        self.beam_nodes.append((label, nodes, np.array(points)))
         for k in range(n):
             maps = [rotate @ twist_transfer(p - centre) for p in points[k : k + 2]]
             T = np.zeros((12, 12))

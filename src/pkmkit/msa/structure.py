@@ -65,6 +65,9 @@ class StructureModes:
         reduced: The modes in the constrained coordinates y (columns), the reduced
             stiffness and mass matrices, and the platform's rows of the basis Z
             (:func:`reduced_system`): for checks and the frequency response.
+        beams: For each beam, its label, its nodes' points at the pose (k × 3, m,
+            world) and their translations in each mode (modes × k × 3, m per √kg):
+            the deformed shape that ``show --mode`` draws.
     """
 
     mechanism: str
@@ -76,6 +79,7 @@ class StructureModes:
     dominant: tuple[str, ...]
     masses: tuple[tuple[str, float], ...]
     reduced: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+    beams: tuple[tuple[str, np.ndarray, np.ndarray], ...] = ()
 
     def static_compliance(self) -> np.ndarray:
         """The structure's compliance at the platform centre (6×6, book order)."""
@@ -220,7 +224,23 @@ def structure_modes(
         dominant,
         declared_masses(design, leg_masses),
         (shapes[:, chosen], K_r, M_r, Z[:6]),
+        _beam_shapes(assembly, modes, solved.position),
     )
+
+
+def _beam_shapes(assembly: Assembly, modes: np.ndarray, centre: np.ndarray) -> tuple:
+    """Each beam's node points and their translations per mode: a node's [θ; δ] (at
+    the platform centre) moves its point x by δ + θ × (x − c)."""
+    out = []
+    for label, nodes, points in assembly.beam_nodes:
+        moved = np.zeros((modes.shape[1], len(points), 3))
+        for k, (node, point) in enumerate(zip(nodes, points)):
+            if node is None:  # the base does not move
+                continue
+            theta, delta = modes[6 * node : 6 * node + 3], modes[6 * node + 3 : 6 * node + 6]
+            moved[:, k] = (delta + np.cross(theta.T, point - centre).T).T
+        out.append((label, points, moved))
+    return tuple(out)
 
 
 def _part_energies(assembly: Assembly, modes: np.ndarray) -> dict[str, np.ndarray]:

@@ -1,0 +1,116 @@
+"""``show --mode N`` on the whole structure: the machine posed by the mode's platform
+motion (its legs follow by the loop closures) and every beam's deformed centre line,
+drawn as a chain of thin cylinders through its element nodes, both swept through one
+period of the mode (:class:`~pkmkit.msa.structure.StructureModes`), magnified.
+
+The magnification makes the largest translation of any node ``amplitude`` times the
+machine's size, or the platform's largest rotation ``amplitude`` rad, whichever comes
+first; the page says so.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import InvalidParameter, PkmError
+from ..spatial.task_space import task_values
+from .viewer import _on_top, _placement, _rotation_onto
+
+__all__ = ["animate_structure_mode", "structure_mode_frames"]
+
+_BEAM_COLOUR = 0xFF7F0E
+_Y = np.array([0.0, 1.0, 0.0])
+
+
+AMPLITUDE = 0.08
+"""The largest drawn excursion, as a share of the machine's size (or in rad): a beam's
+bending must show beside the drawn struts."""
+
+
+def structure_mode_frames(
+    names: tuple[str, ...], found, number: int, amplitude: float = AMPLITUDE, frames: int = 40
+):
+    """The platform poses (the task coordinates ``names``) and each beam's node points
+    (label → k × 3, m, world) through one period of mode ``number`` (1 = lowest) of
+    ``found``, and the magnification (m per m/√kg of the unit-modal-mass shape).
+
+    Raises:
+        InvalidParameter: for a mode that was not computed.
+    """
+    count = len(found.frequencies)
+    if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= count:
+        raise InvalidParameter("mode", number, f"the machine has modes 1 … {count} here")
+    k = number - 1
+    shape, reference = found.shapes[:, k], found.pose
+    size = max(float(np.linalg.norm(reference.position)), 1e-3)
+    largest = max(
+        [np.abs(shape[3:]).max(), *(np.abs(moved[k]).max() for _, _, moved in found.beams)]
+    )
+    scale = amplitude / max(np.abs(shape[:3]).max(), largest / size, 1e-300)
+    poses, lines = [], []
+    for t in np.linspace(0.0, 2 * np.pi, frames, endpoint=False):
+        factor = scale * np.sin(t)
+        moved = reference.moved(factor * shape)
+        poses.append(moved.xyz_rpy() if len(names) == 6 else task_values(moved, names))
+        lines.append({label: points + factor * shifts[k] for label, points, shifts in found.beams})
+    return poses, lines, scale
+
+
+def animate_structure_mode(viewer, found, number: int, fps: float = 20.0) -> int:
+    """Add mode ``number`` of ``found`` to ``viewer`` (:class:`pkmkit.outputs.viewer.Viewer`)
+    as an animation of the posed machine and its beams' centre lines; return the
+    frames kept (poses the loops cannot close are skipped)."""
+    import meshcat.animation
+    import meshcat.geometry as geometry
+    import pinocchio as pin
+
+    poses, lines, scale = structure_mode_frames(viewer.design.task_coordinates, found, number)
+    size = max(float(np.linalg.norm(found.pose.position)), 1e-3)
+    radius = 0.008 * size
+    material = _on_top(geometry, _BEAM_COLOUR)  # over the struts' own (rigid) drawing
+    for label, points in lines[0].items():
+        for e in range(len(points) - 1):
+            viewer.viewer[f"structure/{label}/{e}"].set_object(
+                geometry.Cylinder(1.0, radius), material
+            )
+    model, data = viewer.scene.model, viewer.scene.data
+    visual_model = viewer.visualizer.visual_model
+    visual_data = visual_model.createData()
+    animation = meshcat.animation.Animation(default_framerate=fps)
+    kept = 0
+    for pose, beams in zip(poses, lines):
+        try:
+            q = viewer.configuration(pose)
+        except PkmError:
+            continue
+        pin.forwardKinematics(model, data, q)
+        pin.updateGeometryPlacements(model, data, visual_model, visual_data)
+        with animation.at_frame(viewer.viewer, kept) as frame:
+            for geometry_object, placement in zip(visual_model.geometryObjects, visual_data.oMg):
+                name = viewer.visualizer.getViewerNodeName(geometry_object, pin.GeometryType.VISUAL)
+                frame[name].set_transform(placement.homogeneous)
+            for label, points in beams.items():
+                for e in range(len(points) - 1):
+                    frame[f"structure/{label}/{e}"].set_transform(
+                        segment_transform(points[e], points[e + 1])
+                    )
+        kept += 1
+    viewer.viewer.set_animation(animation, play=True, repetitions=0)
+    viewer.notes.append(
+        f"orange: the beams' centre lines in mode {number} "
+        f"({found.frequencies[number - 1]:.4g} Hz), the whole structure's mode drawn "
+        f"×{scale:.3g} (m per m/√kg of the unit-modal-mass shape)"
+    )
+    viewer.legend.append(((1.0, 0.5, 0.05), "beams' deformed centre lines (magnified)"))
+    return kept
+
+
+def segment_transform(start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """The 4×4 transform that takes meshcat's unit cylinder (along y, centred) onto the
+    segment from ``start`` to ``end``."""
+    axis = end - start
+    length = float(np.linalg.norm(axis))
+    direction = axis / length if length > 0 else _Y
+    transform = _placement(_rotation_onto(_Y, direction), 0.5 * (start + end))
+    transform[:3, :3] = transform[:3, :3] @ np.diag([1.0, length, 1.0])
+    return transform
