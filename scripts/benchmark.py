@@ -4,7 +4,8 @@ All in one process and one run: (a) a per-pose loop over the analytic model, (b)
 batched analytic route, (c) the Pinocchio route (batched over poses), on the same random
 reachable poses; then a 10⁶-pose workspace map in chunks, with its peak memory; then the Stewart
 platform's compiled chain kernel; then a design study's sweep on a local Dask cluster of
-one and of two workers; then every bundled machine (scripts/benchmark_machines.py). Each
+one and of two workers; then every bundled machine (scripts/benchmark_machines.py), and the first calls of a
+fresh process, cold and warm (scripts/first_calls.py). Each
 route's results are checked against the single-pose analytic results first.
 
 Usage: python scripts/benchmark.py [--poses 10000] [--map-poses 1000000] [--json FILE]
@@ -185,6 +186,15 @@ def main() -> None:
 
     figures["rus6_profile"] = profile(20_000 if args.quick else 200_000, repeat)
     figures["study"] = study_rates(args.study, args.quick)
+    if not args.quick:  # fresh processes, caches emptied: scripts/first_calls.py
+        from first_calls import first_calls
+
+        figures["first_calls"] = first_calls()
+        for what, row in figures["first_calls"]["kernels"].items():
+            print(
+                f"  first batch of the {what} kernel: cold {row['cold_s']:.1f} s, warm "
+                f"{row['warm_s']:.1f} s"
+            )
     print(
         f"  design study {figures['study']['name']} ({figures['study']['designs']} designs × "
         f"{figures['study']['poses_per_design']} poses, local Dask cluster, wall time with "

@@ -1,5 +1,5 @@
 """Profile the compiled rus6 kernel: its arithmetic per pose, the time of its parts, and
-how far it is from the machine's limit.
+how far it is from the machine's limits, measured (scripts/machine_rates.py).
 
 It times, in one run on the same reachable poses: the whole kernel
 (:func:`pkmkit.batch.kernel.kernel_evaluate`); the 6×6 inverse alone
@@ -62,14 +62,10 @@ def _best(function, seconds: float = 5.0) -> float:
     return timed(function, seconds)[0]
 
 
-SCALAR_FLOPS_PER_CYCLE = 2.0
-"""What scalar (not vectorised) code sustains per core and cycle at best: one fused
-multiply-add issue, i.e. 2 flops; the kernel's loops are scalar."""
-
-
 def profile(poses: int = 200_000, seconds: float = 5.0) -> dict:
-    """The figures of the module docstring, and the scalar limit (poses/s) of this
-    machine: its cores × clock × :data:`SCALAR_FLOPS_PER_CYCLE` / flops per pose."""
+    """The figures of the module docstring, and the kernel's share of this machine's
+    measured scalar and SIMD rates (scripts/machine_rates.py), with the poses/s that
+    each rate would give at the kernel's flops per pose."""
     design = pkmkit.load_design("rus6")
     rng = np.random.default_rng(5)
     tasks = np.zeros((poses, 6))
@@ -96,24 +92,14 @@ def profile(poses: int = 200_000, seconds: float = 5.0) -> dict:
         "share_inverse": inverse / whole,
         "share_results": results / whole,
     }
-    clock = _clock_hz()
-    if clock:
-        limit = figures["threads"] * clock * SCALAR_FLOPS_PER_CYCLE / flops
-        figures.update(clock_ghz=clock / 1e9, scalar_limit_poses_per_s=limit)
-        figures["fraction_of_limit"] = figures["poses_per_s"] / limit
+    from machine_rates import machine_rates
+
+    rates = machine_rates(min(seconds, 1.0) or 0.3)
+    figures.update(rates)
+    for kind in ("scalar", "simd"):
+        figures[f"{kind}_limit_poses_per_s"] = rates[f"{kind}_gflops"] * 1e9 / flops
+        figures[f"share_of_{kind}"] = figures["gflops"] / rates[f"{kind}_gflops"]
     return figures
-
-
-def _clock_hz() -> float | None:
-    """The CPU clock from /proc/cpuinfo (Linux), or None."""
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as info:
-            for line in info:
-                if line.startswith("cpu MHz"):
-                    return float(line.split(":")[1]) * 1e6
-    except OSError:
-        return None
-    return None
 
 
 def main() -> None:
@@ -134,12 +120,11 @@ def main() -> None:
         f"  measured alone: the 6×6 inverses {100 * figures['share_inverse']:.0f} % of the "
         f"kernel's time, building K and C {100 * figures['share_results']:.0f} %"
     )
-    if "fraction_of_limit" in figures:
-        print(
-            f"  scalar limit at {figures['clock_ghz']:.2f} GHz: "
-            f"{figures['scalar_limit_poses_per_s']:,.0f} poses/s; measured "
-            f"{100 * figures['fraction_of_limit']:.0f} % of it"
-        )
+    print(
+        f"  this machine, measured: scalar FMA chains {figures['scalar_gflops']:.1f} GFlop/s "
+        f"(the kernel reaches {100 * figures['share_of_scalar']:.0f} %), SIMD lanes "
+        f"{figures['simd_gflops']:.1f} GFlop/s ({100 * figures['share_of_simd']:.0f} %)"
+    )
     from benchmark_machines import write_json
 
     write_json(args.json, figures)

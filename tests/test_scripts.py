@@ -11,6 +11,8 @@ import pytest
 SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
 ARGUMENTS = {
     "table_6_1.py": [],
+    "first_calls.py": ["--quick"],
+    "machine_rates.py": ["--seconds", "0.2"],
     "compare_routes.py": ["--poses", "2"],
     "generate_models.py": ["--out", "{tmp}"],
     "benchmark.py": ["--poses", "200", "--map-poses", "2000", "--quick"],

@@ -209,7 +209,7 @@ def _poses(
                 C[p, r, c] = 0.5 * (inv6[r, c] + inv6[c, r])
 
 
-_poses_compiled = kernel(_poses)
+_poses_compiled = kernel(_poses, "chain", 9.0)
 """The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
 :mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 

@@ -119,7 +119,7 @@ def _poses(
             mark_failed(status, K, C, p, NOT_FINITE, True)
 
 
-_poses_compiled = kernel(_poses)
+_poses_compiled = kernel(_poses, "six-leg R-U-S", 5.0)
 """The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
 :mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 

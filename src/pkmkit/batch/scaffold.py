@@ -16,8 +16,10 @@ the names, not the numbers.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -32,6 +34,7 @@ __all__ = [
     "NEWTON_ITERATIONS",
     "NEWTON_TOLERANCE",
     "SMALL_BATCH",
+    "announce_compile",
     "kernel",
     "mark_failed",
     "run_in_threads",
@@ -66,12 +69,40 @@ THREADED_BATCH = 256
 _POOL: list[ThreadPoolExecutor] = []
 
 
-def kernel(function: Callable[..., Any]) -> Callable[..., Any]:
+COMPILE_SECONDS: dict[str, float] = {}
+"""Each kernel's cold compile (s), measured on a 2-core x86_64 machine
+(``scripts/first_calls.py``), for the one line that says a compile is under way."""
+
+
+def kernel(function: Callable[..., Any], what: str = "", seconds: float = 0.0):
     """``function(lo, hi, *arrays)`` compiled by numba with :data:`KERNEL_FLAGS` on
-    first use (plain Python without numba)."""
+    first use (plain Python without numba); ``what`` names it and ``seconds`` is its
+    cold compile's length, for :func:`announce_compile`."""
     if numba is None:  # pragma: no cover
         return function
-    return numba.njit(**KERNEL_FLAGS)(function)
+    compiled = numba.njit(**KERNEL_FLAGS)(function)
+    compiled.pkmkit_what, COMPILE_SECONDS[what] = what, seconds
+    return compiled
+
+
+def announce_compile(compiled: Any) -> None:
+    """Where ``compiled`` has neither a compiled version in this process nor one in
+    numba's on-disk cache, say so in one line on stderr (to a terminal only: a user
+    waits; a pipe or a test reads its output whole)."""
+    if not sys.stderr.isatty() or getattr(compiled, "signatures", [None]):
+        return
+    try:
+        cached = Path(compiled._cache._cache_file._index_path).exists()
+    except (AttributeError, OSError):  # numba's cache layout is its own
+        return
+    if not cached:
+        what = getattr(compiled, "pkmkit_what", "batch")
+        print(
+            f"pkmkit: compiling the {what} kernel, once (numba caches it on disk): "
+            f"about {COMPILE_SECONDS.get(what, 10.0):.0f} s",
+            file=sys.stderr,
+            flush=True,
+        )
 
 
 def run_in_threads(poses: Callable[..., Any], N: int, *arrays: Any) -> None:
@@ -79,6 +110,7 @@ def run_in_threads(poses: Callable[..., Any], N: int, *arrays: Any) -> None:
     (8 per thread, for load balance) on numba's number of threads
     (``NUMBA_NUM_THREADS``), or on this thread for fewer than :data:`THREADED_BATCH`
     poses. A chunk's error is raised here."""
+    announce_compile(poses)
     threads = numba.get_num_threads() if numba is not None else 1
     if threads == 1 or N < THREADED_BATCH:
         poses(0, N, *arrays)
