@@ -64,7 +64,7 @@ def tables(figures: dict) -> str:
         )
         lines.append(f"| {name} | {' | '.join(cells)} | {ratio} |")
     profile = figures.get("rus6_profile")
-    if profile and "fraction_of_limit" in profile:
+    if profile and "share_of_scalar" in profile:
         lines += [
             "",
             f"The rus6 kernel (`scripts/profile_kernel.py`, {profile['poses']:,} poses on "
@@ -72,11 +72,29 @@ def tables(figures: dict) -> str:
             f"{_n(profile['poses_per_s'])} poses/s = {profile['gflops']:.1f} GFlop/s, writing "
             f"{profile['write_gb_per_s']:.1f} GB/s (K and C). Alone, its 6×6 inverses take "
             f"{100 * profile['share_inverse']:.0f} % of its time and building K and C "
-            f"{100 * profile['share_results']:.0f} %. Scalar code sustains at most 2 flops "
-            f"per cycle and core: at {profile['clock_ghz']:.2f} GHz the limit is "
-            f"{_n(profile['scalar_limit_poses_per_s'])} poses/s, of which the kernel reaches "
-            f"{100 * profile['fraction_of_limit']:.0f} %. Memory is not the bound; going "
-            "further needs the poses vectorised across SIMD lanes.",
+            f"{100 * profile['share_results']:.0f} %. This machine, measured on the same "
+            f"threads (`scripts/machine_rates.py`): twelve independent scalar FMA chains "
+            f"{profile['scalar_gflops']:.1f} GFlop/s, the same across SIMD lanes "
+            f"{profile['simd_gflops']:.1f} GFlop/s; the kernel reaches "
+            f"{100 * profile['share_of_scalar']:.0f} % of the first and "
+            f"{100 * profile['share_of_simd']:.0f} % of the second.",
+        ]
+    calls = figures.get("first_calls")
+    if calls:
+        lines += [
+            "",
+            "First calls in a fresh process (`scripts/first_calls.py`, best of fresh "
+            "processes): each kernel's first batch with numba's cache emptied (the compile) "
+            "and with the cache it left, and commands a user types first:",
+            "",
+            "| kernel (design) | cold | warm |",
+            "|---|---:|---:|",
+            *(
+                f"| {what} ({row['design']}) | {row['cold_s']:.1f} s | {row['warm_s']:.1f} s |"
+                for what, row in calls["kernels"].items()
+            ),
+            "",
+            *(f"- `{label}`: {row['best_s']:.2f} s" for label, row in calls["commands"].items()),
         ]
     study = figures.get("study")
     if study:

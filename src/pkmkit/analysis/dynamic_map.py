@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..design.base import Design
-from ..errors import FreeMotion, JointOutOfRange, SingularConfiguration, UnreachablePose
-from ..statics.result import FREE_MOTION, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
+from ..errors import SingularConfiguration, UnreachablePose
+from ..statics.result import OK, refusal_status
 from .frf import AXES
 from .response import frequency_response
 from .workspace import workspace_grid
@@ -96,17 +96,8 @@ def dynamic_stiffness_map(
     for row, task in enumerate(tasks):
         try:
             response = frequency_response(design, task, k_link, damping, points=points)
-        except FreeMotion:
-            status[row] = FREE_MOTION
-            continue
-        except SingularConfiguration:
-            status[row] = SINGULAR
-            continue
-        except JointOutOfRange:
-            status[row] = OUT_OF_RANGE
-            continue
-        except UnreachablePose:
-            status[row] = UNREACHABLE
+        except (SingularConfiguration, UnreachablePose) as err:
+            status[row] = refusal_status(err)
             continue
         model = response.model
         minimum = response.minimum_dynamic_stiffness()

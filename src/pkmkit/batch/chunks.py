@@ -15,22 +15,8 @@ from typing import Any, Literal
 import numpy as np
 
 from ..core.progress import progress
-from ..errors import (
-    FreeMotion,
-    InvalidParameter,
-    JointOutOfRange,
-    SingularConfiguration,
-    UnreachablePose,
-)
-from ..statics.result import (
-    FREE_MOTION,
-    NOT_FINITE,
-    OK,
-    OUT_OF_RANGE,
-    SINGULAR,
-    UNREACHABLE,
-    BatchResult,
-)
+from ..errors import InvalidParameter, SingularConfiguration, UnreachablePose
+from ..statics.result import NOT_FINITE, OK, UNREACHABLE, BatchResult, refusal_status
 
 __all__ = [
     "ENGINES",
@@ -155,15 +141,10 @@ def pose_by_pose(single: Callable[[Any, np.ndarray, float | None], Any]) -> Eval
         for row, task in enumerate(tasks):
             try:
                 result = single(design, task, k_link)
-            except SingularConfiguration as err:
-                code = FREE_MOTION if isinstance(err, FreeMotion) else SINGULAR
-                status[row], condition[row] = code, err.condition_number
-                continue
-            except JointOutOfRange:
-                status[row] = OUT_OF_RANGE
-                continue
-            except UnreachablePose:
-                status[row] = UNREACHABLE
+            except (SingularConfiguration, UnreachablePose) as err:
+                status[row] = refusal_status(err)
+                if isinstance(err, SingularConfiguration):
+                    condition[row] = err.condition_number
                 continue
             if result.stiffness is not None:
                 K[row] = result.stiffness

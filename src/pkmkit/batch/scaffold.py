@@ -16,6 +16,7 @@ the names, not the numbers.
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -67,6 +68,7 @@ THREADED_BATCH = 256
 """Poses below which a kernel runs on the calling thread alone."""
 
 _POOL: list[ThreadPoolExecutor] = []
+os.register_at_fork(after_in_child=_POOL.clear)  # a forked child has none of its threads
 
 
 COMPILE_SECONDS: dict[str, float] = {}

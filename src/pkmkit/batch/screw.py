@@ -11,10 +11,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..design.chain import ChainDesign
-from ..errors import FreeMotion, SingularConfiguration
+from ..errors import SingularConfiguration
 from ..kinematics.chains import close_chains
 from ..statics.kinetostatics import leg_terms, machine_stiffness
-from ..statics.result import FREE_MOTION, OUT_OF_RANGE, SINGULAR, UNREACHABLE
+from ..statics.result import OUT_OF_RANGE, UNREACHABLE, refusal_status
 
 __all__ = ["screw_evaluate"]
 
@@ -35,8 +35,7 @@ def screw_evaluate(design: ChainDesign, tasks: np.ndarray, k_link: float | None,
                 design, leg_terms(design, [J[row] for J in solution.jacobians], k_link), limit
             )
         except SingularConfiguration as err:
-            code = FREE_MOTION if isinstance(err, FreeMotion) else SINGULAR
-            status[row], condition[row] = code, err.condition_number
+            status[row], condition[row] = refusal_status(err), err.condition_number
             continue
         if K_row is None:
             rigid = True

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import InvalidParameter, PkmError
+from ..errors import InvalidParameter
 from ..spatial.task_space import task_values
 from .viewer import _on_top, _placement, _rotation_onto
 
@@ -60,9 +60,7 @@ def animate_structure_mode(viewer, found, number: int, fps: float = 20.0) -> int
     """Add mode ``number`` of ``found`` to ``viewer`` (:class:`pkmkit.outputs.viewer.Viewer`)
     as an animation of the posed machine and its beams' centre lines; return the
     frames kept (poses the loops cannot close are skipped)."""
-    import meshcat.animation
     import meshcat.geometry as geometry
-    import pinocchio as pin
 
     poses, lines, scale = structure_mode_frames(viewer.design.task_coordinates, found, number)
     size = max(float(np.linalg.norm(found.pose.position)), 1e-3)
@@ -73,29 +71,15 @@ def animate_structure_mode(viewer, found, number: int, fps: float = 20.0) -> int
             viewer.viewer[f"structure/{label}/{e}"].set_object(
                 geometry.Cylinder(1.0, radius), material
             )
-    model, data = viewer.scene.model, viewer.scene.data
-    visual_model = viewer.visualizer.visual_model
-    visual_data = visual_model.createData()
-    animation = meshcat.animation.Animation(default_framerate=fps)
-    kept = 0
-    for pose, beams in zip(poses, lines):
-        try:
-            q = viewer.configuration(pose)
-        except PkmError:
-            continue
-        pin.forwardKinematics(model, data, q)
-        pin.updateGeometryPlacements(model, data, visual_model, visual_data)
-        with animation.at_frame(viewer.viewer, kept) as frame:
-            for geometry_object, placement in zip(visual_model.geometryObjects, visual_data.oMg):
-                name = viewer.visualizer.getViewerNodeName(geometry_object, pin.GeometryType.VISUAL)
-                frame[name].set_transform(placement.homogeneous)
-            for label, points in beams.items():
-                for e in range(len(points) - 1):
-                    frame[f"structure/{label}/{e}"].set_transform(
-                        segment_transform(points[e], points[e + 1])
-                    )
-        kept += 1
-    viewer.viewer.set_animation(animation, play=True, repetitions=0)
+
+    def beams(frame, i: int) -> None:
+        for label, points in lines[i].items():
+            for e in range(len(points) - 1):
+                frame[f"structure/{label}/{e}"].set_transform(
+                    segment_transform(points[e], points[e + 1])
+                )
+
+    kept = viewer.animate(poses, fps, beams)
     viewer.notes.append(
         f"orange: the beams' centre lines in mode {number} "
         f"({found.frequencies[number - 1]:.4g} Hz), the whole structure's mode drawn "

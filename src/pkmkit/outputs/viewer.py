@@ -20,8 +20,9 @@ import signal
 import subprocess
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
@@ -378,10 +379,16 @@ class MachineViewer:
         names = getattr(self.design, "task_coordinates", ("x", "y", "z", "roll", "pitch", "yaw"))
         return task_text(names, values)
 
-    def animate(self, path: Sequence[PoseInput], fps: float = 20.0) -> int:
+    def animate(
+        self,
+        path: Sequence[PoseInput],
+        fps: float = 20.0,
+        also: Callable[[Any, int], None] | None = None,
+    ) -> int:
         """Sweep the machine along ``path`` as a meshcat animation; return frames kept.
 
-        Poses that cannot be reached are skipped.
+        Poses that cannot be reached are skipped. ``also(frame, i)`` adds to the frame
+        of the path's pose ``i`` what else moves (a beam's deformed centre line).
         """
         import meshcat.animation
 
@@ -390,7 +397,7 @@ class MachineViewer:
         visual_model = self.visualizer.visual_model
         visual_data = visual_model.createData()
         kept = 0
-        for pose in path:
+        for i, pose in enumerate(path):
             try:
                 q = self.configuration(pose)
             except PkmError:
@@ -405,6 +412,8 @@ class MachineViewer:
                         geometry_object, pin.GeometryType.VISUAL
                     )
                     frame[name].set_transform(placement.homogeneous)
+                if also is not None:
+                    also(frame, i)
             kept += 1
         self.viewer.set_animation(animation, play=True, repetitions=0)
         return kept

@@ -12,7 +12,13 @@ from typing import Literal
 import numpy as np
 
 from ..core.validate import check_option
-from ..errors import NumericalFailure
+from ..errors import (
+    FreeMotion,
+    JointOutOfRange,
+    NumericalFailure,
+    SingularConfiguration,
+    UnreachablePose,
+)
 from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES, Pose, reorder
 from ..spatial.reference_point import compliance_at, stiffness_at
 
@@ -33,6 +39,7 @@ __all__ = [
     "StiffnessResult",
     "diagonal_in",
     "near_singular",
+    "refusal_status",
     "reported_quantity",
 ]
 
@@ -55,6 +62,20 @@ STATUS_NAMES = {
     OUT_OF_RANGE: "out of range",
     FREE_MOTION: "free motion",
 }
+
+
+def refusal_status(err: Exception) -> int | None:
+    """The status code of a pose that a single-pose route refused with ``err``, or None
+    for an error that is not a pose's refusal."""
+    if isinstance(err, FreeMotion):
+        return FREE_MOTION
+    if isinstance(err, SingularConfiguration):
+        return SINGULAR
+    if isinstance(err, JointOutOfRange):
+        return OUT_OF_RANGE
+    if isinstance(err, UnreachablePose):
+        return UNREACHABLE
+    return None
 
 
 def reported_quantity(has_passive_leg: bool) -> Quantity:
