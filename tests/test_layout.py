@@ -114,6 +114,7 @@ DOCUMENTED = (
     "pkmkit.analysis.deflection",
     "pkmkit.analysis.indices",
     "pkmkit.analysis.modes",
+    "pkmkit.analysis.dynamic_map",
     "pkmkit.analysis.loaded",
     "pkmkit.analysis.workspace",
     "pkmkit.batch",

@@ -64,18 +64,18 @@ STATUS_NAMES = {
 }
 
 
-def refusal_status(err: Exception) -> int | None:
-    """The status code of a pose that a single-pose route refused with ``err``, or None
-    for an error that is not a pose's refusal."""
+def refusal_status(err: SingularConfiguration | UnreachablePose) -> int:
+    """The status code of a pose that a single-pose route refused with ``err``:
+    :data:`FREE_MOTION`, :data:`SINGULAR`, :data:`OUT_OF_RANGE` or :data:`UNREACHABLE`.
+
+    Args:
+        err: The refusal.
+    """
     if isinstance(err, FreeMotion):
         return FREE_MOTION
     if isinstance(err, SingularConfiguration):
         return SINGULAR
-    if isinstance(err, JointOutOfRange):
-        return OUT_OF_RANGE
-    if isinstance(err, UnreachablePose):
-        return UNREACHABLE
-    return None
+    return OUT_OF_RANGE if isinstance(err, JointOutOfRange) else UNREACHABLE
 
 
 def reported_quantity(has_passive_leg: bool) -> Quantity:
