@@ -23,7 +23,9 @@ class _Terminal(io.StringIO):
 
 def _fake(index, signatures=()):
     cache = types.SimpleNamespace(_cache_file=types.SimpleNamespace(_index_path=str(index)))
-    return types.SimpleNamespace(signatures=list(signatures), _cache=cache, pkmkit_what="chain")
+    return types.SimpleNamespace(
+        signatures=list(signatures), _cache=cache, pkmkit_what="chain", pkmkit_seconds=9.0
+    )
 
 
 def test_a_compile_is_announced_once_to_a_terminal(tmp_path, monkeypatch):

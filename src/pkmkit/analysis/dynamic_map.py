@@ -40,6 +40,8 @@ class DynamicStiffnessMap:
         frequencies: The frequency (Hz) of each minimum, shape (nv, nu, 3).
         status: :data:`pkmkit.statics.result.STATUS_NAMES` code of each point.
         model: The modal model (``structure`` or ``platform``).
+        damping_text: The modal damping used, in words
+            (:attr:`~pkmkit.analysis.frf.FrequencyResponse.damping_text`).
     """
 
     mechanism: str
@@ -51,6 +53,7 @@ class DynamicStiffnessMap:
     frequencies: np.ndarray
     status: np.ndarray
     model: str
+    damping_text: str
 
     @property
     def valid(self) -> np.ndarray:
@@ -92,14 +95,14 @@ def dynamic_stiffness_map(
     values = np.full((len(tasks), 3), np.nan)
     at = np.full((len(tasks), 3), np.nan)
     status = np.full(len(tasks), OK, np.int8)
-    model = ""
+    model, damping_text = "", ""
     for row, task in enumerate(tasks):
         try:
             response = frequency_response(design, task, k_link, damping, points=points)
         except (SingularConfiguration, UnreachablePose) as err:
             status[row] = refusal_status(err)
             continue
-        model = response.model
+        model, damping_text = response.model, response.damping_text
         minimum = response.minimum_dynamic_stiffness()
         values[row] = [minimum[axis][0] for axis in AXES]
         at[row] = [minimum[axis][1] for axis in AXES]
@@ -114,4 +117,5 @@ def dynamic_stiffness_map(
         at.reshape(*shape, 3),
         status.reshape(shape),
         model,
+        damping_text,
     )

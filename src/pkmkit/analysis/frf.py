@@ -88,6 +88,10 @@ class FrequencyResponse:
             out[axis] = (float(stiffness[k]), float(self.frequencies_hz[k]))
         return out
 
+    def lowest_dynamic_stiffness(self) -> float:
+        """The smallest of :meth:`minimum_dynamic_stiffness` over x, y and z (N/m)."""
+        return min(value for value, _ in self.minimum_dynamic_stiffness().values())
+
     def csv_text(self) -> str:
         """One row per frequency: ``frequency_hz`` then ``H_<i><j>_re`` and ``_im``."""
         names = [f"H_{a}{b}_{part}" for a in AXES for b in AXES for part in ("re", "im")]

@@ -10,8 +10,8 @@ whole body made numba compile it twice and took it three times as long (58 s aga
 16 s for the passive-leg kernel on this 2-core machine).
 
 The status codes are those of :mod:`pkmkit.statics.result` (OK, UNREACHABLE, SINGULAR,
-NOT_FINITE): numba reads module globals as compile-time constants, so the kernels use
-the names, not the numbers.
+NOT_FINITE, OUT_OF_RANGE, FREE_MOTION): numba reads module globals as compile-time
+constants, so the kernels use the names, not the numbers.
 """
 
 from __future__ import annotations
@@ -48,8 +48,8 @@ KERNEL_FLAGS: dict[str, Any] = {
     "fastmath": False,
 }
 """numba's flags for every kernel: the GIL released (threads run chunks of poses side by
-side), compiled code cached on disk, NumPy's error model (a division by zero gives inf or nan, which the kernels
-test, rather than a Python exception), and no fast-math rewrite, not even fused
+side), compiled code cached on disk, NumPy's error model (a division by zero gives inf
+or nan, which the kernels test, rather than a Python exception), and no fast-math rewrite, not even fused
 multiply-adds: a kernel then rounds as the NumPy route does, so that a pose on the edge
 of the workspace (a discriminant of exactly 0) is refused alike by both."""
 
@@ -71,19 +71,15 @@ _POOL: list[ThreadPoolExecutor] = []
 os.register_at_fork(after_in_child=_POOL.clear)  # a forked child has none of its threads
 
 
-COMPILE_SECONDS: dict[str, float] = {}
-"""Each kernel's cold compile (s), measured on a 2-core x86_64 machine
-(``scripts/first_calls.py``), for the one line that says a compile is under way."""
-
-
-def kernel(function: Callable[..., Any], what: str = "", seconds: float = 0.0):
+def kernel(function: Callable[..., Any], what: str, seconds: float):
     """``function(lo, hi, *arrays)`` compiled by numba with :data:`KERNEL_FLAGS` on
     first use (plain Python without numba); ``what`` names it and ``seconds`` is its
-    cold compile's length, for :func:`announce_compile`."""
+    cold compile's length (measured on a 2-core x86_64 machine by
+    ``scripts/first_calls.py``), for :func:`announce_compile`."""
     if numba is None:  # pragma: no cover
         return function
     compiled = numba.njit(**KERNEL_FLAGS)(function)
-    compiled.pkmkit_what, COMPILE_SECONDS[what] = what, seconds
+    compiled.pkmkit_what, compiled.pkmkit_seconds = what, seconds
     return compiled
 
 
@@ -98,10 +94,9 @@ def announce_compile(compiled: Any) -> None:
     except (AttributeError, OSError):  # numba's cache layout is its own
         return
     if not cached:
-        what = getattr(compiled, "pkmkit_what", "batch")
         print(
-            f"pkmkit: compiling the {what} kernel, once (numba caches it on disk): "
-            f"about {COMPILE_SECONDS.get(what, 10.0):.0f} s",
+            f"pkmkit: compiling the {compiled.pkmkit_what} kernel, once (numba caches it "
+            f"on disk): about {compiled.pkmkit_seconds:.0f} s",
             file=sys.stderr,
             flush=True,
         )

@@ -367,8 +367,8 @@ def _show_mode(viewer, task, k_link: float | None, args) -> None:
         from ..msa.structure import structure_modes
         from ..outputs.mode_animation import animate_structure_mode
 
-        count = max(12, args.mode) if isinstance(args.mode, int) else 12
-        found = structure_modes(viewer.design, task, k_link, count=min(count, 1000))
+        count = min(max(12, args.mode), 1000)  # enough to show mode N (argparse: an int)
+        found = structure_modes(viewer.design, task, k_link, count=count)
         frames = animate_structure_mode(viewer, found, args.mode, fps=args.fps)
         frequency, what = found.frequencies[args.mode - 1], "the whole structure"
     else:

@@ -22,6 +22,7 @@ __all__ = [
     "PlatformMass",
     "declared_masses",
     "inertia_matrix",
+    "leg_bodies",
     "platform_mass_of",
     "spatial_inertia",
 ]
@@ -130,10 +131,34 @@ def platform_mass_of(design) -> PlatformMass:
     return mass
 
 
+def leg_bodies(leg: Any) -> list[tuple[str, int, float, np.ndarray, np.ndarray]]:
+    """The declared masses of a chain design's leg, each as (part, the joint whose
+    following link carries it, mass kg, centre m, inertia kg·m² about it; world at the
+    reference pose): each beam (section × density × length, on the link after its last
+    midpoint spring), then each joint's own ``mass`` and ``inertia`` (a motor, a
+    carriage, at the joint's location).
+
+    Args:
+        leg: A leg of a chain design.
+    """
+    names = [joint.name for joint in leg.joints]
+    out = []
+    for beam in leg.beams:
+        mass, centre, inertia = beam.inertia()
+        out.append(
+            (f"{leg.name}.{beam.name}", names.index(beam.spring_names[-1]), mass, centre, inertia)
+        )
+    for k, joint in enumerate(leg.joints):
+        if joint.mass is not None:
+            own = np.zeros((3, 3)) if joint.inertia is None else inertia_matrix(joint.inertia)
+            out.append((f"{leg.name}.{joint.name}", k, joint.mass, np.array(joint.location), own))
+    return out
+
+
 def declared_masses(design: Any, legs: bool = True) -> tuple[tuple[str, float], ...]:
     """Every declared mass of ``design``, part by part (name, kg): the platform with
-    what it carries, and with ``legs`` each beam (section × density × length) and each
-    joint's own ``mass``. Drawing shapes never count.
+    what it carries, and with ``legs`` those of :func:`leg_bodies`. Drawing shapes
+    never count.
 
     Args:
         design: A design with a ``[platform_mass]``.
@@ -141,10 +166,5 @@ def declared_masses(design: Any, legs: bool = True) -> tuple[tuple[str, float], 
     """
     parts: list[tuple[str, float]] = [("platform", float(platform_mass_of(design).mass))]
     for leg in getattr(design, "legs", ()) if legs and design.kind == "chain" else ():
-        parts.extend((f"{leg.name}.{beam.name}", float(beam.mass)) for beam in leg.beams)
-        parts.extend(
-            (f"{leg.name}.{joint.name}", float(joint.mass))
-            for joint in leg.joints
-            if joint.mass is not None
-        )
+        parts.extend((part, float(kg)) for part, _, kg, _, _ in leg_bodies(leg))
     return tuple(parts)

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..errors import InvalidDesign
 from ..spatial.task_space import task_jacobian_batch
-from ..spatial.twists import describe_twist
+from ..spatial.twists import describe_twist, free_twist
 from .chain_joint import Chain
 
 __all__ = ["check_mobility"]
@@ -105,9 +105,9 @@ def _check_free_motion(self: Any, scale: float) -> None:
     rank = int(np.sum(singular > 1e-9 * singular[0])) if singular.size else 0
     if rank == 6:
         return
-    _, _, vt = np.linalg.svd(W if len(W) else np.zeros((1, 6)))
-    twist = vt[-1].copy()
-    twist[3:] *= scale  # back to [ω; v] (rad, m)
+    rows = W.copy() if len(W) else np.zeros((1, 6))  # paired with [ω; v/L]: f·L here
+    rows[:, 3:] /= scale  # wrenches [m; f] about the origin
+    twist = free_twist(rows, np.zeros(3), scale)
     raise InvalidDesign(
         "leg",
         [leg.name for leg in self.legs],

@@ -193,7 +193,7 @@ def parasitic_figure(workspace_map: WorkspaceMap) -> Figure:
     return fig
 
 
-def dynamic_stiffness_figure(dynamic_map, damping_text: str) -> Figure:
+def dynamic_stiffness_figure(dynamic_map) -> Figure:
     """The minimum dynamic stiffness at the tool (N/m) over a coarse workspace grid, one
     panel per direction x, y, z (:mod:`pkmkit.analysis.dynamic_map`)."""
     plt = _pyplot()
@@ -203,7 +203,7 @@ def dynamic_stiffness_figure(dynamic_map, damping_text: str) -> Figure:
         draw_panel(fig, ax, m, m.values[..., k], f"min |1/H_{axis}{axis}|", "N/m", "", 0.0)
     fig.suptitle(
         f"{m.mechanism}: minimum dynamic stiffness at the tool ({m.model} model, "
-        f"{damping_text}; {len(m.u)} × {len(m.v)} points)",
+        f"{m.damping_text}; {len(m.u)} × {len(m.v)} points)",
         fontsize=10,
     )
     handles = [h for h in legend_handles(m) if not h.get_label().startswith("flagged")]

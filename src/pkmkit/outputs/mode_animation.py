@@ -12,8 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import InvalidParameter
-from ..spatial.task_space import task_values
+from .scenes import mode_number, swept_mode
 from .viewer import _on_top, _placement, _rotation_onto
 
 __all__ = ["animate_structure_mode", "structure_mode_frames"]
@@ -37,22 +36,19 @@ def structure_mode_frames(
     Raises:
         InvalidParameter: for a mode that was not computed.
     """
-    count = len(found.frequencies)
-    if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= count:
-        raise InvalidParameter("mode", number, f"the machine has modes 1 … {count} here")
-    k = number - 1
-    shape, reference = found.shapes[:, k], found.pose
-    size = max(float(np.linalg.norm(reference.position)), 1e-3)
-    largest = max(
-        [np.abs(shape[3:]).max(), *(np.abs(moved[k]).max() for _, _, moved in found.beams)]
+    k = mode_number(number, len(found.frequencies))
+    poses, factors, scale = swept_mode(
+        names,
+        found.pose,
+        found.shapes[:, k],
+        amplitude,
+        frames,
+        [shifts[k] for _, _, shifts in found.beams],
     )
-    scale = amplitude / max(np.abs(shape[:3]).max(), largest / size, 1e-300)
-    poses, lines = [], []
-    for t in np.linspace(0.0, 2 * np.pi, frames, endpoint=False):
-        factor = scale * np.sin(t)
-        moved = reference.moved(factor * shape)
-        poses.append(moved.xyz_rpy() if len(names) == 6 else task_values(moved, names))
-        lines.append({label: points + factor * shifts[k] for label, points, shifts in found.beams})
+    lines = [
+        {label: points + factor * shifts[k] for label, points, shifts in found.beams}
+        for factor in factors
+    ]
     return poses, lines, scale
 
 

@@ -20,7 +20,7 @@ def write_frf(section, folder: Path, design, k_link: float | None) -> None:
 
     response = frequency_response(design, k_link=k_link)
     section.add(folder / "frf.csv", response.csv_text())
-    low = min(value for value, _ in response.minimum_dynamic_stiffness().values())
+    low = response.lowest_dynamic_stiffness()
     save_figure(
         section,
         frf_figure(response),
@@ -34,18 +34,13 @@ def write_dynamic_map(section, folder: Path, design, k_link: float | None) -> No
     """``map_dynamic_stiffness.png``: the minimum dynamic stiffness at the tool over a
     coarse grid of the workspace (:mod:`pkmkit.analysis.dynamic_map`)."""
     from ..analysis.dynamic_map import dynamic_stiffness_map
-    from ..analysis.response import DEFAULT_DAMPING
-    from ..design.parts import mode_damping
     from .figures import dynamic_stiffness_figure
 
     found = dynamic_stiffness_map(design, k_link)
-    ratios = mode_damping(design, 12, DEFAULT_DAMPING)
-    low, high = min(ratios), max(ratios)
-    damping = f"ζ = {low:g}" if low == high else f"ζ = {low:g} … {high:g} (per mode)"
     worst = float(np.nanmin(found.values)) if found.valid.any() else float("nan")
     save_figure(
         section,
-        dynamic_stiffness_figure(found, damping),
+        dynamic_stiffness_figure(found),
         folder / "map_dynamic_stiffness.png",
         f"minimum dynamic stiffness at the tool over the workspace (N/m; lowest {worst:.4g})",
     )

@@ -44,7 +44,7 @@ from ..urdf import assembled_model
 from ..urdf.names import PLATFORM_FRAME
 from .stick_figure import stick_figure
 
-__all__ = ["Scene", "animation_path", "mode_path", "scene_for"]
+__all__ = ["Scene", "animation_path", "mode_number", "mode_path", "scene_for", "swept_mode"]
 
 
 def animation_path(design: Design, frames: int = 60):
@@ -62,27 +62,46 @@ def animation_path(design: Design, frames: int = 60):
     return path
 
 
+def mode_number(number: int, count: int) -> int:
+    """``number`` (1 = lowest) as the index of one of ``count`` computed modes.
+
+    Raises:
+        InvalidParameter: for a mode that was not computed.
+    """
+    if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= count:
+        raise InvalidParameter("mode", number, f"the machine has modes 1 … {count} here")
+    return number - 1
+
+
+def swept_mode(names, reference, shape, amplitude: float, frames: int, translations=()):
+    """Task coordinates ``names`` of the poses through one period of the platform motion
+    ``shape`` ([θ; δ] at its centre) about the Pose ``reference``, the factor of each
+    frame, and the magnification: the largest rotation is ``amplitude`` rad or the
+    largest translation (the platform's, or any in ``translations``, m per unit of
+    shape) ``amplitude`` times the machine's size, whichever comes first."""
+    size = max(float(np.linalg.norm(reference.position)), 1e-3)
+    largest = max([np.abs(shape[3:]).max(), *(np.abs(t).max() for t in translations)])
+    scale = amplitude / max(np.abs(shape[:3]).max(), largest / size, 1e-300)
+    factors = scale * np.sin(np.linspace(0.0, 2 * np.pi, frames, endpoint=False))
+    poses = []
+    for factor in factors:
+        moved = reference.moved(factor * shape)
+        poses.append(moved.xyz_rpy() if len(names) == 6 else task_values(moved, names))
+    return poses, factors, scale
+
+
 def mode_path(design, modes, number: int, amplitude: float = 0.03, frames: int = 40):
     """Poses (task coordinates) through one period of mode ``number`` (1 = lowest) of
     ``modes`` (:func:`pkmkit.analysis.modes.natural_modes`), about its pose, scaled so that the
     largest rotation is ``amplitude`` rad or the largest translation ``amplitude`` times
-    the machine's size, whichever comes first.
+    the machine's size, whichever comes first (:func:`swept_mode`).
 
     Raises:
         InvalidParameter: for a mode the machine does not have.
     """
-    count = modes.shapes.shape[1]
-    if isinstance(number, bool) or not isinstance(number, int) or not 1 <= number <= count:
-        raise InvalidParameter("mode", number, f"the machine has modes 1 … {count}")
-    shape, reference = modes.shapes[:, number - 1], modes.pose
-    size = max(float(np.linalg.norm(reference.position)), 1e-3)
-    scale = amplitude / max(np.abs(shape[:3]).max(), np.abs(shape[3:]).max() / size, 1e-300)
-    path = []
-    for t in np.linspace(0.0, 2 * np.pi, frames, endpoint=False):
-        moved = reference.moved(scale * np.sin(t) * shape)
-        names = design.task_coordinates
-        path.append(moved.xyz_rpy() if len(names) == 6 else task_values(moved, names))
-    return path
+    k = mode_number(number, modes.shapes.shape[1])
+    shape = modes.shapes[:, k]
+    return swept_mode(design.task_coordinates, modes.pose, shape, amplitude, frames)[0]
 
 
 def _no_joints(design, joints) -> None:

@@ -100,9 +100,7 @@ def evaluate_design(study: Study, number: int, values: Sequence[float]) -> dict:
         indices, share = workspace_indices(design, tasks, study)
         if "min_dynamic_stiffness" in study.indices:
             response = frequency_response(design, k_link=study.k_link)
-            indices["min_dynamic_stiffness"] = min(
-                value for value, _ in response.minimum_dynamic_stiffness().values()
-            )
+            indices["min_dynamic_stiffness"] = response.lowest_dynamic_stiffness()
     except PkmError as err:
         return _row(study, number, values, {}, "invalid", str(err))
     except Exception as err:  # a bug must not stop a study of 10⁵ designs: it is a row

@@ -43,8 +43,9 @@ INDICES = {
     "min_dynamic_stiffness": (
         "N/m",
         "the smallest dynamic stiffness min |1/H_ii| of the tool's receptance in x, y or z at "
-        "the reference pose (modal damping 0.02; the whole structure where the design has "
-        "beams); needs a [platform_mass], and is computed only when asked for",
+        "the reference pose (modal damping of the design's [damping], else 0.02; the whole "
+        "structure where the design has beams); needs a [platform_mass], and is computed "
+        "only when asked for",
     ),
 }
 """Index name → (unit, meaning). A design is evaluated on every point of its workspace

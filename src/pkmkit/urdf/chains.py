@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..design.chain import Chain, ChainDesign
-from ..design.inertia import inertia_matrix
+from ..design.inertia import leg_bodies
 from .legs import add_joint_chain
 from .names import PLATFORM_FRAME, chain_joint_name, chain_platform_frame
 from .xml import UrdfBuilder
@@ -72,25 +72,24 @@ def _carrier(design: ChainDesign) -> Chain:
 
 
 def declared_bodies(leg: Chain) -> dict[int, list]:
-    """The declared masses of ``leg`` by the joint whose following link carries them:
-    each beam (its section × density × length, on the link after its last midpoint
-    spring) and each joint's own ``mass`` and ``inertia`` (a motor, a carriage, at the
-    joint's location). Each is (mass kg, centre m and inertia kg·m² about it, world at
-    the reference pose)."""
-    names = [joint.name for joint in leg.joints]
+    """The declared masses of ``leg`` (:func:`~pkmkit.design.inertia.leg_bodies`) by the
+    joint whose following link carries them: (mass kg, centre m and inertia kg·m² about
+    it, world at the reference pose)."""
     bodies: dict[int, list] = {}
-    for beam in leg.beams:
-        bodies.setdefault(names.index(beam.spring_names[-1]), []).append(beam.inertia())
-    for k, joint in enumerate(leg.joints):
-        if joint.mass is not None:
-            own = np.zeros((3, 3)) if joint.inertia is None else inertia_matrix(joint.inertia)
-            bodies.setdefault(k, []).append((joint.mass, np.array(joint.location), own))
+    for _, index, mass, centre, inertia in leg_bodies(leg):
+        bodies.setdefault(index, []).append((mass, centre, inertia))
     return bodies
+
+
+def _link_prefix(leg: Chain) -> str:
+    """The URDF links of ``leg``: this prefix and the number of the joint before them,
+    from 1 (:func:`~pkmkit.urdf.legs.add_joint_chain` numbers them)."""
+    return f"{leg.name}_body"
 
 
 def chain_link_name(leg: Chain, index: int) -> str:
     """The URDF link after joint ``index`` of ``leg``."""
-    return f"{leg.name}_body{index + 1}"
+    return f"{_link_prefix(leg)}{index + 1}"
 
 
 def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
@@ -98,7 +97,7 @@ def _add(b: UrdfBuilder, design: ChainDesign, leg: Chain) -> None:
     add_joint_chain(
         b,
         _specs(leg),
-        f"{leg.name}_body",
+        _link_prefix(leg),
         chain_platform_frame(leg.name),
         design.reference_pose,
         colour,
