@@ -2,23 +2,17 @@
 the platform with six closing joints, five of them passive (one free wrench per leg,
 one actuated joint): the Gough–Stewart platform, the Hexaglide, rus6 as chains.
 
-Pose by pose and in parallel it does what :mod:`pkmkit.batch.screw` does: each leg
-closed by Newton on SE(3) from the reference (the product of exponentials of
-:mod:`pkmkit.kinematics.screws`), its free wrench (reciprocal to the passive
-columns: a column of the inverse of the closing joints' matrix, which the condition
-check inverts anyway), the checks of :mod:`pkmkit.statics.kinetostatics` (Frobenius conditions of the
-dimensionless closing joints and of the legs' wrenches, each leg's transmission) and
-K = Σ w wᵀ / (wᵀ J_θ C_θ J_θᵀ w), C = K⁻¹. It is a deliberate second copy of those
+Pose by pose it does what :mod:`pkmkit.batch.screw` does: each leg closed on the pose,
+its free wrench, the checks of :mod:`pkmkit.statics.kinetostatics` (Frobenius conditions
+of the dimensionless closing joints and of the legs' wrenches, each leg's transmission)
+and K = Σ w wᵀ / (wᵀ J_θ C_θ J_θᵀ w), C = K⁻¹. It is a deliberate second copy of those
 formulas; the tests hold it to the single-pose screw route to 1e-12.
 
-What makes it fast (about 9 µs per pose and core for the Gough–Stewart platform, against
-22 µs for a plain transcription): every chain ends on the platform's reference frame at
-q = 0, so each leg's first Newton step is precomputed to second order (J⁻¹ and the
-curvature of the leg's kinematics at the reference, applied to one pose error shared by
-all legs), which leaves three forward passes a leg instead of four; the joints' sines
-and cosines follow the Newton steps by the angle-sum formulas; scratch space is
-allocated once per chunk of poses; the 6×6 inverses solve all columns in one
-row-oriented pass; scales are applied as multiplications by reciprocals.
+Legs come in two kinds (:mod:`pkmkit.batch.leg_classes`). Struts, carriage legs and
+crank legs have closed forms (:mod:`pkmkit.batch.closed_legs`), computed for blocks of
+:data:`~pkmkit.batch.closed_lanes.LANES` poses at once in SIMD lanes. Every other leg is
+closed by Newton (:mod:`pkmkit.batch.chain_newton`). A machine may mix both. C comes
+from the inverse that the legs' wrench condition needs anyway (:func:`_write_K_C`).
 """
 
 from __future__ import annotations
@@ -33,19 +27,14 @@ from ..kinematics.limits import allowed_readings, platform_joints
 from ..kinematics.screws import chain_forward_batch
 from ..spatial.pose import rotation_log
 from ..statics.result import FREE_MOTION, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
-from .chain_forward import below_base, forward_into, out_of_range, rotation_error, sincos_step
-from .compiled import frobenius_inverse6, lu_factor6, lu_solve6, numba, rotation_rpy_into
-from .first_step import packed_curvature, second_order_step
+from .chain_forward import below_base, rotation_error
+from .chain_newton import newton_leg, newton_scratch
+from .closed_lanes import LANES, closed_block
+from .compiled import frobenius_inverse6, inlined, numba, rotation_rpy_into
+from .first_step import packed_curvature
+from .leg_classes import LEG_GENERIC, closed_form_legs, leg_springs
 from .memo import per_design
-from .scaffold import (
-    CLOSURE_EXACT,
-    CURVATURE_STEP,
-    NEWTON_ITERATIONS,
-    NEWTON_TOLERANCE,
-    kernel,
-    mark_failed,
-    run_in_threads,
-)
+from .scaffold import CURVATURE_STEP, kernel, mark_failed, run_in_threads
 
 __all__ = ["chain_kernel_applies", "chain_kernel_evaluate"]
 
@@ -60,6 +49,37 @@ def chain_kernel_applies(design: ChainDesign) -> bool:
         and len(leg.indices("actuated")) == 1
         for leg in design.legs
     )
+
+
+@inlined
+def _fill_block(tasks, p, n, Rt, scale, poses):  # pragma: no cover - compiled by numba
+    """The block of poses p to p + n - 1 as :func:`~pkmkit.batch.closed_lanes.
+    closed_block` takes it (rotations by rows, positions, the length scale)."""
+    for k in range(n):
+        rotation_rpy_into(Rt, tasks[p + k, 3], tasks[p + k, 4], tasks[p + k, 5])
+        for i in range(3):
+            poses[(9 + i) * LANES + k] = tasks[p + k, i]
+            for j in range(3):
+                poses[(3 * i + j) * LANES + k] = Rt[i, j]
+        poses[12 * LANES + k] = scale
+
+
+@inlined
+def _write_K_C(p, Kp, inverse, g, inverse_scale, K, C):  # pragma: no cover - compiled by numba
+    """K (from its upper triangle Kp) and C of pose p. K = Σ w wᵀ / e over the legs, so
+    with the rows Σ w / n of the legs' wrenches Wm (Σ the scaling of moments by 1/L),
+    C = K⁻¹ = Σ Wm⁻¹ diag(e / n²) Wm⁻ᵀ Σ: the inverse of the condition check
+    (``inverse``) serves C too, and is better conditioned than K's own (κ(Wm) against
+    about κ(Wm)²); ``g`` holds each leg's e / n²."""
+    for r in range(6):
+        sr = inverse_scale if r < 3 else 1.0
+        for c in range(r, 6):
+            sc = inverse_scale if c < 3 else 1.0
+            total = 0.0
+            for i in range(6):
+                total += inverse[r, i] * g[i] * inverse[c, i]
+            K[p, r, c] = K[p, c, r] = Kp[r, c]
+            C[p, r, c] = C[p, c, r] = total * sr * sc
 
 
 def _poses(
@@ -77,6 +97,11 @@ def _poses(
     ref_R,
     first_step,
     curvature,
+    kinds,
+    pars,
+    c_line,
+    moving,
+    n_moving,
     scale,
     limit,
     readings,
@@ -91,97 +116,90 @@ def _poses(
     inverse_scale = 1.0 / scale
     # scratch space once per chunk of poses
     Rt, Kp, Wm = np.empty((3, 3)), np.empty((6, 6)), np.empty((6, 6))
-    M, A6, inv6 = np.empty((6, 6)), np.empty((6, 6)), np.empty((6, 6))
-    e, e0, w, step = np.empty(6), np.empty(6), np.empty(6), np.empty(6)
-    piv6, pt = np.empty(6, np.int64), np.empty(3)
-    end3, D3, J = np.empty((3, 3)), np.empty((3, 3)), np.empty((6, width))
-    q, sin_q, cos_q = np.empty(width), np.empty(width), np.empty(width)
+    A6, inv6, piv6 = np.empty((6, 6)), np.empty((6, 6)), np.empty(6, np.int64)
+    e0, w, pt, D3 = np.empty(6), np.empty(6), np.empty(3), np.empty((3, 3))
+    g = np.empty(6)  # each leg's e / n² (below)
+    scratch = newton_scratch(width)
+    poses, res = np.empty(13 * LANES), np.empty((n_legs, 16 * LANES))
+    generic = False
+    for leg in range(n_legs):
+        generic = generic or kinds[leg] == LEG_GENERIC
     for p in range(lo, hi):
-        rotation_rpy_into(Rt, tasks[p, 3], tasks[p, 4], tasks[p, 5])
+        lane = (p - lo) % LANES
+        if lane == 0:  # a new block: its poses, then the closed-form legs in lanes
+            n = min(LANES, hi - p)
+            _fill_block(tasks, p, n, Rt, scale, poses)
+            for leg in range(n_legs):
+                closed_block(
+                    kinds[leg],
+                    pars[leg],
+                    c_line[leg],
+                    moving[leg],
+                    n_moving[leg],
+                    poses,
+                    n,
+                    res[leg],
+                )
         for i in range(3):
-            pt[i] = tasks[p, i]
+            pt[i] = poses[(9 + i) * LANES + lane]
+            for j in range(3):
+                Rt[i, j] = poses[(3 * i + j) * LANES + lane]
         Kp[:, :] = 0.0
-        # Every chain ends on the platform's reference frame at q = 0, so the first
-        # Newton step of every leg starts from one error e0, and needs no forward pass.
-        rotation_error(Rt, ref_R, e0, D3)
-        for i in range(3):
-            e0[3 + i] = pt[i] - ref_p[i]
+        if generic:
+            # Every chain ends on the platform's reference frame at q = 0, so the first
+            # Newton step of every leg starts from one error e0, and needs no forward pass.
+            rotation_error(Rt, ref_R, e0, D3)
+            for i in range(3):
+                e0[3 + i] = pt[i] - ref_p[i]
         first, worst_B = np.nan, 1.0
         state = UNREACHABLE if below_base(pt, Rt, tips) else OK  # never a result
         for leg in range(n_legs if state == OK else 0):
-            n = counts[leg]
-            for k in range(q.size):  # q = 0 (an explicit loop: no slice views)
-                q[k], sin_q[k], cos_q[k] = 0.0, 0.0, 1.0
-            second_order_step(first_step[leg], curvature[leg], e0, 6, w, step)
-            for c in range(6):
-                sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
-            residual = np.inf
-            for _ in range(NEWTON_ITERATIONS):
-                forward_into(screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3)
-                residual = 0.0
-                for k in range(6):
-                    residual = max(residual, abs(e[k]))
-                if residual <= CLOSURE_EXACT:
-                    break
+            if kinds[leg] != LEG_GENERIC:
+                code, value, value_B = (
+                    int(res[leg, (0) * LANES + lane]),
+                    res[leg, (1) * LANES + lane],
+                    res[leg, (2) * LANES + lane],
+                )
+                energy = res[leg, (3) * LANES + lane]
                 for r in range(6):
-                    for c in range(6):
-                        M[r, c] = J[r, closing[leg, c]]
-                if not lu_factor6(M, piv6):
-                    break
-                lu_solve6(M, piv6, e, step)
-                for c in range(6):
-                    sincos_step(q, sin_q, cos_q, closing[leg, c], step[c])
-            if not residual <= NEWTON_TOLERANCE:
-                state = UNREACHABLE
+                    w[r] = res[leg, (4 + r) * LANES + lane]
+            else:
+                code, value, value_B, energy = newton_leg(
+                    screws[leg],
+                    counts[leg],
+                    closing[leg],
+                    springs[leg],
+                    n_springs[leg],
+                    c_springs[leg],
+                    actuated[leg],
+                    ref_p,
+                    ref_R,
+                    first_step[leg],
+                    curvature[leg],
+                    readings[leg],
+                    Rt,
+                    pt,
+                    e0,
+                    inverse_scale,
+                    scratch,
+                    w,
+                )
+            if code != OK:
+                state = code
                 break
-            if out_of_range(readings[leg], n, q):
-                state = OUT_OF_RANGE
-                break
-            if residual > CLOSURE_EXACT:  # J is from before the last step
-                forward_into(screws[leg], n, q, sin_q, cos_q, ref_p, ref_R, J, Rt, pt, e, end3, D3)
-            for c in range(6):  # closing joints as rows [ω; v/L] of unit length
-                norm = 0.0
-                for r in range(6):
-                    value = J[r, closing[leg, c]] * (inverse_scale if r >= 3 else 1.0)
-                    M[c, r] = value
-                    norm += value * value
-                inverse_norm = 1.0 / math.sqrt(norm)
-                for r in range(6):
-                    M[c, r] *= inverse_norm
-            value = frobenius_inverse6(M, A6, piv6, inv6)
             if not value <= limit:
                 state, first = SINGULAR, value
                 break
-            # The free wrench is reciprocal to the five passive twists: the actuated
-            # joint's column of M⁻¹ (rows [ω; v/L] of the closing joints), back in
-            # [m; f] units. Its scale and sign drop out of everything below.
-            for r in range(6):
-                w[r] = inv6[r, actuated[leg]] * (inverse_scale if r >= 3 else 1.0)
-            wn, an, dot = 0.0, 0.0, 0.0
-            for r in range(6):  # transmission: [m/L; f] against the actuator's [ω; v/L]
-                wr = w[r] * inverse_scale if r < 3 else w[r]
-                ar = M[actuated[leg], r]
-                wn += wr * wr
-                an += ar * ar
-                dot += wr * ar
-            cosine = abs(dot) / math.sqrt(wn * an) if wn * an > 0 else 0.0
-            value = np.inf if cosine == 0 else 1.0 / (cosine * cosine)
-            worst_B = max(worst_B, value)
-            if not value <= limit:
-                state, first = SINGULAR, value
+            worst_B = max(worst_B, value_B)
+            if not value_B <= limit:
+                state, first = SINGULAR, value_B
                 break
-            energy = 0.0
-            for s in range(n_springs[leg]):
-                work = 0.0
-                for r in range(6):
-                    work += w[r] * J[r, springs[leg, s]]
-                energy += c_springs[leg, s] * work * work
             if not energy > 0:
                 state, first = SINGULAR, np.inf
                 break
             weight = 1.0 / energy
-            for r in range(6):
-                for c in range(6):
+            for r in range(6):  # the upper triangle
+                for c in range(r, 6):
                     Kp[r, c] += w[r] * w[c] * weight
             norm = 0.0
             for r in range(6):
@@ -190,6 +208,7 @@ def _poses(
             inverse_norm = 1.0 / math.sqrt(norm)
             for r in range(6):
                 Wm[leg, r] *= inverse_norm
+            g[leg] = energy * inverse_norm * inverse_norm
         status[p] = state
         reached = state != UNREACHABLE and state != OUT_OF_RANGE
         cond_B[p] = worst_B if reached else np.nan
@@ -202,11 +221,7 @@ def _poses(
         if state != OK:
             mark_failed(status, K, C, p, state, True)
             continue
-        frobenius_inverse6(Kp, A6, piv6, inv6)
-        for r in range(6):
-            for c in range(6):
-                K[p, r, c] = 0.5 * (Kp[r, c] + Kp[c, r])
-                C[p, r, c] = 0.5 * (inv6[r, c] + inv6[c, r])
+        _write_K_C(p, Kp, inv6, g, inverse_scale, K, C)
 
 
 _poses_compiled = kernel(_poses, "chain", 9.0)
@@ -265,9 +280,15 @@ def _limits(design: ChainDesign, width: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def chain_kernel_evaluate(
-    design: ChainDesign, tasks: np.ndarray, k_link: float | None, limit: float
+    design: ChainDesign,
+    tasks: np.ndarray,
+    k_link: float | None,
+    limit: float,
+    closed_forms: bool = True,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """K, C, status, condition and transmission condition of a chunk of task rows."""
+    """K, C, status, condition and transmission condition of a chunk of task rows; legs
+    of :mod:`pkmkit.batch.leg_classes` in closed form (``closed_forms``, else all by
+    Newton)."""
     if not chain_kernel_applies(design):
         raise InvalidParameter(
             "engine", "kernel", f"'{design.name}': not a design the chain kernel handles"
@@ -287,6 +308,10 @@ def chain_kernel_evaluate(
         c_springs[i, : n_springs[i]] = design.joint_compliances(leg, k_link)
     first_step, curvature = _first_steps(design)
     readings, tips = _limits(design, width)
+    kinds, pars, _ = closed_form_legs(design)
+    if closed_forms is False:
+        kinds = np.zeros_like(kinds)
+    c_line, moving, n_moving = leg_springs(design, k_link)
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, cond_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
@@ -305,6 +330,11 @@ def chain_kernel_evaluate(
         np.array(design.reference_pose.rotation),
         first_step,
         curvature,
+        kinds,
+        pars,
+        c_line,
+        moving,
+        n_moving,
         float(design.length_scale),
         float(limit),
         readings,

@@ -16,9 +16,10 @@ from typing import TypeVar
 __all__ = ["per_design"]
 
 T = TypeVar("T")
+D = TypeVar("D")
 
 
-def per_design(function: Callable[[object], T]) -> Callable[[object], T]:
+def per_design(function: Callable[[D], T]) -> Callable[[D], T]:
     """``function(design)``, memoised by the design's identity (module docstring)."""
     known: dict[int, tuple[weakref.ref, T]] = {}
 
