@@ -33,6 +33,9 @@ from pkmkit.registry import reference_task, stiffness
 
 FAMILY = ("rus6", "rus5p", "rus4p", "rus3p")
 CHAINS = ("stewart", "hexaglide", "tricept")
+CLOSED_FORM = ("stewart", "hexaglide")
+"""Machines measured against the numba closed form a user would write
+(``closed_form_baseline.py``)."""
 K_LINK = 1e5
 
 
@@ -110,6 +113,8 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
             "batched_gap": _gap(batch.compliance, reference),
             "pinocchio_gap": _gap(np.array(by_pinocchio[: len(few)]), reference),
         }
+    if name in CLOSED_FORM:
+        figures["closed_form"] = _against_closed_form(design, tasks, seconds, quick)
     if name in FAMILY:
         sizes = (10_000,) if quick else (10_000, 100_000, 1_000_000)
         rng = np.random.default_rng(7)
@@ -134,6 +139,35 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     return figures
 
 
+def _against_closed_form(design, tasks: np.ndarray, seconds: float, quick: bool) -> dict:
+    """pkmkit's batched route (K, C, conditions and status) against the numba closed form
+    (K, C and the condition), rigid links, on the same 10⁵ poses (4,000 with --quick); the
+    gap between their K; and a map of 10⁶ poses (10⁵) of the machine."""
+    from closed_form_baseline import closed_form_inputs, closed_form_stiffness
+
+    rows = np.tile(tasks, (10, 1))
+    legs, scale = closed_form_inputs(design)
+    closed_form_stiffness(rows[:64], legs, scale)  # compiled before timing
+    ours, by_pkmkit = timed(lambda: batch_stiffness(design, rows), seconds, 3)
+    theirs, (K, _, _) = timed(lambda: closed_form_stiffness(rows, legs, scale), seconds, 3)
+    size = 100_000 if quick else 1_000_000
+    big = rows[np.random.default_rng(5).integers(0, len(rows), size)]
+    took, _ = timed(
+        lambda: map_values(design, big, None, eigenvalues=False, show_progress=False),
+        seconds,
+        1 if quick else 3,
+    )
+    gap = float(np.abs(K - by_pkmkit.stiffness).max() / np.abs(by_pkmkit.stiffness).max())
+    return {
+        "poses": len(rows),
+        "batched_poses_per_s": len(rows) / ours,
+        "closed_form_poses_per_s": len(rows) / theirs,
+        "K_gap": gap,
+        "map_poses": size,
+        "map_seconds": took,
+    }
+
+
 def write_json(path: str | None, figures: dict) -> None:
     """Write ``figures`` to ``path`` (if any) as indented JSON."""
     if path:
@@ -156,7 +190,7 @@ def _merged(rounds: list[dict]) -> dict:
             merged[key] = _merged(values)
         elif key.endswith("_per_s"):
             merged[key], merged[f"{key}_rounds"] = max(values), values
-        elif key == "seconds":
+        elif key.endswith("seconds"):
             merged[key] = min(values)
         else:  # gaps and peak memory: the worst
             merged[key] = max(values)
@@ -172,7 +206,14 @@ def all_machines(quick: bool, names: tuple[str, ...] | None = None) -> dict:
         {name: machine_rates(name, poses, single, quick) for name in chosen}
         for _ in range(1 if quick else ROUNDS)
     ]
-    return {name: _merged([r[name] for r in rounds]) for name in chosen}
+    merged = {name: _merged([r[name] for r in rounds]) for name in chosen}
+    for row in merged.values():  # the ratio of the best rates, and each round's
+        if "closed_form" in row:
+            row = row["closed_form"]
+            pairs = zip(row["batched_poses_per_s_rounds"], row["closed_form_poses_per_s_rounds"])
+            row["ratio"] = row["batched_poses_per_s"] / row["closed_form_poses_per_s"]
+            row["ratio_rounds"] = [a / b for a, b in pairs]
+    return merged
 
 
 def main() -> None:

@@ -10,7 +10,7 @@ formulas; the tests hold it to the single-pose screw route to 1e-12.
 
 Legs come in two kinds (:mod:`pkmkit.batch.leg_classes`). Struts, carriage legs and
 crank legs have closed forms (:mod:`pkmkit.batch.closed_legs`), computed for blocks of
-:data:`~pkmkit.batch.closed_lanes.LANES` poses at once in SIMD lanes. Every other leg is
+:data:`~pkmkit.batch.closed_lanes.LANES` poses at once, in lanes. Every other leg is
 closed by Newton (:mod:`pkmkit.batch.chain_newton`). A machine may mix both. C comes
 from the inverse that the legs' wrench condition needs anyway (:func:`_write_K_C`).
 """
@@ -224,7 +224,7 @@ def _poses(
         _write_K_C(p, Kp, inv6, g, inverse_scale, K, C)
 
 
-_poses_compiled = kernel(_poses, "chain", 9.0)
+_poses_compiled = kernel(_poses, "chain", 21.0)
 """The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
 :mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 

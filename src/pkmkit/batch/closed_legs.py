@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 
 from ..statics.result import OK, OUT_OF_RANGE, UNREACHABLE
-from .compiled import inlined
+from .compiled import inlined, jit
 from .leg_classes import (
     A0,
     BP,
@@ -51,31 +51,31 @@ from .leg_classes import (
     ZR,
 )
 
-__all__ = ["closed_leg", "moving_work"]
+__all__ = ["closed_leg", "crank_angle", "moving_work"]
 
 
-@inlined
+@jit
 def _cross(a, b):  # pragma: no cover - compiled by numba
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-@inlined
+@jit
 def _dot(a, b):  # pragma: no cover - compiled by numba
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-@inlined
+@jit
 def _sub(a, b):  # pragma: no cover - compiled by numba
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
-@inlined
+@jit
 def _axpy(s, a, b):  # pragma: no cover - compiled by numba
     """s a + b."""
     return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
 
 
-@inlined
+@jit
 def _select(flag, a, b):  # pragma: no cover - compiled by numba
     """a if flag else b, component by component (selections, not branches)."""
     return (a[0] if flag else b[0], a[1] if flag else b[1], a[2] if flag else b[2])
@@ -86,7 +86,7 @@ def _vec(row, at):  # pragma: no cover - compiled by numba
     return (row[at], row[at + 1], row[at + 2])
 
 
-@inlined
+@jit
 def _rotate(R, v):  # pragma: no cover - compiled by numba
     """R v, R given by rows as a tuple of nine."""
     return (
@@ -96,19 +96,19 @@ def _rotate(R, v):  # pragma: no cover - compiled by numba
     )
 
 
-@inlined
+@jit
 def _turn(z, c, s, v):  # pragma: no cover - compiled by numba
     """v turned about the unit axis z by the angle of cosine c and sine s (Rodrigues)."""
     return _axpy((1.0 - c) * _dot(z, v), z, _axpy(s, _cross(z, v), (c * v[0], c * v[1], c * v[2])))
 
 
-@inlined
+@jit
 def _column(n2, m, f, L2):  # pragma: no cover - compiled by numba
     """|n [m; L f]|², one column of M⁻¹ (module docstring)."""
     return n2 * (_dot(m, m) + L2 * _dot(f, f))
 
 
-@inlined
+@jit
 def _row_length2(point, axis, centre, inverse_L2):  # pragma: no cover - compiled by numba
     """n² of a revolute's row [ω; v/L] at the platform centre."""
     v = _cross(_sub(point, centre), axis)
@@ -148,13 +148,32 @@ def _s_column(
 
 
 @inlined
-def closed_leg(kind, par, c_line, R, p, scale):  # pragma: no cover
+def crank_angle(par, R, p):  # pragma: no cover - compiled by numba
+    """(status, angle, its cosine, its sine) of a crank leg's actuator at the platform
+    pose (R by rows, p): B cos θ + C sin θ = D, the reference's assembly mode."""
+    pb = _axpy(1.0, _rotate(R, _vec(par, BP)), p)
+    o, ell = _vec(par, ORG), par[ELL]
+    rpar, rperp, zr = _vec(par, RPAR), _vec(par, RPERP), _vec(par, ZR)
+    bo = _sub(pb, o)
+    B, C = _dot(bo, rperp), _dot(bo, zr)
+    D = 0.5 * (_dot(bo, bo) + _dot(rpar, rpar) + _dot(rperp, rperp) - ell * ell)
+    D -= _dot(bo, rpar)
+    rho = math.sqrt(B * B + C * C)
+    code = OK if abs(D) <= rho else UNREACHABLE
+    q = math.atan2(C, B) + par[BRANCH] * math.acos(D / rho)
+    q = q - 2.0 * math.pi if q > math.pi else (q + 2.0 * math.pi if q <= -math.pi else q)
+    return code, q, math.cos(q), math.sin(q)
+
+
+@inlined
+def closed_leg(kind, par, c_line, R, p, scale, crank):  # pragma: no cover
     """(status, closing condition, transmission condition, the link's compliance along
     the line, the free wrench's moment m and force u ([m; u], a unit force about p), the
     S centre, and the actuator's reading q with its cosine and sine for a crank) of a
-    closed-form leg at the platform pose (R by rows, nine numbers; p, three). The springs
-    before the U or S add :func:`moving_work`. No branch depends on the pose, only
-    selections: :mod:`pkmkit.batch.closed_lanes` runs it over poses in SIMD lanes."""
+    closed-form leg at the platform pose (R by rows, nine numbers; p, three); a crank's
+    angle comes in ``crank`` (:func:`crank_angle`). The springs before the U or S add
+    :func:`moving_work`. Nothing but selections depends on the pose (no branch, no call):
+    :mod:`pkmkit.batch.closed_lanes` runs it over poses in lanes."""
     pb = _axpy(1.0, _rotate(R, _vec(par, BP)), p)
     ob = _rotate(R, _vec(par, OB))
     pa, oa, d, o = _vec(par, A0), _vec(par, OA), _vec(par, DIR), _vec(par, ORG)
@@ -168,16 +187,8 @@ def closed_leg(kind, par, c_line, R, p, scale):  # pragma: no cover
         q = de - par[BRANCH] * math.sqrt(disc)
         pa = _axpy(q, d, pa)
     elif kind == LEG_CRANK:
+        code, q, cq, sq = crank
         rpar, rperp, zr = _vec(par, RPAR), _vec(par, RPERP), _vec(par, ZR)
-        bo = _sub(pb, o)
-        B, C = _dot(bo, rperp), _dot(bo, zr)
-        D = 0.5 * (_dot(bo, bo) + _dot(rpar, rpar) + _dot(rperp, rperp) - ell * ell)
-        D -= _dot(bo, rpar)
-        rho = math.sqrt(B * B + C * C)
-        code = OK if abs(D) <= rho else UNREACHABLE
-        q = math.atan2(C, B) + par[BRANCH] * math.acos(D / rho)
-        q = q - 2.0 * math.pi if q > math.pi else (q + 2.0 * math.pi if q <= -math.pi else q)
-        cq, sq = math.cos(q), math.sin(q)
         pa = _axpy(sq, zr, _axpy(cq, rperp, _axpy(1.0, rpar, o)))
         oa = _turn(d, cq, sq, oa)
     line = _sub(pb, pa)
