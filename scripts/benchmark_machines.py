@@ -148,7 +148,7 @@ def _against_closed_form(design, tasks: np.ndarray, seconds: float, quick: bool)
     rows = np.tile(tasks, (10, 1))
     legs, scale = closed_form_inputs(design)
     closed_form_stiffness(rows[:64], legs, scale)  # compiled before timing
-    ours, by_pkmkit = timed(lambda: batch_stiffness(design, rows), seconds, 3)
+    ours, by_pkmkit = timed(lambda: batch_stiffness(design, rows, engine="kernel"), seconds, 3)
     theirs, (K, _, _) = timed(lambda: closed_form_stiffness(rows, legs, scale), seconds, 3)
     size = 100_000 if quick else 1_000_000
     big = rows[np.random.default_rng(5).integers(0, len(rows), size)]

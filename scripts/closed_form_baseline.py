@@ -8,11 +8,16 @@ b (platform frame): a unit force along the line gives the wrench w = [(R b) × u
 about the platform centre, and the leg's stiffness along the line is k_act / (u·d)², d
 the actuator's slide (u for a strut). K = Σ w wᵀ k_act / (u·d)², C = K⁻¹, and the condition
 is the Frobenius condition of the rows [m/L; f] of unit length (L the length scale).
+
+Usage: python scripts/closed_form_baseline.py [--poses N] (both machines, one timing each;
+``benchmark_machines.py`` is the benchmark)
 """
 
 from __future__ import annotations
 
+import argparse
 import math
+import time
 
 import numba
 import numpy as np
@@ -91,3 +96,34 @@ def closed_form_stiffness(tasks, legs, scale):  # pragma: no cover - compiled by
         C_out[p] = np.linalg.inv(K)
         condition[p] = math.sqrt(np.sum(W * W) * np.sum(np.linalg.inv(W) ** 2))
     return K_out, C_out, condition
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--poses", type=int, default=100_000)
+    args = parser.parse_args()
+    import pkmkit
+
+    for name in ("stewart", "hexaglide"):
+        design = pkmkit.load_design(name)
+        rng = np.random.default_rng(1)
+        spread = np.array([0.03, 0.03, 0.03, 0.05, 0.05, 0.05])
+        tasks = pkmkit.reference_task(design) + rng.uniform(-1, 1, (args.poses, 6)) * spread
+        legs, scale = closed_form_inputs(design)
+        closed_form_stiffness(tasks[:8], legs, scale)
+        pkmkit.batch_stiffness(design, tasks[:8], engine="kernel")
+        start = time.perf_counter()
+        K, _, _ = closed_form_stiffness(tasks, legs, scale)
+        theirs = time.perf_counter() - start
+        start = time.perf_counter()
+        ours = pkmkit.batch_stiffness(design, tasks, engine="kernel")
+        mine = time.perf_counter() - start
+        gap = np.abs(K - ours.stiffness).max() / np.abs(ours.stiffness).max()
+        print(
+            f"{name}: closed form {args.poses / theirs:,.0f} poses/s, pkmkit "
+            f"{args.poses / mine:,.0f} poses/s, K gap {gap:.1e}"
+        )
+
+
+if __name__ == "__main__":
+    main()

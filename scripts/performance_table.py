@@ -35,12 +35,20 @@ def tables(figures: dict) -> str:
         for label in ("rigid", "flexible"):
             row = rows[label]
             gap = max(row["batched_gap"], row["pinocchio_gap"])
+            mark = "*" if "date" in rows else ""
             lines.append(
-                f"| {name} | {label} | {_n(row['loop_poses_per_s'])} | "
+                f"| {name}{mark} | {label} | {_n(row['loop_poses_per_s'])} | "
                 f"{_n(row['batched_poses_per_s'])} | "
                 f"{row['batched_poses_per_s'] / row['loop_poses_per_s']:,.0f} | "
                 f"{_n(row['pinocchio_poses_per_s'])} | {gap:.0e} |"
             )
+    again = [f"{n} ({r['date']})" for n, r in figures["machines"].items() if "date" in r]
+    if again:
+        lines += [
+            "",
+            "\\* Measured again, after a change to its kernel, in a later run of "
+            f"`scripts/benchmark_machines.py` (three rounds): {', '.join(again)}.",
+        ]
     lines += [
         "",
         "Maps streamed in chunks (`map_values`, flexible links): seconds and peak memory "
@@ -63,6 +71,25 @@ def tables(figures: dict) -> str:
             else "—"
         )
         lines.append(f"| {name} | {' | '.join(cells)} | {ratio} |")
+    closed = {n: r["closed_form"] for n, r in figures["machines"].items() if "closed_form" in r}
+    if closed:
+        lines += [
+            "",
+            "Against the numba closed form a user would write (`scripts/closed_form_baseline.py`"
+            ": K, C and the condition, poses in `prange`, 6×6 inverses by LAPACK), rigid links, "
+            "on the same poses in one process, 2 threads; pkmkit's batched route also gives the "
+            "transmission condition and the status of every pose:",
+            "",
+            "| machine | measured | poses | pkmkit (poses/s) | closed form (poses/s) | ratio | "
+            "K gap | map of 10⁶ poses |",
+            "|---|---|---:|---:|---:|---:|---:|---:|",
+            *(
+                f"| {name} | {row.get('date', info.get('date', '?'))} | {row['poses']:,} | "
+                f"{_n(row['batched_poses_per_s'])} | {_n(row['closed_form_poses_per_s'])} | "
+                f"{row['ratio']:.2f} | {row['K_gap']:.0e} | {row['map_seconds']:.2f} s |"
+                for name, row in closed.items()
+            ),
+        ]
     profile = figures.get("rus6_profile")
     if profile and "share_of_scalar" in profile:
         lines += [

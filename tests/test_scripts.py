@@ -22,6 +22,7 @@ ARGUMENTS = {
     "profile_kernel.py": ["--poses", "2000"],
     "chain_models.py": ["--out", "{tmp}", "--fixtures", "{tmp}/fixtures"],
     "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
+    "closed_form_baseline.py": ["--poses", "2000"],
 }
 
 

@@ -224,7 +224,7 @@ def _poses(
         _write_K_C(p, Kp, inv6, g, inverse_scale, K, C)
 
 
-_poses_compiled = kernel(_poses, "chain", 21.0)
+_poses_compiled = kernel(_poses, "chain", 18.0)
 """The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
 :mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 

@@ -172,7 +172,7 @@ def closed_leg(kind, par, c_line, R, p, scale, crank):  # pragma: no cover
     S centre, and the actuator's reading q with its cosine and sine for a crank) of a
     closed-form leg at the platform pose (R by rows, nine numbers; p, three); a crank's
     angle comes in ``crank`` (:func:`crank_angle`). The springs before the U or S add
-    :func:`moving_work`. Nothing but selections depends on the pose (no branch, no call):
+    :func:`moving_work`. Nothing but selections depends on the pose (no branch):
     :mod:`pkmkit.batch.closed_lanes` runs it over poses in lanes."""
     pb = _axpy(1.0, _rotate(R, _vec(par, BP)), p)
     ob = _rotate(R, _vec(par, OB))
