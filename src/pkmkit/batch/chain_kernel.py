@@ -156,11 +156,11 @@ def _poses(
         for leg in range(n_legs if state == OK else 0):
             if kinds[leg] != LEG_GENERIC:
                 code, value, value_B = (
-                    int(res[leg, (0) * LANES + lane]),
-                    res[leg, (1) * LANES + lane],
-                    res[leg, (2) * LANES + lane],
+                    int(res[leg, 0 * LANES + lane]),
+                    res[leg, 1 * LANES + lane],
+                    res[leg, 2 * LANES + lane],
                 )
-                energy = res[leg, (3) * LANES + lane]
+                energy = res[leg, 3 * LANES + lane]
                 for r in range(6):
                     w[r] = res[leg, (4 + r) * LANES + lane]
             else:
@@ -309,7 +309,7 @@ def chain_kernel_evaluate(
     first_step, curvature = _first_steps(design)
     readings, tips = _limits(design, width)
     kinds, pars, _ = closed_form_legs(design)
-    if closed_forms is False:
+    if not closed_forms:
         kinds = np.zeros_like(kinds)
     c_line, moving, n_moving = leg_springs(design, k_link)
     N = len(tasks)

@@ -18,6 +18,7 @@ second: a first run should not wait two minutes.
 
 from __future__ import annotations
 
+from ..statics.result import OK
 from .closed_legs import closed_leg, crank_angle, moving_work
 from .compiled import inlined
 from .leg_classes import DIR, LEG_CRANK, ORG
@@ -60,17 +61,19 @@ def closed_block(kind, par, c_line, moving, n_moving, poses, n, res):  # pragma:
             res[14 * LANES + lane], res[15 * LANES + lane] = cq, sq
     for lane in range(n):  # no branch on the pose
         R, p = _pose(poses, lane)
-        crank = (
-            int(res[0 * LANES + lane]),
-            res[13 * LANES + lane],
-            res[14 * LANES + lane],
-            res[15 * LANES + lane],
-        )
-        code, value, value_B, energy, m, u, pS, q, cq, sq = closed_leg(
-            kind, par, c_line, R, p, poses[12 * LANES + lane], crank
+        crank = (OK, 0.0, 1.0, 0.0)  # the rows below hold a crank's angle only
+        if kind == LEG_CRANK:
+            crank = (
+                int(res[0 * LANES + lane]),
+                res[13 * LANES + lane],
+                res[14 * LANES + lane],
+                res[15 * LANES + lane],
+            )
+        code, value, value_B, m, u, pS, q, cq, sq = closed_leg(
+            kind, par, R, p, poses[12 * LANES + lane], crank
         )
         res[0 * LANES + lane], res[1 * LANES + lane] = code, value
-        res[2 * LANES + lane], res[3 * LANES + lane] = value_B, energy
+        res[2 * LANES + lane], res[3 * LANES + lane] = value_B, c_line
         res[4 * LANES + lane], res[5 * LANES + lane], res[6 * LANES + lane] = m
         res[7 * LANES + lane], res[8 * LANES + lane], res[9 * LANES + lane] = u
         res[10 * LANES + lane], res[11 * LANES + lane], res[12 * LANES + lane] = pS

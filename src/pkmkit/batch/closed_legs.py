@@ -70,6 +70,12 @@ def _sub(a, b):  # pragma: no cover - compiled by numba
 
 
 @jit
+def _scaled(s, a):  # pragma: no cover - compiled by numba
+    """s a."""
+    return (s * a[0], s * a[1], s * a[2])
+
+
+@jit
 def _axpy(s, a, b):  # pragma: no cover - compiled by numba
     """s a + b."""
     return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
@@ -99,7 +105,7 @@ def _rotate(R, v):  # pragma: no cover - compiled by numba
 @jit
 def _turn(z, c, s, v):  # pragma: no cover - compiled by numba
     """v turned about the unit axis z by the angle of cosine c and sine s (Rodrigues)."""
-    return _axpy((1.0 - c) * _dot(z, v), z, _axpy(s, _cross(z, v), (c * v[0], c * v[1], c * v[2])))
+    return _axpy((1.0 - c) * _dot(z, v), z, _axpy(s, _cross(z, v), _scaled(c, v)))
 
 
 @jit
@@ -120,8 +126,7 @@ def _u_column(a, other, u, g2, gap, pU, arm_S, c, inverse_L2, L2):  # pragma: no
     """|column|² of the U axis ``a``'s dual: a force through the S centre, across the
     other U axis and what the actuator constrains (``g2``), unit work on ``a``."""
     g = _cross(_cross(other, u), g2)
-    scale_g = 1.0 / _dot(_cross(gap, g), a)
-    f = (g[0] * scale_g, g[1] * scale_g, g[2] * scale_g)
+    f = _scaled(1.0 / _dot(_cross(gap, g), a), g)
     return _column(_row_length2(pU, a, c, inverse_L2), _cross(arm_S, f), f, L2)
 
 
@@ -135,7 +140,7 @@ def _s_column(
     tk = _cross(si, sj)
     beta = 1.0 / _dot(tk, sk)
     alpha = beta * _dot(u, tk) / un
-    h = _axpy(-beta / lam, tk, (alpha / lam * n_U[0], alpha / lam * n_U[1], alpha / lam * n_U[2]))
+    h = _axpy(-beta / lam, tk, _scaled(alpha / lam, n_U))
     f = _cross(h, u)
     if kind == LEG_SLIDE:
         f = _axpy(-_dot(f, d) / _dot(u, d), u, f)
@@ -166,13 +171,13 @@ def crank_angle(par, R, p):  # pragma: no cover - compiled by numba
 
 
 @inlined
-def closed_leg(kind, par, c_line, R, p, scale, crank):  # pragma: no cover
-    """(status, closing condition, transmission condition, the link's compliance along
-    the line, the free wrench's moment m and force u ([m; u], a unit force about p), the
-    S centre, and the actuator's reading q with its cosine and sine for a crank) of a
+def closed_leg(kind, par, R, p, scale, crank):  # pragma: no cover
+    """(status, closing condition, transmission condition, the free wrench's moment m
+    and force u ([m; u], a unit force about p), the S centre, and the actuator's
+    reading q with its cosine and sine for a crank) of a
     closed-form leg at the platform pose (R by rows, nine numbers; p, three); a crank's
-    angle comes in ``crank`` (:func:`crank_angle`). The springs before the U or S add
-    :func:`moving_work`. Nothing but selections depends on the pose (no branch):
+    angle comes in ``crank`` (:func:`crank_angle`). The leg's compliance along its line
+    is its link's constant part plus :func:`moving_work` for the springs before its U or S. Nothing but selections depends on the pose (no branch):
     :mod:`pkmkit.batch.closed_lanes` runs it over poses in lanes."""
     pb = _axpy(1.0, _rotate(R, _vec(par, BP)), p)
     ob = _rotate(R, _vec(par, OB))
@@ -193,7 +198,7 @@ def closed_leg(kind, par, c_line, R, p, scale, crank):  # pragma: no cover
         oa = _turn(d, cq, sq, oa)
     line = _sub(pb, pa)
     length = math.sqrt(_dot(line, line))
-    u = (line[0] / length, line[1] / length, line[2] / length)
+    u = _scaled(1.0 / length, line)
     if kind == LEG_STRUT:
         q = (length - ell) * par[BRANCH]
     reading = par[HOME] + q
@@ -204,14 +209,10 @@ def closed_leg(kind, par, c_line, R, p, scale, crank):  # pragma: no cover
     oU, pU = _select(first, oa, ob), _select(first, pa, pb)
     oS, pS = _select(first, ob, oa), _select(first, pb, pa)
     t = _cross(oU, u)
-    norm = par[SIGMA] / math.sqrt(_dot(t, t))
-    t = (t[0] * norm, t[1] * norm, t[2] * norm)
-    s_in = _axpy(
-        par[SIN], t, _axpy(par[SIN + 1], u, _axpy(par[SIN + 2], _cross(t, u), (0.0, 0.0, 0.0)))
-    )
+    t = _scaled(par[SIGMA] / math.sqrt(_dot(t, t)), t)
+    s_in = _axpy(par[SIN], t, _axpy(par[SIN + 1], u, _scaled(par[SIN + 2], _cross(t, u))))
     s_mid = _cross(oS, s_in)
-    norm = 1.0 / math.sqrt(_dot(s_mid, s_mid))
-    s_mid = (s_mid[0] * norm, s_mid[1] * norm, s_mid[2] * norm)
+    s_mid = _scaled(1.0 / math.sqrt(_dot(s_mid, s_mid)), s_mid)
     c = p
     arm_S = _sub(pS, c)
     m = _cross(arm_S, u)
@@ -241,7 +242,7 @@ def closed_leg(kind, par, c_line, R, p, scale, crank):  # pragma: no cover
     total += _s_column(kind, s_in, oS, s_mid, n_U, un, lam, u, d, o, pS, arm_S, c, inverse_L2, L2)
     closing = math.sqrt(6.0 * total)
     value = closing if closing == closing else math.inf
-    return code, value, transmission, c_line, m, u, pS, q, cq, sq
+    return code, value, transmission, m, u, pS, q, cq, sq
 
 
 @inlined

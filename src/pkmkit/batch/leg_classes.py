@@ -52,7 +52,7 @@ LEG_GENERIC, LEG_STRUT, LEG_SLIDE, LEG_CRANK = 0, 1, 2, 3
 A0, BP, OA, OB, SIN, DIR, ORG, RPAR, RPERP, ZR = 0, 3, 6, 9, 12, 15, 18, 21, 24, 27
 SIGMA, ELL, BRANCH, HOME, LOW, HIGH, UFIRST = 30, 31, 32, 33, 34, 35, 36
 NPAR = 37
-NPROX = 9  # a spring before the U or S: point (3), axis (3), prismatic?, moved?, index
+NPROX = 9  # a spring before the U or S: point (3), axis (3), prismatic?, moved?, compliance
 _TIGHT = 1e-9  # relative tolerance of the geometric conditions
 
 
@@ -147,18 +147,18 @@ def _classify(design: ChainDesign, leg: Chain) -> tuple[int, np.ndarray, list] |
         if abs(slope) < 1e-9 * scale * scale:
             return None
         par[BRANCH] = -np.sign(slope)
-    springs = _spring_works(leg, kind, act, A, B, pB, u)
+    springs = _spring_works(leg, act, A, B, pB, u)
     return kind, par, springs
 
 
-def _spring_works(leg: Chain, kind: int, act: int, A: list[int], B: list[int], pB, u):
-    """For each spring of the leg (chain order of ``design.springs``): ``("link", work)``
-    with the constant work of a unit force along the line, or ``("moving", row)`` for a
-    spring before the U or S (NPROX numbers; the actuator of a carriage or crank too)."""
+def _spring_works(leg: Chain, act: int, A: list[int], B: list[int], pB, u):
+    """For each spring of the leg, in the order of :meth:`ChainDesign.springs`:
+    ``("link", work)`` with the constant work of a unit force along the line, or
+    ``("moving", row)`` for a spring before the U or S (NPROX numbers, the compliance
+    left 0 for :func:`leg_springs`; the actuator of a carriage or crank too)."""
     out: list[tuple[str, Any]] = []
-    for k, joint in enumerate(leg.joints):
-        if joint.role == "passive":
-            continue
+    for k in ChainDesign.springs(leg):
+        joint = leg.joints[k]
         axis, point = np.array(joint.axis, dtype=float), np.array(joint.location)
         prismatic = joint.type == "prismatic"
         if A[-1] < k < B[0]:  # on the link: its work is the same at every pose
@@ -166,7 +166,7 @@ def _spring_works(leg: Chain, kind: int, act: int, A: list[int], B: list[int], p
             continue
         row = np.zeros(NPROX)
         row[0:3], row[3:6] = point, axis
-        row[6], row[7], row[8] = float(prismatic), float(k > act), float(k)
+        row[6], row[7] = float(prismatic), float(k > act)
         out.append(("moving", row))
     return out
 
@@ -191,7 +191,7 @@ def leg_springs(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """For the closed-form legs at this ``k_link``: each leg's constant compliance along
     its line (m/N, the springs on its link), and its moving springs (rows of NPROX
-    numbers, the last one replaced by the spring's compliance) with their count."""
+    numbers, the last one the spring's compliance) with their count."""
     kinds, _, springs = closed_form_legs(design)
     n = len(design.legs)
     width = max([1] + [sum(s[0] == "moving" for s in leg) for leg in springs if leg])
