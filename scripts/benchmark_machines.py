@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import time
 import tracemalloc
 
@@ -139,11 +140,45 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     return figures
 
 
+def operations_per_pose(design) -> dict:
+    """Operations per pose of the kernel of closed-form legs on ``design``, counted in its
+    generated loops (pkmkit.batch.lanes_generated, one assignment an operation): flops
+    (+, −, ×, ÷, √; no fused multiply-adds: the kernels round as NumPy does),
+    selections and comparisons."""
+    import inspect
+
+    from pkmkit.batch import lanes_generated
+    from pkmkit.batch.leg_classes import LEG_CRANK, LEG_SLIDE, closed_form_legs, leg_springs
+
+    names = {LEG_SLIDE: "slide", LEG_CRANK: "crank"}
+    kinds = closed_form_legs(design)[0]
+    n_moving = leg_springs(design, K_LINK)[2]
+    loops = ["pose_lanes", "tail_legs_lanes", "tail_inverse_lanes", "tail_results_lanes"]
+    for kind, springs in zip(kinds, n_moving):
+        name = names.get(kind, "strut")
+        loops += [f"{name}_lanes"] + [f"{name}_moving_lanes"] * int(springs)
+        loops += ["crank_angle_lanes"] if kind == LEG_CRANK else []
+    counts = {"flops": 0, "selections": 0, "comparisons": 0, "trigonometric": 0}
+    for loop in loops:
+        for line in inspect.getsource(getattr(lanes_generated, loop)).splitlines():
+            expression = line.split(" = ", 1)[-1] if line.startswith("        t") else ""
+            if "select(" in expression:
+                counts["selections"] += 1
+            elif "math.sqrt" in expression or re.fullmatch(r"\S+ [-+*/] \S+", expression):
+                counts["flops"] += 1
+            elif re.fullmatch(r"\S+ (<|>|<=|>=|==|!=) \S+", expression):
+                counts["comparisons"] += 1
+            elif re.search(r"math\.(atan2|acos|cos|sin)", expression):
+                counts["trigonometric"] += 1
+    return counts
+
+
 def _against_closed_form(design, tasks: np.ndarray, seconds: float, quick: bool) -> dict:
     """pkmkit's batched route (K, C, conditions and status) against the numba closed form
     (K, C and the condition), rigid links, on the same 10⁵ poses (4,000 with --quick); the
     gap between their K; and a map of 10⁶ poses (10⁵) of the machine."""
     from closed_form_baseline import closed_form_inputs, closed_form_stiffness
+    from machine_rates import machine_rates
 
     rows = np.tile(tasks, (10, 1))
     legs, scale = closed_form_inputs(design)
@@ -158,6 +193,9 @@ def _against_closed_form(design, tasks: np.ndarray, seconds: float, quick: bool)
         1 if quick else 3,
     )
     gap = float(np.abs(K - by_pkmkit.stiffness).max() / np.abs(by_pkmkit.stiffness).max())
+    counts = operations_per_pose(design)
+    rates = machine_rates(0.5 if quick else 1.0)
+    gflops = counts["flops"] * len(rows) / ours / 1e9
     return {
         "poses": len(rows),
         "batched_poses_per_s": len(rows) / ours,
@@ -165,6 +203,10 @@ def _against_closed_form(design, tasks: np.ndarray, seconds: float, quick: bool)
         "K_gap": gap,
         "map_poses": size,
         "map_seconds": took,
+        "operations_per_pose": counts,
+        "gflops": gflops,
+        "scalar_gflops": rates["scalar_gflops"],
+        "simd_gflops": rates["simd_gflops"],
     }
 
 
@@ -213,6 +255,8 @@ def all_machines(quick: bool, names: tuple[str, ...] | None = None) -> dict:
             pairs = zip(row["batched_poses_per_s_rounds"], row["closed_form_poses_per_s_rounds"])
             row["ratio"] = row["batched_poses_per_s"] / row["closed_form_poses_per_s"]
             row["ratio_rounds"] = [a / b for a, b in pairs]
+            for kind in ("scalar", "simd"):  # the best rate of the kernel and of the machine
+                row[f"share_of_{kind}"] = row["gflops"] / row[f"{kind}_gflops"]
     return merged
 
 

@@ -17,15 +17,21 @@ import sys
 import tempfile
 import time
 
-KERNELS = {  # kernel: a design it serves
-    "six-leg R-U-S": "rus6",
-    "passive-leg R-U-S": "rus5p",
-    "chain": "stewart",
-}
 FIRST_BATCH = (
     "import numpy as np, pkmkit; d = pkmkit.load_design({name!r}); "
     "pkmkit.batch_stiffness(d, np.tile(pkmkit.reference_task(d), (16, 1)), 1e5, engine='kernel')"
 )
+NEWTON_BATCH = (  # no bundled design has a Newton leg: the closed forms turned off
+    "import numpy as np, pkmkit; from pkmkit.batch.chain_kernel import chain_kernel_evaluate; "
+    "d = pkmkit.load_design({name!r}); "
+    "chain_kernel_evaluate(d, np.tile(pkmkit.reference_task(d), (16, 1)), 1e5, 1e6, False)"
+)
+KERNELS = {  # kernel: a design it serves, and the first batch
+    "six-leg R-U-S": ("rus6", FIRST_BATCH),
+    "passive-leg R-U-S": ("rus5p", FIRST_BATCH),
+    "chain, closed-form legs": ("stewart", FIRST_BATCH),
+    "chain, Newton legs": ("stewart", NEWTON_BATCH),
+}
 
 
 def _seconds(command: list[str], cache: str) -> float:
@@ -40,11 +46,11 @@ def first_calls(rounds: int = 2, quick: bool = False) -> dict:
     """Cold and warm first batches of each kernel, and fresh single-pose commands (s)."""
     kernels = dict(list(KERNELS.items())[:1]) if quick else KERNELS
     out: dict = {"kernels": {}, "commands": {}}
-    for what, name in kernels.items():
+    for what, (name, batch) in kernels.items():
         cold, warm = [], []
         for _ in range(rounds):
             with tempfile.TemporaryDirectory() as cache:
-                command = [sys.executable, "-c", FIRST_BATCH.format(name=name)]
+                command = [sys.executable, "-c", batch.format(name=name)]
                 cold.append(_seconds(command, cache))
                 warm.append(_seconds(command, cache))
         out["kernels"][what] = {

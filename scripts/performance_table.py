@@ -76,20 +76,42 @@ def tables(figures: dict) -> str:
         lines += [
             "",
             "Against the numba closed form a user would write (`scripts/closed_form_baseline.py`"
-            ": K, C and the condition, poses in `prange`, 6×6 inverses by LAPACK), rigid links, "
-            "on the same poses in one process, 2 threads; pkmkit's batched route also gives the "
-            "transmission condition and the status of every pose:",
+            ": K, C and the condition, blocks of poses in `prange` with their scratch allocated "
+            "once, 6×6 inverses by Gauss–Jordan written out), rigid links, on the same poses in "
+            "one process, 2 threads; pkmkit's batched route also gives the transmission "
+            "condition and the status of every pose, and checks each leg's closing joints:",
             "",
             "| machine | measured | poses | pkmkit (poses/s) | closed form (poses/s) | ratio | "
             "K gap | map of 10⁶ poses |",
             "|---|---|---:|---:|---:|---:|---:|---:|",
             *(
-                f"| {name} | {row.get('date', info.get('date', '?'))} | {row['poses']:,} | "
+                f"| {name} | {figures['machines'][name].get('date', info.get('date', '?'))} | "
+                f"{row['poses']:,} | "
                 f"{_n(row['batched_poses_per_s'])} | {_n(row['closed_form_poses_per_s'])} | "
                 f"{row['ratio']:.2f} | {row['K_gap']:.0e} | {row['map_seconds']:.2f} s |"
                 for name, row in closed.items()
             ),
         ]
+        counted = {n: r for n, r in closed.items() if "operations_per_pose" in r}
+        if counted:
+            lines += [
+                "",
+                "Operations a pose of the kernel of closed-form legs, counted in its generated "
+                "loops (no fused multiply-adds), and its share of this machine's rates measured "
+                "in the same run (`scripts/machine_rates.py`, which counts an FMA as two flops; "
+                "the best rate of each over the rounds):",
+                "",
+                "| machine | flops | selections | comparisons | GFlop/s | of scalar FMA rate "
+                "| of SIMD FMA rate |",
+                "|---|---:|---:|---:|---:|---:|---:|",
+                *(
+                    f"| {name} | {r['operations_per_pose']['flops']:,} | "
+                    f"{r['operations_per_pose']['selections']:,} | "
+                    f"{r['operations_per_pose']['comparisons']:,} | {r['gflops']:.1f} | "
+                    f"{100 * r['share_of_scalar']:.0f} % | {100 * r['share_of_simd']:.0f} % |"
+                    for name, r in counted.items()
+                ),
+            ]
     profile = figures.get("rus6_profile")
     if profile and "share_of_scalar" in profile:
         lines += [

@@ -48,14 +48,14 @@ def test_a_compile_is_announced_once_to_a_terminal(tmp_path, monkeypatch):
 def test_the_kernels_cache_where_the_announcement_looks():
     """After a batch, each kernel has a compiled version and numba's index file is where
     announce_compile looks for it; one compiled version serves two structures of leg
-    (stewart and hexaglide: different joints, one chain kernel)."""
-    from pkmkit.batch import chain_kernel
+    (stewart and hexaglide: different joints, one kernel of closed-form legs)."""
+    from pkmkit.batch import closed_lanes
 
     for name in ("stewart", "hexaglide"):
         design = pkmkit.load_design(name)
         tasks = np.tile(pkmkit.reference_task(design), (4, 1))
         pkmkit.batch_stiffness(design, tasks, engine="kernel")
-    compiled = chain_kernel._poses_compiled
+    compiled = closed_lanes.lanes_kernel
     assert len(compiled.signatures) == 1
     from pathlib import Path
 

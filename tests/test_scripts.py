@@ -23,6 +23,7 @@ ARGUMENTS = {
     "chain_models.py": ["--out", "{tmp}", "--fixtures", "{tmp}/fixtures"],
     "loaded_stiffness.py": ["--out", "{tmp}/loaded.png", "--levels", "3"],
     "closed_form_baseline.py": ["--poses", "2000"],
+    "generated_kernels.py": ["--check"],
 }
 
 

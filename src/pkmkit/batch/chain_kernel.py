@@ -11,8 +11,11 @@ formulas; the tests hold it to the single-pose screw route to 1e-12.
 Legs come in two kinds (:mod:`pkmkit.batch.leg_classes`). Struts, carriage legs and
 crank legs have closed forms (:mod:`pkmkit.batch.closed_legs`), computed for blocks of
 :data:`~pkmkit.batch.closed_lanes.LANES` poses at once, in lanes. Every other leg is
-closed by Newton (:mod:`pkmkit.batch.chain_newton`). A machine may mix both. C comes
-from the inverse that the legs' wrench condition needs anyway (:func:`_write_K_C`).
+closed by Newton (:mod:`pkmkit.batch.chain_newton`). A machine whose six legs all have
+closed forms takes :data:`~pkmkit.batch.closed_lanes.lanes_kernel`, in lanes from end
+to end; a machine with a Newton leg takes this module's kernel, pose by pose after its
+closed-form legs. C comes from the inverse that the legs' wrench condition needs anyway
+(:func:`_write_K_C`).
 """
 
 from __future__ import annotations
@@ -26,12 +29,13 @@ from ..errors import InvalidParameter
 from ..kinematics.limits import allowed_readings, platform_joints
 from ..kinematics.screws import chain_forward_batch
 from ..spatial.pose import rotation_log
-from ..statics.result import FREE_MOTION, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
+from ..statics.result import FREE_MOTION, NOT_FINITE, OK, OUT_OF_RANGE, SINGULAR, UNREACHABLE
 from .chain_forward import below_base, rotation_error
 from .chain_newton import newton_leg, newton_scratch
-from .closed_lanes import LANES, closed_block
-from .compiled import frobenius_inverse6, inlined, numba, rotation_rpy_into
+from .closed_lanes import LANES, RES, closed_block, fill_block, lanes_kernel
+from .compiled import frobenius_inverse6, inlined, numba
 from .first_step import packed_curvature
+from .lane_tail import CFG, NLEGS, POSE_ROWS
 from .leg_classes import LEG_GENERIC, closed_form_legs, leg_springs
 from .memo import per_design
 from .scaffold import CURVATURE_STEP, kernel, mark_failed, run_in_threads
@@ -52,25 +56,13 @@ def chain_kernel_applies(design: ChainDesign) -> bool:
 
 
 @inlined
-def _fill_block(tasks, p, n, Rt, scale, poses):  # pragma: no cover - compiled by numba
-    """The block of poses p to p + n - 1 as :func:`~pkmkit.batch.closed_lanes.
-    closed_block` takes it (rotations by rows, positions, the length scale)."""
-    for k in range(n):
-        rotation_rpy_into(Rt, tasks[p + k, 3], tasks[p + k, 4], tasks[p + k, 5])
-        for i in range(3):
-            poses[(9 + i) * LANES + k] = tasks[p + k, i]
-            for j in range(3):
-                poses[(3 * i + j) * LANES + k] = Rt[i, j]
-        poses[12 * LANES + k] = scale
-
-
-@inlined
 def _write_K_C(p, Kp, inverse, g, inverse_scale, K, C):  # pragma: no cover - compiled by numba
     """K (from its upper triangle Kp) and C of pose p. K = Σ w wᵀ / e over the legs, so
     with the rows Σ w / n of the legs' wrenches Wm (Σ the scaling of moments by 1/L),
     C = K⁻¹ = Σ Wm⁻¹ diag(e / n²) Wm⁻ᵀ Σ: the inverse of the condition check
     (``inverse``) serves C too, and is better conditioned than K's own (κ(Wm) against
-    about κ(Wm)²); ``g`` holds each leg's e / n²."""
+    about κ(Wm)²); ``g`` holds each leg's e / n². False where K or C is not finite."""
+    finite = True
     for r in range(6):
         sr = inverse_scale if r < 3 else 1.0
         for c in range(r, 6):
@@ -80,6 +72,8 @@ def _write_K_C(p, Kp, inverse, g, inverse_scale, K, C):  # pragma: no cover - co
                 total += inverse[r, i] * g[i] * inverse[c, i]
             K[p, r, c] = K[p, c, r] = Kp[r, c]
             C[p, r, c] = C[p, c, r] = total * sr * sc
+            finite = finite and math.isfinite(Kp[r, c]) and math.isfinite(C[p, r, c])
+    return finite
 
 
 def _poses(
@@ -120,111 +114,113 @@ def _poses(
     e0, w, pt, D3 = np.empty(6), np.empty(6), np.empty(3), np.empty((3, 3))
     g = np.empty(6)  # each leg's e / n² (below)
     scratch = newton_scratch(width)
-    poses, res = np.empty(13 * LANES), np.empty((n_legs, 16 * LANES))
+    poses, res = np.empty(POSE_ROWS * LANES), np.empty(n_legs * RES * LANES)
     generic = False
     for leg in range(n_legs):
         generic = generic or kinds[leg] == LEG_GENERIC
-    for p in range(lo, hi):
-        lane = (p - lo) % LANES
-        if lane == 0:  # a new block: its poses, then the closed-form legs in lanes
-            n = min(LANES, hi - p)
-            _fill_block(tasks, p, n, Rt, scale, poses)
-            for leg in range(n_legs):
+    for start in range(lo, hi, LANES):
+        n = min(LANES, hi - start)
+        fill_block(tasks, start, n, Rt, scale, poses)
+        for leg in range(n_legs):
+            if kinds[leg] != LEG_GENERIC:
                 closed_block(
                     kinds[leg],
                     pars[leg],
-                    c_line[leg],
+                    c_line[leg : leg + 1],
                     moving[leg],
                     n_moving[leg],
                     poses,
                     n,
-                    res[leg],
+                    res,
+                    leg * RES * LANES,
                 )
-        for i in range(3):
-            pt[i] = poses[(9 + i) * LANES + lane]
-            for j in range(3):
-                Rt[i, j] = poses[(3 * i + j) * LANES + lane]
-        Kp[:, :] = 0.0
-        if generic:
-            # Every chain ends on the platform's reference frame at q = 0, so the first
-            # Newton step of every leg starts from one error e0, and needs no forward pass.
-            rotation_error(Rt, ref_R, e0, D3)
+        for lane in range(n):
+            p = start + lane
             for i in range(3):
-                e0[3 + i] = pt[i] - ref_p[i]
-        first, worst_B = np.nan, 1.0
-        state = UNREACHABLE if below_base(pt, Rt, tips) else OK  # never a result
-        for leg in range(n_legs if state == OK else 0):
-            if kinds[leg] != LEG_GENERIC:
-                code, value, value_B = (
-                    int(res[leg, 0 * LANES + lane]),
-                    res[leg, 1 * LANES + lane],
-                    res[leg, 2 * LANES + lane],
-                )
-                energy = res[leg, 3 * LANES + lane]
+                pt[i] = poses[(9 + i) * LANES + lane]
+                for j in range(3):
+                    Rt[i, j] = poses[(3 * i + j) * LANES + lane]
+            Kp[:, :] = 0.0
+            if generic:
+                # Every chain ends on the platform's reference frame at q = 0, so the
+                # first Newton step of every leg starts from one error e0, and needs no
+                # forward pass.
+                rotation_error(Rt, ref_R, e0, D3)
+                for i in range(3):
+                    e0[3 + i] = pt[i] - ref_p[i]
+            first, worst_B = np.nan, 1.0
+            finite = poses[13 * LANES + lane] > 0.5
+            state = OK if finite and not below_base(pt, Rt, tips) else UNREACHABLE
+            for leg in range(n_legs if state == OK else 0):
+                if kinds[leg] != LEG_GENERIC:
+                    at = leg * RES * LANES + lane
+                    code = int(res[at])
+                    value, value_B = res[at + LANES], res[at + 2 * LANES]
+                    energy = res[at + 3 * LANES]
+                    for r in range(6):
+                        w[r] = res[at + (4 + r) * LANES]
+                else:
+                    code, value, value_B, energy = newton_leg(
+                        screws[leg],
+                        counts[leg],
+                        closing[leg],
+                        springs[leg],
+                        n_springs[leg],
+                        c_springs[leg],
+                        actuated[leg],
+                        ref_p,
+                        ref_R,
+                        first_step[leg],
+                        curvature[leg],
+                        readings[leg],
+                        Rt,
+                        pt,
+                        e0,
+                        inverse_scale,
+                        scratch,
+                        w,
+                    )
+                if code != OK:
+                    state = code
+                    break
+                if not value <= limit:
+                    state, first = SINGULAR, value
+                    break
+                worst_B = value_B if value_B > worst_B else worst_B  # as lane_tail
+                if not value_B <= limit:
+                    state, first = SINGULAR, value_B
+                    break
+                if not energy > 0:
+                    state, first = SINGULAR, np.inf
+                    break
+                weight = 1.0 / energy
+                for r in range(6):  # the upper triangle
+                    for c in range(r, 6):
+                        Kp[r, c] += w[r] * w[c] * weight
+                norm = 0.0
                 for r in range(6):
-                    w[r] = res[leg, (4 + r) * LANES + lane]
-            else:
-                code, value, value_B, energy = newton_leg(
-                    screws[leg],
-                    counts[leg],
-                    closing[leg],
-                    springs[leg],
-                    n_springs[leg],
-                    c_springs[leg],
-                    actuated[leg],
-                    ref_p,
-                    ref_R,
-                    first_step[leg],
-                    curvature[leg],
-                    readings[leg],
-                    Rt,
-                    pt,
-                    e0,
-                    inverse_scale,
-                    scratch,
-                    w,
-                )
-            if code != OK:
-                state = code
-                break
-            if not value <= limit:
-                state, first = SINGULAR, value
-                break
-            worst_B = max(worst_B, value_B)
-            if not value_B <= limit:
-                state, first = SINGULAR, value_B
-                break
-            if not energy > 0:
-                state, first = SINGULAR, np.inf
-                break
-            weight = 1.0 / energy
-            for r in range(6):  # the upper triangle
-                for c in range(r, 6):
-                    Kp[r, c] += w[r] * w[c] * weight
-            norm = 0.0
-            for r in range(6):
-                Wm[leg, r] = w[r] * inverse_scale if r < 3 else w[r]
-                norm += Wm[leg, r] * Wm[leg, r]
-            inverse_norm = 1.0 / math.sqrt(norm)
-            for r in range(6):
-                Wm[leg, r] *= inverse_norm
-            g[leg] = energy * inverse_norm * inverse_norm
-        status[p] = state
-        reached = state != UNREACHABLE and state != OUT_OF_RANGE
-        cond_B[p] = worst_B if reached else np.nan
-        condition[p] = first if reached else np.nan
-        if state == OK:
-            value = frobenius_inverse6(Wm, A6, piv6, inv6)
-            condition[p] = value
-            if not value <= limit:
-                state = FREE_MOTION
-        if state != OK:
-            mark_failed(status, K, C, p, state, True)
-            continue
-        _write_K_C(p, Kp, inv6, g, inverse_scale, K, C)
+                    Wm[leg, r] = w[r] * inverse_scale if r < 3 else w[r]
+                    norm += Wm[leg, r] * Wm[leg, r]
+                inverse_norm = 1.0 / math.sqrt(norm)
+                for r in range(6):
+                    Wm[leg, r] *= inverse_norm
+                g[leg] = energy * inverse_norm * inverse_norm
+            status[p] = state
+            reached = state != UNREACHABLE and state != OUT_OF_RANGE
+            cond_B[p] = worst_B if reached else np.nan
+            condition[p] = first if reached else np.nan
+            if state == OK:
+                value = frobenius_inverse6(Wm, A6, piv6, inv6)
+                condition[p] = value
+                if not value <= limit:
+                    state = FREE_MOTION
+            if state == OK and not _write_K_C(p, Kp, inv6, g, inverse_scale, K, C):
+                state = NOT_FINITE  # as the NumPy route marks it
+            if state != OK:
+                mark_failed(status, K, C, p, state, True)
 
 
-_poses_compiled = kernel(_poses, "chain", 18.0)
+_poses_compiled = kernel(_poses, "chain (Newton legs)", 24.0)
 """The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
 :mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 
@@ -279,6 +275,14 @@ def _limits(design: ChainDesign, width: int) -> tuple[np.ndarray, np.ndarray]:
     return readings, platform_joints(design)
 
 
+def _settings(design: ChainDesign, limit: float, tips: np.ndarray) -> np.ndarray:
+    """The tail's settings in lanes (:data:`~pkmkit.batch.lane_tail.CFG`)."""
+    cfg = np.zeros(CFG)
+    cfg[0], cfg[1] = 1.0 / float(design.length_scale), float(limit)
+    cfg[2:] = tips.ravel()
+    return cfg
+
+
 def chain_kernel_evaluate(
     design: ChainDesign,
     tasks: np.ndarray,
@@ -315,10 +319,30 @@ def chain_kernel_evaluate(
     N = len(tasks)
     K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
     status, condition, cond_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
+    rows = np.ascontiguousarray(tasks, dtype=float)
+    if len(legs) == NLEGS and (kinds != LEG_GENERIC).all():
+        run_in_threads(
+            lanes_kernel,
+            N,
+            rows,
+            kinds,
+            pars,
+            c_line,
+            moving,
+            n_moving,
+            float(design.length_scale),
+            _settings(design, limit, tips),
+            K.reshape(-1),
+            C.reshape(-1),
+            status,
+            condition,
+            cond_B,
+        )
+        return K, C, status, condition, cond_B
     run_in_threads(
         _poses_compiled,
         N,
-        np.ascontiguousarray(tasks, dtype=float),
+        rows,
         screws,
         counts,
         closing,
@@ -346,3 +370,7 @@ def chain_kernel_evaluate(
         cond_B,
     )
     return K, C, status, condition, cond_B
+
+
+chain_kernel_evaluate.checks_itself = True  # type: ignore[attr-defined]
+"""It marks non-finite task rows and results itself (see iter_batches)."""

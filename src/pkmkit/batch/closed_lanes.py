@@ -1,99 +1,125 @@
-"""The closed-form legs of :mod:`pkmkit.batch.closed_legs` over a block of poses, one
-leg at a time, the poses in lanes.
+"""The closed-form legs of :mod:`pkmkit.batch.closed_legs` and the kernel's tail
+(:mod:`pkmkit.batch.lane_tail`) over a block of poses, in lanes: the dispatch to the
+generated loops of :mod:`pkmkit.batch.lanes_generated`, and the results of a block
+written back pose by pose.
 
 Poses come as a structure of arrays (rotations by rows as nine rows of one flat array,
-positions as three more) and so do the results, in one flat array with rows at constant
-offsets, so that each lane reads and writes contiguous numbers and no store can fall on
-another lane's load. The loop over lanes holds no branch on the pose (the kind of leg is
-the same in every lane); a crank's angle, which needs atan2 and acos, comes from a
-scalar loop before it.
-
-Whether LLVM turns the loop into SIMD instructions depends on how the small vector
-helpers are compiled. Inlined by numba into the loop (``inline="always"``), they are
-vectorised (AVX2: 1.8e6 Stewart poses/s on two threads against 0.9e6), but numba then
-takes about 120 s to compile the chain kernel; compiled once each and inlined by LLVM,
-the kernel compiles in about 20 s and the loop stays scalar. The package takes the
-second: a first run should not wait two minutes.
+positions as three more, then the length scale) and so do the results, in flat arrays
+with rows at constant offsets, so that each lane reads and writes contiguous numbers
+and no store can fall on another lane's load. The loops hold no call and no branch on
+the pose; LLVM compiles them to SIMD instructions (AVX2 on the machines measured). A
+crank's angle, which needs atan2 and acos, comes from a scalar loop before its leg's.
 """
 
 from __future__ import annotations
 
-from ..statics.result import OK
-from .closed_legs import closed_leg, crank_angle, moving_work
-from .compiled import inlined
-from .leg_classes import DIR, LEG_CRANK, ORG
+import numpy as np
 
-__all__ = ["LANES", "closed_block"]
+from .compiled import inlined, rotation_rpy_into
+from .lane_pose import LARGE_ANGLE
+from .lane_source import LANES
+from .lane_tail import OUT, POSE_ROWS, RES, WORK
+from .lanes_generated import (
+    crank_angle_lanes,
+    crank_lanes,
+    crank_moving_lanes,
+    pose_lanes,
+    slide_lanes,
+    slide_moving_lanes,
+    strut_lanes,
+    strut_moving_lanes,
+    tail_inverse_lanes,
+    tail_legs_lanes,
+    tail_results_lanes,
+)
+from .leg_classes import LEG_CRANK, LEG_SLIDE, LEG_STRUT
+from .scaffold import kernel
 
-LANES = 16
-"""Poses per block: a multiple of the widest SIMD register (8 doubles)."""
-
-
-@inlined
-def _pose(poses, lane):  # pragma: no cover - compiled by numba
-    R = (
-        poses[0 * LANES + lane],
-        poses[1 * LANES + lane],
-        poses[2 * LANES + lane],
-        poses[3 * LANES + lane],
-        poses[4 * LANES + lane],
-        poses[5 * LANES + lane],
-        poses[6 * LANES + lane],
-        poses[7 * LANES + lane],
-        poses[8 * LANES + lane],
-    )
-    return R, (poses[9 * LANES + lane], poses[10 * LANES + lane], poses[11 * LANES + lane])
+__all__ = ["LANES", "RES", "closed_block", "fill_block", "lanes_kernel"]
 
 
 @inlined
-def closed_block(kind, par, c_line, moving, n_moving, poses, n, res):  # pragma: no cover
-    """One leg over the first ``n`` poses of a block (``poses``, 13 rows of LANES
-    numbers, flat: rotations by rows, positions, the length scale): ``res`` (16 rows of
-    LANES, flat; one array with rows at constant offsets, so that LLVM sees that no
-    store falls on a load of another lane) receives the status, the closing and
-    transmission conditions, the compliance along the line and the free wrench [m; f]
-    (rows 0 to 9), and scratch (10 to 15), pose by pose in columns."""
-    if kind == LEG_CRANK:  # its angle by atan2 and acos: a scalar loop of its own
-        for lane in range(n):
-            R, p = _pose(poses, lane)
-            code, q, cq, sq = crank_angle(par, R, p)
-            res[0 * LANES + lane], res[13 * LANES + lane] = code, q
-            res[14 * LANES + lane], res[15 * LANES + lane] = cq, sq
-    for lane in range(n):  # no branch on the pose
-        R, p = _pose(poses, lane)
-        crank = (OK, 0.0, 1.0, 0.0)  # the rows below hold a crank's angle only
-        if kind == LEG_CRANK:
-            crank = (
-                int(res[0 * LANES + lane]),
-                res[13 * LANES + lane],
-                res[14 * LANES + lane],
-                res[15 * LANES + lane],
+def fill_block(tasks, p, n, Rt, scale, poses):  # pragma: no cover - compiled by numba
+    """The block of poses p to p + n - 1 as :func:`closed_block` takes it
+    (:data:`~pkmkit.batch.lane_tail.POSE_ROWS`): the task rows copied in, then their
+    rotations in lanes (:mod:`pkmkit.batch.lane_pose`), and again by libm for a row
+    with an angle above :data:`~pkmkit.batch.lane_pose.LARGE_ANGLE`."""
+    for k in range(n):
+        for i in range(3):
+            poses[(9 + i) * LANES + k] = tasks[p + k, i]
+            poses[(14 + i) * LANES + k] = tasks[p + k, 3 + i]
+        poses[12 * LANES + k] = scale
+    pose_lanes(poses, n)
+    for k in range(n):
+        large = False
+        for i in range(3):
+            large = large or abs(tasks[p + k, 3 + i]) >= LARGE_ANGLE
+        if large and poses[13 * LANES + k] > 0.5:
+            rotation_rpy_into(Rt, tasks[p + k, 3], tasks[p + k, 4], tasks[p + k, 5])
+            for i in range(3):
+                for j in range(3):
+                    poses[(3 * i + j) * LANES + k] = Rt[i, j]
+
+
+@inlined
+def closed_block(kind, par, line, moving, n_moving, poses, n, res, base):  # pragma: no cover
+    """One closed-form leg over the first ``n`` poses of a block (``poses``): its
+    :data:`RES` rows of results from ``res[base]`` (``line``: its link's constant
+    compliance along the line, one number; ``moving``: its springs before the U or S,
+    ``n_moving`` of them)."""
+    if kind == LEG_STRUT:
+        strut_lanes(par, line, poses, res, n, base)
+    elif kind == LEG_SLIDE:
+        slide_lanes(par, line, poses, res, n, base)
+    elif kind == LEG_CRANK:
+        crank_angle_lanes(par, poses, res, n, base)
+        crank_lanes(par, line, poses, res, n, base)
+    for s in range(n_moving):
+        if kind == LEG_STRUT:
+            strut_moving_lanes(moving[s], par, res, n, base)
+        elif kind == LEG_SLIDE:
+            slide_moving_lanes(moving[s], par, res, n, base)
+        else:
+            crank_moving_lanes(moving[s], par, res, n, base)
+
+
+@inlined
+def _write_block(out, p, n, status, condition, cond_B, K, C):  # pragma: no cover
+    """The tail's results (``out``, :data:`~pkmkit.batch.lane_tail.OUT` rows) to the
+    poses p to p + n - 1 (K and C flat, 36 numbers a pose)."""
+    for lane in range(n):
+        status[p + lane] = int(out[lane])
+        condition[p + lane] = out[LANES + lane]
+        cond_B[p + lane] = out[2 * LANES + lane]
+        k, at = 3, 36 * (p + lane)
+        for r in range(6):
+            for c in range(r, 6):
+                K[at + 6 * r + c] = K[at + 6 * c + r] = out[k * LANES + lane]
+                C[at + 6 * r + c] = C[at + 6 * c + r] = out[(21 + k) * LANES + lane]
+                k += 1
+
+
+def _lanes(lo, hi, tasks, kinds, pars, c_line, moving, n_moving, scale, cfg, K, C, status, condition, cond_B):  # fmt: skip  # pragma: no cover
+    """The poses ``lo`` to ``hi`` - 1 of a machine of six closed-form legs, block by
+    block, everything in lanes; K and C flat (36 numbers a pose)."""
+    Rt, poses = np.empty((3, 3)), np.empty(POSE_ROWS * LANES)
+    res, out = np.empty(kinds.shape[0] * RES * LANES), np.empty(OUT * LANES)
+    work = np.empty(WORK * LANES)
+    for start in range(lo, hi, LANES):
+        n = min(LANES, hi - start)
+        fill_block(tasks, start, n, Rt, scale, poses)
+        for leg in range(kinds.shape[0]):
+            base = leg * RES * LANES
+            line = c_line[leg : leg + 1]
+            closed_block(
+                kinds[leg], pars[leg], line, moving[leg], n_moving[leg], poses, n, res, base
             )
-        code, value, value_B, m, u, pS, q, cq, sq = closed_leg(
-            kind, par, R, p, poses[12 * LANES + lane], crank
-        )
-        res[0 * LANES + lane], res[1 * LANES + lane] = code, value
-        res[2 * LANES + lane], res[3 * LANES + lane] = value_B, c_line
-        res[4 * LANES + lane], res[5 * LANES + lane], res[6 * LANES + lane] = m
-        res[7 * LANES + lane], res[8 * LANES + lane], res[9 * LANES + lane] = u
-        res[10 * LANES + lane], res[11 * LANES + lane], res[12 * LANES + lane] = pS
-        res[13 * LANES + lane], res[14 * LANES + lane], res[15 * LANES + lane] = q, cq, sq
-    d = (par[DIR], par[DIR + 1], par[DIR + 2])
-    o = (par[ORG], par[ORG + 1], par[ORG + 2])
-    for s in range(n_moving):  # springs on a carriage or crank: lanes innermost
-        c = moving[s, 8]
-        for lane in range(n):
-            u = (res[7 * LANES + lane], res[8 * LANES + lane], res[9 * LANES + lane])
-            pS = (res[10 * LANES + lane], res[11 * LANES + lane], res[12 * LANES + lane])
-            work = moving_work(
-                kind,
-                moving[s],
-                u,
-                pS,
-                d,
-                o,
-                res[13 * LANES + lane],
-                res[14 * LANES + lane],
-                res[15 * LANES + lane],
-            )
-            res[3 * LANES + lane] += c * work * work
+        tail_legs_lanes(res, poses, cfg, out, work, n)
+        tail_inverse_lanes(work, n)
+        tail_results_lanes(out, work, cfg, n)
+        _write_block(out, start, n, status, condition, cond_B, K, C)
+
+
+lanes_kernel = kernel(_lanes, "chain (closed-form legs)", 20.0)
+"""The kernel of the chain designs whose six legs all have closed forms: poses ``lo``
+to ``hi`` - 1, compiled once (:mod:`pkmkit.batch.scaffold`)."""

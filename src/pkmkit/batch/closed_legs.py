@@ -19,7 +19,10 @@ It gives what the kernel's Newton gives for a generic leg, from the geometry alo
 - the compliance along the line: the link's constant part plus each moving spring's
   c (work)².
 
-Vectors are tuples of three floats, so that numba keeps them in registers.
+The formulas are plain Python on numbers and tuples of three: they run as they are on
+floats, and :mod:`pkmkit.batch.tracing` records them once as the straight-line body of
+the compiled lane loops of :mod:`pkmkit.batch.lanes_generated`. So nothing depends on
+the pose but selections (:func:`~pkmkit.batch.tracing.where`), never a branch.
 """
 
 from __future__ import annotations
@@ -27,7 +30,6 @@ from __future__ import annotations
 import math
 
 from ..statics.result import OK, OUT_OF_RANGE, UNREACHABLE
-from .compiled import inlined, jit
 from .leg_classes import (
     A0,
     BP,
@@ -50,50 +52,43 @@ from .leg_classes import (
     UFIRST,
     ZR,
 )
+from .tracing import acos, atan2, cos, fabs, sin, sqrt, where
 
 __all__ = ["closed_leg", "crank_angle", "moving_work"]
 
 
-@jit
-def _cross(a, b):  # pragma: no cover - compiled by numba
+def _cross(a, b):
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-@jit
-def _dot(a, b):  # pragma: no cover - compiled by numba
+def _dot(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-@jit
-def _sub(a, b):  # pragma: no cover - compiled by numba
+def _sub(a, b):
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
-@jit
-def _scaled(s, a):  # pragma: no cover - compiled by numba
+def _scaled(s, a):
     """s a."""
     return (s * a[0], s * a[1], s * a[2])
 
 
-@jit
-def _axpy(s, a, b):  # pragma: no cover - compiled by numba
+def _axpy(s, a, b):
     """s a + b."""
     return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
 
 
-@jit
-def _select(flag, a, b):  # pragma: no cover - compiled by numba
-    """a if flag else b, component by component (selections, not branches)."""
-    return (a[0] if flag else b[0], a[1] if flag else b[1], a[2] if flag else b[2])
+def _select(flag, a, b):
+    """a where ``flag``, else b, component by component (selections, not branches)."""
+    return (where(flag, a[0], b[0]), where(flag, a[1], b[1]), where(flag, a[2], b[2]))
 
 
-@inlined
-def _vec(row, at):  # pragma: no cover - compiled by numba
+def _vec(row, at):
     return (row[at], row[at + 1], row[at + 2])
 
 
-@jit
-def _rotate(R, v):  # pragma: no cover - compiled by numba
+def _rotate(R, v):
     """R v, R given by rows as a tuple of nine."""
     return (
         R[0] * v[0] + R[1] * v[1] + R[2] * v[2],
@@ -102,58 +97,68 @@ def _rotate(R, v):  # pragma: no cover - compiled by numba
     )
 
 
-@jit
-def _turn(z, c, s, v):  # pragma: no cover - compiled by numba
+def _turn(z, c, s, v):
     """v turned about the unit axis z by the angle of cosine c and sine s (Rodrigues)."""
     return _axpy((1.0 - c) * _dot(z, v), z, _axpy(s, _cross(z, v), _scaled(c, v)))
 
 
-@jit
-def _column(n2, m, f, L2):  # pragma: no cover - compiled by numba
+def _column(n2, m, f, L2):
     """|n [m; L f]|², one column of M⁻¹ (module docstring)."""
     return n2 * (_dot(m, m) + L2 * _dot(f, f))
 
 
-@jit
-def _row_length2(point, axis, centre, inverse_L2):  # pragma: no cover - compiled by numba
-    """n² of a revolute's row [ω; v/L] at the platform centre."""
-    v = _cross(_sub(point, centre), axis)
-    return _dot(axis, axis) + _dot(v, v) * inverse_L2
+def _row_length2(arm, arm2, axis, inverse_L2):
+    """n² of a revolute's row [ω; v/L] at the platform centre, v = arm × ω (``arm``
+    from the centre to the joint, ``arm2`` its square), |v|² by Lagrange's identity."""
+    a2, along = _dot(axis, axis), _dot(arm, axis)
+    return a2 + (arm2 * a2 - along * along) * inverse_L2
 
 
-@inlined
-def _u_column(a, other, u, g2, gap, pU, arm_S, c, inverse_L2, L2):  # pragma: no cover
+def _u_column(a, other, u, g2, gap, arm_U, arm_U2, arm_S, arm_S2, inverse_L2, L2):
     """|column|² of the U axis ``a``'s dual: a force through the S centre, across the
-    other U axis and what the actuator constrains (``g2``), unit work on ``a``."""
+    other U axis and what the actuator constrains (``g2``), unit work on ``a``; the
+    square of its moment arm_S × f by Lagrange's identity."""
     g = _cross(_cross(other, u), g2)
     f = _scaled(1.0 / _dot(_cross(gap, g), a), g)
-    return _column(_row_length2(pU, a, c, inverse_L2), _cross(arm_S, f), f, L2)
+    f2, along = _dot(f, f), _dot(arm_S, f)
+    n2 = _row_length2(arm_U, arm_U2, a, inverse_L2)
+    return n2 * (arm_S2 * f2 - along * along + L2 * f2)
 
 
-@inlined
-def _s_column(
-    kind, sk, si, sj, n_U, un, lam, u, d, o, pS, arm_S, c, inverse_L2, L2
-):  # pragma: no cover
+def _s_column(kind, sk, si, sj, shared, u, d, arm_S, arm_S2, inverse_L2, L2):
     """|column|² of the S axis ``sk``'s dual: a moment about the S centre along
     si × sj and a force, none of whose work falls on the U axes (normal n_U), the
-    other S axes or the actuator."""
+    other S axes or the actuator. ``shared``: what the three S columns have in common
+    (:func:`_s_shared`)."""
+    beta, inverse_un, inverse_lam, n_U, so, inverse_along = shared
     tk = _cross(si, sj)
-    beta = 1.0 / _dot(tk, sk)
-    alpha = beta * _dot(u, tk) / un
-    h = _axpy(-beta / lam, tk, _scaled(alpha / lam, n_U))
+    alpha = beta * _dot(u, tk) * inverse_un
+    h = _axpy(-beta * inverse_lam, tk, _scaled(alpha * inverse_lam, n_U))
     f = _cross(h, u)
     if kind == LEG_SLIDE:
-        f = _axpy(-_dot(f, d) / _dot(u, d), u, f)
+        f = _axpy(-_dot(f, d) * inverse_along, u, f)
     elif kind == LEG_CRANK:
-        so = _sub(pS, o)
-        along = -(beta * _dot(tk, d) + _dot(_cross(so, f), d)) / _dot(_cross(so, u), d)
+        along = -(beta * _dot(tk, d) + _dot(_cross(so, f), d)) * inverse_along
         f = _axpy(along, u, f)
     moment = _axpy(beta, tk, _cross(arm_S, f))
-    return _column(_row_length2(pS, sk, c, inverse_L2), moment, f, L2)
+    return _column(_row_length2(arm_S, arm_S2, sk, inverse_L2), moment, f, L2)
 
 
-@inlined
-def crank_angle(par, R, p):  # pragma: no cover - compiled by numba
+def _s_shared(kind, oS, s_mid, s_in, n_U, u, gap, d, o, pS):
+    """The reciprocals that the three S columns share: of the S axes' triple product
+    (the same for the three cyclic orders), of u·n_U and of the gap along u, and, for a
+    carriage or a crank, of the force's work on the actuator."""
+    so = _sub(pS, o)
+    inverse_along = 1.0
+    if kind == LEG_SLIDE:
+        inverse_along = 1.0 / _dot(u, d)
+    elif kind == LEG_CRANK:
+        inverse_along = 1.0 / _dot(_cross(so, u), d)
+    beta = 1.0 / _dot(_cross(s_mid, s_in), oS)
+    return beta, 1.0 / _dot(u, n_U), 1.0 / _dot(gap, u), n_U, so, inverse_along
+
+
+def crank_angle(par, R, p):
     """(status, angle, its cosine, its sine) of a crank leg's actuator at the platform
     pose (R by rows, p): B cos θ + C sin θ = D, the reference's assembly mode."""
     pb = _axpy(1.0, _rotate(R, _vec(par, BP)), p)
@@ -163,15 +168,14 @@ def crank_angle(par, R, p):  # pragma: no cover - compiled by numba
     B, C = _dot(bo, rperp), _dot(bo, zr)
     D = 0.5 * (_dot(bo, bo) + _dot(rpar, rpar) + _dot(rperp, rperp) - ell * ell)
     D -= _dot(bo, rpar)
-    rho = math.sqrt(B * B + C * C)
-    code = OK if abs(D) <= rho else UNREACHABLE
-    q = math.atan2(C, B) + par[BRANCH] * math.acos(D / rho)
-    q = q - 2.0 * math.pi if q > math.pi else (q + 2.0 * math.pi if q <= -math.pi else q)
-    return code, q, math.cos(q), math.sin(q)
+    rho = sqrt(B * B + C * C)
+    code = where(fabs(D) <= rho, OK, UNREACHABLE)
+    q = atan2(C, B) + par[BRANCH] * acos(D / rho)
+    q = where(q > math.pi, q - 2.0 * math.pi, where(q <= -math.pi, q + 2.0 * math.pi, q))
+    return code, q, cos(q), sin(q)
 
 
-@inlined
-def closed_leg(kind, par, R, p, scale, crank):  # pragma: no cover
+def closed_leg(kind, par, R, p, scale, crank):
     """(status, closing condition, transmission condition, the free wrench's moment m
     and force u ([m; u], a unit force about p), the S centre, and the actuator's
     reading q with its cosine and sine for a crank) of a
@@ -188,8 +192,8 @@ def closed_leg(kind, par, R, p, scale, crank):  # pragma: no cover
         e = _sub(pb, pa)
         de = _dot(d, e)
         disc = de * de - _dot(e, e) + ell * ell
-        code = OK if disc >= 0.0 else UNREACHABLE
-        q = de - par[BRANCH] * math.sqrt(disc)
+        code = where(disc >= 0.0, OK, UNREACHABLE)
+        q = de - par[BRANCH] * sqrt(disc)
         pa = _axpy(q, d, pa)
     elif kind == LEG_CRANK:
         code, q, cq, sq = crank
@@ -197,22 +201,22 @@ def closed_leg(kind, par, R, p, scale, crank):  # pragma: no cover
         pa = _axpy(sq, zr, _axpy(cq, rperp, _axpy(1.0, rpar, o)))
         oa = _turn(d, cq, sq, oa)
     line = _sub(pb, pa)
-    length = math.sqrt(_dot(line, line))
+    length = sqrt(_dot(line, line))
     u = _scaled(1.0 / length, line)
     if kind == LEG_STRUT:
         q = (length - ell) * par[BRANCH]
     reading = par[HOME] + q
     outside = (reading < par[LOW]) | (reading > par[HIGH])  # no short circuit: lanes
-    code = OUT_OF_RANGE if (code == OK) & outside else code
+    code = where((code == OK) & outside, OUT_OF_RANGE, code)
     # the axes at this pose (leg_classes: the U's link-side axis across the line)
     first = par[UFIRST] > 0.5  # the U on the base's side
     oU, pU = _select(first, oa, ob), _select(first, pa, pb)
     oS, pS = _select(first, ob, oa), _select(first, pb, pa)
     t = _cross(oU, u)
-    t = _scaled(par[SIGMA] / math.sqrt(_dot(t, t)), t)
+    t = _scaled(par[SIGMA] / sqrt(_dot(t, t)), t)
     s_in = _axpy(par[SIN], t, _axpy(par[SIN + 1], u, _scaled(par[SIN + 2], _cross(t, u))))
     s_mid = _cross(oS, s_in)
-    s_mid = _scaled(1.0 / math.sqrt(_dot(s_mid, s_mid)), s_mid)
+    s_mid = _scaled(1.0 / sqrt(_dot(s_mid, s_mid)), s_mid)
     c = p
     arm_S = _sub(pS, c)
     m = _cross(arm_S, u)
@@ -233,30 +237,28 @@ def closed_leg(kind, par, R, p, scale, crank):  # pragma: no cover
     total = n2_a * (_dot(m, m) + L2) / (work * work)
     gap = _sub(pS, pU)  # ± length u
     # the U's duals (forces through the S centre), then the S's
-    total += _u_column(oU, t, u, g2, gap, pU, arm_S, c, inverse_L2, L2)
-    total += _u_column(t, oU, u, g2, gap, pU, arm_S, c, inverse_L2, L2)
-    n_U = _cross(oU, t)
-    un, lam = _dot(u, n_U), _dot(gap, u)
-    total += _s_column(kind, oS, s_mid, s_in, n_U, un, lam, u, d, o, pS, arm_S, c, inverse_L2, L2)
-    total += _s_column(kind, s_mid, s_in, oS, n_U, un, lam, u, d, o, pS, arm_S, c, inverse_L2, L2)
-    total += _s_column(kind, s_in, oS, s_mid, n_U, un, lam, u, d, o, pS, arm_S, c, inverse_L2, L2)
-    closing = math.sqrt(6.0 * total)
-    value = closing if closing == closing else math.inf
+    arm_U, arm_S2 = _sub(pU, c), _dot(arm_S, arm_S)
+    arm_U2 = _dot(arm_U, arm_U)
+    total += _u_column(oU, t, u, g2, gap, arm_U, arm_U2, arm_S, arm_S2, inverse_L2, L2)
+    total += _u_column(t, oU, u, g2, gap, arm_U, arm_U2, arm_S, arm_S2, inverse_L2, L2)
+    shared = _s_shared(kind, oS, s_mid, s_in, _cross(oU, t), u, gap, d, o, pS)
+    total += _s_column(kind, oS, s_mid, s_in, shared, u, d, arm_S, arm_S2, inverse_L2, L2)
+    total += _s_column(kind, s_mid, s_in, oS, shared, u, d, arm_S, arm_S2, inverse_L2, L2)
+    total += _s_column(kind, s_in, oS, s_mid, shared, u, d, arm_S, arm_S2, inverse_L2, L2)
+    closing = sqrt(6.0 * total)
+    value = where(closing == closing, closing, math.inf)
     return code, value, transmission, m, u, pS, q, cq, sq
 
 
-@inlined
-def moving_work(kind, spring, u, pS, d, o, q, cq, sq):  # pragma: no cover - compiled by numba
+def moving_work(kind, spring, u, pS, d, o, q, cq, sq):
     """The work of the leg's unit force on a spring before its U or S (a row of
     :data:`~pkmkit.batch.leg_classes.NPROX` numbers), carried by the carriage's travel q
     or the crank's angle (cosine cq, sine sq) where it sits on them."""
     x, a = _vec(spring, 0), _vec(spring, 3)
-    if spring[7] > 0.5:
-        if kind == LEG_SLIDE:
-            x = _axpy(q, d, x)
-        else:
-            x = _axpy(1.0, _turn(d, cq, sq, _sub(x, o)), o)
-            a = _turn(d, cq, sq, a)
-    if spring[6] > 0.5:
-        return _dot(u, a)
-    return _dot(_cross(_sub(pS, x), u), a)
+    moved = spring[7] > 0.5
+    if kind == LEG_SLIDE:
+        x = _select(moved, _axpy(q, d, x), x)
+    elif kind == LEG_CRANK:
+        x = _select(moved, _axpy(1.0, _turn(d, cq, sq, _sub(x, o)), o), x)
+        a = _select(moved, _turn(d, cq, sq, a), a)
+    return where(spring[6] > 0.5, _dot(u, a), _dot(_cross(_sub(pS, x), u), a))

@@ -29,6 +29,7 @@ __all__ = [
     "lu_solve_n",
     "numba",
     "numba_available",
+    "select",
 ]
 
 
@@ -42,6 +43,30 @@ def jit(function):
     if numba is None:  # pragma: no cover
         return function
     return numba.njit(cache=True, error_model="numpy")(function)
+
+
+def _select_python(flag, a, b):
+    return a if flag else b
+
+
+if numba is None:  # pragma: no cover
+    select = _select_python
+else:
+    from numba.extending import intrinsic
+
+    @intrinsic
+    def _select(typingctx, flag, a, b):  # pragma: no cover - compiled by numba
+        def codegen(context, builder, signature, args):
+            return builder.select(args[0], args[1], args[2])
+
+        return numba.types.float64(
+            numba.types.boolean, numba.types.float64, numba.types.float64
+        ), codegen
+
+    select = _select
+    """a if ``flag`` else b, for floats, as one LLVM ``select``: no branch, so that a
+    loop of them stays one basic block (numba compiles ``a if flag else b`` as a
+    branch, and takes far longer over thousands of them) and is vectorised."""
 
 
 def inlined(function):
