@@ -140,24 +140,15 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     return figures
 
 
-def operations_per_pose(design) -> dict:
-    """Operations per pose of the kernel of closed-form legs on ``design``, counted in its
-    generated loops (pkmkit.batch.lanes_generated, one assignment an operation): flops
-    (+, −, ×, ÷, √; no fused multiply-adds: the kernels round as NumPy does),
-    selections and comparisons."""
+def count_operations(loops: list[str]) -> dict:
+    """Operations of the generated loops ``loops`` (names in pkmkit.batch.lanes_generated,
+    one assignment an operation, a loop named as often as it runs a pose): flops (+, −,
+    ×, ÷, √; no fused multiply-adds: the kernels round as NumPy does), selections,
+    comparisons and trigonometric calls."""
     import inspect
 
     from pkmkit.batch import lanes_generated
-    from pkmkit.batch.leg_classes import LEG_CRANK, LEG_SLIDE, closed_form_legs, leg_springs
 
-    names = {LEG_SLIDE: "slide", LEG_CRANK: "crank"}
-    kinds = closed_form_legs(design)[0]
-    n_moving = leg_springs(design, K_LINK)[2]
-    loops = ["pose_lanes", "tail_legs_lanes", "tail_inverse_lanes", "tail_results_lanes"]
-    for kind, springs in zip(kinds, n_moving):
-        name = names.get(kind, "strut")
-        loops += [f"{name}_lanes"] + [f"{name}_moving_lanes"] * int(springs)
-        loops += ["crank_angle_lanes"] if kind == LEG_CRANK else []
     counts = {"flops": 0, "selections": 0, "comparisons": 0, "trigonometric": 0}
     for loop in loops:
         for line in inspect.getsource(getattr(lanes_generated, loop)).splitlines():
@@ -171,6 +162,22 @@ def operations_per_pose(design) -> dict:
             elif re.search(r"math\.(atan2|acos|cos|sin)", expression):
                 counts["trigonometric"] += 1
     return counts
+
+
+def operations_per_pose(design) -> dict:
+    """Operations per pose of the kernel of closed-form legs on ``design``
+    (:func:`count_operations`)."""
+    from pkmkit.batch.leg_classes import LEG_CRANK, LEG_SLIDE, closed_form_legs, leg_springs
+
+    names = {LEG_SLIDE: "slide", LEG_CRANK: "crank"}
+    kinds = closed_form_legs(design)[0]
+    n_moving = leg_springs(design, K_LINK)[2]
+    loops = ["pose_lanes", "tail_legs_lanes", "tail_inverse_lanes", "tail_results_lanes"]
+    for kind, springs in zip(kinds, n_moving):
+        name = names.get(kind, "strut")
+        loops += [f"{name}_lanes"] + [f"{name}_moving_lanes"] * int(springs)
+        loops += ["crank_angle_lanes"] if kind == LEG_CRANK else []
+    return count_operations(loops)
 
 
 def _against_closed_form(design, tasks: np.ndarray, seconds: float, quick: bool) -> dict:

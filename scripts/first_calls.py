@@ -74,7 +74,30 @@ def first_calls(rounds: int = 2, quick: bool = False) -> dict:
         with tempfile.TemporaryDirectory() as cache:
             times = [_seconds(command, cache) for _ in range(rounds)]
         out["commands"][label] = {"best_s": min(times), "rounds_s": times}
+    if not quick:
+        out["designs"] = _every_design(rounds, cli)
     return out
+
+
+def _every_design(rounds: int, cli: str) -> dict:
+    """``pkmkit stiffness NAME --pose <its reference pose>`` and ``pkmkit table NAME`` of
+    every bundled design, each in fresh processes with an empty cache (s, best of
+    ``rounds``)."""
+    import pkmkit
+
+    figures = {}
+    for name in pkmkit.available_designs():
+        pose = [repr(float(x)) for x in pkmkit.reference_task(pkmkit.load_design(name))]
+        row = {}
+        for what, argv in (
+            ("stiffness_s", ["stiffness", name, "--pose", *pose]),
+            ("table_s", ["table", name]),
+        ):
+            with tempfile.TemporaryDirectory() as cache:
+                command = [sys.executable, "-c", cli.format(argv=argv)]
+                row[what] = min(_seconds(command, cache) for _ in range(rounds))
+        figures[name] = row
+    return figures
 
 
 def main() -> None:
@@ -92,6 +115,13 @@ def main() -> None:
         )
     for label, row in figures["commands"].items():
         print(f"  {label}: {row['best_s']:.2f} s")
+    for what in ("stiffness_s", "table_s"):
+        if "designs" in figures:
+            slowest = max(figures["designs"].items(), key=lambda item: item[1][what])
+            print(
+                f"  slowest pkmkit {what[:-2]} of a bundled design: {slowest[0]}, "
+                f"{slowest[1][what]:.2f} s"
+            )
     if args.json:
         with open(args.json, "w", encoding="utf-8") as handle:
             json.dump(figures, handle, indent=1)

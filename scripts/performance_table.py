@@ -119,9 +119,10 @@ def tables(figures: dict) -> str:
             f"The rus6 kernel (`scripts/profile_kernel.py`, {profile['poses']:,} poses on "
             f"{profile['threads']} threads): {profile['flops_per_pose']:,} flops a pose, "
             f"{_n(profile['poses_per_s'])} poses/s = {profile['gflops']:.1f} GFlop/s, writing "
-            f"{profile['write_gb_per_s']:.1f} GB/s (K and C). Alone, its 6×6 inverses take "
-            f"{100 * profile['share_inverse']:.0f} % of its time and building K and C "
-            f"{100 * profile['share_results']:.0f} %. This machine, measured on the same "
+            f"{profile['write_gb_per_s']:.1f} GB/s (K and C); by part, counted in its "
+            "generated loops: "
+            + "; ".join(f"{part} {n:,}" for part, n in profile.get("flops_by_part", {}).items())
+            + ". This machine, measured on the same "
             f"threads (`scripts/machine_rates.py`): twelve independent scalar FMA chains "
             f"{profile['scalar_gflops']:.1f} GFlop/s, the same across SIMD lanes "
             f"{profile['simd_gflops']:.1f} GFlop/s; the kernel reaches "
@@ -145,6 +146,17 @@ def tables(figures: dict) -> str:
             "",
             *(f"- `{label}`: {row['best_s']:.2f} s" for label, row in calls["commands"].items()),
         ]
+        designs = calls.get("designs")
+        if designs:
+            for what, command in (
+                ("stiffness_s", "stiffness NAME --pose …"),
+                ("table_s", "table NAME"),
+            ):
+                name, row = max(designs.items(), key=lambda item: item[1][what])
+                lines.append(
+                    f"- `pkmkit {command}` for each of the {len(designs)} bundled designs: at "
+                    f"most {row[what]:.2f} s ({name})"
+                )
     study = figures.get("study")
     if study:
         lines += [

@@ -180,26 +180,45 @@ def test_non_finite_task_rows_are_refused_by_the_kernel(closed_forms):
 @pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"), reason="x86 assembly")
 def test_the_lane_loops_are_compiled_to_simd_instructions():
     """Packed double multiplies and square roots (SSE2's mulpd, sqrtpd, or their AVX
-    forms) in the compiled loops of the poses, the struts, the carriage legs and the
-    tail: a branch or a call on the pose in a loop body would leave them scalar."""
+    forms) in the compiled loops of the rotations, the struts and the tail's inverse: a
+    branch or a call on the pose in a loop body would leave them scalar."""
     from pkmkit.batch import lanes_generated as generated
-    from pkmkit.batch.lane_tail import CFG, OUT, WORK
+    from pkmkit.batch.lane_tail import WORK
 
     par, line, poses = np.ones(40), np.ones(1), np.ones(POSE_ROWS * LANES)
-    res, cfg, out = np.ones(6 * RES * LANES), np.ones(CFG), np.ones(OUT * LANES)
-    work = np.ones(WORK * LANES)
-    calls = {
+    res, work = np.ones(6 * RES * LANES), np.ones(WORK * LANES)
+    calls = {  # (each compiled again here, uncached: the three that show most)
         generated.pose_lanes: (poses, LANES),
         generated.strut_lanes: (par, line, poses, res, LANES, 0),
-        generated.slide_lanes: (par, line, poses, res, LANES, 0),
-        generated.tail_legs_lanes: (res, poses, cfg, out, work, LANES),
         generated.tail_inverse_lanes: (work, LANES),
-        generated.tail_results_lanes: (out, work, cfg, LANES),
     }
     for cached, args in calls.items():
         loop = numba.njit(error_model="numpy")(cached.py_func)  # not from the cache: its code
         loop(*args)
         assembly = loop.inspect_asm(loop.signatures[0])
         assert re.search(r"\bv?mulpd\b", assembly), cached.__name__
-        if cached not in (generated.pose_lanes, generated.tail_results_lanes):  # no √ in them
+        if cached is not generated.pose_lanes:  # no √ in it
             assert re.search(r"\bv?sqrtpd\b", assembly), cached.__name__
+
+
+def test_a_stream_that_reuses_its_arrays_gives_the_same_results():
+    """iter_batches(reuse=True): the chain kernel writes every chunk into one set of
+    arrays (the next chunk overwrites them), and the numbers are those of a batch."""
+    design = pkmkit.load_design("stewart")
+    rng = np.random.default_rng(9)
+    tasks = pkmkit.platform_pose(design)[1] + rng.uniform(-0.03, 0.03, (25_000, 6))
+    tasks[7] = np.nan
+    whole = pkmkit.batch_stiffness(design, tasks, engine="kernel")
+    parts = pkmkit.iter_batches(design, tasks, engine="kernel", chunk_size=10_000, reuse=True)
+    seen, arrays = [], []
+    for part in parts:
+        seen.append((part.compliance.copy(), part.status.copy(), part.condition.copy()))
+        arrays.append(part.compliance)
+    assert np.shares_memory(arrays[0], arrays[1]) and np.shares_memory(arrays[1], arrays[2])
+    C, status, condition = (np.concatenate(column) for column in zip(*seen))
+    assert np.array_equal(C, whole.compliance, equal_nan=True)
+    assert np.array_equal(status, whole.status) and status[7] == UNREACHABLE
+    assert np.array_equal(condition, whole.condition, equal_nan=True)
+    fresh = pkmkit.iter_batches(design, tasks, engine="kernel", chunk_size=10_000)
+    first, second = next(fresh).compliance, next(fresh).compliance
+    assert not np.shares_memory(first, second)

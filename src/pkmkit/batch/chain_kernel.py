@@ -220,7 +220,7 @@ def _poses(
                 mark_failed(status, K, C, p, state, True)
 
 
-_poses_compiled = kernel(_poses, "chain (Newton legs)", 24.0)
+_poses_compiled = kernel(_poses, "chain (Newton legs)", 26.0)
 """The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
 :mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 
@@ -289,10 +289,11 @@ def chain_kernel_evaluate(
     k_link: float | None,
     limit: float,
     closed_forms: bool = True,
+    out: tuple[np.ndarray, ...] | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """K, C, status, condition and transmission condition of a chunk of task rows; legs
     of :mod:`pkmkit.batch.leg_classes` in closed form (``closed_forms``, else all by
-    Newton)."""
+    Newton); written into ``out`` (those five arrays, C-contiguous) where given."""
     if not chain_kernel_applies(design):
         raise InvalidParameter(
             "engine", "kernel", f"'{design.name}': not a design the chain kernel handles"
@@ -317,8 +318,10 @@ def chain_kernel_evaluate(
         kinds = np.zeros_like(kinds)
     c_line, moving, n_moving = leg_springs(design, k_link)
     N = len(tasks)
-    K, C = np.empty((N, 6, 6)), np.empty((N, 6, 6))
-    status, condition, cond_B = np.zeros(N, np.int8), np.zeros(N), np.zeros(N)
+    if out is None:
+        out = np.empty((N, 6, 6)), np.empty((N, 6, 6)), np.zeros(N, np.int8)
+        out += (np.zeros(N), np.zeros(N))
+    K, C, status, condition, cond_B = out
     rows = np.ascontiguousarray(tasks, dtype=float)
     if len(legs) == NLEGS and (kinds != LEG_GENERIC).all():
         run_in_threads(
@@ -373,4 +376,6 @@ def chain_kernel_evaluate(
 
 
 chain_kernel_evaluate.checks_itself = True  # type: ignore[attr-defined]
-"""It marks non-finite task rows and results itself (see iter_batches)."""
+chain_kernel_evaluate.writes_into = True  # type: ignore[attr-defined]
+"""It marks non-finite task rows and results itself, and writes into given arrays
+(:mod:`pkmkit.batch.chunks`)."""

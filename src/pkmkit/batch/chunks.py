@@ -4,7 +4,11 @@ chunk.
 
 An *evaluator* maps ``(design, tasks, k_link, limit)`` to ``K`` (or None), ``C``, the
 status, the condition of A and that of B for a chunk of task rows. One whose attribute
-``checks_itself`` is true marks bad rows and results itself (the compiled kernels).
+``checks_itself`` is true marks bad rows and results itself (the compiled kernels); one
+whose attribute ``writes_into`` is true also takes ``out=`` (the five arrays, to be
+filled), so that a stream whose consumer is done with each chunk before the next
+(``reuse``) writes every chunk into the same memory: fresh pages cost more than the
+chain kernel's arithmetic.
 """
 
 from __future__ import annotations
@@ -56,6 +60,7 @@ def run_chunks(
     limit: float,
     chunk_size: int | None = None,
     show_progress: bool = False,
+    reuse: bool = False,
 ) -> Iterator[BatchResult]:
     """Evaluate ``tasks`` (N, dof) chunk by chunk, yielding one BatchResult per chunk.
 
@@ -70,6 +75,8 @@ def run_chunks(
         chunk_size: Poses per chunk (default: all for a kernel, else
             :data:`NUMPY_CHUNK`).
         show_progress: Show a progress bar on stderr.
+        reuse: Write every chunk's arrays into the same memory, where the evaluator
+            can (``writes_into``): a chunk's arrays are then overwritten by the next.
 
     Raises:
         InvalidParameter: for a chunk size that is not a positive whole number.
@@ -79,10 +86,21 @@ def run_chunks(
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
         raise InvalidParameter("chunk_size", chunk_size, "must be a positive whole number")
     checks_itself = getattr(evaluate, "checks_itself", False)
+    buffers: tuple[np.ndarray, ...] | None = None
+    if reuse and getattr(evaluate, "writes_into", False):
+        n = min(chunk_size, len(tasks))
+        buffers = (np.empty((n, 6, 6)), np.empty((n, 6, 6)), np.empty(n, np.int8))
+        buffers += (np.empty(n), np.empty(n))
     for start in progress(
         range(0, len(tasks), chunk_size), f"{design.name} batches", show_progress
     ):
         chunk = tasks[start : start + chunk_size]
+        if buffers is not None:
+            out = tuple(array[: len(chunk)] for array in buffers)
+            writer: Any = evaluate  # one that takes out= (writes_into)
+            K, C, status, condition, cond_B = writer(design, chunk, k_link, limit, out=out)
+            yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)
+            continue
         if checks_itself:
             K, C, status, condition, cond_B = evaluate(design, chunk, k_link, limit)
             yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)

@@ -35,7 +35,7 @@ from .lanes_generated import (
 from .leg_classes import LEG_CRANK, LEG_SLIDE, LEG_STRUT
 from .scaffold import kernel
 
-__all__ = ["LANES", "RES", "closed_block", "fill_block", "lanes_kernel"]
+__all__ = ["LANES", "RES", "closed_block", "fill_block", "lanes_kernel", "write_block"]
 
 
 @inlined
@@ -84,7 +84,7 @@ def closed_block(kind, par, line, moving, n_moving, poses, n, res, base):  # pra
 
 
 @inlined
-def _write_block(out, p, n, status, condition, cond_B, K, C):  # pragma: no cover
+def write_block(out, p, n, status, condition, cond_B, K, C):  # pragma: no cover
     """The tail's results (``out``, :data:`~pkmkit.batch.lane_tail.OUT` rows) to the
     poses p to p + n - 1 (K and C flat, 36 numbers a pose)."""
     for lane in range(n):
@@ -117,9 +117,9 @@ def _lanes(lo, hi, tasks, kinds, pars, c_line, moving, n_moving, scale, cfg, K, 
         tail_legs_lanes(res, poses, cfg, out, work, n)
         tail_inverse_lanes(work, n)
         tail_results_lanes(out, work, cfg, n)
-        _write_block(out, start, n, status, condition, cond_B, K, C)
+        write_block(out, start, n, status, condition, cond_B, K, C)
 
 
-lanes_kernel = kernel(_lanes, "chain (closed-form legs)", 20.0)
+lanes_kernel = kernel(_lanes, "chain (closed-form legs)", 23.0)
 """The kernel of the chain designs whose six legs all have closed forms: poses ``lo``
 to ``hi`` - 1, compiled once (:mod:`pkmkit.batch.scaffold`)."""

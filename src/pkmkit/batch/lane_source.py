@@ -17,6 +17,7 @@ from typing import Any
 from ..statics.result import OK
 from .closed_legs import closed_leg, crank_angle, moving_work
 from .lane_pose import pose_rows
+from .lane_rus import rus_leg, rus_tail_legs
 from .lane_tail import tail_inverse, tail_legs, tail_results
 from .leg_classes import DIR, LEG_CRANK, LEG_SLIDE, LEG_STRUT, ORG
 from .tracing import Rows, lane_loop
@@ -118,7 +119,11 @@ def generated_source() -> str:
         ("tail_inverse_lanes", tail_inverse, [work], [work]),
         ("tail_results_lanes", tail_results, [out, work, cfg], [out]),
     ]
+    tails.append(("rus_leg_lanes", rus_leg, [_PAR, _POSES], [_RES]))
+    tails.append(
+        ("rus_tail_legs_lanes", rus_tail_legs, [Rows("res", True), _POSES, cfg], [out, work])
+    )
     for name, body, arguments, outputs in tails:
-        doc = f"The tail of six closed-form legs over a block: lane_tail.{body.__name__}."
+        doc = f"Over a block of poses: {body.__module__.rsplit('.', 1)[-1]}.{body.__name__}."
         parts.append(lane_loop(name, body, arguments, outputs, doc))
     return "\n\n".join(parts)

@@ -32,6 +32,7 @@ __all__ = [
     "POSE_ROWS",
     "RES",
     "WORK",
+    "add_leg",
     "inverse_frobenius",
     "tail_inverse",
     "tail_legs",
@@ -112,6 +113,27 @@ def inverse_frobenius(M: list[list[Any]], g: list[Any]) -> tuple[Any, list[list[
     return value, A, g
 
 
+def add_leg(
+    Kp: list[list[Any]], w: list[Any], c: Any, inverse_scale: Any, leg: int, out: dict
+) -> None:
+    """Leg ``leg``'s share of K (its upper triangle ``Kp`` += w wᵀ / c, w the leg's
+    wrench or row [m; f], c its compliance along it), and its row [m / L; f] of unit
+    length with c / n² (n its length before) into ``work``, for :func:`tail_inverse`."""
+    weight = reciprocal(c)
+    weighted = [x * weight for x in w]
+    for r in range(6):
+        for col in range(r, 6):
+            Kp[r][col] = Kp[r][col] + weighted[r] * w[col]
+    row = [w[r] * inverse_scale if r < 3 else w[r] for r in range(6)]
+    norm: Any = 0.0
+    for r in range(6):
+        norm = norm + row[r] * row[r]
+    inverse_norm = reciprocal(sqrt(norm))
+    for r in range(6):
+        out["work", 6 * leg + r] = row[r] * inverse_norm
+    out["work", 36 + leg] = c * inverse_norm * inverse_norm
+
+
 def tail_legs(res: Any, poses: Any, cfg: Any) -> dict[tuple[str, int], Any]:
     """The checks in leg order, K, and the legs' unit wrench rows Wm with each leg's
     e / n² (``work`` rows 0 to 35 and 36 to 41, :data:`WORK`)."""
@@ -137,19 +159,7 @@ def tail_legs(res: Any, poses: Any, cfg: Any) -> dict[tuple[str, int], Any]:
         alive = alive & negation(bad)
         bad = alive & negation(energy > 0.0)
         state, first = where(bad, SINGULAR, state), where(bad, math.inf, first)
-        weight = reciprocal(energy)
-        weighted = [x * weight for x in w]
-        for r in range(6):
-            for c in range(r, 6):
-                Kp[r][c] = Kp[r][c] + weighted[r] * w[c]
-        row = [w[r] * inverse_scale if r < 3 else w[r] for r in range(6)]
-        norm = 0.0
-        for r in range(6):
-            norm = norm + row[r] * row[r]
-        inverse_norm = reciprocal(sqrt(norm))
-        for r in range(6):
-            out["work", 6 * leg + r] = row[r] * inverse_norm
-        out["work", 36 + leg] = energy * inverse_norm * inverse_norm
+        add_leg(Kp, w, energy, inverse_scale, leg, out)
     reached = (state != UNREACHABLE) & (state != OUT_OF_RANGE)
     out["out", 0] = state
     out["out", 1] = where(reached, first, math.nan)

@@ -289,7 +289,7 @@ def _poses(  # noqa: C901
             mark_failed(status, K, C, p, NOT_FINITE, True)
 
 
-_poses_compiled = kernel(_poses, "passive-leg R-U-S", 16.0)
+_poses_compiled = kernel(_poses, "passive-leg R-U-S", 20.0)
 """The kernel: poses ``lo`` to ``hi`` - 1, compiled once (see
 :mod:`pkmkit.batch.scaffold`), run on threads by ``run_in_threads``."""
 

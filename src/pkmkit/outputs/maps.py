@@ -177,8 +177,8 @@ def map_values(
     for name in parasitic_names(design):
         out[f"parasitic:{name}"] = np.full(N, np.nan)
     start = 0
-    for part in iter_batches(
-        design, tasks, k_link, chunk_size=chunk_size, show_progress=show_progress
+    for part in iter_batches(  # each chunk reduced before the next: one set of arrays
+        design, tasks, k_link, chunk_size=chunk_size, show_progress=show_progress, reuse=True
     ):
         rows = slice(start, start + len(part.tasks))
         matrices = part.stiffness if quantity == "stiffness" else part.compliance

@@ -101,6 +101,7 @@ def iter_batches(
     limit: float = DEFAULT_CONDITION_LIMIT,
     chunk_size: int | None = None,
     show_progress: bool = False,
+    reuse: bool = False,
 ) -> Iterator[BatchResult]:
     """K and C of many poses, chunk by chunk (bounded memory for maps of 10⁶ poses).
 
@@ -113,6 +114,11 @@ def iter_batches(
         limit: Condition number above which a pose is singular.
         chunk_size: Poses per chunk (default: the route's).
         show_progress: Show a progress bar on stderr.
+        reuse: For a consumer that is done with each chunk before it asks for the next
+            (a map's reductions): the compiled chain kernel then writes every chunk
+            into the same arrays, which saves it the fresh memory (about a third of
+            its time on a chunk of 16,384 poses); a chunk's arrays are overwritten by
+            the next.
 
     Raises:
         InvalidParameter: for bad arguments; a pose that has no result is marked in
@@ -125,6 +131,7 @@ def iter_batches(
         chunk_size=chunk_size,
         show_progress=show_progress,
         engine=engine,
+        reuse=reuse,
     )
 
 

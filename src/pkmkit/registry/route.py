@@ -61,8 +61,10 @@ class Route(Protocol):
         chunk_size: int | None = None,
         show_progress: bool = False,
         engine: _batch.Engine = "auto",
+        reuse: bool = False,
     ) -> Iterator[BatchResult]:
-        """K and C of task rows (N, dof), one BatchResult per chunk."""
+        """K and C of task rows (N, dof), one BatchResult per chunk (``reuse``: each
+        chunk's arrays may be overwritten by the next)."""
         ...
 
     def platform_pose(self, pose: PoseInput = None) -> tuple[Pose, np.ndarray]:
@@ -145,6 +147,7 @@ class RegisteredRoute:
         chunk_size: int | None = None,
         show_progress: bool = False,
         engine: _batch.Engine = "auto",
+        reuse: bool = False,
     ) -> Iterator[BatchResult]:
         """K and C of task rows, chunk by chunk (:meth:`Route.batches`)."""
         design = self.design
@@ -158,7 +161,7 @@ class RegisteredRoute:
         else:
             evaluate, compiled = choose(design, engine, len(tasks))
         return _batch.run_chunks(
-            design, tasks, evaluate, compiled, k_link, limit, chunk_size, show_progress
+            design, tasks, evaluate, compiled, k_link, limit, chunk_size, show_progress, reuse
         )
 
     def platform_pose(self, pose: PoseInput = None) -> tuple[Pose, np.ndarray]:
