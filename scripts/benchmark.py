@@ -175,7 +175,7 @@ def main() -> None:
     from benchmark_machines import all_machines
 
     # the smoke run (--quick) measures two machines: benchmark_machines.py has them all
-    figures["machines"] = all_machines(args.quick, ("rus5p", "stewart") if args.quick else None)
+    figures["machines"] = all_machines(args.quick, ("rus5p",) if args.quick else None)
     for name, rows in figures["machines"].items():
         print(
             f"  {name}: batched {rows['rigid']['batched_poses_per_s']:,.0f} (rigid), "

@@ -201,7 +201,7 @@ def _against_closed_form(design, tasks: np.ndarray, seconds: float, quick: bool)
     )
     gap = float(np.abs(K - by_pkmkit.stiffness).max() / np.abs(by_pkmkit.stiffness).max())
     counts = operations_per_pose(design)
-    rates = machine_rates(0.5 if quick else 1.0)
+    rates = machine_rates(0.1 if quick else 1.0)
     gflops = counts["flops"] * len(rows) / ours / 1e9
     return {
         "poses": len(rows),

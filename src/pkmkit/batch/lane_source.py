@@ -1,12 +1,15 @@
-"""The source of :mod:`pkmkit.batch.lanes_generated`: the closed-form legs
-(:mod:`pkmkit.batch.closed_legs`) and the kernel's per-pose tail
-(:mod:`pkmkit.batch.lane_tail`) traced by :mod:`pkmkit.batch.tracing` into loops over
-the poses of a block, one loop per kind of leg and part.
+"""The source of :mod:`pkmkit.batch.lanes_generated`: the rotations
+(:mod:`pkmkit.batch.lane_pose`), the closed-form legs (:mod:`pkmkit.batch.closed_legs`),
+the kernel's per-pose tail (:mod:`pkmkit.batch.lane_tail`) and the six-leg R-U-S
+machines (:mod:`pkmkit.batch.lane_rus`), traced by :mod:`pkmkit.batch.tracing` into
+loops over the poses of a block, one loop per kind of leg and part.
 
 Every loop reads and writes flat arrays whose rows sit at constant offsets (row k of
-lane j at ``offset + k * LANES + j``): ``poses`` (:data:`~pkmkit.batch.lane_tail.POSE_ROWS` rows: the rotation by rows, the
-position, the length scale), ``res`` (a leg's :data:`~pkmkit.batch.lane_tail.RES` rows
-from ``base``), ``out`` (the tail's :data:`~pkmkit.batch.lane_tail.OUT` rows).
+lane j at ``offset + k * LANES + j``): ``poses``
+(:data:`~pkmkit.batch.lane_tail.POSE_ROWS` rows: the rotation by rows, the position,
+the length scale, the finite flag, the angles), ``res`` (a leg's rows from ``base``),
+``work`` and ``out`` (the tail's :data:`~pkmkit.batch.lane_tail.WORK` and
+:data:`~pkmkit.batch.lane_tail.OUT` rows).
 """
 
 from __future__ import annotations

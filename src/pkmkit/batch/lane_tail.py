@@ -1,4 +1,4 @@
-"""What the chain kernel does per pose once its six legs are closed, written once as
+"""What the lane kernels do per pose once their six legs are done, written once as
 plain Python for :mod:`pkmkit.batch.tracing` (the lanes of
 :mod:`pkmkit.batch.lanes_generated`), in three loops that pass their results through
 scratch rows (:data:`WORK`; one loop would keep too many numbers live, and spill them):
@@ -8,10 +8,11 @@ results (:func:`tail_results`).
 
 Its inputs are those of :func:`pkmkit.batch.closed_legs.closed_leg` for each leg
 (:data:`RES` rows: status, closing and transmission conditions, compliance along the
-line, the free wrench [m; u]), the pose (:data:`POSE_ROWS`), and the settings (:data:`CFG`). Where a leg
-fails, the first failure in leg order decides the status and the value reported, as
+line, the free wrench [m; u]), the pose (:data:`POSE_ROWS`), and the settings
+(:data:`CFG`). Where a leg fails, the first failure in leg order decides the status and the value reported, as
 in the kernel's loop with ``break``; K and C are computed regardless and replaced by
-NaN for a pose that fails.
+NaN for a pose that fails. The six-leg R-U-S kernel has checks of its own
+(:func:`pkmkit.batch.lane_rus.rus_tail_legs`) and shares the other two loops.
 
 The inverse is Gauss–Jordan in place with partial pivoting, the pivot rows chosen and
 swapped by selections, so that every lane does the same operations.
