@@ -298,6 +298,61 @@ def chain_kernel_evaluate(
         raise InvalidParameter(
             "engine", "kernel", f"'{design.name}': not a design the chain kernel handles"
         )
+    kinds, pars, _ = closed_form_legs(design)
+    if not closed_forms:
+        kinds = np.zeros_like(kinds)
+    c_line, moving, n_moving = leg_springs(design, k_link)
+    N = len(tasks)
+    if out is None:
+        out = np.empty((N, 6, 6)), np.empty((N, 6, 6)), np.zeros(N, np.int8)
+        out += (np.zeros(N), np.zeros(N))
+    K, C, status, condition, cond_B = out
+    rows = np.ascontiguousarray(tasks, dtype=float)
+    if len(design.legs) == NLEGS and (kinds != LEG_GENERIC).all():
+        run_in_threads(
+            lanes_kernel,
+            N,
+            rows,
+            kinds,
+            pars,
+            c_line,
+            moving,
+            n_moving,
+            float(design.length_scale),
+            _settings(design, limit, platform_joints(design)),
+            K.reshape(-1),
+            C.reshape(-1),
+            status,
+            condition,
+            cond_B,
+        )
+        return K, C, status, condition, cond_B
+    run_in_threads(
+        _poses_compiled,
+        N,
+        rows,
+        *_newton_legs(design, k_link),
+        kinds,
+        pars,
+        c_line,
+        moving,
+        n_moving,
+        float(design.length_scale),
+        float(limit),
+        *_limits(design, max(len(leg.joints) for leg in design.legs)),
+        K,
+        C,
+        status,
+        condition,
+        cond_B,
+    )
+    return K, C, status, condition, cond_B
+
+
+def _newton_legs(design: ChainDesign, k_link: float | None) -> tuple[np.ndarray, ...]:
+    """What the kernel's Newton needs of the legs, as arrays (rows padded to the longest
+    leg): screws, joint counts, closing and actuated joints, springs and their
+    compliances, the reference pose, and the second-order first steps."""
     legs = design.legs
     width = max(len(leg.joints) for leg in legs)
     screws = np.zeros((len(legs), width, 6))
@@ -311,68 +366,10 @@ def chain_kernel_evaluate(
         screws[i, : len(leg.joints)] = np.array(leg.screws)
         springs[i, : n_springs[i]] = design.springs(leg)
         c_springs[i, : n_springs[i]] = design.joint_compliances(leg, k_link)
-    first_step, curvature = _first_steps(design)
-    readings, tips = _limits(design, width)
-    kinds, pars, _ = closed_form_legs(design)
-    if not closed_forms:
-        kinds = np.zeros_like(kinds)
-    c_line, moving, n_moving = leg_springs(design, k_link)
-    N = len(tasks)
-    if out is None:
-        out = np.empty((N, 6, 6)), np.empty((N, 6, 6)), np.zeros(N, np.int8)
-        out += (np.zeros(N), np.zeros(N))
-    K, C, status, condition, cond_B = out
-    rows = np.ascontiguousarray(tasks, dtype=float)
-    if len(legs) == NLEGS and (kinds != LEG_GENERIC).all():
-        run_in_threads(
-            lanes_kernel,
-            N,
-            rows,
-            kinds,
-            pars,
-            c_line,
-            moving,
-            n_moving,
-            float(design.length_scale),
-            _settings(design, limit, tips),
-            K.reshape(-1),
-            C.reshape(-1),
-            status,
-            condition,
-            cond_B,
-        )
-        return K, C, status, condition, cond_B
-    run_in_threads(
-        _poses_compiled,
-        N,
-        rows,
-        screws,
-        counts,
-        closing,
-        springs,
-        n_springs,
-        c_springs,
-        actuated,
-        np.array(design.reference_pose.position),
-        np.array(design.reference_pose.rotation),
-        first_step,
-        curvature,
-        kinds,
-        pars,
-        c_line,
-        moving,
-        n_moving,
-        float(design.length_scale),
-        float(limit),
-        readings,
-        tips,
-        K,
-        C,
-        status,
-        condition,
-        cond_B,
-    )
-    return K, C, status, condition, cond_B
+    reference = design.reference_pose
+    ref_p, ref_R = np.array(reference.position), np.array(reference.rotation)
+    fixed = (screws, counts, closing, springs, n_springs, c_springs, actuated, ref_p, ref_R)
+    return (*fixed, *_first_steps(design))
 
 
 chain_kernel_evaluate.checks_itself = True  # type: ignore[attr-defined]

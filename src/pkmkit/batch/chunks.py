@@ -87,22 +87,18 @@ def run_chunks(
         raise InvalidParameter("chunk_size", chunk_size, "must be a positive whole number")
     checks_itself = getattr(evaluate, "checks_itself", False)
     buffers: tuple[np.ndarray, ...] | None = None
-    if reuse and getattr(evaluate, "writes_into", False):
+    if reuse and checks_itself and getattr(evaluate, "writes_into", False):
         n = min(chunk_size, len(tasks))
         buffers = (np.empty((n, 6, 6)), np.empty((n, 6, 6)), np.empty(n, np.int8))
         buffers += (np.empty(n), np.empty(n))
+    writer: Any = evaluate  # with buffers, one that takes out= (writes_into)
     for start in progress(
         range(0, len(tasks), chunk_size), f"{design.name} batches", show_progress
     ):
         chunk = tasks[start : start + chunk_size]
-        if buffers is not None:
-            out = tuple(array[: len(chunk)] for array in buffers)
-            writer: Any = evaluate  # one that takes out= (writes_into)
-            K, C, status, condition, cond_B = writer(design, chunk, k_link, limit, out=out)
-            yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)
-            continue
         if checks_itself:
-            K, C, status, condition, cond_B = evaluate(design, chunk, k_link, limit)
+            into = {} if buffers is None else {"out": tuple(a[: len(chunk)] for a in buffers)}
+            K, C, status, condition, cond_B = writer(design, chunk, k_link, limit, **into)
             yield BatchResult(design.name, k_link, chunk, K, C, status, condition, cond_B)
             continue
         finite = np.all(np.isfinite(chunk), axis=1)

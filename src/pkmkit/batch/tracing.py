@@ -51,7 +51,7 @@ class Tape:
         self.count += 1
         name = f"t{self.count}"
         self.lines.append(f"{name} = {expression}")
-        return Value(name, self)
+        return Value(name)
 
 
 _ACTIVE: list[Tape] = []
@@ -79,10 +79,10 @@ class Value:
     """A number of one lane, recorded on a tape: arithmetic and comparisons emit
     assignments; it has no truth value (use :func:`where`)."""
 
-    __slots__ = ("name", "tape")
+    __slots__ = ("name",)
 
-    def __init__(self, name: str, tape: Tape) -> None:
-        self.name, self.tape = name, tape
+    def __init__(self, name: str) -> None:
+        self.name = name
 
     def __add__(self, o: Any) -> Value:
         return _binary("+", self, o)
@@ -240,7 +240,7 @@ class _Reader:
             else:
                 name = f"{rows.name}_{k}"
                 self.tape.hoisted[name] = f"{rows.name}[{k}]"
-                self.loaded[k] = Value(name, self.tape)
+                self.loaded[k] = Value(name)
         return self.loaded[k]
 
 
