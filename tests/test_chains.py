@@ -12,7 +12,7 @@ import pytest
 import tomllib
 
 import pkmkit
-from helpers.machines import assert_same_text_but_rounding, random_reachable_tasks
+from helpers.machines import assert_same_text_but_rounding, k_link_of, random_reachable_tasks
 from pkmkit import Pose, load_design
 from pkmkit.design.chain import ChainDesign
 from pkmkit.kinematics.chains import chain_pose, close_chains, forward_kinematics
@@ -262,7 +262,7 @@ def test_compiled_chain_kernel_equals_the_screw_route(name):
     rng = np.random.default_rng(9)
     tasks = pkmkit.platform_pose(design)[1] + rng.uniform(-0.02, 0.02, (40, 6))
     tasks[3, 2] += 3.0  # beyond reach (or a singular stretch)
-    for k_link in (None, 1e5):
+    for k_link in {None, k_link_of(design)}:
         fast = pkmkit.batch_stiffness(design, tasks, k_link, engine="kernel")
         slow = pkmkit.batch_stiffness(design, tasks, k_link, engine="numpy")
         assert fast.status.tolist() == slow.status.tolist()

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import pkmkit
+from helpers.machines import k_link_of
 from helpers.random_legs import random_machine
 from pkmkit.batch.chain_kernel import chain_kernel_applies, chain_kernel_evaluate
 from pkmkit.batch.kernel import kernel_available
@@ -66,7 +67,7 @@ def test_closed_forms_equal_newton_on_bundled_designs(name, spread):
     and singular poses), every status and condition is Newton's, K and C too."""
     design = pkmkit.load_design(name)
     tasks = _tasks(design, spread)
-    for k_link in (None, 1e5):
+    for k_link in (None, k_link_of(design)):
         closed, newton = _both(design, tasks, k_link)
         np.testing.assert_array_equal(closed[2], newton[2])
         if spread > 0.1:
@@ -76,7 +77,7 @@ def test_closed_forms_equal_newton_on_bundled_designs(name, spread):
         _assert_same_matrices(closed, newton, np.flatnonzero(newton[2] == OK)[::7])
     # and the NumPy screw route, which shares none of the kernel's code
     rows = np.flatnonzero(newton[2] == OK)[:40]
-    numpy = pkmkit.batch_stiffness(design, tasks[rows], 1e5, engine="numpy")
+    numpy = pkmkit.batch_stiffness(design, tasks[rows], k_link_of(design), engine="numpy")
     assert numpy.valid.all()
     _assert_same_matrices(closed, (numpy.stiffness, numpy.compliance), rows, np.arange(len(rows)))
 

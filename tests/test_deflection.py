@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import pkmkit
+from helpers.machines import k_link_of
 from pkmkit.analysis.deflection import LINEAR_LIMIT, deflection
 from pkmkit.cli import main
 from pkmkit.design.loader import models_dir
@@ -35,7 +36,7 @@ def test_change_of_reference_point_is_the_rigid_body_transfer(name):
     by C w; the tool then moves by v + ω × r. compliance_at gives the same, and
     stiffness_at is its inverse, for K from every route family."""
     design = pkmkit.load_design(name)
-    result = stiffness(design, None, k_link=1e5)
+    result = stiffness(design, None, k_link=k_link_of(design))
     rng = np.random.default_rng(4)
     r = rng.uniform(-0.2, 0.2, 3)
     C_tool = compliance_at(result.compliance, r)
@@ -67,8 +68,8 @@ def test_tool_deflection_from_a_design_file(name, tmp_path):
     design = _tool_design(name, tmp_path, tool)
     task = reference_task(design) + np.array([0.01, -0.01, 0.0, 0.05, -0.03, 0.02])
     wrench = np.array([30.0, -20.0, -500.0, 1.0, 2.0, -3.0])  # fx fy fz mx my mz at the tool
-    moved = deflection(design, task, wrench, "tool", 1e5)
-    centre = deflection(design, task, wrench, "platform", 1e5)
+    moved = deflection(design, task, wrench, "tool", k_link_of(design))
+    centre = deflection(design, task, wrench, "platform", k_link_of(design))
     r = moved.pose.rotation @ np.array(tool)
     np.testing.assert_allclose(moved.point, moved.pose.position + r, atol=1e-15)
     result = stiffness(design, task, k_link=1e5)
@@ -188,7 +189,7 @@ def test_batched_tool_deflection_and_self_weight(name, tmp_path):
     tasks = reference_task(design)[None] + np.random.default_rng(6).uniform(
         -0.01, 0.01, (4, design.dof)
     )
-    batch = pkmkit.batch_stiffness(design, tasks, 1e5)
+    batch = pkmkit.batch_stiffness(design, tasks, k_link_of(design))
     wrench = np.array([50.0, -20.0, -300.0, 2.0, 1.0, -1.0])
     translations, rotations = tool_deflections(design, batch, wrench)
     weight_t, _ = tool_deflections(design, batch, None)

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from matplotlib.colors import LogNorm
 
+from helpers.machines import k_link_of
 from pkmkit import load_design
 from pkmkit.outputs.figures import index_panels, indices_figure, k_link_figure, map_figure
 from pkmkit.outputs.maps import compute_map
@@ -199,8 +200,10 @@ def test_streamed_map_deflections_equal_the_whole_batch(name):
     loads = {"cutting": wrench}
     if design.platform_mass is not None:
         loads["weight"] = None
-    values = map_values(design, tasks, 1e5, show_progress=False, chunk_size=5, loads=loads)
-    batch = batch_stiffness(design, tasks, 1e5)
+    values = map_values(
+        design, tasks, k_link_of(design), show_progress=False, chunk_size=5, loads=loads
+    )
+    batch = batch_stiffness(design, tasks, k_link_of(design))
     for label, load in loads.items():
         translations, _ = tool_deflections(design, batch, load)
         expected = np.linalg.norm(translations, axis=1) * 1e6

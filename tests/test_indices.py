@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import pkmkit
+from helpers.machines import k_link_of
 from pkmkit.analysis.deflection import deflection
 from pkmkit.analysis.indices import stiffness_indices, stiffness_indices_batch
 from pkmkit.cli import main
@@ -25,7 +26,7 @@ def test_indices_are_the_extremes_of_directional_stiffness(name):
     weakest and the stiffest index, and the weakest direction realises it, under a real
     load through `deflection`."""
     design = pkmkit.load_design(name)
-    result = stiffness(design, None, k_link=1e5)
+    result = stiffness(design, None, k_link=k_link_of(design))
     found = stiffness_indices(result.compliance)
     rng = np.random.default_rng(2)
     weak, stiff = found.translational
@@ -73,7 +74,7 @@ def test_batched_and_map_indices_equal_the_single_pose_ones(name):
     tasks = reference_task(design)[None] + np.random.default_rng(1).uniform(
         -0.01, 0.01, (5, design.dof)
     )
-    batch = pkmkit.batch_stiffness(design, tasks, 1e5)
+    batch = pkmkit.batch_stiffness(design, tasks, k_link_of(design))
     found = stiffness_indices_batch(batch.compliance)
     from pkmkit.outputs.maps import map_values
 

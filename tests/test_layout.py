@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import pkmkit
+from helpers.machines import k_link_of
 from pkmkit.design.base import DESIGN_KINDS, Design
 
 SRC = Path(pkmkit.__file__).resolve().parent
@@ -164,7 +165,7 @@ def test_stiffness_works_on_every_bundled_design(name):
     result of the design's usual route: the same numbers as that route's own function."""
     design = pkmkit.load_design(name)
     assert isinstance(design, Design) and design.kind in DESIGN_KINDS
-    k_link = None if design.kind == "arm" else 1e5
+    k_link = None if design.kind == "arm" else k_link_of(design)
     result = pkmkit.stiffness(design, k_link=k_link)
     direct = pkmkit.route(design).stiffness(None, k_link)
     assert result.method == pkmkit.route(design).name
@@ -183,7 +184,7 @@ def test_every_route_of_a_design_gives_one_answer(name):
     the compliance), one pose and batched, and a route it does not list is refused
     with the list."""
     design = pkmkit.load_design(name)
-    k_link = 1e5
+    k_link = k_link_of(design)
     names = pkmkit.registry.routes_of(design)
     results = {m: pkmkit.stiffness(design, k_link=k_link, method=m) for m in names}
     first = results[names[0]].compliance

@@ -29,7 +29,10 @@ def test_chain_files_give_their_recorded_numbers(name):
     design = _design(name)
     for record in RECORDS[name]:
         result = pkmkit.stiffness(
-            design, np.array(record["task"]), k_link=record["k_link"], method="screw"
+            design,
+            np.array(record["task"]),
+            k_link=record["k_link"] if design.lumped_links else None,
+            method="screw",
         )
         C = np.array(record["C"])
         assert np.abs(result.compliance - C).max() <= 1e-9 * np.abs(C).max()

@@ -9,6 +9,7 @@ import pytest
 import scipy.linalg
 
 import pkmkit
+from helpers.machines import k_link_of
 from pkmkit.analysis.modes import modes_of, natural_modes
 from pkmkit.cli import main
 from pkmkit.design.inertia import PlatformMass
@@ -33,8 +34,8 @@ def test_frequencies_are_the_generalised_eigenvalues_of_K_and_M(name, tmp_path):
     against pkmkit's from C; shapes M-orthonormal, K φ = ω² M φ, and no trial motion has
     a Rayleigh quotient below the lowest ω²."""
     design = _with_mass(name, tmp_path)
-    result = stiffness(design, None, k_link=1e5)
-    found = natural_modes(design, None, 1e5)
+    result = stiffness(design, None, k_link=k_link_of(design))
+    found = natural_modes(design, None, k_link_of(design), model="platform")
     M = found.mass_matrix
     expected = np.sqrt(scipy.linalg.eigh(result.stiffness, M, eigvals_only=True)) / (2 * np.pi)
     np.testing.assert_allclose(found.frequencies, expected, rtol=1e-9)
@@ -101,8 +102,11 @@ def test_modes_cli(tmp_path, capsys):
         "shapes",
         "masses",
         "total_mass_kg",
+        "left_out",
     ]
-    found = natural_modes(pkmkit.load_design("stewart_beams"), [0, 0, 0.7, 0, 0, 0])
+    found = natural_modes(
+        pkmkit.load_design("stewart_beams"), [0, 0, 0.7, 0, 0, 0], model="platform"
+    )
     np.testing.assert_allclose(document["frequencies_hz"], found.frequencies, rtol=1e-12)
     assert main(["modes", "stewart_beams", *pose]) == 0
     assert "Hz" in capsys.readouterr().out
@@ -163,7 +167,7 @@ def test_closed_loop_mass_matrix_is_the_kinetic_energy_of_every_link(name):
             spin = R @ inertia.inertia @ R.T
             energy += 0.5 * inertia.mass * velocity @ velocity + 0.5 * omega @ spin @ omega
         assert 0.5 * y @ M_y @ y == pytest.approx(energy, rel=1e-6)
-    rigid = natural_modes(design).frequencies
+    rigid = natural_modes(design, model="platform").frequencies
     with_legs = natural_modes(design, legs=True).frequencies
     assert np.all(with_legs < rigid)
     declared = sum(inertia.mass for inertia in model.inertias)

@@ -26,6 +26,20 @@ __all__ = [
 ]
 
 
+def shown(value: Any) -> str:
+    """``value`` as a message shows it: NumPy scalars and arrays as plain numbers and
+    lists (``0.15``, never ``np.float64(0.15)``)."""
+    return repr(_plain(value))
+
+
+def _plain(value: Any) -> Any:
+    if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
+        return value.tolist()  # a NumPy array or scalar
+    if isinstance(value, (list, tuple)):
+        return type(value)(_plain(v) for v in value)
+    return value
+
+
 class PkmError(Exception):
     """Base class of every error raised by pkmkit on bad input."""
 
@@ -48,7 +62,7 @@ class _InvalidKey(PkmError):
         self.reason = reason
         self.source = source
         where = f"{source}: " if source else ""
-        super().__init__(f"{where}invalid {self.kind} key '{key}' = {value!r}: {reason}")
+        super().__init__(f"{where}invalid {self.kind} key '{key}' = {shown(value)}: {reason}")
 
 
 class InvalidDesign(_InvalidKey):
@@ -85,7 +99,7 @@ class InvalidParameter(PkmError, ValueError):
         self.name = name
         self.value = value
         self.reason = reason
-        super().__init__(f"invalid {name} = {value!r}: {reason}")
+        super().__init__(f"invalid {name} = {shown(value)}: {reason}")
 
 
 class UnreachablePose(PkmError):
@@ -104,7 +118,10 @@ class UnreachablePose(PkmError):
         self.leg = leg
         self.quantity = quantity
         self.value = value
-        who = f"leg {leg}" if leg is not None else "the passive leg"
+        if leg is None:
+            who = "the passive leg"
+        else:
+            who = str(leg) if str(leg).startswith("the ") else f"leg {leg}"
         extra = f" ({detail})" if detail else ""
         super().__init__(f"pose unreachable by {who}: {quantity} = {value:.6g}{extra}")
 

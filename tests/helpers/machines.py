@@ -129,3 +129,9 @@ STIFFNESS_JSON_KEYS = {
 
 CHAIN_FIXTURES = Path(__file__).resolve().parents[1] / "fixtures" / "chains"
 """The joint-by-joint files of the designs that became architectures."""
+
+
+def k_link_of(design, value: float = 1e5):
+    """``value`` where the design has lumped link springs, else None: the API refuses a
+    k_link that would change nothing."""
+    return value if design.lumped_links else None

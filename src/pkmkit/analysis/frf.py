@@ -21,7 +21,7 @@ import numpy as np
 
 from ..spatial.pose import skew
 
-__all__ = ["FrequencyResponse", "platform_receptance", "tool_receptance"]
+__all__ = ["FrequencyResponse", "platform_receptance", "tool_participation", "tool_receptance"]
 
 AXES = ("x", "y", "z")
 
@@ -50,6 +50,22 @@ def tool_receptance(H: np.ndarray, r_world: np.ndarray) -> np.ndarray:
     centre, for the tool point ``r_world`` (m, world axes, from the centre)."""
     S = np.hstack([-skew(np.asarray(r_world, dtype=float)), np.eye(3)])
     return S @ H @ S.T
+
+
+def tool_participation(
+    frequencies_hz: np.ndarray, shapes: np.ndarray, compliance: np.ndarray, r_world: np.ndarray
+) -> np.ndarray:
+    """Each mode's share of the tool's static compliance in x, y and z (n, 3): with
+    u_k = S φ_k the tool's translation in mode k (S of :func:`tool_receptance`), mode k
+    contributes u_k,i² / ω_k² to the static receptance H_ii(0) = (S C Sᵀ)_ii; its
+    resonant peak is that times 1/(2ζ). A share above a few percent makes the mode
+    one that dominates direction i."""
+    S = np.hstack([-skew(np.asarray(r_world, dtype=float)), np.eye(3)])
+    u = S @ np.asarray(shapes, dtype=float)  # (3, n)
+    omega = 2 * np.pi * np.asarray(frequencies_hz, dtype=float)
+    static = np.diag(S @ np.asarray(compliance, dtype=float) @ S.T)
+    scale = np.where(static > 0, static, np.inf)
+    return (u**2 / omega**2).T / scale
 
 
 @dataclass(frozen=True, eq=False)
@@ -87,6 +103,11 @@ class FrequencyResponse:
             k = int(np.argmin(stiffness))
             out[axis] = (float(stiffness[k]), float(self.frequencies_hz[k]))
         return out
+
+    def at_edge(self, frequency_hz: float) -> bool:
+        """True when ``frequency_hz`` is the band's lowest or highest frequency: a
+        minimum found there may lie outside the band."""
+        return frequency_hz in (float(self.frequencies_hz[0]), float(self.frequencies_hz[-1]))
 
     def lowest_dynamic_stiffness(self) -> float:
         """The smallest of :meth:`minimum_dynamic_stiffness` over x, y and z (N/m)."""

@@ -6,16 +6,20 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core.validate import check_band, check_count, check_ratio
 from ..design.base import Design
 from ..design.inertia import platform_mass_of
 from ..design.parts import mode_damping
 from ..errors import InvalidParameter
-from ..registry import stiffness
 from ..spatial.pose import PoseInput
-from .frf import FrequencyResponse, platform_receptance, tool_receptance
-from .modes import default_mode_model, natural_modes
+from .frf import FrequencyResponse, platform_receptance, tool_participation, tool_receptance
+from .modes import natural_modes
 
-__all__ = ["DEFAULT_DAMPING", "frequency_response"]
+__all__ = ["DEFAULT_DAMPING", "PARTICIPATION", "frequency_response"]
+
+PARTICIPATION = 0.03
+"""A mode whose share of the tool's static compliance in x, y or z exceeds this
+dominates that direction's response; the default band reaches 1.5 times the highest."""
 
 DEFAULT_DAMPING = 0.02
 """Modal damping ratio when none is given: a bolted steel machine structure."""
@@ -34,8 +38,16 @@ def frequency_response(
     band: tuple[float, float] | None = None,
     points: int = 1500,
 ) -> FrequencyResponse:
-    """The tool's receptance over ``band`` (Hz; default from a tenth of the first mode
-    to twice the twelfth), on ``points`` log-spaced frequencies and at every mode's.
+    """The tool's receptance over ``band`` (Hz), on ``points`` log-spaced frequencies
+    and at every mode's, from the modes of the design's default model (the same as
+    ``pkmkit modes`` and :func:`~pkmkit.analysis.modes.natural_modes`: every declared
+    mass counts).
+
+    The default band runs from a tenth of the first mode to the larger of twice the
+    twelfth mode and 1.5 times the highest mode that carries more than
+    :data:`PARTICIPATION` of the tool's static compliance in x, y or z
+    (:func:`~pkmkit.analysis.frf.tool_participation`), so that every mode that dominates
+    a direction of the response lies inside it.
 
     Args:
         design: A design with a ``[platform_mass]``.
@@ -43,34 +55,36 @@ def frequency_response(
         k_link: Stiffness of virtual joints without their own (N·m/rad), or None.
         damping: Modal damping ratio ζ of every mode, in (0, 1); None: the design's
             ``[damping]`` (per mode), else :data:`DEFAULT_DAMPING`.
-        band: The lowest and highest frequency (Hz).
-        points: Frequencies of the band.
+        band: The lowest and highest frequency (Hz), 0 < low < high, both finite.
+        points: Frequencies of the band, 10 … 100000.
 
     Raises:
-        InvalidParameter: for a damping ratio or band out of range.
+        InvalidParameter: for a damping ratio, band or number of points out of range.
     """
-    if damping is not None and not 0 < damping < 1:
-        raise InvalidParameter("damping", damping, "must lie in (0, 1)")
-    if not isinstance(points, int) or not 10 <= points <= 100_000:
+    if damping is not None:
+        damping = check_ratio("damping", damping)
+        if damping == 0:
+            raise InvalidParameter(
+                "damping", damping, "an undamped response is infinite at every mode: give ζ > 0"
+            )
+    points = check_count("points", points, 100_000)
+    if points < 10:
         raise InvalidParameter("points", points, "must be an integer in 10 … 100000")
+    if band is not None:
+        band = check_band("band", band)
     platform_mass_of(design)  # refused without one
-    model = default_mode_model(design)
-    if model == "structure":
-        from ..msa.structure import structure_modes
-
-        found = structure_modes(design, pose, k_link, count=MODES)  # type: ignore[arg-type]
-        frequencies, shapes, compliance = found.frequencies, found.shapes, found.static_compliance()
-        pose_found = found.pose
-    else:
-        result = stiffness(design, pose, k_link=k_link)
-        modes = natural_modes(design, result=result)
-        frequencies, shapes, pose_found = modes.frequencies, modes.shapes, modes.pose
-        compliance = np.asarray(result.compliance)
+    modes = natural_modes(design, pose, k_link, count=MODES)
+    frequencies, shapes, pose_found = modes.frequencies, modes.shapes, modes.pose
+    compliance = np.asarray(modes.compliance)
+    r = pose_found.rotation @ np.asarray(design.tool.point, dtype=float)
     if band is None:
-        band = (0.1 * frequencies[0], 2.0 * frequencies[min(11, len(frequencies) - 1)])
-    low, high = (float(v) for v in band)
-    if not 0 < low < high:
-        raise InvalidParameter("band", list(band), "need 0 < low < high (Hz)")
+        share = tool_participation(frequencies, shapes, compliance, r)
+        strong = frequencies[(share > PARTICIPATION).any(axis=1)]
+        high = 2.0 * frequencies[min(11, len(frequencies) - 1)]
+        if strong.size:
+            high = max(high, 1.5 * float(strong.max()))
+        band = (0.1 * float(frequencies[0]), high)
+    low, high = band
     grid = np.geomspace(low, high, points)
     inside = frequencies[(frequencies >= low) & (frequencies <= high)]
     grid = np.unique(np.concatenate([grid, inside]))
@@ -80,5 +94,6 @@ def frequency_response(
         else np.array(mode_damping(design, len(frequencies), DEFAULT_DAMPING))
     )
     H = platform_receptance(frequencies, shapes, compliance, grid, ratios)
-    r = pose_found.rotation @ np.asarray(design.tool.point, dtype=float)
-    return FrequencyResponse(design.name, grid, tool_receptance(H, r), frequencies, ratios, model)
+    return FrequencyResponse(
+        design.name, grid, tool_receptance(H, r), frequencies, ratios, modes.model
+    )

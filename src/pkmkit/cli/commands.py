@@ -470,8 +470,9 @@ def cmd_check(args: argparse.Namespace) -> None:
 
     design = design_from_args(args)
     legs, closures = load_model_folder(design, args.models)
-    book = stiffness(design, None, k_link=1e5)  # the analytic (or, for chains, the screw) route
-    ours = legs.stiffness(None, 1e5)
+    k_link = 1e5 if design.lumped_links else None  # where the design has lumped springs
+    book = stiffness(design, None, k_link=k_link)  # the analytic (or, for chains, screw) route
+    ours = legs.stiffness(None, k_link)
     gap = np.linalg.norm(ours.compliance - book.compliance) / np.linalg.norm(book.compliance)
     J_c = closures.closed_loop_jacobian(None, legs)
     print(
@@ -486,7 +487,8 @@ def cmd_check(args: argparse.Namespace) -> None:
         "frames of the design"
     )
     print(
-        f"reference pose, k_link = 1e5 N·m/rad: Pinocchio vs {book.method} compliance {gap:.2e} "
+        f"reference pose, {links_label(design, k_link)}: Pinocchio vs {book.method} "
+        f"compliance {gap:.2e} "
         "(relative Frobenius norm; tolerance 1e-9)"
     )
     if not gap < 1e-9:

@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import argparse
 import json
+from dataclasses import replace
 
 import numpy as np
 
-from ..analysis.modes import default_mode_model
-from ..design.inertia import declared_masses
+from ..analysis.modes import Modes, default_mode_model, natural_modes
+from ..core.validate import check_band, check_count, check_ratio
 from ..errors import InvalidParameter
 from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
 from .commands import (
@@ -31,43 +32,32 @@ _TITLES = {
 }
 
 
-def _found(args: argparse.Namespace, design, model: str):
-    """Frequencies, platform shapes (book order), platform shares, dominant parts,
-    masses (part, kg) and the pose's task of the chosen model."""
+def _found(args: argparse.Namespace, design, model: str) -> Modes:
+    """The modes of the chosen model at the pose the options give, the lowest
+    ``--count`` of them (those below ``--below`` Hz)."""
+    count = check_count("--count", args.count, 1000)
     if model == "structure":
-        from ..msa.structure import structure_modes
-
-        if design.kind != "chain":
-            raise InvalidParameter("--model", model, "is for chain designs (their beams)")
         if args.joints is not None:
             raise InvalidParameter("--joints", args.joints, "give the pose with --pose")
         task = None if args.pose is None else task_from_args(design, args.pose)
-        k_link = link_stiffness_from_args(args, design)
-        whole = structure_modes(design, task, k_link, count=args.count, below=args.below)
-        return (
-            whole.frequencies,
-            whole.shapes,
-            whole.platform_share,
-            whole.dominant,
-            whole.masses,
-            whole.task,
+        found = natural_modes(
+            design, task, link_stiffness_from_args(args, design), model="structure", count=count
         )
-    from ..analysis.modes import natural_modes
-
-    found = natural_modes(
-        design, result=_stiffness_from_args(args, design), legs=model == "rigid-legs"
+    else:
+        result = _stiffness_from_args(args, design)
+        found = natural_modes(design, result=result, model=model, count=count)  # type: ignore[arg-type]
+    if args.below is None:
+        return found
+    keep = found.frequencies < args.below
+    share = None if found.platform_share is None else found.platform_share[keep]
+    dominant = tuple(d for d, k in zip(found.dominant, keep) if k)
+    return replace(
+        found,
+        frequencies=found.frequencies[keep],
+        shapes=found.shapes[:, keep],
+        platform_share=share,
+        dominant=dominant,
     )
-    keep = np.arange(len(found.frequencies))[: args.count]
-    if args.below is not None:
-        keep = keep[found.frequencies[keep] < args.below]
-    shapes = found.shapes[:, keep]
-    M = found.mass_matrix
-    share = np.einsum("im,ij,jm->m", shapes, M, shapes) if model == "platform" else None
-    masses = declared_masses(design, legs=model == "rigid-legs")
-    if model == "rigid-legs":
-        share = np.full(len(keep), np.nan)  # the legs' energy is not split by part
-    dominant = ("platform",) * len(keep) if model == "platform" else ("",) * len(keep)
-    return found.frequencies[keep], shapes, share, dominant, masses, found.task
 
 
 def cmd_modes(args: argparse.Namespace) -> None:
@@ -78,9 +68,12 @@ def cmd_modes(args: argparse.Namespace) -> None:
         raise InvalidParameter("--with-legs", True, f"is --model rigid-legs, not {model}")
     if args.below is not None and not args.below > 0:
         raise InvalidParameter("--below", args.below, "must be a positive frequency (Hz)")
-    frequencies, shapes, share, dominant, masses, task = _found(args, design, model)
-    rows = shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]
+    found = _found(args, design, model)
+    frequencies, task, masses = found.frequencies, found.task, found.masses
+    share, dominant = found.platform_share, found.dominant
+    rows = found.shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]
     total = float(sum(kg for _, kg in masses))
+    left_out = float(sum(kg for _, kg in found.left_out))
     if args.json:
         document = {
             "mechanism": design.name,
@@ -90,8 +83,8 @@ def cmd_modes(args: argparse.Namespace) -> None:
             "modes": [
                 {
                     "frequency_hz": float(f),
-                    "platform_energy_share": None if np.isnan(s) else float(s),
-                    "dominant": d or None,
+                    "platform_energy_share": float(s),
+                    "dominant": d,
                     "shape": [float(v) + 0.0 for v in shape],
                 }
                 for f, s, d, shape in zip(frequencies, share, dominant, rows.T)
@@ -99,13 +92,19 @@ def cmd_modes(args: argparse.Namespace) -> None:
             "frequencies_hz": [float(f) for f in frequencies],
             "shapes": [[float(v) + 0.0 for v in shape] for shape in rows.T],
             "masses": [{"part": part, "kg": None if np.isnan(kg) else kg} for part, kg in masses],
-            "total_mass_kg": None if np.isnan(total) else total,
+            "total_mass_kg": total,
+            "left_out": [{"part": part, "kg": kg} for part, kg in found.left_out],
         }
         print(json.dumps(document, allow_nan=False))
         return
     print(f"{design.name}: natural modes of {_TITLES[model]}")
-    known = "" if np.isnan(total) else f"{total:.4g} kg in all: "
-    print(f"masses: {known}" + ", ".join(f"{p} {kg:.4g} kg" for p, kg in masses if kg == kg))
+    print(f"masses: {total:.4g} kg in all: " + ", ".join(f"{p} {kg:.4g} kg" for p, kg in masses))
+    if found.left_out:
+        print(
+            f"left out by this model: {left_out:.4g} kg ("
+            + ", ".join(f"{p} {kg:.4g} kg" for p, kg in found.left_out)
+            + "); --model rigid-legs counts them"
+        )
     print(
         "  mode  frequency (Hz)  platform energy  most energy in   "
         "platform shape x y z (m/√kg), rx ry rz (rad/√kg)"
@@ -115,8 +114,8 @@ def cmd_modes(args: argparse.Namespace) -> None:
         values = " ".join(
             f"{v:9.3g}" for v in np.where(abs(shape) < 1e-9 * scale, 0.0, shape) + 0.0
         )
-        energy = "—" if np.isnan(s) else f"{100 * s:.1f} %"
-        print(f"  {number:4d}  {f:14.4g}  {energy:>15}  {d or '—':<15}  {values}")
+        energy = f"{100 * s:.1f} %"
+        print(f"  {number:4d}  {f:14.4g}  {energy:>15}  {d:<15}  {values}")
 
 
 def cmd_frf(args: argparse.Namespace) -> None:
@@ -133,12 +132,18 @@ def cmd_frf(args: argparse.Namespace) -> None:
     if args.band is not None:
         parts = args.band.split(":")
         try:
-            low, high = (float(v) for v in parts)
+            pair = [float(v) for v in parts]
         except ValueError as err:
             raise InvalidParameter("--band", args.band, "give LOW:HIGH in Hz") from err
-        band = (low, high)
+        if len(pair) != 2:
+            raise InvalidParameter("--band", args.band, "give LOW:HIGH in Hz")
+        try:
+            band = check_band("--band", pair)
+        except InvalidParameter as err:
+            raise InvalidParameter("--band", args.band, err.reason) from err
+    damping = None if args.damping is None else check_ratio("--damping", args.damping)
     k_link = link_stiffness_from_args(args, design)
-    response = frequency_response(design, task, k_link, args.damping, band)
+    response = frequency_response(design, task, k_link, damping, band)
     folder = Path(args.out or f"frf-{design.name}")
     with output_folder(folder, args.force) as staging:
         (staging / "frf.csv").write_text(response.csv_text(), encoding="utf-8")
@@ -154,6 +159,7 @@ def cmd_frf(args: argparse.Namespace) -> None:
             "mode_frequencies_hz": [float(f) for f in response.mode_frequencies_hz[:50]],
             "minimum_dynamic_stiffness_N_per_m": {a: v for a, (v, _) in minimum.items()},
             "at_hz": {a: f for a, (_, f) in minimum.items()},
+            "at_band_edge": {a: response.at_edge(f) for a, (_, f) in minimum.items()},
             "files": [str(folder / "frf.csv"), str(folder / "frf.png")],
         }
         print(json.dumps(document, allow_nan=False))
@@ -164,5 +170,10 @@ def cmd_frf(args: argparse.Namespace) -> None:
         f"{response.frequencies_hz[-1]:.4g} Hz"
     )
     for axis, (value, at) in minimum.items():
-        print(f"  minimum dynamic stiffness {axis}: {value:.4g} N/m at {at:.4g} Hz")
+        edge = (
+            " — at the band's edge: the minimum may lie outside the band (widen --band)"
+            if response.at_edge(at)
+            else ""
+        )
+        print(f"  minimum dynamic stiffness {axis}: {value:.4g} N/m at {at:.4g} Hz{edge}")
     print(f"wrote {folder / 'frf.csv'} (frequency_hz, H_<i><j>_re/_im in m/N) and frf.png")

@@ -55,6 +55,7 @@ class Key:
             any finite value.
         choices: Accepted strings, for string keys and string arrays.
         length: The number of entries of an array, if fixed.
+        open_low: The range excludes its low end ("(0 … 180]").
     """
 
     name: str
@@ -66,6 +67,21 @@ class Key:
     range: tuple[float, float] | None = None
     choices: tuple[str, ...] = ()
     length: int | None = None
+    open_low: bool = False
+
+    @property
+    def span(self) -> str:
+        """The accepted range in words: ``0.001 … 50``, ``(0 … 180]``, or ``finite``."""
+        if self.range is None:
+            return "finite"
+        low, high = (str(v) if isinstance(v, int) else f"{v:g}" for v in self.range)
+        return f"({low} … {high}]" if self.open_low else f"{low} … {high}"
+
+    def accepts(self, value: float) -> bool:
+        """True when the number ``value`` lies in the key's range (finite, at least)."""
+        if not in_range(value, self.range):
+            return False
+        return not (self.open_low and self.range is not None and value == self.range[0])
 
 
 @dataclass(frozen=True)
@@ -216,8 +232,8 @@ class Checker:
         """``value`` as a finite number within the key's range."""
         if not is_real_number(value):
             raise self.fail(where, whole, f"must be a number, not {type(value).__name__}")
-        if not in_range(float(value), key.range):
-            span = "finite" if key.range is None else f"in {key.range[0]:g} … {key.range[1]:g}"
+        if not key.accepts(float(value)):
+            span = "finite" if key.range is None else f"in {key.span}"
             raise self.fail(where, whole, f"must be {span} {key.unit}".rstrip())
         return float(value)
 
@@ -293,7 +309,7 @@ def _range(key: Key) -> str:
         return ", ".join(f"`{c}`" for c in key.choices)
     if key.range is None:
         return "finite" if key.kind in _NUMERIC else "—"
-    return " … ".join(str(v) if isinstance(v, int) else f"{v:g}" for v in key.range)
+    return key.span
 
 
 def reference_tables(schema: tuple[Table, ...], level: str) -> list[str]:

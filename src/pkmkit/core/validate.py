@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
 import re
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -22,11 +24,19 @@ __all__ = [
     "LENGTH_RANGE",
     "NAME_PATTERN",
     "STIFFNESS_RANGE",
+    "check_band",
+    "check_condition_limit",
+    "check_count",
+    "check_flag_limit",
     "check_option",
+    "check_path",
+    "check_point",
+    "check_ratio",
     "check_stiffness",
     "finite_vector3",
     "in_range",
     "is_real_number",
+    "real_array",
 ]
 
 LENGTH_RANGE = (1e-4, 1e3)
@@ -134,3 +144,110 @@ def real_array(name: str, values: Any, unit: str) -> np.ndarray:
         raise InvalidParameter(
             name, type(values).__name__, f"must be real numbers ({unit})"
         ) from err
+
+
+def check_count(name: str, value: Any, high: int = 10**6) -> int:
+    """``value`` as a count: a positive integer not above ``high`` (a bool, a float
+    such as 3.0 or a string is refused, not rounded).
+
+    Args:
+        name: The option or argument, for the message.
+        value: The count.
+        high: The largest accepted count.
+
+    Raises:
+        InvalidParameter: for anything else.
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not 1 <= value <= high:
+        raise InvalidParameter(name, value, f"must be an integer in 1 … {high}")
+    return int(value)
+
+
+def check_band(name: str, value: Any, unit: str = "Hz") -> tuple[float, float]:
+    """``value`` as a band (low, high): two finite real numbers with 0 < low < high.
+
+    Args:
+        name: The option or argument, for the message.
+        value: A pair of numbers.
+        unit: Their unit, for the message.
+
+    Raises:
+        InvalidParameter: for anything else.
+    """
+    pair = value.tolist() if isinstance(value, np.ndarray) else value
+    if (
+        isinstance(pair, (str, bytes))
+        or not isinstance(pair, Sequence)
+        or len(pair) != 2
+        or not all(is_real_number(v) for v in pair)
+    ):
+        raise InvalidParameter(name, value, f"must be two numbers (low, high) in {unit}")
+    low, high = float(pair[0]), float(pair[1])
+    if not (math.isfinite(low) and math.isfinite(high) and 0 < low < high):
+        raise InvalidParameter(name, value, f"need two finite numbers 0 < low < high ({unit})")
+    return low, high
+
+
+def check_ratio(name: str, value: Any, what: str = "damping ratio") -> float:
+    """``value`` as a ratio in [0, 1), such as a modal damping ratio ζ.
+
+    Args:
+        name: The option or argument, for the message.
+        value: The ratio.
+        what: What it is, for the message.
+
+    Raises:
+        InvalidParameter: for anything else (a string, NaN, negative, 1 or more).
+    """
+    if not is_real_number(value) or not 0 <= value < 1:
+        raise InvalidParameter(name, value, f"a {what} must be a number in [0, 1)")
+    return float(value)
+
+
+def check_point(name: str, value: Any, unit: str = "m") -> np.ndarray:
+    """``value`` as a point: three finite real numbers (float array of shape (3,)).
+
+    Args:
+        name: The option or argument, for the message.
+        value: Three numbers.
+        unit: Their unit, for the message.
+
+    Raises:
+        InvalidParameter: for anything else (a string, two numbers, NaN).
+    """
+    if isinstance(value, (str, bytes)):
+        raise InvalidParameter(name, value, f"must be three finite numbers ({unit})")
+    array = real_array(name, value, unit)
+    if array.shape != (3,) or not np.all(np.isfinite(array)):
+        raise InvalidParameter(name, value, f"must be three finite numbers ({unit})")
+    return array
+
+
+def check_path(name: str, value: Any) -> Path:
+    """``value`` as a file or folder path: a non-empty string or ``os.PathLike``.
+
+    Args:
+        name: The argument, for the message.
+        value: The path.
+
+    Raises:
+        InvalidParameter: for anything else (None, a number).
+    """
+    if not isinstance(value, (str, os.PathLike)) or not str(value).strip():
+        raise InvalidParameter(name, value, "must be a path (a non-empty string or a Path)")
+    return Path(value)
+
+
+def check_condition_limit(name: str, value: Any) -> float:
+    """``value`` as the condition number above which a pose is refused as singular, in
+    the range of :data:`FLAG_LIMIT_RANGE`, (1, 1e12]: past 1e12 a dimensionless
+    condition number leaves fewer than four digits of a double.
+
+    Args:
+        name: The option or argument, for the message.
+        value: The limit.
+
+    Raises:
+        InvalidParameter: for anything else (NaN, 0, negative, past 1e12).
+    """
+    return check_flag_limit(name, value)

@@ -43,10 +43,11 @@ _CONE = Key(
     "number",
     "deg",
     "The cone half-angle of every U and S joint: the largest tilt of a link through it "
-    "from its direction at the home pose. Default: no limit.",
+    "from its direction at the home pose; 180 (or no key) sets no limit.",
     False,
     None,
     (0.0, 180.0),
+    open_low=True,
 )
 
 

@@ -51,6 +51,7 @@ height (3-PRS) or its coordinate along its rail (Hexaglide), with the range set 
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
 
 import numpy as np
@@ -228,6 +229,47 @@ _TASKS = {
 }
 
 
+FIXED_LINK_KINDS = ("3-PRS", "hexaglide")
+"""Kinds whose links have a fixed length (one beam each, no slide in the link): a
+``[architecture.link.rod]`` has nothing to describe on them."""
+
+
+_LEG_KEY = re.compile(r"^leg\[(\d+)\]\.(beams|joints)\[([^\]]+)\]\.(\w+)")
+_JOINT_KEYS = {
+    "mass": "architecture.actuator.mass",
+    "inertia": "architecture.actuator.inertia",
+    "range": "architecture.stroke",
+    "cone": "architecture.joint_cone_deg",
+}
+
+
+def architecture_key(key: str, data: dict[str, Any]) -> str:
+    """The key of an architecture's design file behind ``key`` of the legs it expands
+    into, so that a refusal names what the user wrote: a beam's section key is
+    ``architecture.link.<key>`` (``architecture.link.rod.<key>`` for a strut's rod where
+    the file gives one), a joint's ``mass``, ``inertia``, ``range`` and ``cone`` are
+    ``architecture.actuator.*``, ``architecture.stroke`` and
+    ``architecture.joint_cone_deg``; any other key is kept.
+
+    Args:
+        key: A key of the expanded legs (``leg[0].beams[body].wall``).
+        data: The design file as parsed.
+    """
+    found = _LEG_KEY.match(key)
+    if found is None:
+        return key
+    _, table, item, name = found.groups()
+    if table == "beams":
+        link = data.get("architecture", {}).get("link")
+        rod = isinstance(link, dict) and isinstance(link.get("rod"), dict)
+        return (
+            f"architecture.link.rod.{name}"
+            if rod and item == "rod"
+            else f"architecture.link.{name}"
+        )
+    return _JOINT_KEYS.get(name, key)
+
+
 def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict[str, Any]:
     """The ``[[leg]]`` chain document of an architecture design document.
 
@@ -257,6 +299,13 @@ def expand_architecture(data: dict[str, Any], source: str | None = None) -> dict
             "architecture.link",
         )
         rod = data["architecture"]["link"].get("rod")
+        if rod is not None and kind in FIXED_LINK_KINDS:
+            raise check.fail(
+                "architecture.link.rod",
+                rod,
+                f"a {kind} has links of fixed length, one beam each, with no rod: "
+                "give the link's section in [architecture.link] alone",
+            )
         if rod is not None:
             link["rod"] = check.table(
                 rod, check.by_name["architecture.link.rod"], "architecture.link.rod"

@@ -112,10 +112,10 @@ class ChainJoint:
             except InvalidDesign as err:
                 raise InvalidDesign(f"{key}.inertia", self.inertia, err.reason) from err
             object.__setattr__(self, "inertia", body.inertia)
-        if self.cone is not None:
-            if not is_real_number(self.cone) or not 0 < self.cone < math.pi:
-                raise InvalidDesign(f"{key}.cone", self.cone, "must lie in (0°, 180°)")
-            object.__setattr__(self, "cone", float(self.cone))
+        if self.cone is not None:  # rad; π (180°) tilts any way: no limit
+            if not is_real_number(self.cone) or not 0 < self.cone <= math.pi:
+                raise InvalidDesign(f"{key}.cone", self.cone, "must lie in (0°, 180°]")
+            object.__setattr__(self, "cone", None if self.cone >= math.pi else float(self.cone))
         if not isinstance(self.name, str) or not self.name.isidentifier():
             raise InvalidDesign(f"{key}.name", self.name, "must be an identifier")
         if self.type not in ("revolute", "prismatic"):

@@ -20,7 +20,7 @@ from typing import Any
 
 from ..core.schema import Checker
 from ..errors import InvalidDesign, InvalidParameter, UnknownMechanism
-from .architectures import expand_architecture
+from .architectures import architecture_key, expand_architecture
 from .arm import ARMS, arm_design
 from .base import Design
 from .chain import ChainDesign
@@ -85,7 +85,14 @@ def design_from_dict(
             raise check.fail(
                 "leg", "[[leg]]", "a design gives either an [architecture] or its [[leg]] chains"
             )
-        return chain_design_from_dict(expand_architecture(data, source), source)
+        expanded = expand_architecture(data, source)
+        try:
+            return chain_design_from_dict(expanded, source)
+        except InvalidDesign as err:  # named by the key the user wrote
+            key = architecture_key(err.key, data)
+            if key == err.key:
+                raise
+            raise InvalidDesign(key, err.value, err.reason, err.source) from err
     if "leg" in data:
         both = sorted(set(data) & set(RUS_ONLY_TABLES))
         if both:

@@ -404,10 +404,11 @@ CHAIN_SCHEMA: tuple[Table, ...] = (
                 "deg",
                 "On the first revolute of a U or S joint: the largest tilt of the link "
                 "through the joint from its direction at the reference pose (the cone "
-                "half-angle of the joint). Default: no limit.",
+                "half-angle of the joint); 180 (or no key) sets no limit.",
                 False,
                 None,
                 (0.0, 180.0),
+                open_low=True,
             ),
             Key(
                 "mass",

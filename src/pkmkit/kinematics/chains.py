@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.validate import check_count, real_array
 from ..design.chain import Chain, ChainDesign
 from ..errors import InvalidParameter, UnreachablePose
 from ..numerics.linalg import safe_inverse
@@ -213,7 +214,8 @@ def forward_kinematics(
         InvalidParameter: for the wrong number of values.
         UnreachablePose: if Newton does not converge (naming the residual).
     """
-    actuated = np.asarray(actuated, dtype=float).ravel()
+    iterations = check_count("iterations", iterations, 10_000)
+    actuated = real_array("joints", actuated, "m, rad").ravel()
     slots = [(i, k) for i, leg in enumerate(design.legs) for k in leg.indices("actuated")]
     if actuated.size != len(slots) or not np.all(np.isfinite(actuated)):
         raise InvalidParameter("joints", actuated.tolist(), f"need {len(slots)} finite values")
@@ -251,7 +253,13 @@ def forward_kinematics(
             values[unknown] += step[column : column + size]
             column += size
     if not residual <= CLOSURE_TOLERANCE:
-        raise UnreachablePose(None, "closure residual", residual, "forward kinematics diverged")
+        raise UnreachablePose(
+            "the machine",
+            "closure residual",
+            residual,
+            f"no pose closes every leg at these joint values: Newton stopped after "
+            f"{iterations} steps from the reference pose",
+        )
     error = limit_error(design, position, rotation, q)
     if error is not None:
         raise error

@@ -50,6 +50,8 @@ class StiffnessTable:
         note: Text printed under the table (from the design), may be empty.
         actuator_unit: Unit of ``k_act``.
         pose: The reference pose's task coordinates (SI), in the design's order.
+        links: How the row without k_link treats the links: ``rigid``, or ``beams``
+            (links that are beams, with a stiffness of their own).
     """
 
     mechanism: str
@@ -61,6 +63,7 @@ class StiffnessTable:
     note: str = ""
     actuator_unit: str = "N·m/rad"
     pose: tuple[float, ...] = ()
+    links: str = "rigid"
 
 
 def stiffness_table(
@@ -98,7 +101,12 @@ def stiffness_table(
         diagonals=np.array(rows),
         note=note,
         pose=tuple(float(v) for v in reference[0]),
+        links="beams" if _has_beams(design) and not design.lumped_links else "rigid",
     )
+
+
+def _has_beams(design) -> bool:
+    return any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ()))
 
 
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
@@ -124,8 +132,9 @@ def _power(value: float) -> str:
     return f"{mantissa:.6g}·{power}"
 
 
-def _k_link_label(k_link: float | None) -> str:
-    return "rigid" if k_link is None else _power(k_link)
+def _k_link_label(k_link: float | None, links: str = "rigid") -> str:
+    """``rigid`` (or ``beams``, links that are beams) for no lumped link stiffness."""
+    return links if k_link is None else _power(k_link)
 
 
 def table_cells(table: StiffnessTable) -> tuple[list[str], list[list[str]]]:
@@ -140,7 +149,8 @@ def table_cells(table: StiffnessTable) -> tuple[list[str], list[list[str]]]:
         ratio = "—" if k is None or not np.isfinite(table.k_act) else _power(k / table.k_act)
         scale = float(np.abs(row).max())
         rows.append(
-            [_number(table.k_act), _k_link_label(k), ratio] + [_number(v, scale) for v in row]
+            [_number(table.k_act), _k_link_label(k, table.links), ratio]
+            + [_number(v, scale) for v in row]
         )
     return header, rows
 

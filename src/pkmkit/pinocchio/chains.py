@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..core.validate import check_stiffness
+from ..core.validate import check_path, check_stiffness
 from ..design.chain import Chain, ChainDesign
 from ..errors import ModelFileError
 from ..kinematics.chains import chain_task, close_leg
@@ -121,6 +121,7 @@ class PinocchioChains:
     @classmethod
     def from_folder(cls, design: ChainDesign, folder) -> PinocchioChains:
         """Load ``folder/<leg>.urdf`` for every leg, each read by Pinocchio and by yourdfpy."""
+        folder = check_path("folder", folder)
         texts, sources = {}, {}
         for leg in design.legs:
             path = Path(folder) / f"{leg.name}.urdf"

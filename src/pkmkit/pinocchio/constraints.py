@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from ..core.validate import check_path
 from ..design.rus import RusDesign
 from ..errors import ModelFileError
 from ..numerics.linalg import (
@@ -86,6 +87,7 @@ class ConstraintMachine:
     def from_folder(cls, design: RusDesign, folder: str | Path) -> ConstraintMachine:
         """Load ``folder/<name>.urdf`` and its sidecar ``folder/<name>.yaml``; the URDF is
         read by Pinocchio and by yourdfpy, which must agree."""
+        folder = check_path("folder", folder)
         urdf_name, sidecar_name = assembled_files(design)
         urdf_path = Path(folder) / urdf_name
         sidecar = load_sidecar(Path(folder) / sidecar_name)

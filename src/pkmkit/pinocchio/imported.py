@@ -39,7 +39,7 @@ from ..spatial.pose import BOOK_FROM_PINOCCHIO, Pose, rotation_log
 from ..spatial.twists import describe_twist
 from ..statics.result import StiffnessResult
 from .models import PRISMATIC_JOINTS, REVOLUTE_JOINTS, build_model, read_model_file
-from .sidecar import parse_sidecar
+from .sidecar import parse_sidecar, plain_yaml
 
 __all__ = ["CLOSURE_RESIDUAL", "ImportedMachine"]
 
@@ -50,8 +50,14 @@ CLOSURE_RESIDUAL = 1e-12
 def _closure_pairs(model: pin.Model, text: str, source: str):
     """(frame A, frame B, kind) of every closure: the sidecar's ``closed_loop``, or the
     URDF's ``closedloop<N>_A`` / ``closedloop<N>_B`` frames."""
-    data = yaml.safe_load(text) if text.strip() else {}
-    if isinstance(data, dict) and "closed_loop" in data:
+    data = plain_yaml(text, source) if text.strip() else {}
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ModelFileError(
+            source, f"the loop-closure sidecar must be a YAML mapping, not a {type(data).__name__}"
+        )
+    if "closed_loop" in data:
         sidecar = parse_sidecar(text, source)
         return list(zip(*zip(*sidecar.closed_loop), sidecar.types)), sidecar
     names = [f.name for f in model.frames]
@@ -61,10 +67,13 @@ def _closure_pairs(model: pin.Model, text: str, source: str):
         if other not in names:
             raise ModelFileError(source, f"frame '{name}' has no '{other}'")
         pairs.append((name, other))
-    kinds = [str(t).lower() for t in (data or {}).get("type", [])]
+    given = data.get("type", [])
+    if not isinstance(given, list):
+        raise ModelFileError(source, f"'type' must be a list (3d or 6d per closure), not {given!r}")
+    kinds = [str(t).lower() for t in given]
     if len(kinds) != len(pairs) or set(kinds) - {"3d", "6d"}:
         raise ModelFileError(source, f"'type' must give 3d or 6d for each of {len(pairs)} closures")
-    filled = dict(data or {}, closed_loop=[list(p) for p in pairs], type=kinds)
+    filled = dict(data, closed_loop=[list(p) for p in pairs], type=kinds)
     sidecar = parse_sidecar(yaml.safe_dump(filled), source)
     return [(a, b, k) for (a, b), k in zip(pairs, kinds)], sidecar
 

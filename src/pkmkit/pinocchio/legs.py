@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..core.validate import check_stiffness
+from ..core.validate import check_path, check_stiffness
 from ..design.base import require_kind
 from ..design.rus import RusDesign
 from ..errors import SingularConfiguration, UnreachablePose
@@ -152,6 +152,7 @@ class PinocchioMachine:
         """Load the legs from ``folder/leg<k>.urdf`` (as written by ``pkmkit urdf``), each
         read by Pinocchio and by yourdfpy (:func:`~pkmkit.pinocchio.second_parser.
         compare_parsers`)."""
+        folder = check_path("folder", folder)
         texts, sources = {}, {}
         for leg in design.legs:
             path = Path(folder) / leg_file(leg.number)

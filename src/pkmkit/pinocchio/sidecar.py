@@ -37,7 +37,7 @@ MAX_SIDECAR_BYTES = 1_000_000
 """Largest accepted sidecar (bytes)."""
 
 
-def _plain_yaml(text: str, source: str):
+def plain_yaml(text: str, source: str):
     """The YAML document, parsed safely: anchors and aliases (the "billion laughs"
     expansion) are refused before anything is built."""
     if len(text) > MAX_SIDECAR_BYTES:
@@ -63,7 +63,7 @@ def _names(data: dict, key: str, source: str) -> list:
 
 def parse_sidecar(text: str, source: str = "<string>") -> Sidecar:
     """Parse and check a sidecar: ``closed_loop`` pairs, one ``type`` each, ``name_mot``."""
-    data = _plain_yaml(text, source)
+    data = plain_yaml(text, source)
     if not isinstance(data, dict):
         raise ModelFileError(source, "sidecar must be a mapping")
     for key in ("closed_loop", "type", "name_mot"):

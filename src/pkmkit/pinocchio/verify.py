@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from ..core.validate import check_path
 from ..design.chain import ChainDesign
 from ..design.rus import RusDesign
 from ..errors import ModelFileError, PkmError
@@ -181,7 +182,7 @@ def load_model_folder(
     Raises:
         ModelFileError: for a missing, unreadable, malformed or mismatched file.
     """
-    folder = Path(folder)
+    folder = check_path("folder", folder)
     if not folder.is_dir():
         raise ModelFileError(str(folder), "not a folder of model files")
     if design.kind == "chain":

@@ -7,6 +7,7 @@ Pinocchio and the MSA route are imported where they are first used, so that
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -14,10 +15,12 @@ import numpy as np
 
 from .. import batch as _batch
 from ..analytic import analytic_stiffness
+from ..core.validate import real_array
 from ..design.base import DESIGN_KINDS, DesignKind
-from ..errors import InvalidParameter
+from ..errors import InvalidParameter, JointOutOfRange
 from ..kinematics import chain_pose, rus_pose, solve_passive_leg
 from ..kinematics.chains import forward_kinematics as chain_forward_kinematics
+from ..kinematics.limits import allowed_readings, reading_unit
 from ..kinematics.lower_mobility import ConstrainedSolution, solve_constrained_platform
 from ..screw import screw_stiffness
 from ..spatial.pose import Pose, PoseInput
@@ -79,16 +82,31 @@ def _imported_pose(design: Any, pose: PoseInput) -> tuple[Pose, np.ndarray]:
 
 def _chain_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:
     """Actuated joints' readings (m, or degrees) → pose: each joint's value in the
-    chain is its reading less its reading at the reference pose (``home``)."""
-    actuated = [j for leg in design.legs for j in leg.joints if j.role == "actuated"]
-    values = list(np.asarray(joints, dtype=float).ravel())
+    chain is its reading less its reading at the reference pose (``home``). The
+    readings are checked as given (count, finite, within each joint's range) before
+    the closure is solved, so that a refusal names the value the user wrote."""
+    actuated = [(leg, j) for leg in design.legs for j in leg.joints if j.role == "actuated"]
+    values = [float(v) for v in real_array("joints", joints, "m, or degrees").ravel()]
     if len(values) != len(actuated):
         raise InvalidParameter(
             "joints", values, f"need {len(actuated)} values, one per actuated joint"
         )
+    for value, (leg, joint) in zip(values, actuated):
+        unit = "m" if joint.type == "prismatic" else "deg"
+        if not math.isfinite(value):
+            raise InvalidParameter(
+                "joints", values, f"{leg.name} {joint.name} = {value} {unit} is not finite"
+            )
+        if joint.range is not None:
+            reading = value if joint.type == "prismatic" else math.radians(value)
+            low, high = allowed_readings(joint)
+            if not low <= reading <= high:
+                scale, _ = reading_unit(joint)
+                bound = joint.range[0] if reading < low else joint.range[1]
+                raise JointOutOfRange(leg.name, joint.name, value, bound * scale, unit)
     si = [
         (v if joint.type == "prismatic" else np.radians(v)) - joint.home
-        for v, joint in zip(values, actuated)
+        for v, (_, joint) in zip(values, actuated)
     ]
     return chain_forward_kinematics(design, np.array(si))
 

@@ -10,7 +10,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 import numpy as np
 
 from .. import batch as _batch
-from ..core.validate import check_option, check_stiffness, real_array
+from ..core.validate import check_condition_limit, check_option, check_stiffness, real_array
 from ..design.base import Design
 from ..errors import InvalidParameter
 from ..kinematics.constraining import PassiveSolution
@@ -136,6 +136,7 @@ class RegisteredRoute:
 
     def stiffness(self, pose: PoseInput = None, k_link: float | None = None) -> StiffnessResult:
         """K and C at one pose (:meth:`Route.stiffness`)."""
+        k_link = link_stiffness("k_link", k_link, self.design)
         return self.family.single[self.name](self.design, pose, k_link)
 
     def batches(
@@ -151,7 +152,8 @@ class RegisteredRoute:
     ) -> Iterator[BatchResult]:
         """K and C of task rows, chunk by chunk (:meth:`Route.batches`)."""
         design = self.design
-        k_link = check_stiffness("k_link", k_link, allow_none=True)
+        k_link = link_stiffness("k_link", k_link, design)
+        limit = check_condition_limit("limit", limit)
         tasks = task_rows(tasks, design.dof)
         choose = self.family.batched.get(self.name)
         if choose is None:
@@ -221,6 +223,31 @@ class RegisteredRoute:
     def takes_poses(self) -> bool:
         """Whether poses may be task coordinates (:attr:`Route.takes_poses`)."""
         return self.family.takes_poses
+
+
+def link_stiffness(name: str, k_link: object, design: Any) -> float | None:
+    """``k_link`` checked (:func:`~pkmkit.core.validate.check_stiffness`), and refused for
+    a design none of whose joints it sets: the one rule of the CLI's ``--k-link`` and
+    the API's ``k_link``.
+
+    Args:
+        name: The option or argument, for the message.
+        k_link: Lumped link stiffness (N·m/rad), or None for rigid links.
+        design: The design it is for.
+
+    Raises:
+        InvalidParameter: for a bad stiffness, or one the design would ignore.
+    """
+    value = check_stiffness(name, k_link, allow_none=True)  # type: ignore[arg-type]
+    if value is not None and not design.lumped_links:
+        beams = any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ()))
+        has = "links as beams, with a stiffness of their own" if beams else "rigid links"
+        raise InvalidParameter(
+            name,
+            value,
+            f"{design.name} has no lumped link springs ({has}): it would change nothing",
+        )
+    return value
 
 
 def task_rows(tasks: object, dof: int) -> np.ndarray:

@@ -11,7 +11,7 @@ from typing import Literal
 
 import numpy as np
 
-from ..core.validate import check_option
+from ..core.validate import check_flag_limit, check_option, check_point
 from ..errors import (
     FreeMotion,
     JointOutOfRange,
@@ -183,6 +183,7 @@ class StiffnessResult:
         Such a result is still computed (up to the refusal limit of the solvers), but a
         map flags it and the CLI warns.
         """
+        limit = check_flag_limit("limit", limit)
         return bool(near_singular(self.condition_A, self.condition_B, limit))
 
     @property
@@ -206,6 +207,7 @@ class StiffnessResult:
     def about(self, offset) -> tuple[np.ndarray | None, np.ndarray | None]:
         """K and C (book order) about the platform point ``offset`` (m, world axes, from
         the platform centre), e.g. a tool centre point (:mod:`pkmkit.spatial.reference_point`)."""
+        offset = check_point("offset", offset)
         compliance = None if self.compliance is None else compliance_at(self.compliance, offset)
         return stiffness_at(self.stiffness, offset), compliance
 
@@ -244,6 +246,7 @@ class BatchResult:
 
     def flagged(self, limit: float = DEFAULT_FLAG_LIMIT) -> np.ndarray:
         """Computed poses closer to singular than ``limit`` (see :func:`near_singular`)."""
+        limit = check_flag_limit("limit", limit)
         return self.valid & near_singular(self.condition, self.condition_B, limit)
 
     @classmethod

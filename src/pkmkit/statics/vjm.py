@@ -29,7 +29,7 @@ from typing import Literal
 
 import numpy as np
 
-from ..core.validate import check_option
+from ..core.validate import check_flag_limit, check_option, real_array
 from ..errors import InvalidParameter, SingularConfiguration
 from ..numerics.linalg import condition_2norm, left_null_vector, passive_condition, symmetric
 
@@ -102,14 +102,23 @@ def virtual_joint_stiffness(
         SingularConfiguration: if the block matrix is singular.
     """
     check_option("method", method, ("auto", "block"))
-    J = np.asarray(spring_jacobian, dtype=float)
-    c = np.asarray(spring_compliances, dtype=float)
+    J = real_array("spring_jacobian", spring_jacobian, "m, rad per unit")
+    c = real_array("spring_compliances", spring_compliances, "m/N, rad/(N·m)")
+    if not np.all(np.isfinite(J)):
+        raise InvalidParameter("spring_jacobian", "not finite", "every entry must be finite")
     if J.ndim != 2 or J.shape[0] != 6 or c.shape != (J.shape[1],):
         raise InvalidParameter("spring Jacobian/compliances", (J.shape, c.shape), "need 6×m and m")
     if not np.all(np.isfinite(c)) or np.any(c < 0):
         raise InvalidParameter("spring_compliances", c.tolist(), "must be finite and ≥ 0")
     S = (J * c) @ J.T
-    Jq = np.zeros((6, 0)) if passive_jacobian is None else np.asarray(passive_jacobian, float)
+    Jq = (
+        np.zeros((6, 0))
+        if passive_jacobian is None
+        else real_array("passive_jacobian", passive_jacobian, "m, rad per unit")
+    )
+    if Jq.ndim != 2 or Jq.shape[0] != 6 or Jq.shape[1] > 5 or not np.all(np.isfinite(Jq)):
+        raise InvalidParameter("passive_jacobian", Jq.shape, "need 6×p finite, p < 6")
+    limit = check_flag_limit("limit", limit)
     p = Jq.shape[1]
     if p == 5 and method == "auto":
         K = rank_one_stiffness(left_null_vector(Jq), J, c)

@@ -9,6 +9,7 @@ work. :meth:`Study.design_for` gives the design of one row of parameter values.
 from __future__ import annotations
 
 import copy
+import itertools
 import math
 import numbers
 import os
@@ -16,6 +17,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from ..analysis.workspace import workspace_grid
 
@@ -25,8 +28,9 @@ except ModuleNotFoundError:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 from ..core.schema import Checker
+from ..core.validate import real_array
 from ..design.loader import design_from_dict, load_design, models_dir
-from ..errors import InvalidStudy, PkmError
+from ..errors import InvalidDesign, InvalidParameter, InvalidStudy, PkmError
 from .schema import INDICES, STUDY_SCHEMA
 
 __all__ = ["Constraint", "Optimisation", "Parameter", "Study", "load_study"]
@@ -126,7 +130,19 @@ class Study:
         return design_from_dict(self.document_for(values), source=self.source)
 
     def document_for(self, values) -> dict:
-        """The base design's document with the parameters set to ``values``."""
+        """The base design's document with the parameters set to ``values``.
+
+        Raises:
+            InvalidParameter: unless ``values`` are one finite number per parameter.
+        """
+        given = real_array("values", values, "design-file units").ravel()
+        if len(given) != len(self.parameters) or not np.all(np.isfinite(given)):
+            names = ", ".join(p.key for p in self.parameters)
+            raise InvalidParameter(
+                "values", list(values) if not isinstance(values, str) else values,
+                f"need {len(self.parameters)} finite numbers, one per parameter ({names})",
+            )  # fmt: skip
+        values = given.tolist()
         document = copy.deepcopy(self.document)
         for parameter, value in zip(self.parameters, values, strict=True):
             _set(document, parameter.key, float(value))
@@ -345,7 +361,43 @@ def study_from_dict(data: dict, source: str | None = None, folder: Path | None =
         workspace_grid(study.design_for([p.middle for p in parameters]), study.resolution)
     except PkmError as err:
         raise check.fail("design", study.design, f"the middle design is refused: {err}") from err
+    _check_extremes(check, study)
     return study
+
+
+MAX_CORNERS = 64
+"""Most corners of the parameters' box checked when a study loads (six parameters)."""
+
+
+def _check_extremes(check: Checker, study: Study) -> None:
+    """Every design the study may evaluate at the edge of what it varies, against the
+    schema: each parameter at each end of its range (or each of its values) with the
+    others in the middle, then the corners of the ranges' box (up to
+    :data:`MAX_CORNERS`). The first design refused names its parameter and value."""
+    middle = [p.middle for p in study.parameters]
+    for k, parameter in enumerate(study.parameters):
+        ends = parameter.values or (parameter.low, parameter.high)
+        for value in ends:
+            values = [*middle[:k], value, *middle[k + 1 :]]
+            _check_values(check, study, values, f"parameters.{parameter.key}", value)
+    ranges = [p.values or (p.low, p.high) for p in study.parameters]
+    extremes = [(min(r), max(r)) for r in ranges]
+    if len(extremes) > 1 and 2 ** len(extremes) <= MAX_CORNERS:
+        for corner in itertools.product(*extremes):
+            _check_values(check, study, list(corner), "parameters", dict(zip(
+                (p.key for p in study.parameters), corner
+            )))  # fmt: skip
+
+
+def _check_values(check: Checker, study: Study, values: list, key: str, shown: Any) -> None:
+    try:
+        study.design_for(values)
+    except InvalidDesign as err:
+        raise check.fail(
+            key,
+            shown,
+            f"makes a design the schema refuses: {err.key} = {err.value!r}: {err.reason}",
+        ) from err
 
 
 def load_study(path: str | os.PathLike) -> Study:
