@@ -40,6 +40,11 @@ CLOSED_FORM = ("stewart", "hexaglide")
 K_LINK = 1e5
 
 
+def _k_link(design):
+    """K_LINK where the design has lumped link springs (beams have their own)."""
+    return K_LINK if design.lumped_links else None
+
+
 def _tasks(design, count: int, seed: int) -> np.ndarray:
     """Random task rows around the reference pose that the batched route computes."""
     rng = np.random.default_rng(seed)
@@ -47,7 +52,7 @@ def _tasks(design, count: int, seed: int) -> np.ndarray:
     found = np.zeros((0, design.dof))
     while len(found) < count:
         draw = reference_task(design) + rng.uniform(-1, 1, (2 * count, design.dof)) * spread
-        found = np.concatenate([found, draw[batch_stiffness(design, draw, K_LINK).valid]])
+        found = np.concatenate([found, draw[batch_stiffness(design, draw, _k_link(design)).valid]])
     return found[:count]
 
 
@@ -88,7 +93,7 @@ def _pinocchio(design):
 
 
 def _map(design, rows: np.ndarray) -> None:
-    map_values(design, rows, K_LINK, eigenvalues=False, show_progress=False)
+    map_values(design, rows, _k_link(design), eigenvalues=False, show_progress=False)
 
 
 def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict:
@@ -101,7 +106,8 @@ def machine_rates(name: str, poses: int, single_poses: int, quick: bool) -> dict
     batched = isinstance(design, pkmkit.RusDesign)  # its Pinocchio route is batched
     more = tasks[: 10 * len(few)] if batched else few
     figures = {}
-    for label, k in (("rigid", None), ("flexible", K_LINK)):
+    flexible = _k_link(design)
+    for label, k in (("rigid", None), ("flexible", flexible)):
         batch_stiffness(design, tasks[:64], k)  # compiled before timing
         loop_time, singles = timed(lambda k=k: [stiffness(design, t, k_link=k) for t in few])
         batch_time, batch = timed(lambda k=k: batch_stiffness(design, tasks, k), seconds)

@@ -72,7 +72,7 @@ def test_tool_deflection_from_a_design_file(name, tmp_path):
     centre = deflection(design, task, wrench, "platform", k_link_of(design))
     r = moved.pose.rotation @ np.array(tool)
     np.testing.assert_allclose(moved.point, moved.pose.position + r, atol=1e-15)
-    result = stiffness(design, task, k_link=1e5)
+    result = stiffness(design, task, k_link=k_link_of(design))
     from pkmkit.spatial.pose import BOOK_AXES, CARTESIAN_AXES, reorder
 
     book = reorder(wrench, CARTESIAN_AXES, BOOK_AXES)
@@ -194,10 +194,10 @@ def test_batched_tool_deflection_and_self_weight(name, tmp_path):
     translations, rotations = tool_deflections(design, batch, wrench)
     weight_t, _ = tool_deflections(design, batch, None)
     for row, task in enumerate(tasks):
-        single = deflection(design, task, wrench, "tool", 1e5)
+        single = deflection(design, task, wrench, "tool", k_link_of(design))
         np.testing.assert_allclose(translations[row], single.translation, rtol=1e-9, atol=1e-15)
         np.testing.assert_allclose(rotations[row], single.rotation, rtol=1e-9, atol=1e-15)
-        sag = self_weight(design, task, 1e5)
+        sag = self_weight(design, task, k_link_of(design))
         np.testing.assert_allclose(weight_t[row], sag.translation, rtol=1e-9, atol=1e-15)
         mass = design.platform_mass
         assert sag.wrench[2] == pytest.approx(-mass.mass * 9.80665)

@@ -32,14 +32,20 @@ def test_indices_are_the_extremes_of_directional_stiffness(name):
     weak, stiff = found.translational
     for u in rng.normal(size=(200, 3)):
         u /= np.linalg.norm(u)
-        moved = deflection(design, None, np.concatenate([100.0 * u, np.zeros(3)]), "platform", 1e5)
+        moved = deflection(
+            design, None, np.concatenate([100.0 * u, np.zeros(3)]), "platform", k_link_of(design)
+        )
         k = 100.0 / (moved.translation @ u)
         assert weak * (1 - 1e-9) <= k <= stiff * (1 + 1e-9)
     u = found.translational_directions[:, 0]
-    moved = deflection(design, None, np.concatenate([100.0 * u, np.zeros(3)]), "platform", 1e5)
+    moved = deflection(
+        design, None, np.concatenate([100.0 * u, np.zeros(3)]), "platform", k_link_of(design)
+    )
     assert 100.0 / (moved.translation @ u) == pytest.approx(weak, rel=1e-9)
     axis = found.rotational_directions[:, 0]
-    turned = deflection(design, None, np.concatenate([np.zeros(3), 10.0 * axis]), "platform", 1e5)
+    turned = deflection(
+        design, None, np.concatenate([np.zeros(3), 10.0 * axis]), "platform", k_link_of(design)
+    )
     assert 10.0 / (turned.rotation @ axis) == pytest.approx(found.rotational[0], rel=1e-9)
 
 
@@ -78,9 +84,9 @@ def test_batched_and_map_indices_equal_the_single_pose_ones(name):
     found = stiffness_indices_batch(batch.compliance)
     from pkmkit.outputs.maps import map_values
 
-    mapped = map_values(design, tasks, 1e5, show_progress=False)
+    mapped = map_values(design, tasks, k_link_of(design), show_progress=False)
     for row, task in enumerate(tasks):
-        single = stiffness_indices(stiffness(design, task, k_link=1e5).compliance)
+        single = stiffness_indices(stiffness(design, task, k_link=k_link_of(design)).compliance)
         np.testing.assert_allclose(found["translational"][row], single.translational, rtol=1e-9)
         np.testing.assert_allclose(found["rotational"][row], single.rotational, rtol=1e-9)
         np.testing.assert_allclose(mapped["translational"][row], single.translational, rtol=1e-9)

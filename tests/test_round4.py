@@ -469,3 +469,54 @@ def test_exported_functions_raise_only_pkm_errors(name):
 def test_unreachable_machine_message_names_no_leg():
     err = UnreachablePose("the machine", "closure residual", 3.0)
     assert "by the machine" in str(err)
+
+
+# --- the options of every command, generated ------------------------------------------
+
+_POSE = ["--pose", "0", "0", "0.6", "0", "0", "0"]
+OPTION_CASES = {
+    ("stiffness", "--k-link"): (
+        ["stiffness", "rus6", *_POSE[:4], "0.68", "0", "0", "0"],
+        ["nan", "inf", "-1", "0", "1e20"],
+    ),
+    ("stiffness", "--k-act"): (["stiffness", "hexapod", *_POSE], ["nan", "inf", "-1", "0", "1e20"]),
+    ("stiffness", "--flag-limit"): (
+        ["stiffness", "hexapod", *_POSE],
+        ["nan", "inf", "-1", "0", "1", "1e13"],
+    ),
+    ("modes", "--count"): (["modes", "hexapod", *_POSE], ["0", "-1", "-3", "1001"]),
+    ("modes", "--below"): (["modes", "hexapod", *_POSE], ["0", "-5", "nan"]),
+    ("frf", "--damping"): (["frf", "hexapod"], ["-0.5", "1", "1.5", "nan", "inf"]),
+    ("frf", "--k-link"): (["frf", "hexapod"], ["1e6", "nan", "-1"]),
+    ("show", "--scale"): (
+        ["show", "hexapod", "--html", "x.html"],
+        ["0", "-1", "nan", "inf", "1e7"],
+    ),
+    ("show", "--fps"): (["show", "hexapod", "--html", "x.html"], ["0", "-1", "nan", "121"]),
+    ("show", "--seconds"): (["show", "hexapod"], ["0", "-1", "nan", "1e6"]),
+    ("show", "--mode"): (["show", "hexapod", "--html", "x.html"], ["0", "-1", "1000000"]),
+    ("report", "--resolution"): (["report", "hexapod", "--out", "r"], ["0", "1", "-4", "100000"]),
+    ("deflection", "--k-link"): (
+        ["deflection", "hexapod", *_POSE, "--wrench", "0", "0", "-1", "0", "0", "0"],
+        ["1e5", "nan"],
+    ),
+}
+
+
+def _option_cases():
+    return [
+        pytest.param(command, option, value, id=f"{command}{option}={value}")
+        for (command, option), (_, values) in OPTION_CASES.items()
+        for value in values
+    ]
+
+
+@pytest.mark.parametrize("command, option, value", _option_cases())
+def test_every_bounded_option_refuses_its_bad_values(
+    tmp_path, capsys, monkeypatch, command, option, value
+):
+    monkeypatch.chdir(tmp_path)
+    argv, _ = OPTION_CASES[(command, option)]
+    line = _cli([*argv, option, value], capsys)
+    assert option.lstrip("-").replace("-", "_") in line.replace("-", "_")
+    assert list(tmp_path.iterdir()) == []  # nothing written

@@ -89,7 +89,7 @@ def test_the_platform_on_massless_legs_is_the_rigid_platform_model(name):
     machine's compliance (the rigid-platform model): to 1e-9."""
     design = pkmkit.load_design(name)
     massless = structure_modes(design, count=6, leg_masses=False)
-    platform = natural_modes(design)
+    platform = natural_modes(design, model="platform")
     assert np.abs(massless.frequencies / platform.frequencies[:6] - 1).max() < 1e-9
 
 

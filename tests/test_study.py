@@ -147,8 +147,7 @@ def test_a_row_is_the_batched_routes_reduction(tmp_path):
 def test_failed_designs_are_rows(tmp_path):
     """A design the values make invalid, and one that reaches no point of its
     workspace, are rows with a status and a reason."""
-    text = SMALL.replace("{ range = [0.13, 0.18] }", "{ range = [-0.1, 0.18] }")
-    study = load_study(_study(tmp_path, text))
+    study = load_study(_study(tmp_path, SMALL))  # its ranges' ends load; -0.1 does not
     bad = evaluate_design(study, 0, [-0.1, 0.06])
     assert bad["status"] == "invalid" and "base_radius" in bad["reason"]
     assert not bad["feasible"] and math.isnan(bad["worst_condition"])

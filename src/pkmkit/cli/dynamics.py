@@ -70,7 +70,8 @@ def cmd_modes(args: argparse.Namespace) -> None:
         raise InvalidParameter("--below", args.below, "must be a positive frequency (Hz)")
     found = _found(args, design, model)
     frequencies, task, masses = found.frequencies, found.task, found.masses
-    share, dominant = found.platform_share, found.dominant
+    share = np.ones(len(frequencies)) if found.platform_share is None else found.platform_share
+    dominant = found.dominant
     rows = found.shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]
     total = float(sum(kg for _, kg in masses))
     left_out = float(sum(kg for _, kg in found.left_out))
