@@ -6,6 +6,7 @@ the key (read from the schema, so that a new key or kind is checked without a li
 
 from __future__ import annotations
 
+import copy
 import math
 
 import pytest
@@ -48,14 +49,14 @@ def _cases():
 
 
 def _set(document: dict, table: str, name: str, value: float) -> dict:
-    copy = tomllib.loads(_dump(document))
-    target = copy["architecture"] if table == "architecture" else copy["architecture"]["link"]
+    edited = copy.deepcopy(document)
+    target = edited["architecture"] if table == "architecture" else edited["architecture"]["link"]
     if name in ("width", "height", "outer_diameter", "wall", "diameter") and (
         target.get("section") not in _SECTION_KEYS.get(name, ())
     ):
         return {}
     target[name] = value
-    return copy
+    return edited
 
 
 _SECTION_KEYS = {
@@ -67,40 +68,6 @@ _SECTION_KEYS = {
 }
 
 
-def _dump(document: dict) -> str:
-    import json
-
-    return _toml(json.loads(json.dumps(document)))
-
-
-def _toml(document: dict, prefix: str = "") -> str:
-    lines, tables = [], []
-    for key, value in document.items():
-        if isinstance(value, dict):
-            tables.append((key, value))
-        else:
-            lines.append(f"{key} = {_value(value)}")
-    text = "\n".join(lines) + "\n"
-    for key, value in tables:
-        name = f"{prefix}{key}"
-        text += f"\n[{name}]\n" + _toml(value, f"{name}.")
-    return text
-
-
-def _value(value) -> str:
-    if isinstance(value, str):
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, list):
-        return "[" + ", ".join(_value(v) for v in value) + "]"
-    return repr(value)
-
-
-def _key_path(table: str, name: str) -> str:
-    return f"{table}.{name}"
-
-
 def _outside(value: float, direction: int) -> float:
     return value + direction * max(abs(value) * 1e-9, 1e-9)
 
@@ -109,7 +76,7 @@ def _outside(value: float, direction: int) -> float:
 def test_closed_ends_are_accepted_and_values_outside_refused(kind, table, key):
     document = BUNDLED[kind]
     low, high = key.range
-    path = _key_path(table, key.name)
+    path = f"{table}.{key.name}"
     ends = [(high, True), (low, not key.open_low)]
     for value, accepted in ends:
         edited = _set(document, table, key.name, value)

@@ -22,12 +22,12 @@ their elastic deformation are not modelled (the ``structure`` model has them).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 
 from ..core.validate import check_count, check_option, real_array
-from ..design.base import Design
+from ..design.base import Design, has_beams
 from ..design.inertia import declared_masses, platform_mass_of
 from ..errors import InvalidParameter
 from ..registry import Method, stiffness
@@ -38,9 +38,10 @@ __all__ = ["MODE_MODELS", "ModeModel", "Modes", "default_mode_model", "modes_of"
 
 
 ModeModel = Literal["structure", "platform", "rigid-legs"]
-MODE_MODELS: tuple[ModeModel, ...] = ("structure", "platform", "rigid-legs")
 """The models of natural modes: the whole structure (:mod:`pkmkit.msa.structure`), the
 rigid platform on the machine's stiffness, or rigid legs with their declared masses."""
+MODE_MODELS: tuple[ModeModel, ...] = get_args(ModeModel)
+"""The values of :data:`ModeModel`, for checks and the CLI's choices."""
 
 
 def default_mode_model(design: Design) -> ModeModel:
@@ -55,10 +56,10 @@ def default_mode_model(design: Design) -> ModeModel:
     """
     if design.kind != "chain":
         return "platform"
-    legs = getattr(design, "legs", ())
-    if any(leg.beams for leg in legs):
+    if has_beams(design):
         return "structure"
-    return "rigid-legs" if any(j.mass for leg in legs for j in leg.joints) else "platform"
+    masses = any(j.mass for leg in design.legs for j in leg.joints)  # type: ignore[attr-defined]
+    return "rigid-legs" if masses else "platform"
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,7 +166,7 @@ def natural_modes(
         InvalidDesign: for a design without ``[platform_mass]``.
         InvalidParameter: for an unknown model, or one the design cannot take.
     """
-    if legs is not False and legs is not True:
+    if not isinstance(legs, bool):
         raise InvalidParameter("legs", legs, "must be True or False")
     if legs and model not in (None, "rigid-legs"):
         raise InvalidParameter("legs", legs, f"is model='rigid-legs', not {model!r}")

@@ -67,9 +67,7 @@ def frequency_response(
             raise InvalidParameter(
                 "damping", damping, "an undamped response is infinite at every mode: give ζ > 0"
             )
-    points = check_count("points", points, 100_000)
-    if points < 10:
-        raise InvalidParameter("points", points, "must be an integer in 10 … 100000")
+    points = check_count("points", points, 100_000, low=10)
     if band is not None:
         band = check_band("band", band)
     platform_mass_of(design)  # refused without one

@@ -22,6 +22,7 @@ from ..design.base import Design, links_label
 from ..design.loader import load_design
 from ..errors import InvalidParameter, OutputError
 from ..registry import route, stiffness
+from ..registry.route import link_stiffness
 from ..spatial.pose import CARTESIAN_AXES
 from ..spatial.task_space import TASK_UNITS, task_text
 from ..statics.result import DEFAULT_FLAG_LIMIT
@@ -88,16 +89,9 @@ def task_from_args(design: Design, values: Sequence[float]) -> np.ndarray:
 
 
 def link_stiffness_from_args(args: argparse.Namespace, design: Design) -> float | None:
-    """``--k-link``, checked, and refused for a design none of whose joints it sets."""
-    k_link = check_stiffness("--k-link", args.k_link, allow_none=True)
-    if k_link is not None and not design.lumped_links:
-        raise InvalidParameter(
-            "--k-link",
-            k_link,
-            f"{design.name} has no lumped link springs (its links are rigid, or beams with "
-            "a stiffness of their own): the option would change nothing",
-        )
-    return k_link
+    """``--k-link``, checked, and refused for a design none of whose joints it sets
+    (:func:`pkmkit.registry.route.link_stiffness`, the rule of the API's ``k_link``)."""
+    return link_stiffness("--k-link", args.k_link, design)
 
 
 def design_from_args(args: argparse.Namespace) -> Design:

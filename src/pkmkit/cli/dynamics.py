@@ -9,7 +9,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..analysis.modes import Modes, default_mode_model, natural_modes
+from ..analysis.modes import MODE_MODELS, Modes, default_mode_model, natural_modes
 from ..core.validate import check_band, check_count, check_ratio
 from ..errors import InvalidParameter
 from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
@@ -22,7 +22,7 @@ from .commands import (
 
 __all__ = ["MODELS", "cmd_frf", "cmd_modes"]
 
-MODELS = ("structure", "platform", "rigid-legs")
+MODELS = MODE_MODELS
 _TITLES = {
     "structure": "the whole structure (beams with their consistent mass, the platform "
     "rigid; only declared mass)",

@@ -25,7 +25,6 @@ __all__ = [
     "NAME_PATTERN",
     "STIFFNESS_RANGE",
     "check_band",
-    "check_condition_limit",
     "check_count",
     "check_flag_limit",
     "check_option",
@@ -101,8 +100,9 @@ def check_option(name: str, value: Any, options: Sequence[str]) -> str:
 
 
 FLAG_LIMIT_RANGE = (1.0, 1e12)
-"""Condition numbers above which a result may be flagged: (1, 1e12]. Every condition
-number is at least 1, and past 1e12 a result is refused as singular."""
+"""Condition-number limits, to flag a result or to refuse a pose as singular: (1, 1e12].
+Every condition number is at least 1, and past 1e12 a dimensionless condition number
+leaves fewer than four digits of a double."""
 
 
 def check_flag_limit(name: str, value: Any) -> float:
@@ -146,20 +146,22 @@ def real_array(name: str, values: Any, unit: str) -> np.ndarray:
         ) from err
 
 
-def check_count(name: str, value: Any, high: int = 10**6) -> int:
-    """``value`` as a count: a positive integer not above ``high`` (a bool, a float
-    such as 3.0 or a string is refused, not rounded).
+def check_count(name: str, value: Any, high: int = 10**6, low: int = 1) -> int:
+    """``value`` as a count: an integer in ``low`` … ``high`` (a bool, a float such as
+    3.0 or a string is refused, not rounded).
 
     Args:
         name: The option or argument, for the message.
         value: The count.
         high: The largest accepted count.
+        low: The smallest accepted count.
 
     Raises:
         InvalidParameter: for anything else.
     """
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not 1 <= value <= high:
-        raise InvalidParameter(name, value, f"must be an integer in 1 … {high}")
+    integer = isinstance(value, numbers.Integral) and not isinstance(value, bool)
+    if not integer or not low <= value <= high:
+        raise InvalidParameter(name, value, f"must be an integer in {low} … {high}")
     return int(value)
 
 
@@ -236,18 +238,3 @@ def check_path(name: str, value: Any) -> Path:
     if not isinstance(value, (str, os.PathLike)) or not str(value).strip():
         raise InvalidParameter(name, value, "must be a path (a non-empty string or a Path)")
     return Path(value)
-
-
-def check_condition_limit(name: str, value: Any) -> float:
-    """``value`` as the condition number above which a pose is refused as singular, in
-    the range of :data:`FLAG_LIMIT_RANGE`, (1, 1e12]: past 1e12 a dimensionless
-    condition number leaves fewer than four digits of a double.
-
-    Args:
-        name: The option or argument, for the message.
-        value: The limit.
-
-    Raises:
-        InvalidParameter: for anything else (NaN, 0, negative, past 1e12).
-    """
-    return check_flag_limit(name, value)

@@ -10,7 +10,7 @@ class a design is.
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal, Protocol, TypeVar, runtime_checkable
+from typing import Any, ClassVar, Literal, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 
@@ -174,6 +174,15 @@ def require_kind(design: object, *kinds: DesignKind, what: str = "this route") -
     return design  # type: ignore[return-value]  # its class declares a kind
 
 
+def has_beams(design: Any) -> bool:
+    """True when a leg of ``design`` has a link given as a beam (``[[leg.beams]]``).
+
+    Args:
+        design: Any design.
+    """
+    return any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ()))
+
+
 def links_label(design: Design, k_link: float | None) -> str:
     """How a result treats the links, for headers and titles: ``rigid links``,
     ``k_link = … N·m/rad``, or, where no joint takes k_link, ``links as beams`` or
@@ -185,6 +194,6 @@ def links_label(design: Design, k_link: float | None) -> str:
     """
     if design.lumped_links:
         return "rigid links" if k_link is None else f"k_link = {k_link:g} N·m/rad"
-    if any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ())):
+    if has_beams(design):
         return "links as beams (no lumped link stiffness)"
     return "rigid links (no lumped link stiffness)"

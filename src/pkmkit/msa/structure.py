@@ -23,10 +23,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from ..core.validate import check_stiffness
+from ..core.validate import check_count, check_stiffness
 from ..design.chain import ChainDesign
 from ..design.inertia import declared_masses, platform_mass_of
-from ..errors import FreeMotion, InvalidParameter, SingularConfiguration
+from ..errors import FreeMotion, SingularConfiguration
 from ..kinematics.chains import chain_pose
 from ..numerics.linalg import DEFAULT_CONDITION_LIMIT
 from ..spatial.pose import Pose, PoseInput
@@ -189,8 +189,7 @@ def structure_modes(
         SingularConfiguration: where a leg is singular, or moves inside itself freely.
     """
     k_link = check_stiffness("k_link", k_link, allow_none=True)
-    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 1000:
-        raise InvalidParameter("count", count, "must be an integer in 1 … 1000")
+    count = check_count("count", count, 1000)
     mass = platform_mass_of(design)
     solved, task, solution = chain_pose(design, pose)
     jacobians = [J[0] for J in solution.jacobians]

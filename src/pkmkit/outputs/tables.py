@@ -12,6 +12,7 @@ from html import escape
 
 import numpy as np
 
+from ..design.base import has_beams
 from ..design.rus import RusDesign
 from ..registry import batch_stiffness, reference_task, stiffness
 from ..statics.result import DISPLAY_AXES, QUANTITY_UNITS, diagonal_in, reported_quantity
@@ -101,12 +102,8 @@ def stiffness_table(
         diagonals=np.array(rows),
         note=note,
         pose=tuple(float(v) for v in reference[0]),
-        links="beams" if _has_beams(design) and not design.lumped_links else "rigid",
+        links="beams" if has_beams(design) and not design.lumped_links else "rigid",
     )
-
-
-def _has_beams(design) -> bool:
-    return any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ()))
 
 
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")

@@ -50,8 +50,8 @@ CLOSURE_RESIDUAL = 1e-12
 def _closure_pairs(model: pin.Model, text: str, source: str):
     """(frame A, frame B, kind) of every closure: the sidecar's ``closed_loop``, or the
     URDF's ``closedloop<N>_A`` / ``closedloop<N>_B`` frames."""
-    data = plain_yaml(text, source) if text.strip() else {}
-    if data is None:
+    data = plain_yaml(text, source)
+    if data is None:  # an empty sidecar
         data = {}
     if not isinstance(data, dict):
         raise ModelFileError(

@@ -92,7 +92,7 @@ def _chain_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:
             "joints", values, f"need {len(actuated)} values, one per actuated joint"
         )
     for value, (leg, joint) in zip(values, actuated):
-        unit = "m" if joint.type == "prismatic" else "deg"
+        scale, unit = reading_unit(joint)
         if not math.isfinite(value):
             raise InvalidParameter(
                 "joints", values, f"{leg.name} {joint.name} = {value} {unit} is not finite"
@@ -101,7 +101,6 @@ def _chain_forward(design: Any, joints: Sequence[float]) -> tuple[Pose, float]:
             reading = value if joint.type == "prismatic" else math.radians(value)
             low, high = allowed_readings(joint)
             if not low <= reading <= high:
-                scale, _ = reading_unit(joint)
                 bound = joint.range[0] if reading < low else joint.range[1]
                 raise JointOutOfRange(leg.name, joint.name, value, bound * scale, unit)
     si = [

@@ -10,8 +10,8 @@ from typing import Any, Literal, Protocol, runtime_checkable
 import numpy as np
 
 from .. import batch as _batch
-from ..core.validate import check_condition_limit, check_option, check_stiffness, real_array
-from ..design.base import Design
+from ..core.validate import check_flag_limit, check_option, check_stiffness, real_array
+from ..design.base import Design, has_beams
 from ..errors import InvalidParameter
 from ..kinematics.constraining import PassiveSolution
 from ..kinematics.lower_mobility import ConstrainedSolution
@@ -153,7 +153,7 @@ class RegisteredRoute:
         """K and C of task rows, chunk by chunk (:meth:`Route.batches`)."""
         design = self.design
         k_link = link_stiffness("k_link", k_link, design)
-        limit = check_condition_limit("limit", limit)
+        limit = check_flag_limit("limit", limit)
         tasks = task_rows(tasks, design.dof)
         choose = self.family.batched.get(self.name)
         if choose is None:
@@ -240,8 +240,9 @@ def link_stiffness(name: str, k_link: object, design: Any) -> float | None:
     """
     value = check_stiffness(name, k_link, allow_none=True)  # type: ignore[arg-type]
     if value is not None and not design.lumped_links:
-        beams = any(getattr(leg, "beams", ()) for leg in getattr(design, "legs", ()))
-        has = "links as beams, with a stiffness of their own" if beams else "rigid links"
+        has = (
+            "links as beams, with a stiffness of their own" if has_beams(design) else "rigid links"
+        )
         raise InvalidParameter(
             name,
             value,

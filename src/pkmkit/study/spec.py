@@ -30,7 +30,7 @@ except ModuleNotFoundError:  # pragma: no cover - Python 3.10
 from ..core.schema import Checker
 from ..core.validate import real_array
 from ..design.loader import design_from_dict, load_design, models_dir
-from ..errors import InvalidDesign, InvalidParameter, InvalidStudy, PkmError
+from ..errors import InvalidDesign, InvalidParameter, InvalidStudy, PkmError, shown
 from .schema import INDICES, STUDY_SCHEMA
 
 __all__ = ["Constraint", "Optimisation", "Parameter", "Study", "load_study"]
@@ -375,13 +375,12 @@ def _check_extremes(check: Checker, study: Study) -> None:
     others in the middle, then the corners of the ranges' box (up to
     :data:`MAX_CORNERS`). The first design refused names its parameter and value."""
     middle = [p.middle for p in study.parameters]
-    for k, parameter in enumerate(study.parameters):
-        ends = parameter.values or (parameter.low, parameter.high)
+    levels = [p.values or (p.low, p.high) for p in study.parameters]
+    for k, (parameter, ends) in enumerate(zip(study.parameters, levels)):
         for value in ends:
             values = [*middle[:k], value, *middle[k + 1 :]]
             _check_values(check, study, values, f"parameters.{parameter.key}", value)
-    ranges = [p.values or (p.low, p.high) for p in study.parameters]
-    extremes = [(min(r), max(r)) for r in ranges]
+    extremes = [(min(r), max(r)) for r in levels]
     if len(extremes) > 1 and 2 ** len(extremes) <= MAX_CORNERS:
         for corner in itertools.product(*extremes):
             _check_values(check, study, list(corner), "parameters", dict(zip(
@@ -389,14 +388,14 @@ def _check_extremes(check: Checker, study: Study) -> None:
             )))  # fmt: skip
 
 
-def _check_values(check: Checker, study: Study, values: list, key: str, shown: Any) -> None:
+def _check_values(check: Checker, study: Study, values: list, key: str, given: Any) -> None:
     try:
         study.design_for(values)
     except InvalidDesign as err:
         raise check.fail(
             key,
-            shown,
-            f"makes a design the schema refuses: {err.key} = {err.value!r}: {err.reason}",
+            given,
+            f"makes a design the schema refuses: {err.key} = {shown(err.value)}: {err.reason}",
         ) from err
 
 
