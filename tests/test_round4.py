@@ -520,3 +520,25 @@ def test_every_bounded_option_refuses_its_bad_values(
     line = _cli([*argv, option, value], capsys)
     assert option.lstrip("-").replace("-", "_") in line.replace("-", "_")
     assert list(tmp_path.iterdir()) == []  # nothing written
+
+
+def test_the_report_names_the_model_of_its_modes(tmp_path):
+    """modes.md of a design whose slides carry mass (no beams) is of the rigid-legs
+    model, as `pkmkit modes`, and says so, with the slides among its masses."""
+    from pkmkit.outputs.report_modes import write_modes
+
+    class Section:
+        def add(self, path, text):
+            self.text = text
+
+    text = _slides(tmp_path).read_text(encoding="utf-8")
+    start = text.index("[architecture.link]")
+    rigid = tmp_path / "report_slides.toml"
+    rigid.write_text(text[:start] + text[text.index("[architecture.actuator]") :], "utf-8")
+    design = pkmkit.load_design(rigid)
+    section = Section()
+    write_modes(section, tmp_path, design, None)
+    assert "rigid legs with their declared masses" in section.text
+    assert "leg1.slide 12 kg" in section.text
+    expected = natural_modes(design, count=12).frequencies
+    assert section.modes == pytest.approx(expected.tolist(), rel=1e-12)

@@ -34,7 +34,15 @@ from ..registry import Method, stiffness
 from ..spatial.pose import Pose, PoseInput
 from ..statics.result import StiffnessResult
 
-__all__ = ["MODE_MODELS", "ModeModel", "Modes", "default_mode_model", "modes_of", "natural_modes"]
+__all__ = [
+    "MODE_MODELS",
+    "MODE_TITLES",
+    "ModeModel",
+    "Modes",
+    "default_mode_model",
+    "modes_of",
+    "natural_modes",
+]
 
 
 ModeModel = Literal["structure", "platform", "rigid-legs"]
@@ -42,6 +50,14 @@ ModeModel = Literal["structure", "platform", "rigid-legs"]
 rigid platform on the machine's stiffness, or rigid legs with their declared masses."""
 MODE_MODELS: tuple[ModeModel, ...] = get_args(ModeModel)
 """The values of :data:`ModeModel`, for checks and the CLI's choices."""
+MODE_TITLES: dict[ModeModel, str] = {
+    "structure": "the whole structure (beams with their consistent mass, the platform "
+    "rigid; only declared mass)",
+    "platform": "the rigid platform on the machine's stiffness, legs massless",
+    "rigid-legs": "the platform and rigid legs with their declared masses (beams, joints' "
+    "masses), on the machine's stiffness",
+}
+"""Each model in words, for the headers of the CLI and the report."""
 
 
 def default_mode_model(design: Design) -> ModeModel:
@@ -90,12 +106,12 @@ class Modes:
     frequencies: np.ndarray
     shapes: np.ndarray
     mass_matrix: np.ndarray | None
-    model: ModeModel = "platform"
-    platform_share: np.ndarray | None = None
-    dominant: tuple[str, ...] = ()
-    masses: tuple[tuple[str, float], ...] = ()
-    left_out: tuple[tuple[str, float], ...] = ()
-    compliance: np.ndarray | None = None
+    model: ModeModel
+    platform_share: np.ndarray
+    dominant: tuple[str, ...]
+    masses: tuple[tuple[str, float], ...]
+    left_out: tuple[tuple[str, float], ...]
+    compliance: np.ndarray
 
 
 def modes_of(compliance: np.ndarray, mass_matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

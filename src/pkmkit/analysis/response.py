@@ -73,7 +73,7 @@ def frequency_response(
     platform_mass_of(design)  # refused without one
     modes = natural_modes(design, pose, k_link, count=MODES)
     frequencies, shapes, pose_found = modes.frequencies, modes.shapes, modes.pose
-    compliance = np.asarray(modes.compliance)
+    compliance = modes.compliance
     r = pose_found.rotation @ np.asarray(design.tool.point, dtype=float)
     if band is None:
         share = tool_participation(frequencies, shapes, compliance, r)

@@ -9,7 +9,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..analysis.modes import MODE_MODELS, Modes, default_mode_model, natural_modes
+from ..analysis.modes import MODE_MODELS, MODE_TITLES, Modes, default_mode_model, natural_modes
 from ..core.validate import check_band, check_count, check_ratio
 from ..errors import InvalidParameter
 from ..spatial.pose import BOOK_AXES, CARTESIAN_AXES
@@ -23,13 +23,6 @@ from .commands import (
 __all__ = ["MODELS", "cmd_frf", "cmd_modes"]
 
 MODELS = MODE_MODELS
-_TITLES = {
-    "structure": "the whole structure (beams with their consistent mass, the platform "
-    "rigid; only declared mass)",
-    "platform": "the rigid platform on the machine's stiffness, legs massless",
-    "rigid-legs": "the platform and rigid legs with their declared masses (beams, joints' "
-    "masses), on the machine's stiffness",
-}
 
 
 def _found(args: argparse.Namespace, design, model: str) -> Modes:
@@ -49,14 +42,12 @@ def _found(args: argparse.Namespace, design, model: str) -> Modes:
     if args.below is None:
         return found
     keep = found.frequencies < args.below
-    share = None if found.platform_share is None else found.platform_share[keep]
-    dominant = tuple(d for d, k in zip(found.dominant, keep) if k)
     return replace(
         found,
         frequencies=found.frequencies[keep],
         shapes=found.shapes[:, keep],
-        platform_share=share,
-        dominant=dominant,
+        platform_share=found.platform_share[keep],
+        dominant=tuple(d for d, k in zip(found.dominant, keep) if k),
     )
 
 
@@ -70,8 +61,7 @@ def cmd_modes(args: argparse.Namespace) -> None:
         raise InvalidParameter("--below", args.below, "must be a positive frequency (Hz)")
     found = _found(args, design, model)
     frequencies, task, masses = found.frequencies, found.task, found.masses
-    share = np.ones(len(frequencies)) if found.platform_share is None else found.platform_share
-    dominant = found.dominant
+    share, dominant = found.platform_share, found.dominant
     rows = found.shapes[[BOOK_AXES.index(axis) for axis in CARTESIAN_AXES]]
     total = float(sum(kg for _, kg in masses))
     left_out = float(sum(kg for _, kg in found.left_out))
@@ -98,7 +88,7 @@ def cmd_modes(args: argparse.Namespace) -> None:
         }
         print(json.dumps(document, allow_nan=False))
         return
-    print(f"{design.name}: natural modes of {_TITLES[model]}")
+    print(f"{design.name}: natural modes of {MODE_TITLES[model]}")
     print(f"masses: {total:.4g} kg in all: " + ", ".join(f"{p} {kg:.4g} kg" for p, kg in masses))
     if found.left_out:
         print(

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.modes import default_mode_model, natural_modes
+from ..analysis.modes import MODE_TITLES, natural_modes
 from .report_page import save_figure
 
 __all__ = ["write_dynamic_map", "write_frf", "write_modes"]
@@ -47,40 +47,35 @@ def write_dynamic_map(section, folder: Path, design, k_link: float | None) -> No
 
 
 def write_modes(section, folder: Path, design, k_link: float | None) -> None:
-    """``modes.md``: the natural modes at the reference pose, with the masses used."""
-    if default_mode_model(design) == "structure":
-        from ..msa.structure import structure_modes
-
-        found = structure_modes(design, k_link=k_link, count=12)
-        masses = ", ".join(f"{part} {kg:.4g} kg" for part, kg in found.masses)
-        lines = [
-            f"# {design.name}: natural modes at the reference pose",
-            "",
-            "The whole structure: every beam with its consistent mass, the platform rigid, "
-            f"only declared mass ({found.total_mass:.4g} kg in all: {masses}).",
-            "",
-            "| mode | frequency (Hz) | platform energy | most energy in |",
-            "|---:|---:|---:|---|",
-            *(
-                f"| {i} | {f:.4g} | {100 * s:.1f} % | {d} |"
-                for i, (f, s, d) in enumerate(
-                    zip(found.frequencies, found.platform_share, found.dominant), 1
-                )
-            ),
-        ]
-        frequencies = found.frequencies
+    """``modes.md``: the natural modes at the reference pose in the design's default
+    model (as ``pkmkit modes``), with the masses it counts and those it leaves out."""
+    found = natural_modes(design, k_link=k_link, count=12)
+    masses = ", ".join(f"{part} {kg:.4g} kg" for part, kg in found.masses)
+    total = sum(kg for _, kg in found.masses)
+    if found.model == "structure":
+        what = "The whole structure: every beam with its consistent mass, the platform rigid, "
+        what += "only declared mass"
     else:
-        modes = natural_modes(design, k_link=k_link)
-        lines = [
-            f"# {design.name}: natural modes at the reference pose",
-            "",
-            f"Rigid platform of {design.platform_mass.mass:g} kg on the machine's stiffness "
-            "(legs massless; the only declared mass).",
-            "",
-            "| mode | frequency (Hz) |",
-            "|---:|---:|",
-            *(f"| {i} | {f:.4g} |" for i, f in enumerate(modes.frequencies, 1)),
-        ]
-        frequencies = modes.frequencies
+        what = "Natural modes of " + MODE_TITLES[found.model]
+    lines = [
+        f"# {design.name}: natural modes at the reference pose",
+        "",
+        f"{what} ({total:.4g} kg in all: {masses}).",
+    ]
+    if found.left_out:
+        left = ", ".join(f"{part} {kg:.4g} kg" for part, kg in found.left_out)
+        lines.append(f"Left out by this model: {left}.")
+    lines += [
+        "",
+        "| mode | frequency (Hz) | platform energy | most energy in |",
+        "|---:|---:|---:|---|",
+        *(
+            f"| {i} | {f:.4g} | {100 * s:.1f} % | {d} |"
+            for i, (f, s, d) in enumerate(
+                zip(found.frequencies, found.platform_share, found.dominant), 1
+            )
+        ),
+    ]
+    frequencies = found.frequencies
     section.add(folder / "modes.md", "\n".join(lines) + "\n")
     section.modes = [float(f) for f in frequencies]
